@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.20)
+project(hexnode VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Dependencies: Debian packages only (see README "Quick start").
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+find_package(Boost 1.74 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE HEXNODE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT HEXNODE_GIT_COMMIT)
+  set(HEXNODE_GIT_COMMIT "unknown")
+endif()
+
+# The library.
+add_library(hexnode_core STATIC
+  src/atomic_file.cpp
+  src/canonical.cpp
+  src/face_list.cpp
+  src/graph6.cpp
+  src/planar_code.cpp
+  src/reader.cpp
+  src/signature.cpp
+  src/split.cpp
+  src/triangulation.cpp
+)
+target_include_directories(hexnode_core PUBLIC src)
+target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads)
+target_compile_definitions(hexnode_core PUBLIC
+  HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
+
+# build/hexnode: the command-line front end.
+add_executable(hexnode
+  enumerate/main.cpp
+  enumerate/cmd_info.cpp
+  enumerate/cmd_split.cpp
+  enumerate/cmd_run.cpp
+)
+target_link_libraries(hexnode PRIVATE hexnode_core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
+set_target_properties(hexnode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Tests (Catch2 v2). Tests tagged [.slow] are hidden: not in the default run.
+enable_testing()
+find_package(Catch2 REQUIRED)
+include(Catch)
+add_executable(hexnode_tests
+  tests/main.cpp
+  tests/fixtures.cpp
+  tests/triangulation.cpp
+  tests/signature.cpp
+  tests/formats.cpp
+  tests/canonical.cpp
+  tests/split.cpp
+  tests/cli.cpp
+)
+target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2)
+target_compile_definitions(hexnode_tests PRIVATE
+  HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(hexnode_tests hexnode)
+catch_discover_tests(hexnode_tests)

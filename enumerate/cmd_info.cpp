@@ -1,0 +1,84 @@
+// hexnode info: describe each triangulation of a file.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "canonical.h"
+#include "commands.h"
+#include "error.h"
+#include "reader.h"
+#include "signature.h"
+
+namespace hexnode::cli {
+
+std::unique_ptr<std::istream> open_input(const std::string& path) {
+    if (path == "-") {
+        auto s = std::make_unique<std::stringstream>();
+        *s << std::cin.rdbuf();
+        return s;
+    }
+    auto f = std::make_unique<std::ifstream>(path, std::ios::binary);
+    if (!*f) throw InputError("cannot open " + path + ": " + std::strerror(errno));
+    return f;
+}
+
+bool stderr_is_terminal() { return ::isatty(2) == 1; }
+
+nlohmann::json describe(const Triangulation& t) {
+    auto cf = canonical_form(t);
+    auto ms = map_symmetry(t);
+    auto cls = classify(t);
+    auto deg = t.degrees();
+    std::sort(deg.rbegin(), deg.rend());
+    nlohmann::json j;
+    j["n"] = t.n();
+    j["signature"] = signature_of(t).str();
+    j["class"] = cls.name();
+    if (!cls.valences.empty()) j["valences"] = cls.valences;
+    j["key"] = cf.key;
+    j["aut"] = cf.aut_order;
+    j["chiral"] = ms.chiral;
+    j["degrees"] = deg;
+    if (cf.aut_order != ms.automorphisms)
+        throw std::logic_error("nauty |Aut| = " + std::to_string(cf.aut_order) + " but the map has " +
+                               std::to_string(ms.automorphisms) + " automorphisms");
+    return j;
+}
+
+void add_info(CLI::App& app) {
+    auto* cmd = app.add_subcommand("info", "Describe each triangulation: n, signature, class, canonical key, |Aut|, chirality, degrees");
+    struct Opt {
+        std::string file = "-", format = "auto";
+        bool json = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("file", o->file, "input file, - for standard input")->capture_default_str();
+    cmd->add_option("--format", o->format, "planar_code, ascii, graph6, faces or auto")->capture_default_str();
+    cmd->add_flag("--json", o->json, "one JSON array of objects");
+    cmd->callback([o] {
+        auto in = open_input(o->file);
+        TriangulationReader r(*in, parse_format(o->format));
+        nlohmann::json all = nlohmann::json::array();
+        long count = 0;
+        while (auto t = r.next()) {
+            ++count;
+            auto j = describe(*t);
+            if (o->json) {
+                all.push_back(j);
+                continue;
+            }
+            std::string degs;
+            for (int d : j["degrees"]) degs += (degs.empty() ? "" : ",") + std::to_string(d);
+            std::string cls = j["class"];
+            if (j.contains("valences")) cls = classify(*t).str();
+            std::cout << "#" << count << "  n=" << j["n"].get<int>() << "  signature=" << j["signature"].get<std::string>()
+                      << "  class=" << cls << "  key=" << j["key"].get<std::string>() << "  aut=" << j["aut"].get<long>()
+                      << "  chiral=" << (j["chiral"].get<bool>() ? "yes" : "no") << "  degrees=" << degs << "\n";
+        }
+        if (o->json) std::cout << all.dump(2) << "\n";
+        if (count == 0) throw InputError("no triangulation in " + o->file);
+    });
+}
+
+}  // namespace hexnode::cli

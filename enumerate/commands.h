@@ -1,0 +1,28 @@
+// commands.h - the subcommands of build/hexnode, and what they share.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <iosfwd>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "triangulation.h"
+
+namespace hexnode::cli {
+
+void add_info(CLI::App& app);
+void add_split(CLI::App& app);
+void add_run(CLI::App& app);
+
+/// An input stream for a path, "-" meaning standard input (read whole, so
+/// that the format can be detected). Throws InputError if it cannot be opened.
+std::unique_ptr<std::istream> open_input(const std::string& path);
+
+/// n, signature, class, key, |Aut|, chirality, degrees of t, as JSON.
+nlohmann::json describe(const Triangulation& t);
+
+/// True when standard error is a terminal (progress lines go there then).
+bool stderr_is_terminal();
+
+}  // namespace hexnode::cli

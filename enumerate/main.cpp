@@ -1,0 +1,31 @@
+// build/hexnode: the command-line front end. Only this file turns library
+// exceptions into exit codes: 0 success, 1 a check that did not hold,
+// 2 bad input (the message names the problem and where).
+#include <iostream>
+
+#include "commands.h"
+#include "error.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"hexnode: singular nodes of hex meshes as sphere triangulations, and their\n"
+                 "decomposition into singular curves (Zhang et al., \"Local Decomposition of\n"
+                 "Hexahedral Singular Nodes into Singular Curves\")."};
+    app.set_version_flag("--version", std::string(HEXNODE_VERSION) + " (" + HEXNODE_GIT_COMMIT + ")");
+    app.require_subcommand(1);
+    hexnode::cli::add_info(app);
+    hexnode::cli::add_split(app);
+    hexnode::cli::add_run(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    } catch (const hexnode::InputError& e) {
+        std::cerr << "hexnode: error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "hexnode: internal error: " << e.what() << "\n";
+        return 3;
+    }
+    return 0;
+}

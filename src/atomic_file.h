@@ -1,0 +1,34 @@
+// atomic_file.h - write a file so that it appears whole or not at all.
+//
+// Output goes to "<path>.tmp-<pid>" and is renamed over <path> by commit().
+// If the writer is destroyed without commit() (an exception, an interrupt
+// handled by unwinding) the temporary file is removed and <path> is left as
+// it was. "-" means standard output (written directly, nothing to rename).
+#pragma once
+
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace hexnode {
+
+class AtomicFile {
+public:
+    /// Opens the temporary file. Throws InputError if it cannot be created
+    /// (the message names the path and the system's reason).
+    explicit AtomicFile(const std::string& path, bool binary = false);
+    ~AtomicFile();
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    std::ostream& stream() { return path_ == "-" ? std::cout : file_; }
+    /// Flush, close and rename into place. Throws InputError on I/O failure.
+    void commit();
+
+private:
+    std::string path_, tmp_;
+    std::ofstream file_;
+    bool done_ = false;
+};
+
+}  // namespace hexnode

@@ -1,0 +1,107 @@
+#include "face_list.h"
+
+#include <algorithm>
+#include <istream>
+#include <map>
+#include <sstream>
+
+#include "error.h"
+
+namespace hexnode {
+
+Triangulation from_faces(const std::vector<std::array<int, 3>>& faces, const std::vector<int>& lines) {
+    auto where = [&](size_t f) {
+        return lines.empty() ? "face " + std::to_string(f + 1) : "line " + std::to_string(lines[f]);
+    };
+    int n = 0;
+    for (size_t f = 0; f < faces.size(); ++f)
+        for (int v : faces[f]) {
+            if (v < 0) throw InputError(where(f) + ": negative vertex index " + std::to_string(v));
+            if (v > 1000000) throw InputError(where(f) + ": vertex index " + std::to_string(v) + " is absurdly large");
+            n = std::max(n, v + 1);
+        }
+    // succ[(a,b)] = c for the ccw face (a, b, c): around a, b is followed by c.
+    std::map<std::pair<int, int>, std::pair<int, size_t>> succ;
+    for (size_t f = 0; f < faces.size(); ++f) {
+        const auto& t = faces[f];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+            throw InputError(where(f) + ": the triangle (" + std::to_string(t[0]) + "," + std::to_string(t[1]) +
+                             "," + std::to_string(t[2]) + ") repeats a vertex");
+        for (int i = 0; i < 3; ++i) {
+            int a = t[i], b = t[(i + 1) % 3], c = t[(i + 2) % 3];
+            auto [it, fresh] = succ.emplace(std::make_pair(a, b), std::make_pair(c, f));
+            if (!fresh)
+                throw InputError(where(f) + ": the oriented edge " + std::to_string(a) + "->" + std::to_string(b) +
+                                 " is also used by " + where(it->second.second) +
+                                 " (faces must be oriented consistently, each edge shared by exactly two faces)");
+        }
+    }
+    for (const auto& [ab, cf] : succ)
+        if (!succ.count({ab.second, ab.first}))
+            throw InputError(where(cf.second) + ": the edge " + std::to_string(ab.first) + "-" + std::to_string(ab.second) +
+                             " has a face on one side only (the surface has a boundary or an inconsistent orientation)");
+    // Rotation around a: start anywhere, follow succ.
+    std::vector<std::vector<int>> out(n);
+    std::vector<int> count(n, 0);
+    for (const auto& [ab, cf] : succ) ++count[ab.first];
+    for (int v = 0; v < n; ++v)
+        if (count[v] == 0) throw InputError("vertex " + std::to_string(v) + " appears in no face");
+    for (const auto& [ab, cf] : succ) {
+        int a = ab.first;
+        if (!out[a].empty()) continue;
+        int b = ab.second;
+        do {
+            out[a].push_back(b);
+            b = succ.at({a, b}).first;
+        } while (b != ab.second && static_cast<int>(out[a].size()) <= count[a]);
+        if (static_cast<int>(out[a].size()) != count[a])
+            throw InputError("vertex " + std::to_string(a) + ": its " + std::to_string(count[a]) +
+                             " faces form more than one fan (the link is not one cycle; a non-manifold vertex)");
+    }
+    Triangulation t = Triangulation::from_rotation(out);
+    t.validate();
+    return t;
+}
+
+Triangulation read_face_list(std::istream& in) {
+    std::vector<std::array<int, 3>> faces;
+    std::vector<int> lines;
+    std::string line;
+    int ln = 0;
+    while (std::getline(in, line)) {
+        ++ln;
+        size_t p = line.find_first_not_of(" \t\r");
+        if (p == std::string::npos || line[p] == '#') continue;
+        std::istringstream ss(line);
+        std::array<long, 3> v{};
+        std::string rest;
+        if (!(ss >> v[0] >> v[1] >> v[2]))
+            throw InputError("line " + std::to_string(ln) + ": expected three vertex indices, got \"" + line.substr(0, 60) + "\"");
+        if (ss >> rest)
+            throw InputError("line " + std::to_string(ln) + ": unexpected text \"" + rest + "\" after three vertex indices");
+        std::array<int, 3> f{};
+        for (int i = 0; i < 3; ++i) {
+            if (v[i] < 0 || v[i] > 1000000)
+                throw InputError("line " + std::to_string(ln) + ": vertex index " + std::to_string(v[i]) + " out of range");
+            f[i] = static_cast<int>(v[i]);
+        }
+        faces.push_back(f);
+        lines.push_back(ln);
+    }
+    if (faces.empty()) throw InputError("face list: no faces");
+    return from_faces(faces, lines);
+}
+
+Triangulation parse_face_list(const std::string& text) {
+    std::istringstream ss(text);
+    return read_face_list(ss);
+}
+
+std::string to_face_list(const Triangulation& t) {
+    std::string s = "# n=" + std::to_string(t.n()) + " faces=" + std::to_string(t.num_faces()) + "\n";
+    for (const auto& f : t.faces())
+        s += std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    return s;
+}
+
+}  // namespace hexnode

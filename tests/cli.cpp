@@ -1,0 +1,72 @@
+// End-to-end tests of build/hexnode: output and exit codes.
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "face_list.h"
+#include "fixtures.h"
+#include "planar_code.h"
+
+namespace {
+const std::string bin = HEXNODE_BINARY;
+
+std::string write(const std::string& dir, const std::string& name, const std::string& data) {
+    std::string p = dir + "/" + name;
+    std::ofstream(p, std::ios::binary) << data;
+    return p;
+}
+}  // namespace
+
+TEST_CASE("cli: info describes each triangulation", "[cli]") {
+    auto dir = fixtures::temp_dir();
+    std::string text;
+    for (auto& f : fixtures::degree5_family()) text += hexnode::to_planar_ascii(f.t) + "\n";
+    auto p = write(dir, "family.txt", text);
+    std::string out;
+    REQUIRE(fixtures::run(bin + " info " + p, out) == 0);
+    CHECK(out.find("#1  n=4  signature=(4,0,0)  class=node  key=C~  aut=24  chiral=no  degrees=3,3,3,3\n") != std::string::npos);
+    CHECK(out.find("#2  n=5  signature=(2,3,0)  class=curve(3)") != std::string::npos);
+    CHECK(out.find("#3  n=6  signature=(0,6,0)  class=regular") != std::string::npos);
+    CHECK(out.find("#11  n=12  signature=(0,0,12)  class=node") != std::string::npos);
+    CHECK(out.find("aut=120") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " info --json " + p, out) == 0);
+    CHECK(out.find("\"signature\": \"(0,2,8)\"") != std::string::npos);
+    // Standard input, binary planar_code.
+    std::string pc = hexnode::planar_code_header();
+    hexnode::append_planar_code(fixtures::from(fixtures::tetrahedron()), pc);
+    auto q = write(dir, "tet.pc", pc);
+    REQUIRE(fixtures::run(bin + " info - < " + q, out) == 0);
+    CHECK(out.find("signature=(4,0,0)") != std::string::npos);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: bad input exits with code 2 and names the problem", "[cli][errors]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    auto p = write(dir, "bad.txt", "0 1 2\n0 2 3\n0 3 1\n1 2 3\n");
+    CHECK(fixtures::run(bin + " info " + p + " 2>&1", out) == 2);
+    CHECK(out.find("line 4: the oriented edge 1->2 is also used by line 1") != std::string::npos);
+    CHECK(fixtures::run(bin + " info " + dir + "/missing 2>&1", out) == 2);
+    CHECK(out.find("cannot open") != std::string::npos);
+    auto g = write(dir, "k5.g6", "D~{\n");
+    CHECK(fixtures::run(bin + " info " + g + " 2>&1", out) == 2);
+    CHECK(out.find("line 1: graph6 \"D~{\": the graph has 10 edges") != std::string::npos);
+    CHECK(fixtures::run(bin + " info --format nonsense " + g + " 2>&1", out) == 2);
+    CHECK(out.find("unknown format \"nonsense\"") != std::string::npos);
+    auto o = write(dir, "oct.txt", hexnode::to_planar_ascii(fixtures::from(fixtures::bipyramid(4))) + "\n");
+    CHECK(fixtures::run(bin + " split " + o + " --cycle 2,4,0 2>&1", out) == 2);
+    CHECK(out.find("cycle vertices 2 and 4 (positions 1, 2) are not adjacent") != std::string::npos);
+    CHECK(fixtures::run(bin + " split " + o + " --cycle 2,x 2>&1", out) == 2);
+    CHECK(out.find("\"x\" is not a vertex index") != std::string::npos);
+    CHECK(fixtures::run(bin + " nosuchcommand 2>&1", out) == 2);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: split prints both children", "[cli]") {
+    auto dir = fixtures::temp_dir();
+    auto o = write(dir, "oct.txt", hexnode::to_planar_ascii(fixtures::from(fixtures::bipyramid(4))) + "\n");
+    std::string out;
+    REQUIRE(fixtures::run(bin + " split " + o + " --cycle 0,2,1,4", out) == 0);
+    CHECK(out.rfind("(0,6,0) = (0,6,0) +4 (0,6,0)\n", 0) == 0);
+    REQUIRE(fixtures::run(bin + " split " + o + " --cycle 2,3,4", out) == 2);
+    std::system(("rm -rf " + dir).c_str());
+}

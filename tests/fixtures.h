@@ -1,0 +1,53 @@
+// fixtures.h - triangulations built in code for the tests, each from an
+// independent construction (no generator involved).
+#pragma once
+
+#include <array>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "triangulation.h"
+
+namespace fixtures {
+
+using Faces = std::vector<std::array<int, 3>>;
+
+hexnode::Triangulation from(const Faces& f);  // from_faces + validate
+
+Faces tetrahedron();
+/// Two apexes (0 = north, 1 = south) over a ring of k vertices 2..k+1.
+Faces bipyramid(int k);
+/// A k-gonal antiprism capped by two k-gonal pyramids (k = 3: (2,0,6),
+/// k = 4: (0,2,8), k = 5: the icosahedron).
+Faces gyroelongated_bipyramid(int k);
+/// The triaugmented triangular prism, (0,3,6).
+Faces triaugmented_prism();
+/// The snub disphenoid, (0,4,4): the pentagonal bipyramid with one
+/// apex-ring edge replaced by a degree-4 vertex.
+Faces snub_disphenoid();
+/// Replace face number `face` by three faces around a new vertex.
+Faces insert_in_face(Faces f, size_t face);
+
+struct Named {
+    std::string signature;  // expected, paper notation
+    std::string cls;        // expected class
+    hexnode::Triangulation t;
+};
+/// The 11 triangulations with all degrees <= 5, in the order
+/// (4,0,0) (2,3,0) (0,6,0) (2,2,2) (0,5,2) (1,3,3) (0,4,4) (2,0,6) (0,3,6) (0,2,8) (0,0,12).
+std::vector<Named> degree5_family();
+
+/// A random triangulation with n vertices (n >= 4): random insertions into
+/// faces followed by `flips` random edge flips that keep the graph simple and
+/// the minimum degree >= 3.
+hexnode::Triangulation random_triangulation(int n, int flips, std::mt19937& rng);
+/// A random simple cycle (length >= 3) of t, by a self-avoiding walk.
+std::vector<int> random_cycle(const hexnode::Triangulation& t, std::mt19937& rng);
+
+/// Run a shell command, capture stdout, return exit status.
+int run(const std::string& cmd, std::string& out);
+/// A fresh temporary directory for a test.
+std::string temp_dir();
+
+}  // namespace fixtures
