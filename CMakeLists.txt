@@ -31,6 +31,7 @@ add_library(hexnode_core STATIC
   src/atomic_file.cpp
   src/canonical.cpp
   src/face_list.cpp
+  src/generator.cpp
   src/graph6.cpp
   src/planar_code.cpp
   src/reader.cpp
@@ -46,6 +47,7 @@ target_compile_definitions(hexnode_core PUBLIC
 # build/hexnode: the command-line front end.
 add_executable(hexnode
   enumerate/main.cpp
+  enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_split.cpp
   enumerate/cmd_run.cpp
@@ -63,6 +65,7 @@ add_executable(hexnode_tests
   tests/triangulation.cpp
   tests/signature.cpp
   tests/formats.cpp
+  tests/generator.cpp
   tests/canonical.cpp
   tests/split.cpp
   tests/cli.cpp

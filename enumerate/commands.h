@@ -14,6 +14,7 @@ namespace hexnode::cli {
 void add_info(CLI::App& app);
 void add_split(CLI::App& app);
 void add_run(CLI::App& app);
+void add_enumerate(CLI::App& app);
 
 /// An input stream for a path, "-" meaning standard input (read whole, so
 /// that the format can be detected). Throws InputError if it cannot be opened.

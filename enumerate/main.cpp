@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(HEXNODE_VERSION) + " (" + HEXNODE_GIT_COMMIT + ")");
     app.require_subcommand(1);
     hexnode::cli::add_info(app);
+    hexnode::cli::add_enumerate(app);
     hexnode::cli::add_split(app);
     hexnode::cli::add_run(app);
     try {

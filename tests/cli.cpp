@@ -1,5 +1,6 @@
 // End-to-end tests of build/hexnode: output and exit codes.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <fstream>
 
 #include "face_list.h"
@@ -68,5 +69,30 @@ TEST_CASE("cli: split prints both children", "[cli]") {
     REQUIRE(fixtures::run(bin + " split " + o + " --cycle 0,2,1,4", out) == 0);
     CHECK(out.rfind("(0,6,0) = (0,6,0) +4 (0,6,0)\n", 0) == 0);
     REQUIRE(fixtures::run(bin + " split " + o + " --cycle 2,3,4", out) == 2);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: enumerate output round-trips through info and nauty-labelg", "[cli][generator][nauty]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run(bin + " enumerate -N 9 -o " + dir + "/t.pc", out) == 0);
+    REQUIRE(fixtures::run(bin + " info " + dir + "/t.pc > " + dir + "/info.txt", out) == 0);
+    REQUIRE(fixtures::run(bin + " enumerate -N 9 --format graph6 -o " + dir + "/t.g6", out) == 0);
+    // Our keys, in output order.
+    REQUIRE(fixtures::run("sed 's/.*  key=\\([^ ]*\\)  aut=.*/\\1/' " + dir + "/info.txt", out) == 0);
+    std::string ours = out;
+    CHECK(std::count(ours.begin(), ours.end(), '\n') == 1 + 1 + 2 + 5 + 14 + 50);
+    if (fixtures::run("command -v nauty-labelg", out) != 0) {
+        WARN("SKIPPED the nauty-labelg half: nauty-labelg is not installed (Debian package nauty)");
+    } else {
+        REQUIRE(fixtures::run("nauty-labelg -q " + dir + "/t.g6", out) == 0);
+        CHECK(out == ours);
+    }
+    REQUIRE(fixtures::run(bin + " enumerate -N 10 -M 10 --format count --json", out) == 0);
+    CHECK(out.find("\"count\": 233") != std::string::npos);
+    CHECK(fixtures::run(bin + " enumerate -N 99 --format count 2>&1", out) == 2);
+    CHECK(out.find("--max-vertices 99 is outside the supported range 4..64") != std::string::npos);
+    CHECK(fixtures::run(bin + " enumerate -N 9 --part 4/3 2>&1", out) == 2);
+    CHECK(out.find("expected 1 <= i <= m") != std::string::npos);
     std::system(("rm -rf " + dir).c_str());
 }

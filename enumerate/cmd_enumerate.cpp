@@ -1,0 +1,134 @@
+// hexnode enumerate: every node type up to a vertex (and valence) bound.
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "commands.h"
+#include "error.h"
+#include "generator.h"
+#include "graph6.h"
+#include "planar_code.h"
+#include "reader.h"
+
+namespace hexnode::cli {
+
+namespace {
+
+std::pair<int, int> parse_part(const std::string& s) {
+    auto slash = s.find('/');
+    int i = 0, m = 0;
+    try {
+        if (slash == std::string::npos) throw 0;
+        size_t u1 = 0, u2 = 0;
+        i = std::stoi(s.substr(0, slash), &u1);
+        m = std::stoi(s.substr(slash + 1), &u2);
+        if (u1 != slash || u2 != s.size() - slash - 1) throw 0;
+    } catch (...) {
+        throw InputError("--part \"" + s + "\": expected i/m with 1 <= i <= m, e.g. 2/7");
+    }
+    if (m < 1 || i < 1 || i > m) throw InputError("--part \"" + s + "\": expected 1 <= i <= m");
+    return {i - 1, m};
+}
+
+nlohmann::json counts_json(const GeneratorCounts& c, const GeneratorOptions& o) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int n = o.min_n; n <= o.max_n; ++n) {
+        nlohmann::json by = nlohmann::json::object();
+        for (size_t d = 0; d < c.by_n_degree[n].size(); ++d)
+            if (c.by_n_degree[n][d]) by[std::to_string(d)] = c.by_n_degree[n][d];
+        rows.push_back({{"n", n}, {"count", c.by_n[n]}, {"by_max_valence", by}});
+    }
+    return rows;
+}
+
+}  // namespace
+
+void add_enumerate(CLI::App& app) {
+    auto* cmd = app.add_subcommand("enumerate",
+                                   "Generate every sphere triangulation with minimum degree 3 (every node type), "
+                                   "one per isomorphism class, M <= n <= N");
+    struct Opt {
+        int max_n = 0, min_n = 4, max_valence = 0, threads = 0;
+        bool oriented = false, json = false;
+        std::string part = "1/1", format = "planar_code", out = "-";
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("--max-vertices,-N", o->max_n, "N, the largest vertex count (4.." + std::to_string(kGeneratorMaxN) + ")")->required();
+    cmd->add_option("--min-vertices,-M", o->min_n, "M, the smallest vertex count reported")->capture_default_str();
+    cmd->add_option("--max-valence,-D", o->max_valence, "report only types whose maximum degree (edge valence) is <= D");
+    cmd->add_flag("--oriented", o->oriented, "keep mirror images apart (plantri -o)");
+    cmd->add_option("--part", o->part, "generate part i of m disjoint parts (i/m, 1 <= i <= m)")->capture_default_str();
+    cmd->add_option("--format", o->format, "planar_code, ascii, graph6 or count")->capture_default_str();
+    cmd->add_option("-o,--output", o->out, "output file (written atomically), - for standard output")->capture_default_str();
+    cmd->add_option("--threads", o->threads, "worker threads (default: all cores); the output order does not depend on it");
+    cmd->add_flag("--json", o->json, "counts as JSON (on standard output with --format count, else on standard error)");
+    cmd->callback([o] {
+        GeneratorOptions g;
+        g.max_n = o->max_n;
+        g.min_n = o->min_n;
+        g.max_degree = o->max_valence;
+        g.oriented = o->oriented;
+        std::tie(g.part, g.parts) = parse_part(o->part);
+        g.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
+        const Format f = parse_format(o->format);
+        if (f == Format::automatic || f == Format::faces)
+            throw InputError("--format " + o->format + ": enumerate writes planar_code, ascii, graph6 or count");
+        if (f == Format::ascii && g.max_n > 26) throw InputError("--format ascii holds at most 26 vertices");
+        check_options(g);
+
+        const bool to_stdout = o->out == "-";
+        AtomicFile file(o->out, true);
+        std::ostream& out = file.stream();
+        if (f == Format::planar_code) out << planar_code_header();
+        std::function<void(const GeneratedMap&, std::string&)> ser;
+        if (f == Format::planar_code) ser = [](const GeneratedMap& m, std::string& b) { m.append_planar_code(b); };
+        if (f == Format::ascii)
+            ser = [](const GeneratedMap& m, std::string& b) { b += to_planar_ascii(m.to_triangulation()) + "\n"; };
+        if (f == Format::graph6)
+            ser = [](const GeneratedMap& m, std::string& b) {
+                std::vector<std::vector<int>> adj(m.n);
+                for (int v = 0; v < m.n; ++v) adj[v].assign(m.adj[v], m.adj[v] + m.deg[v]);
+                b += graph6_of_adjacency(adj);
+                b += '\n';
+            };
+        const auto t0 = std::chrono::steady_clock::now();
+        auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+        const bool tty = stderr_is_terminal();
+        std::function<void(uint64_t)> progress;
+        if (tty)
+            progress = [&](uint64_t k) {
+                std::cerr << "\renumerate: " << k << " classes, " << static_cast<long>(seconds()) << " s" << std::flush;
+            };
+        auto counts = generate_serialised(
+            g, ser, [&](const std::string& s) { out.write(s.data(), static_cast<std::streamsize>(s.size())); }, progress);
+        if (tty) std::cerr << "\r\033[K";
+        const double secs = seconds();
+        nlohmann::json j;
+        j["max_vertices"] = g.max_n;
+        j["min_vertices"] = g.min_n;
+        if (g.max_degree) j["max_valence"] = g.max_degree;
+        j["oriented"] = g.oriented;
+        j["part"] = std::to_string(g.part + 1) + "/" + std::to_string(g.parts);
+        j["rows"] = counts_json(counts, g);
+        j["total"] = counts.total();
+        j["seconds"] = secs;
+        j["threads"] = g.threads;
+        if (f == Format::count) {
+            if (o->json) {
+                out << j.dump(2) << "\n";
+            } else {
+                out << "   n        count\n";
+                for (int n = g.min_n; n <= g.max_n; ++n) out << std::setw(4) << n << std::setw(13) << counts.by_n[n] << "\n";
+                out << "total " << std::setw(11) << counts.total() << "   (" << secs << " s)\n";
+            }
+        } else if (o->json) {
+            std::cerr << j.dump(2) << "\n";
+        } else if (!to_stdout || tty) {
+            std::cerr << "enumerate: " << counts.total() << " classes in " << secs << " s\n";
+        }
+        file.commit();
+    });
+}
+
+}  // namespace hexnode::cli

@@ -1,0 +1,701 @@
+#include "generator.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "error.h"
+
+namespace hexnode {
+
+uint64_t a000109(int n) {
+    static const uint64_t v[] = {1,        1,         2,          5,          14,          50,
+                                 233,      1249,      7595,       49566,      339722,      2406841,
+                                 17490241, 129664753, 977526957ULL, 7475907149ULL, 57896349553ULL};
+    if (n < 4 || n >= 4 + static_cast<int>(sizeof v / sizeof v[0])) return 0;
+    return v[n - 4];
+}
+
+uint64_t GeneratorCounts::total() const {
+    uint64_t s = 0;
+    for (auto c : by_n) s += c;
+    return s;
+}
+
+int GeneratedMap::max_degree() const {
+    int m = 0;
+    for (int v = 0; v < n; ++v) m = std::max<int>(m, deg[v]);
+    return m;
+}
+
+Triangulation GeneratedMap::to_triangulation() const {
+    std::vector<std::vector<int>> r(n);
+    for (int v = 0; v < n; ++v) r[v].assign(adj[v], adj[v] + deg[v]);
+    return Triangulation::from_rotation(r);
+}
+
+void GeneratedMap::append_planar_code(std::string& out) const {
+    out += static_cast<char>(n);
+    for (int v = 0; v < n; ++v) {
+        for (int i = deg[v] - 1; i >= 0; --i) out += static_cast<char>(adj[v][i] + 1);
+        out += '\0';
+    }
+}
+
+void check_options(const GeneratorOptions& o) {
+    const std::string lim = std::to_string(kGeneratorMaxN);
+    if (o.max_n < 4 || o.max_n > kGeneratorMaxN)
+        throw InputError("--max-vertices " + std::to_string(o.max_n) + " is outside the supported range 4.." + lim);
+    if (o.min_n < 4 || o.min_n > o.max_n)
+        throw InputError("--min-vertices " + std::to_string(o.min_n) + " must lie in 4..--max-vertices (" +
+                         std::to_string(o.max_n) + ")");
+    if (o.max_degree != 0 && (o.max_degree < 3 || o.max_degree > kGeneratorMaxN - 1))
+        throw InputError("--max-valence " + std::to_string(o.max_degree) + " is outside 3.." +
+                         std::to_string(kGeneratorMaxN - 1));
+    if (o.parts < 1 || o.parts > 1000000)
+        throw InputError("--part i/m: m = " + std::to_string(o.parts) + " is outside 1..1000000");
+    if (o.part < 0 || o.part >= o.parts)
+        throw InputError("--part i/m: i = " + std::to_string(o.part + 1) + " is outside 1..m = " +
+                         std::to_string(o.parts) + " (parts are numbered from 1)");
+    if (o.threads < 1 || o.threads > 256)
+        throw InputError("--threads " + std::to_string(o.threads) + " is outside 1..256");
+}
+
+namespace {
+
+constexpr int MAXN = kGeneratorMaxN;
+constexpr int MAXCODE = MAXN + 6 * MAXN;  // n + 2E < 7n
+
+// One automorphism: vertex permutation (orientation is implied by the map).
+using Perm = std::array<uint8_t, MAXN>;
+
+struct Reduction {
+    uint8_t x, k, j;  // vertex, degree, option
+};
+
+/// The generator state of one thread: the map being built in place plus
+/// scratch space for codes.
+class Engine {
+public:
+    Engine(const GeneratorOptions& o) : opt_(o) {}
+
+    /// Depth-first generation; calls visit(level n) in DFS order for every
+    /// accepted node. `on_split` decides at the split level whether this
+    /// engine takes the subtree (index k in DFS order at that level).
+    void run(const std::function<bool(uint64_t k)>& take_subtree, int split_level,
+             const std::function<void(const GeneratedMap&)>& emit, bool emit_below_split) {
+        take_ = &take_subtree;
+        emit_ = &emit;
+        split_level_ = split_level;
+        emit_below_split_ = emit_below_split;
+        split_index_ = 0;
+        init_tetrahedron();
+        std::vector<Perm> aut = tetra_automorphisms();
+        extend(aut);
+    }
+
+    GeneratorCounts counts;
+    /// If set, incremented (in batches) with the number of reports.
+    std::atomic<uint64_t>* live = nullptr;
+
+private:
+    uint64_t unpublished_ = 0;
+    const GeneratorOptions& opt_;
+    GeneratedMap g_;
+    const std::function<bool(uint64_t)>* take_ = nullptr;
+    const std::function<void(const GeneratedMap&)>* emit_ = nullptr;
+    int split_level_ = 0;
+    bool emit_below_split_ = true;
+    uint64_t split_index_ = 0;
+
+    // Scratch for codes.
+    uint8_t best_[MAXCODE], cur_[MAXCODE];
+    uint8_t num_[MAXN];
+    uint8_t order_[MAXN], best_order_[MAXN];
+
+    // ---- map mutation -------------------------------------------------
+    int pos(int v, int w) const {
+        const uint8_t* a = g_.adj[v];
+        int i = 0;
+        while (a[i] != w) ++i;
+        return i;
+    }
+    void replace(int v, int old_w, int new_w) {
+        g_.adj[v][pos(v, old_w)] = static_cast<uint8_t>(new_w);
+        g_.nbr[v] = (g_.nbr[v] & ~(1ULL << old_w)) | (1ULL << new_w);
+    }
+    void insert_after(int v, int after, int w) {
+        int p = pos(v, after) + 1;
+        uint8_t* a = g_.adj[v];
+        std::memmove(a + p + 1, a + p, g_.deg[v] - p);
+        a[p] = static_cast<uint8_t>(w);
+        ++g_.deg[v];
+        g_.nbr[v] |= 1ULL << w;
+    }
+    void remove(int v, int w) {
+        int p = pos(v, w);
+        uint8_t* a = g_.adj[v];
+        std::memmove(a + p, a + p + 1, g_.deg[v] - p - 1);
+        --g_.deg[v];
+        g_.nbr[v] &= ~(1ULL << w);
+    }
+    void set_new_vertex(std::initializer_list<int> ccw) {
+        int x = g_.n++;
+        g_.deg[x] = 0;
+        g_.nbr[x] = 0;
+        for (int w : ccw) {
+            g_.adj[x][g_.deg[x]++] = static_cast<uint8_t>(w);
+            g_.nbr[x] |= 1ULL << w;
+        }
+    }
+    int at(int v, int i) const {
+        int d = g_.deg[v];
+        return g_.adj[v][((i % d) + d) % d];
+    }
+
+    void init_tetrahedron() {
+        g_.n = 4;
+        const int r[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+        for (int v = 0; v < 4; ++v) {
+            g_.deg[v] = 3;
+            g_.nbr[v] = 0;
+            for (int i = 0; i < 3; ++i) {
+                g_.adj[v][i] = static_cast<uint8_t>(r[v][i]);
+                g_.nbr[v] |= 1ULL << r[v][i];
+            }
+        }
+    }
+
+    std::vector<Perm> tetra_automorphisms() {
+        // All 24 (or 12 rotations when oriented), found with the same codes.
+        std::vector<Perm> aut;
+        automorphisms_from_all_darts(aut);
+        return aut;
+    }
+
+    // ---- codes ----------------------------------------------------------
+    /// Code of the map from root (v, adj index i), ccw (mirror = false) or
+    /// cw. If `bound` is given, stops as soon as the code exceeds it and
+    /// returns +1; returns -1 if smaller (code fully written), 0 if equal.
+    /// Without bound returns -1 and writes the code. Writes the BFS vertex
+    /// order into order_.
+    int code(int v0, int i0, bool mirror, const uint8_t* bound, uint8_t* out) {
+        std::memset(num_, 0, g_.n);
+        uint8_t start[MAXN];
+        num_[v0] = 1;
+        order_[0] = static_cast<uint8_t>(v0);
+        start[0] = static_cast<uint8_t>(i0);
+        int cnt = 1, len = 0;
+        bool less = bound == nullptr;
+        for (int q = 0; q < cnt; ++q) {
+            const int v = order_[q], d = g_.deg[v];
+            const uint8_t* a = g_.adj[v];
+            int idx = start[q];
+            for (int t = 0; t < d; ++t) {
+                const int w = a[idx];
+                if (!num_[w]) {
+                    num_[w] = static_cast<uint8_t>(++cnt);
+                    order_[cnt - 1] = static_cast<uint8_t>(w);
+                    start[cnt - 1] = static_cast<uint8_t>(pos(w, v));
+                }
+                const uint8_t c = num_[w];
+                out[len] = c;
+                if (!less) {
+                    if (c > bound[len]) return 1;
+                    if (c < bound[len]) less = true;
+                }
+                ++len;
+                if (mirror) idx = idx == 0 ? d - 1 : idx - 1;
+                else idx = idx + 1 == d ? 0 : idx + 1;
+            }
+            out[len] = 0;
+            if (!less && bound[len] != 0) less = true;  // 0 < any vertex number
+            ++len;
+        }
+        return less ? -1 : 0;
+    }
+
+    int code_length() const { return g_.n + 6 * g_.n - 12; }
+
+    /// Aut(g_) from scratch: codes from all darts. Used for the tetrahedron
+    /// only.
+    void automorphisms_from_all_darts(std::vector<Perm>& aut) {
+        bool have = false;
+        std::vector<std::pair<int, std::pair<int, bool>>> eq;
+        for (int m = 0; m < (opt_.oriented ? 1 : 2); ++m)
+            for (int v = 0; v < g_.n; ++v)
+                for (int i = 0; i < g_.deg[v]; ++i) {
+                    if (!have) {
+                        code(v, i, m == 1, nullptr, best_);
+                        std::memcpy(best_order_, order_, g_.n);
+                        have = true;
+                        eq.push_back({v, {i, m == 1}});
+                        continue;
+                    }
+                    int c = code(v, i, m == 1, best_, cur_);
+                    if (c < 0) {
+                        std::memcpy(best_, cur_, code_length());
+                        std::memcpy(best_order_, order_, g_.n);
+                        eq.clear();
+                    }
+                    if (c <= 0) eq.push_back({v, {i, m == 1}});
+                }
+        aut.clear();
+        for (auto& e : eq) {
+            code(e.first, e.second.first, e.second.second, nullptr, cur_);
+            Perm p{};
+            for (int t = 0; t < g_.n; ++t) p[best_order_[t]] = order_[t];
+            aut.push_back(p);
+        }
+    }
+
+    // ---- reductions -----------------------------------------------------
+    bool valid(const Reduction& r) const {
+        const int x = r.x, k = r.k, j = r.j;
+        if (g_.n <= 4) return false;
+        auto p = [&](int i) { return at(x, j + i); };
+        auto ok = [&](int v) { return g_.deg[v] >= 4; };
+        if (k == 3) return ok(p(0)) && ok(p(1)) && ok(p(2));
+        if (k == 4) return !(g_.nbr[p(0)] >> p(2) & 1) && ok(p(1)) && ok(p(3));
+        return !(g_.nbr[p(0)] >> p(2) & 1) && !(g_.nbr[p(0)] >> p(3) & 1) && ok(p(1)) && ok(p(4));
+    }
+
+    /// Larger is preferred. Packs neighbour degrees (6 bits each).
+    uint32_t invariant(const Reduction& r) const {
+        const int x = r.x, j = r.j;
+        auto dg = [&](int i) -> uint32_t { return g_.deg[at(x, j + i)]; };
+        if (r.k == 3) {
+            uint32_t a = dg(0), b = dg(1), c = dg(2);
+            if (a < b) std::swap(a, b);
+            if (b < c) std::swap(b, c);
+            if (a < b) std::swap(a, b);
+            return a << 12 | b << 6 | c;
+        }
+        if (r.k == 4) {
+            uint32_t a = dg(0), c = dg(2), b = dg(1), d = dg(3);
+            return std::max(a, c) << 18 | std::min(a, c) << 12 | std::max(b, d) << 6 | std::min(b, d);
+        }
+        uint32_t a = dg(0), b = dg(1), e = dg(4), c = dg(2), d = dg(3);
+        return a << 24 | std::max(b, e) << 18 | std::min(b, e) << 12 | std::max(c, d) << 6 | std::min(c, d);
+    }
+
+    /// The root darts (adjacency indices at r.x) of a reduction.
+    int roots(const Reduction& r, int* idx) const {
+        if (r.k == 3) {
+            idx[0] = 0;
+            idx[1] = 1;
+            idx[2] = 2;
+            return 3;
+        }
+        if (r.k == 4) {
+            idx[0] = r.j;
+            idx[1] = r.j + 2;
+            return 2;
+        }
+        idx[0] = r.j;
+        return 1;
+    }
+
+    bool any_valid_of_degree(int k) const {
+        for (int v = 0; v < g_.n; ++v) {
+            if (g_.deg[v] != k) continue;
+            for (int j = 0; j < (k == 3 ? 1 : k == 4 ? 2 : 5); ++j)
+                if (valid({static_cast<uint8_t>(v), static_cast<uint8_t>(k), static_cast<uint8_t>(j)})) return true;
+        }
+        return false;
+    }
+
+    /// Is r0 (the reduction undoing the last expansion) canonical? If so and
+    /// `aut` is non-null, fill it with Aut(g_) (vertex permutations).
+    bool canonical(const Reduction& r0, std::vector<Perm>* aut) {
+        if (r0.k >= 4 && any_valid_of_degree(3)) return false;
+        if (r0.k == 5 && any_valid_of_degree(4)) return false;
+        const uint32_t inv0 = invariant(r0);
+        Reduction ties[6 * MAXN];
+        int nties = 0;
+        const int options = r0.k == 3 ? 1 : r0.k == 4 ? 2 : 5;
+        for (int v = 0; v < g_.n; ++v) {
+            if (g_.deg[v] != r0.k) continue;
+            for (int j = 0; j < options; ++j) {
+                Reduction r{static_cast<uint8_t>(v), r0.k, static_cast<uint8_t>(j)};
+                if (v == r0.x && j == r0.j) continue;
+                if (!valid(r)) continue;
+                uint32_t inv = invariant(r);
+                if (inv > inv0) return false;
+                if (inv == inv0) ties[nties++] = r;
+            }
+        }
+        if (nties == 0 && aut == nullptr) return true;
+        // Codes: best over the roots of r0 first.
+        const int mirrors = opt_.oriented ? 1 : 2;
+        int idx[3];
+        struct Root {
+            uint8_t v, i;
+            bool m;
+        };
+        Root eq[6 * MAXN * 2];
+        int neq = 0;
+        bool have = false;
+        int nr = roots(r0, idx);
+        for (int t = 0; t < nr; ++t)
+            for (int m = 0; m < mirrors; ++m) {
+                Root rt{r0.x, static_cast<uint8_t>(idx[t] % g_.deg[r0.x]), m == 1};
+                if (!have) {
+                    code(rt.v, rt.i, rt.m, nullptr, best_);
+                    std::memcpy(best_order_, order_, g_.n);
+                    have = true;
+                    eq[neq++] = rt;
+                    continue;
+                }
+                int c = code(rt.v, rt.i, rt.m, best_, cur_);
+                if (c < 0) {
+                    std::memcpy(best_, cur_, code_length());
+                    std::memcpy(best_order_, order_, g_.n);
+                    neq = 0;
+                }
+                if (c <= 0) eq[neq++] = rt;
+            }
+        for (int q = 0; q < nties; ++q) {
+            nr = roots(ties[q], idx);
+            for (int t = 0; t < nr; ++t)
+                for (int m = 0; m < mirrors; ++m) {
+                    Root rt{ties[q].x, static_cast<uint8_t>(idx[t] % g_.deg[ties[q].x]), m == 1};
+                    int c = code(rt.v, rt.i, rt.m, best_, cur_);
+                    if (c < 0) return false;
+                    if (c == 0) eq[neq++] = rt;
+                }
+        }
+        if (aut) {
+            aut->clear();
+            if (neq > 1) {
+                for (int e = 0; e < neq; ++e) {
+                    code(eq[e].v, eq[e].i, eq[e].m, nullptr, cur_);
+                    Perm p{};
+                    for (int t = 0; t < g_.n; ++t) p[best_order_[t]] = order_[t];
+                    aut->push_back(p);
+                }
+            }
+        }
+        return true;
+    }
+
+    // ---- the search -----------------------------------------------------
+    void report() {
+        const int n = g_.n;
+        if (n < opt_.min_n) return;
+        const int md = g_.max_degree();
+        if (opt_.max_degree && md > opt_.max_degree) return;
+        ++counts.by_n[n];
+        ++counts.by_n_degree[n][md];
+        if (live && ++unpublished_ == 4096) {
+            live->fetch_add(unpublished_, std::memory_order_relaxed);
+            unpublished_ = 0;
+        }
+        if (*emit_) (*emit_)(g_);
+    }
+
+    /// Orbit-minimal under aut? key() gives a comparable tuple for an
+    /// expansion; apply() its image.
+    template <class Key>
+    static bool minimal(const Key& k, const std::vector<Perm>& aut, Key (*image)(const Key&, const Perm&)) {
+        for (const Perm& p : aut)
+            if (image(k, p) < k) return false;
+        return true;
+    }
+
+    using K3 = std::array<uint8_t, 3>;
+    static K3 sort3(K3 a) {
+        if (a[0] > a[1]) std::swap(a[0], a[1]);
+        if (a[1] > a[2]) std::swap(a[1], a[2]);
+        if (a[0] > a[1]) std::swap(a[0], a[1]);
+        return a;
+    }
+    static K3 img_face(const K3& k, const Perm& p) { return sort3({p[k[0]], p[k[1]], p[k[2]]}); }
+    static K3 img_edge(const K3& k, const Perm& p) {
+        uint8_t a = p[k[0]], b = p[k[1]];
+        return {std::min(a, b), std::max(a, b), 0};
+    }
+    static K3 img_e5(const K3& k, const Perm& p) {
+        uint8_t a = p[k[1]], b = p[k[2]];
+        return {p[k[0]], std::min(a, b), std::max(a, b)};
+    }
+
+    void extend(const std::vector<Perm>& aut) {
+        const int n = g_.n;
+        if (n == split_level_) {
+            uint64_t k = split_index_++;
+            if (!(*take_)(k)) return;
+            report();
+        } else if (n < split_level_) {
+            if (emit_below_split_) report();
+        } else {
+            report();
+        }
+        if (n == opt_.max_n) return;
+        if (opt_.max_degree && g_.max_degree() - (opt_.max_n - n) > opt_.max_degree) return;
+        const bool need_aut = n + 1 < opt_.max_n;
+        std::vector<Perm> child_aut;
+        std::vector<Perm>* ca = need_aut ? &child_aut : nullptr;
+        const bool sym = !aut.empty();
+        const int x = n;
+
+        // E3: every face (a, b, c), listed once from its smallest vertex.
+        for (int a = 0; a < n; ++a) {
+            const int d = g_.deg[a];
+            for (int i = 0; i < d; ++i) {
+                const int b = g_.adj[a][i], c = g_.adj[a][i + 1 == d ? 0 : i + 1];
+                if (b < a || c < a) continue;
+                if (sym && !minimal<K3>(sort3({uint8_t(a), uint8_t(b), uint8_t(c)}), aut, img_face)) continue;
+                insert_after(a, b, x);
+                insert_after(b, c, x);
+                insert_after(c, a, x);
+                set_new_vertex({a, b, c});
+                if (canonical({uint8_t(x), 3, 0}, ca)) extend(child_aut);
+                --g_.n;
+                remove(a, x);
+                remove(b, x);
+                remove(c, x);
+            }
+        }
+        // E4: every edge a-c (a < c); b = next ccw after c at a, d = previous.
+        for (int a = 0; a < n; ++a) {
+            const int da = g_.deg[a];
+            for (int i = 0; i < da; ++i) {
+                const int c = g_.adj[a][i];
+                if (c < a) continue;
+                if (sym && !minimal<K3>({uint8_t(a), uint8_t(c), 0}, aut, img_edge)) continue;
+                const int b = g_.adj[a][i + 1 == da ? 0 : i + 1];
+                const int d = g_.adj[a][i == 0 ? da - 1 : i - 1];
+                replace(a, c, x);
+                replace(c, a, x);
+                insert_after(b, a, x);
+                insert_after(d, c, x);
+                set_new_vertex({a, d, c, b});
+                // Undoing: x's neighbours a d c b, diagonal a-c = p0-p2.
+                if (canonical({uint8_t(x), 4, 0}, ca)) extend(child_aut);
+                --g_.n;
+                remove(b, x);
+                remove(d, x);
+                replace(a, x, c);
+                replace(c, x, a);
+            }
+        }
+        // E5: at a (degree >= 4), consecutive neighbours c, dd; b before c,
+        // e after dd.
+        for (int a = 0; a < n; ++a) {
+            const int da = g_.deg[a];
+            if (da < 4) continue;
+            for (int i = 0; i < da; ++i) {
+                const int c = g_.adj[a][i], dd = g_.adj[a][(i + 1) % da];
+                if (sym && !minimal<K3>({uint8_t(a), uint8_t(std::min(c, dd)), uint8_t(std::max(c, dd))}, aut, img_e5))
+                    continue;
+                const int b = g_.adj[a][(i + da - 1) % da], e = g_.adj[a][(i + 2) % da];
+                uint8_t saved[MAXN];
+                std::memcpy(saved, g_.adj[a], da);
+                const uint64_t saved_nbr = g_.nbr[a];
+                replace(a, c, x);
+                remove(a, dd);
+                replace(c, a, x);
+                replace(dd, a, x);
+                insert_after(b, c, x);
+                insert_after(e, a, x);
+                set_new_vertex({a, b, c, dd, e});
+                // Undoing: x's neighbours a b c dd e, apex a = p0.
+                if (canonical({uint8_t(x), 5, 0}, ca)) extend(child_aut);
+                --g_.n;
+                remove(b, x);
+                remove(e, x);
+                replace(c, x, a);
+                replace(dd, x, a);
+                std::memcpy(g_.adj[a], saved, da);  // exactly as before (no rotation)
+                g_.deg[a] = static_cast<uint8_t>(da);
+                g_.nbr[a] = saved_nbr;
+            }
+        }
+    }
+};
+
+/// The split level: the smallest n with at least 2048 classes per part
+/// (capped at max_n). It depends on the number of parts only, never on the
+/// number of threads, so that parts and output order are the same for any
+/// thread count.
+int split_level(const GeneratorOptions& o) {
+    const uint64_t want = 2048ULL * static_cast<uint64_t>(o.parts);
+    for (int n = 4; n < o.max_n; ++n)
+        if (a000109(n) >= want) return n;
+    return o.max_n;
+}
+
+void init_counts(GeneratorCounts& c, int max_n) {
+    c.by_n.assign(max_n + 1, 0);
+    c.by_n_degree.assign(max_n + 1, std::vector<uint64_t>(max_n, 0));
+}
+
+void add_counts(GeneratorCounts& into, const GeneratorCounts& c) {
+    for (size_t n = 0; n < c.by_n.size(); ++n) {
+        into.by_n[n] += c.by_n[n];
+        for (size_t d = 0; d < c.by_n_degree[n].size(); ++d) into.by_n_degree[n][d] += c.by_n_degree[n][d];
+    }
+}
+
+}  // namespace
+
+GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink) {
+    check_options(o);
+    const int T = o.threads;
+    // Parts: subtrees at the split level with index k, k % parts == part.
+    // Threads: within a part, subtree j (j-th of this part) goes to thread
+    // j % T.
+    const int split = split_level(o);
+    GeneratorCounts total;
+    init_counts(total, o.max_n);
+    std::mutex mu;
+    auto work = [&](int t) {
+        Engine e(o);
+        init_counts(e.counts, o.max_n);
+        std::function<bool(uint64_t)> take = [&](uint64_t k) {
+            if (static_cast<int>(k % o.parts) != o.part) return false;
+            return static_cast<int>((k / o.parts) % T) == t;
+        };
+        std::function<void(const GeneratedMap&)> emit = sink ? std::function<void(const GeneratedMap&)>(sink)
+                                                             : std::function<void(const GeneratedMap&)>();
+        e.run(take, split, emit, o.part == 0 && t == 0);
+        std::lock_guard<std::mutex> lock(mu);
+        add_counts(total, e.counts);
+    };
+    if (T == 1) {
+        work(0);
+    } else {
+        std::vector<std::thread> th;
+        for (int t = 0; t < T; ++t) th.emplace_back(work, t);
+        for (auto& x : th) x.join();
+    }
+    return total;
+}
+
+GeneratorCounts generate_serialised(const GeneratorOptions& o,
+                                    const std::function<void(const GeneratedMap&, std::string&)>& serialise,
+                                    const std::function<void(const std::string&)>& write,
+                                    const std::function<void(uint64_t)>& progress) {
+    check_options(o);
+    std::atomic<uint64_t> live{0};
+    const int T = o.threads;
+    const int split = split_level(o);
+    // Slot s (the s-th subtree of this part, in DFS order) is filled by
+    // thread s % T; the caller writes slots in order. Slot 0 also carries
+    // everything reported above the split level.
+    struct Slot {
+        std::string data;
+        bool done = false;
+    };
+    std::mutex mu;
+    std::condition_variable cv;
+    std::map<uint64_t, Slot> slots;
+    uint64_t next_write = 0;
+    const uint64_t window = 8ULL * T;
+    std::atomic<int> finished{0};
+    std::vector<uint64_t> last_slot(T, 0);
+    GeneratorCounts total;
+    init_counts(total, o.max_n);
+    std::exception_ptr failure;
+
+    auto work = [&](int t) {
+        try {
+            Engine e(o);
+            e.live = &live;
+            init_counts(e.counts, o.max_n);
+            std::string buf;
+            int64_t cur = -1;  // current slot of this thread
+            auto flush = [&] {
+                if (cur < 0) return;
+                std::lock_guard<std::mutex> lock(mu);
+                slots[cur].data.swap(buf);
+                slots[cur].done = true;
+                buf.clear();
+                cv.notify_all();
+            };
+            // Slot 0: the classes below the split level (part 0 only), from a
+            // shallow pre-pass of thread 0. Slot s + 1: the s-th subtree of
+            // this part.
+            std::function<void(const GeneratedMap&)> emit;
+            if (serialise) emit = [&](const GeneratedMap& g) { serialise(g, buf); };
+            if (t == 0) {
+                cur = 0;
+                if (o.part == 0) {
+                    std::function<bool(uint64_t)> none = [](uint64_t) { return false; };
+                    e.run(none, split, emit, true);
+                }
+            }
+            std::function<bool(uint64_t)> take = [&](uint64_t k) {
+                if (static_cast<int>(k % o.parts) != o.part) return false;
+                uint64_t s = k / o.parts + 1;
+                if (static_cast<int>((s - 1) % T) != t) return false;
+                if (static_cast<int64_t>(s) != cur) {
+                    flush();
+                    cur = static_cast<int64_t>(s);
+                    std::unique_lock<std::mutex> lock(mu);
+                    cv.wait(lock, [&] { return s < next_write + window; });
+                }
+                return true;
+            };
+            e.run(take, split, emit, false);
+            flush();
+            std::lock_guard<std::mutex> lock(mu);
+            add_counts(total, e.counts);
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mu);
+            if (!failure) failure = std::current_exception();
+        }
+        ++finished;
+        cv.notify_all();
+    };
+    std::vector<std::thread> th;
+    for (int t = 0; t < T; ++t) th.emplace_back(work, t);
+    auto last = std::chrono::steady_clock::now();
+    {
+        std::unique_lock<std::mutex> lock(mu);
+        for (;;) {
+            if (progress && std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
+                last = std::chrono::steady_clock::now();
+                lock.unlock();
+                progress(live.load(std::memory_order_relaxed));
+                lock.lock();
+            }
+            auto it = slots.find(next_write);
+            if (it != slots.end() && it->second.done) {
+                std::string data;
+                data.swap(it->second.data);
+                slots.erase(it);
+                ++next_write;
+                cv.notify_all();
+                lock.unlock();
+                write(data);
+                lock.lock();
+                continue;
+            }
+            if (finished == T) {
+                // Slots never filled belong to no subtree (past the end).
+                bool any = false;
+                for (auto& [k, s] : slots)
+                    if (s.done && k >= next_write) any = true;
+                if (!any) break;
+                // Write remaining in order, skipping absent indices.
+                auto nx = slots.lower_bound(next_write);
+                next_write = nx->first;
+                continue;
+            }
+            cv.wait_for(lock, std::chrono::milliseconds(200));
+        }
+    }
+    for (auto& x : th) x.join();
+    if (failure) std::rethrow_exception(failure);
+    return total;
+}
+
+}  // namespace hexnode

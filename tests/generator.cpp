@@ -1,0 +1,184 @@
+#include <catch2/catch.hpp>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "canonical.h"
+#include "error.h"
+#include "fixtures.h"
+#include "generator.h"
+#include "planar_code.h"
+#include "reader.h"
+#include "signature.h"
+
+using namespace hexnode;
+
+namespace {
+GeneratorOptions opts(int min_n, int max_n) {
+    GeneratorOptions o;
+    o.min_n = min_n;
+    o.max_n = max_n;
+    return o;
+}
+
+/// planar_code records of a run, in output order.
+std::vector<std::string> records(const GeneratorOptions& o) {
+    std::vector<std::string> out;
+    generate_serialised(
+        o, [](const GeneratedMap& m, std::string& b) { m.append_planar_code(b); b += '\x7f'; },
+        [&](const std::string& s) {
+            size_t p = 0;
+            while (p < s.size()) {
+                // Records are self-delimiting: n, then n zero-terminated lists; we
+                // appended a 0x7f marker after each.
+                size_t q = s.find('\x7f', p);
+                out.push_back(s.substr(p, q - p));
+                p = q + 1;
+            }
+        });
+    return out;
+}
+
+std::vector<std::string> keys_of(const std::vector<std::string>& recs) {
+    std::vector<std::string> keys;
+    for (auto& r : recs) {
+        std::istringstream in(r);
+        PlanarCodeReader rd(in);
+        auto t = rd.next();
+        REQUIRE(t);
+        t->validate();
+        keys.push_back(canonical_key(*t));
+    }
+    return keys;
+}
+}  // namespace
+
+TEST_CASE("generator: counts equal OEIS A000109 for n = 4..14", "[generator]") {
+    const std::vector<uint64_t> expected{1, 1, 2, 5, 14, 50, 233, 1249, 7595, 49566, 339722};
+    auto c = generate(opts(4, 14));
+    for (int n = 4; n <= 14; ++n) {
+        INFO("n = " << n);
+        CHECK(c.by_n[n] == expected[n - 4]);
+        CHECK(a000109(n) == expected[n - 4]);
+    }
+    CHECK(c.total() == 398438);
+}
+
+TEST_CASE("generator: oriented counts for n = 4..12", "[generator]") {
+    const std::vector<uint64_t> expected{1, 1, 2, 6, 17, 73, 389, 2274, 14502};
+    auto o = opts(4, 12);
+    o.oriented = true;
+    auto c = generate(o);
+    for (int n = 4; n <= 12; ++n) {
+        INFO("n = " << n);
+        CHECK(c.by_n[n] == expected[n - 4]);
+    }
+}
+
+TEST_CASE("generator: the 11 types with all degrees <= 5", "[generator]") {
+    auto o = opts(4, 16);
+    o.max_degree = 5;
+    std::vector<std::pair<int, std::string>> got;
+    generate(o, [&](const GeneratedMap& m) {
+        auto t = m.to_triangulation();
+        t.validate();
+        got.push_back({t.n(), signature_of(t).str()});
+    });
+    std::sort(got.begin(), got.end());
+    std::vector<std::pair<int, std::string>> expected{
+        {4, "(4,0,0)"}, {5, "(2,3,0)"}, {6, "(0,6,0)"}, {6, "(2,2,2)"}, {7, "(0,5,2)"}, {7, "(1,3,3)"},
+        {8, "(0,4,4)"}, {8, "(2,0,6)"}, {9, "(0,3,6)"}, {10, "(0,2,8)"}, {12, "(0,0,12)"}};
+    CHECK(got == expected);
+    // And the fixtures' independent constructions are exactly these classes.
+    std::set<std::string> gen_keys, fix_keys;
+    generate(o, [&](const GeneratedMap& m) { gen_keys.insert(canonical_key(m.to_triangulation())); });
+    for (auto& f : fixtures::degree5_family()) fix_keys.insert(canonical_key(f.t));
+    CHECK(gen_keys == fix_keys);
+}
+
+TEST_CASE("generator: --max-valence equals filtering the unbounded output", "[generator]") {
+    for (auto [n, d] : std::vector<std::pair<int, int>>{{8, 4}, {9, 5}, {10, 6}, {11, 5}, {11, 7}, {12, 6}}) {
+        INFO("n = " << n << ", D = " << d);
+        auto o = opts(n, n);
+        std::vector<std::string> filtered, bounded;
+        generate(o, [&](const GeneratedMap& m) {
+            if (m.max_degree() <= d) filtered.push_back(canonical_key(m.to_triangulation()));
+        });
+        o.max_degree = d;
+        auto c = generate(o, [&](const GeneratedMap& m) { bounded.push_back(canonical_key(m.to_triangulation())); });
+        std::sort(filtered.begin(), filtered.end());
+        std::sort(bounded.begin(), bounded.end());
+        CHECK(filtered == bounded);
+        CHECK(c.by_n[n] == bounded.size());
+    }
+}
+
+TEST_CASE("generator: every output is valid and keys are pairwise distinct", "[generator]") {
+    auto recs = records(opts(4, 11));
+    REQUIRE(recs.size() == 1 + 1 + 2 + 5 + 14 + 50 + 233 + 1249);
+    auto keys = keys_of(recs);
+    std::set<std::string> distinct(keys.begin(), keys.end());
+    CHECK(distinct.size() == keys.size());
+}
+
+TEST_CASE("generator: oriented output has distinct oriented map codes", "[generator]") {
+    auto o = opts(10, 10);
+    o.oriented = true;
+    std::set<std::vector<uint16_t>> codes;
+    uint64_t chiral = 0;
+    generate(o, [&](const GeneratedMap& m) {
+        auto ms = map_symmetry(m.to_triangulation());
+        codes.insert(ms.oriented_code);
+        chiral += ms.chiral;
+    });
+    CHECK(codes.size() == 389);
+    // Achiral classes appear once, chiral ones twice: 233 = 389 - chiral/2.
+    CHECK(chiral == 2 * (389 - 233));
+}
+
+TEST_CASE("generator: parts are disjoint and cover everything", "[generator]") {
+    auto whole = opts(4, 12);
+    auto all = keys_of(records(whole));
+    std::multiset<std::string> all_set(all.begin(), all.end());
+    for (int m : {1, 3, 7}) {
+        std::multiset<std::string> uni;
+        for (int i = 0; i < m; ++i) {
+            auto o = whole;
+            o.part = i;
+            o.parts = m;
+            auto k = keys_of(records(o));
+            uni.insert(k.begin(), k.end());
+        }
+        INFO("m = " << m);
+        CHECK(uni == all_set);
+    }
+}
+
+TEST_CASE("generator: output does not depend on the number of threads", "[generator]") {
+    auto o = opts(4, 12);
+    auto one = records(o);
+    for (int t : {2, 3, 5}) {
+        o.threads = t;
+        CHECK(records(o) == one);
+        o.parts = 3;
+        o.part = 1;
+        auto p = records(o);
+        o.threads = 1;
+        CHECK(records(o) == p);
+        o.parts = 1;
+        o.part = 0;
+    }
+}
+
+TEST_CASE("generator: rejects unsupported bounds", "[generator][errors]") {
+    CHECK_THROWS_WITH(generate(opts(4, 65)), Catch::Contains("--max-vertices 65 is outside the supported range 4..64"));
+    CHECK_THROWS_WITH(generate(opts(4, 3)), Catch::Contains("outside the supported range"));
+    CHECK_THROWS_WITH(generate(opts(9, 8)), Catch::Contains("--min-vertices 9 must lie in 4..--max-vertices (8)"));
+    auto o = opts(4, 8);
+    o.max_degree = 2;
+    CHECK_THROWS_WITH(generate(o), Catch::Contains("--max-valence 2 is outside 3..63"));
+    o.max_degree = 0;
+    o.parts = 3;
+    o.part = 3;
+    CHECK_THROWS_WITH(generate(o), Catch::Contains("i = 4 is outside 1..m = 3"));
+}
