@@ -100,8 +100,11 @@ void add_enumerate(CLI::App& app) {
             progress = [&](uint64_t k) {
                 std::cerr << "\renumerate: " << k << " classes, " << static_cast<long>(seconds()) << " s" << std::flush;
             };
-        auto counts = generate_serialised(
-            g, ser, [&](const std::string& s) { out.write(s.data(), static_cast<std::streamsize>(s.size())); }, progress);
+        auto counts = f == Format::count
+                          ? generate(g, nullptr, progress)
+                          : generate_serialised(
+                                g, ser, [&](const std::string& s) { out.write(s.data(), static_cast<std::streamsize>(s.size())); },
+                                progress);
         if (tty) std::cerr << "\r\033[K";
         const double secs = seconds();
         nlohmann::json j;

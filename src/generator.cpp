@@ -133,7 +133,7 @@ private:
     void insert_after(int v, int after, int w) {
         int p = pos(v, after) + 1;
         uint8_t* a = g_.adj[v];
-        std::memmove(a + p + 1, a + p, g_.deg[v] - p);
+        for (int i = g_.deg[v]; i > p; --i) a[i] = a[i - 1];
         a[p] = static_cast<uint8_t>(w);
         ++g_.deg[v];
         g_.nbr[v] |= 1ULL << w;
@@ -141,7 +141,7 @@ private:
     void remove(int v, int w) {
         int p = pos(v, w);
         uint8_t* a = g_.adj[v];
-        std::memmove(a + p, a + p + 1, g_.deg[v] - p - 1);
+        for (int i = p + 1; i < g_.deg[v]; ++i) a[i - 1] = a[i];
         --g_.deg[v];
         g_.nbr[v] &= ~(1ULL << w);
     }
@@ -154,9 +154,10 @@ private:
             g_.nbr[x] |= 1ULL << w;
         }
     }
+    /// adj[v][i mod deg v] for 0 <= i < 2 deg v (all callers stay below).
     int at(int v, int i) const {
-        int d = g_.deg[v];
-        return g_.adj[v][((i % d) + d) % d];
+        const int d = g_.deg[v];
+        return g_.adj[v][i >= d ? i - d : i];
     }
 
     void init_tetrahedron() {
@@ -266,17 +267,19 @@ private:
         return !(g_.nbr[p(0)] >> p(2) & 1) && !(g_.nbr[p(0)] >> p(3) & 1) && ok(p(1)) && ok(p(4));
     }
 
+    /// The R3 invariant from the three neighbour degrees: sorted, packed.
+    static uint32_t inv3(uint32_t a, uint32_t b, uint32_t c) {
+        if (a < b) std::swap(a, b);
+        if (b < c) std::swap(b, c);
+        if (a < b) std::swap(a, b);
+        return a << 12 | b << 6 | c;
+    }
+
     /// Larger is preferred. Packs neighbour degrees (6 bits each).
     uint32_t invariant(const Reduction& r) const {
         const int x = r.x, j = r.j;
         auto dg = [&](int i) -> uint32_t { return g_.deg[at(x, j + i)]; };
-        if (r.k == 3) {
-            uint32_t a = dg(0), b = dg(1), c = dg(2);
-            if (a < b) std::swap(a, b);
-            if (b < c) std::swap(b, c);
-            if (a < b) std::swap(a, b);
-            return a << 12 | b << 6 | c;
-        }
+        if (r.k == 3) return inv3(dg(0), dg(1), dg(2));
         if (r.k == 4) {
             uint32_t a = dg(0), c = dg(2), b = dg(1), d = dg(3);
             return std::max(a, c) << 18 | std::min(a, c) << 12 | std::max(b, d) << 6 | std::min(b, d);
@@ -332,45 +335,84 @@ private:
             }
         }
         if (nties == 0 && aut == nullptr) return true;
-        // Codes: best over the roots of r0 first.
+        // Roots are compared by (degree sequence around x from the root,
+        // then map code): an isomorphism-invariant order in which the cheap
+        // first key settles most comparisons.
         const int mirrors = opt_.oriented ? 1 : 2;
         int idx[3];
         struct Root {
             uint8_t v, i;
             bool m;
         };
-        Root eq[6 * MAXN * 2];
-        int neq = 0;
-        bool have = false;
+        auto dseq = [&](const Root& r) {
+            const int d = g_.deg[r.v];
+            const uint8_t* a = g_.adj[r.v];
+            uint32_t key = 0;
+            int i = r.i;
+            for (int t = 0; t < d; ++t) {
+                key = key << 6 | g_.deg[a[i]];
+                if (r.m) i = i == 0 ? d - 1 : i - 1;
+                else i = i + 1 == d ? 0 : i + 1;
+            }
+            return key;
+        };
+        Root cand[6];
+        int ncand = 0;
+        uint32_t best_seq = UINT32_MAX;
         int nr = roots(r0, idx);
         for (int t = 0; t < nr; ++t)
             for (int m = 0; m < mirrors; ++m) {
                 Root rt{r0.x, static_cast<uint8_t>(idx[t] % g_.deg[r0.x]), m == 1};
-                if (!have) {
-                    code(rt.v, rt.i, rt.m, nullptr, best_);
-                    std::memcpy(best_order_, order_, g_.n);
-                    have = true;
-                    eq[neq++] = rt;
-                    continue;
+                uint32_t q = dseq(rt);
+                if (q < best_seq) {
+                    best_seq = q;
+                    ncand = 0;
                 }
-                int c = code(rt.v, rt.i, rt.m, best_, cur_);
-                if (c < 0) {
-                    std::memcpy(best_, cur_, code_length());
-                    std::memcpy(best_order_, order_, g_.n);
-                    neq = 0;
-                }
-                if (c <= 0) eq[neq++] = rt;
+                if (q == best_seq) cand[ncand++] = rt;
             }
+        Root eq[6 * MAXN * 2];
+        int neq = 0;
+        bool have = false;
+        auto consider = [&](const Root& rt, bool is_r0) {
+            // Returns false when rt beats every root of r0 (r0 not canonical).
+            if (!have) {
+                code(rt.v, rt.i, rt.m, nullptr, best_);
+                std::memcpy(best_order_, order_, g_.n);
+                have = true;
+                eq[neq++] = rt;
+                return true;
+            }
+            int c = code(rt.v, rt.i, rt.m, best_, cur_);
+            if (c < 0) {
+                if (!is_r0) return false;
+                std::memcpy(best_, cur_, code_length());
+                std::memcpy(best_order_, order_, g_.n);
+                neq = 0;
+            }
+            if (c <= 0) eq[neq++] = rt;
+            return true;
+        };
+        // Roots of tied reductions with the same first key.
+        Root tie_roots[6 * MAXN];
+        int ntr = 0;
         for (int q = 0; q < nties; ++q) {
             nr = roots(ties[q], idx);
             for (int t = 0; t < nr; ++t)
                 for (int m = 0; m < mirrors; ++m) {
                     Root rt{ties[q].x, static_cast<uint8_t>(idx[t] % g_.deg[ties[q].x]), m == 1};
-                    int c = code(rt.v, rt.i, rt.m, best_, cur_);
-                    if (c < 0) return false;
-                    if (c == 0) eq[neq++] = rt;
+                    uint32_t sq = dseq(rt);
+                    if (sq < best_seq) return false;
+                    if (sq == best_seq) tie_roots[ntr++] = rt;
                 }
         }
+        if (ncand == 1 && ntr == 0) {
+            // The canonical root is unique: Aut(g_) is trivial.
+            if (aut) aut->clear();
+            return true;
+        }
+        for (int q = 0; q < ncand; ++q) consider(cand[q], true);
+        for (int q = 0; q < ntr; ++q)
+            if (!consider(tie_roots[q], false)) return false;
         if (aut) {
             aut->clear();
             if (neq > 1) {
@@ -445,6 +487,21 @@ private:
         const bool sym = !aut.empty();
         const int x = n;
 
+        // Vertices with a valid R3 in this parent, and valid R4s. An E4 or E5
+        // child keeps most of them valid, and a child with a valid R3 (for
+        // E4/E5) or R4 (for E5) is never canonical: such expansions are
+        // skipped without being applied. (The rules are spelled out below.)
+        uint8_t v3[MAXN];
+        int nv3 = 0;
+        Reduction r4[2 * MAXN];
+        int nr4 = 0;
+        for (int v = 0; v < n; ++v) {
+            if (g_.deg[v] == 3 && valid({uint8_t(v), 3, 0})) v3[nv3++] = static_cast<uint8_t>(v);
+            if (g_.deg[v] == 4)
+                for (int j = 0; j < 2; ++j)
+                    if (valid({uint8_t(v), 4, uint8_t(j)})) r4[nr4++] = {uint8_t(v), 4, uint8_t(j)};
+        }
+
         // E3: every face (a, b, c), listed once from its smallest vertex.
         for (int a = 0; a < n; ++a) {
             const int d = g_.deg[a];
@@ -452,6 +509,21 @@ private:
                 const int b = g_.adj[a][i], c = g_.adj[a][i + 1 == d ? 0 : i + 1];
                 if (b < a || c < a) continue;
                 if (sym && !minimal<K3>(sort3({uint8_t(a), uint8_t(b), uint8_t(c)}), aut, img_face)) continue;
+                // The child's degrees are the parent's, plus one at a, b, c. A
+                // valid R3 vertex of the parent other than a, b, c stays valid;
+                // if its invariant beats x's, the child is not canonical.
+                if (nv3) {
+                    auto cd = [&](int w) { return g_.deg[w] + (w == a || w == b || w == c); };
+                    const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
+                    bool beaten = false;
+                    for (int q = 0; q < nv3 && !beaten; ++q) {
+                        const int v = v3[q];
+                        if (v == a || v == b || v == c) continue;
+                        const uint8_t* p = g_.adj[v];
+                        beaten = inv3(cd(p[0]), cd(p[1]), cd(p[2])) > inv_x;
+                    }
+                    if (beaten) continue;
+                }
                 insert_after(a, b, x);
                 insert_after(b, c, x);
                 insert_after(c, a, x);
@@ -472,6 +544,11 @@ private:
                 if (sym && !minimal<K3>({uint8_t(a), uint8_t(c), 0}, aut, img_edge)) continue;
                 const int b = g_.adj[a][i + 1 == da ? 0 : i + 1];
                 const int d = g_.adj[a][i == 0 ? da - 1 : i - 1];
+                // E4 raises only b and d (to degree >= 4); every other valid
+                // R3 vertex stays valid (its neighbours' degrees do not drop).
+                bool r3_survives = false;
+                for (int q = 0; q < nv3 && !r3_survives; ++q) r3_survives = v3[q] != b && v3[q] != d;
+                if (r3_survives) continue;
                 replace(a, c, x);
                 replace(c, a, x);
                 insert_after(b, a, x);
@@ -492,10 +569,29 @@ private:
             const int da = g_.deg[a];
             if (da < 4) continue;
             for (int i = 0; i < da; ++i) {
-                const int c = g_.adj[a][i], dd = g_.adj[a][(i + 1) % da];
+                auto nb = [&](int k) { return g_.adj[a][k >= da ? k - da : k]; };
+                const int c = g_.adj[a][i], dd = nb(i + 1);
                 if (sym && !minimal<K3>({uint8_t(a), uint8_t(std::min(c, dd)), uint8_t(std::max(c, dd))}, aut, img_e5))
                     continue;
-                const int b = g_.adj[a][(i + da - 1) % da], e = g_.adj[a][(i + 2) % da];
+                const int b = nb(i + da - 1), e = nb(i + 2);
+                // E5 raises b and e, lowers a by one, replaces a by x (degree
+                // 5) around c and dd. A valid R3 vertex v survives unless v is
+                // b or e, or a drops to degree 3 and v is a's neighbour.
+                bool survives = false;
+                for (int q = 0; q < nv3 && !survives; ++q) {
+                    const int v = v3[q];
+                    if (v == b || v == e) continue;
+                    survives = da >= 5 || v == c || v == dd || !(g_.nbr[a] >> v & 1);
+                }
+                // A valid R4 (v, j) survives when v is none of a b c dd e
+                // (their degrees or links change) and a, if it drops to
+                // degree 3, is not one of the two vertices that lose an edge.
+                for (int q = 0; q < nr4 && !survives; ++q) {
+                    const int v = r4[q].x;
+                    if (v == a || v == b || v == c || v == dd || v == e) continue;
+                    survives = da >= 5 || (at(v, r4[q].j + 1) != a && at(v, r4[q].j + 3) != a);
+                }
+                if (survives) continue;
                 uint8_t saved[MAXN];
                 std::memcpy(saved, g_.adj[a], da);
                 const uint64_t saved_nbr = g_.nbr[a];
@@ -546,7 +642,8 @@ void add_counts(GeneratorCounts& into, const GeneratorCounts& c) {
 
 }  // namespace
 
-GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink) {
+GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink,
+                         const std::function<void(uint64_t)>& progress) {
     check_options(o);
     const int T = o.threads;
     // Parts: subtrees at the split level with index k, k % parts == part.
@@ -556,26 +653,51 @@ GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink) {
     GeneratorCounts total;
     init_counts(total, o.max_n);
     std::mutex mu;
+    std::condition_variable cv;
+    int finished = 0;
+    std::atomic<uint64_t> live{0};
+    std::exception_ptr failure;
     auto work = [&](int t) {
-        Engine e(o);
-        init_counts(e.counts, o.max_n);
-        std::function<bool(uint64_t)> take = [&](uint64_t k) {
-            if (static_cast<int>(k % o.parts) != o.part) return false;
-            return static_cast<int>((k / o.parts) % T) == t;
-        };
-        std::function<void(const GeneratedMap&)> emit = sink ? std::function<void(const GeneratedMap&)>(sink)
-                                                             : std::function<void(const GeneratedMap&)>();
-        e.run(take, split, emit, o.part == 0 && t == 0);
+        try {
+            Engine e(o);
+            if (progress) e.live = &live;
+            init_counts(e.counts, o.max_n);
+            std::function<bool(uint64_t)> take = [&](uint64_t k) {
+                if (static_cast<int>(k % o.parts) != o.part) return false;
+                return static_cast<int>((k / o.parts) % T) == t;
+            };
+            std::function<void(const GeneratedMap&)> emit;
+            if (sink) emit = sink;
+            e.run(take, split, emit, o.part == 0 && t == 0);
+            std::lock_guard<std::mutex> lock(mu);
+            add_counts(total, e.counts);
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mu);
+            if (!failure) failure = std::current_exception();
+        }
         std::lock_guard<std::mutex> lock(mu);
-        add_counts(total, e.counts);
+        ++finished;
+        cv.notify_all();
     };
-    if (T == 1) {
+    if (T == 1 && !progress) {
         work(0);
     } else {
         std::vector<std::thread> th;
         for (int t = 0; t < T; ++t) th.emplace_back(work, t);
+        {
+            std::unique_lock<std::mutex> lock(mu);
+            while (finished < T) {
+                cv.wait_for(lock, std::chrono::seconds(1));
+                if (progress && finished < T) {
+                    lock.unlock();
+                    progress(live.load(std::memory_order_relaxed));
+                    lock.lock();
+                }
+            }
+        }
         for (auto& x : th) x.join();
     }
+    if (failure) std::rethrow_exception(failure);
     return total;
 }
 

@@ -89,9 +89,12 @@ struct GeneratorCounts {
 using GeneratorSink = std::function<void(const GeneratedMap&)>;
 
 /// Generate all classes with min_n <= n <= max_n (and max degree <= D) in
-/// part `part` of `parts`. Returns the counts. Cost: about linear in the
-/// number of classes up to max_n; memory O(max_n^2) per thread.
-GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink = nullptr);
+/// part `part` of `parts`. Returns the counts. `progress` (may be null) is
+/// called about once a second with the number reported so far. Cost: about
+/// linear in the number of classes up to max_n; memory O(max_n^2) per thread.
+/// Exceptions thrown by `sink` are rethrown here.
+GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink = nullptr,
+                         const std::function<void(uint64_t)>& progress = nullptr);
 
 /// Generate and pass serialised records (made by `serialise`, called on the
 /// worker threads; null for counting only) to `write` on the calling thread, in the single-threaded
