@@ -275,15 +275,18 @@ private:
         return a << 12 | b << 6 | c;
     }
 
+    /// The R4 invariant: degrees of the diagonal's ends (a, c), then of the
+    /// two vertices that lose an edge (b, d); each pair sorted, packed.
+    static uint32_t inv4(uint32_t a, uint32_t c, uint32_t b, uint32_t d) {
+        return std::max(a, c) << 18 | std::min(a, c) << 12 | std::max(b, d) << 6 | std::min(b, d);
+    }
+
     /// Larger is preferred. Packs neighbour degrees (6 bits each).
     uint32_t invariant(const Reduction& r) const {
         const int x = r.x, j = r.j;
         auto dg = [&](int i) -> uint32_t { return g_.deg[at(x, j + i)]; };
         if (r.k == 3) return inv3(dg(0), dg(1), dg(2));
-        if (r.k == 4) {
-            uint32_t a = dg(0), c = dg(2), b = dg(1), d = dg(3);
-            return std::max(a, c) << 18 | std::min(a, c) << 12 | std::max(b, d) << 6 | std::min(b, d);
-        }
+        if (r.k == 4) return inv4(dg(0), dg(2), dg(1), dg(3));
         uint32_t a = dg(0), b = dg(1), e = dg(4), c = dg(2), d = dg(3);
         return a << 24 | std::max(b, e) << 18 | std::min(b, e) << 12 | std::max(c, d) << 6 | std::min(c, d);
     }
@@ -336,8 +339,9 @@ private:
         }
         if (nties == 0 && aut == nullptr) return true;
         // Roots are compared by (degree sequence around x from the root,
-        // then map code): an isomorphism-invariant order in which the cheap
-        // first key settles most comparisons.
+        // then the sequence of those neighbours' degree sums, then the map
+        // code): an isomorphism-invariant order in which the cheap keys
+        // settle most comparisons.
         const int mirrors = opt_.oriented ? 1 : 2;
         int idx[3];
         struct Root {
@@ -404,6 +408,38 @@ private:
                     if (sq < best_seq) return false;
                     if (sq == best_seq) tie_roots[ntr++] = rt;
                 }
+        }
+        if (ncand + ntr > 1) {
+            // Second key: the same sequence of the neighbours' degree sums.
+            auto sseq = [&](const Root& r) {
+                const int d = g_.deg[r.v];
+                const uint8_t* a = g_.adj[r.v];
+                uint64_t key = 0;
+                int i = r.i;
+                for (int t = 0; t < d; ++t) {
+                    const uint8_t* b = g_.adj[a[i]];
+                    uint32_t sum = 0;
+                    for (int u = 0; u < g_.deg[a[i]]; ++u) sum += g_.deg[b[u]];
+                    key = key << 12 | sum;
+                    if (r.m) i = i == 0 ? d - 1 : i - 1;
+                    else i = i + 1 == d ? 0 : i + 1;
+                }
+                return key;
+            };
+            uint64_t best2 = UINT64_MAX;
+            uint64_t k2[6];
+            for (int q = 0; q < ncand; ++q) best2 = std::min(best2, k2[q] = sseq(cand[q]));
+            int keep = 0;
+            for (int q = 0; q < ncand; ++q)
+                if (k2[q] == best2) cand[keep++] = cand[q];
+            ncand = keep;
+            keep = 0;
+            for (int q = 0; q < ntr; ++q) {
+                const uint64_t k = sseq(tie_roots[q]);
+                if (k < best2) return false;
+                if (k == best2) tie_roots[keep++] = tie_roots[q];
+            }
+            ntr = keep;
         }
         if (ncand == 1 && ntr == 0) {
             // The canonical root is unique: Aut(g_) is trivial.
@@ -493,10 +529,14 @@ private:
         // skipped without being applied. (The rules are spelled out below.)
         uint8_t v3[MAXN];
         int nv3 = 0;
+        uint64_t v3mask = 0;
         Reduction r4[2 * MAXN];
         int nr4 = 0;
         for (int v = 0; v < n; ++v) {
-            if (g_.deg[v] == 3 && valid({uint8_t(v), 3, 0})) v3[nv3++] = static_cast<uint8_t>(v);
+            if (g_.deg[v] == 3 && valid({uint8_t(v), 3, 0})) {
+                v3[nv3++] = static_cast<uint8_t>(v);
+                v3mask |= 1ULL << v;
+            }
             if (g_.deg[v] == 4)
                 for (int j = 0; j < 2; ++j)
                     if (valid({uint8_t(v), 4, uint8_t(j)})) r4[nr4++] = {uint8_t(v), 4, uint8_t(j)};
@@ -536,7 +576,9 @@ private:
             }
         }
         // E4: every edge a-c (a < c); b = next ccw after c at a, d = previous.
-        for (int a = 0; a < n; ++a) {
+        // An E4 destroys at most two valid R3 vertices (b and d): with three
+        // or more, no E4 child is canonical.
+        for (int a = 0; a < n && nv3 < 3; ++a) {
             const int da = g_.deg[a];
             for (int i = 0; i < da; ++i) {
                 const int c = g_.adj[a][i];
@@ -549,6 +591,21 @@ private:
                 bool r3_survives = false;
                 for (int q = 0; q < nv3 && !r3_survives; ++q) r3_survives = v3[q] != b && v3[q] != d;
                 if (r3_survives) continue;
+                // A valid R4 (v, j) of the parent with v none of a b c d stays
+                // valid (its link is untouched, degrees only rise, no edge
+                // appears between old vertices); if its invariant, with b and
+                // d one degree higher, beats x's, the child is not canonical.
+                if (nr4) {
+                    auto cd = [&](int w) -> uint32_t { return g_.deg[w] + (w == b || w == d); };
+                    const uint32_t inv_x = inv4(g_.deg[a], g_.deg[c], g_.deg[b] + 1, g_.deg[d] + 1);
+                    bool beaten = false;
+                    for (int q = 0; q < nr4 && !beaten; ++q) {
+                        const int v = r4[q].x, j = r4[q].j;
+                        if (v == a || v == b || v == c || v == d) continue;
+                        beaten = inv4(cd(at(v, j)), cd(at(v, j + 2)), cd(at(v, j + 1)), cd(at(v, j + 3))) > inv_x;
+                    }
+                    if (beaten) continue;
+                }
                 replace(a, c, x);
                 replace(c, a, x);
                 insert_after(b, a, x);
@@ -568,6 +625,8 @@ private:
         for (int a = 0; a < n; ++a) {
             const int da = g_.deg[a];
             if (da < 4) continue;
+            // A valid R3 vertex not adjacent to a survives every E5 at a.
+            if (v3mask & ~g_.nbr[a]) continue;
             for (int i = 0; i < da; ++i) {
                 auto nb = [&](int k) { return g_.adj[a][k >= da ? k - da : k]; };
                 const int c = g_.adj[a][i], dd = nb(i + 1);
