@@ -75,3 +75,8 @@ target_compile_definitions(hexnode_tests PRIVATE
   HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(hexnode_tests hexnode)
 catch_discover_tests(hexnode_tests)
+
+# Benchmarks (not tests): build/bench_enumerate.
+add_executable(bench_enumerate tests/bench_enumerate.cpp)
+target_link_libraries(bench_enumerate PRIVATE hexnode_core)
+set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
