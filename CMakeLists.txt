@@ -29,6 +29,10 @@ endif()
 # The library.
 add_library(hexnode_core STATIC
   src/atomic_file.cpp
+  src/certificate_db.cpp
+  src/certifier.cpp
+  src/cycles.cpp
+  src/decomposer.cpp
   src/canonical.cpp
   src/face_list.cpp
   src/generator.cpp
@@ -40,13 +44,14 @@ add_library(hexnode_core STATIC
   src/triangulation.cpp
 )
 target_include_directories(hexnode_core PUBLIC src)
-target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads)
+target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
 target_compile_definitions(hexnode_core PUBLIC
   HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
 
 # build/hexnode: the command-line front end.
 add_executable(hexnode
   enumerate/main.cpp
+  enumerate/cmd_certify.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_split.cpp
@@ -67,6 +72,8 @@ add_executable(hexnode_tests
   tests/formats.cpp
   tests/generator.cpp
   tests/canonical.cpp
+  tests/certifier.cpp
+  tests/decomposer.cpp
   tests/split.cpp
   tests/cli.cpp
 )

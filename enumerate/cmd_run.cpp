@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "atomic_file.h"
+#include "certificate_db.h"
+#include "certifier.h"
 #include "commands.h"
 #include "generator.h"
 
@@ -51,17 +53,49 @@ void add_run(CLI::App& app) {
         out.stream() << file.dump(2) << "\n";
         out.commit();
         summary["stages"]["enumerate"] = {{"total", counts.total()}, {"seconds", secs}, {"file", path}};
-        const char* later[][2] = {{"certify", "issue 4"}, {"verify", "issue 5"}, {"tables", "issue 7"}};
+
+        // Stage 2: certify, into a fresh database renamed into place at the end.
+        const std::string db_path = o->results + "/certificates-n" + std::to_string(o->max_n) + ".sqlite";
+        const std::string tmp = db_path + ".tmp";
+        std::filesystem::remove(tmp);
+        CertifyReport rep;
+        {
+            CertificateDb db(tmp, true);
+            CertifyOptions c;
+            c.max_n = o->max_n;
+            c.threads = g.threads;
+            rep = certify(db, c);
+            nlohmann::json s{{"open", rep.open}, {"exceptions", rep.exceptions.size()}, {"seconds", rep.seconds}};
+            db.begin();
+            db.add_run("hexnode run --max-vertices " + std::to_string(o->max_n), "n<=" + std::to_string(o->max_n) + " slack=2",
+                       "", rep.seconds, s.dump());
+            db.set_meta("class", "n<=" + std::to_string(o->max_n) + " slack=2");
+            db.commit();
+        }
+        std::filesystem::rename(tmp, db_path);
+        long certified = 0, leaves = 0;
+        for (auto& r : rep.rows) certified += r.total - r.open - r.leaf, leaves += r.leaf;
+        summary["stages"]["certify"] = {{"certified", certified}, {"leaves", leaves}, {"open", rep.open},
+                                        {"exceptions", rep.exceptions.size()}, {"extra_types", rep.extra_types},
+                                        {"seconds", rep.seconds}, {"file", db_path}};
+        const char* later[][2] = {{"verify", "issue 5"}, {"tables", "issue 7"}};
         for (auto& l : later) summary["stages"][l[0]] = {{"built", false}, {"issue", l[1]}};
         if (o->json) {
             std::cout << summary.dump(2) << "\n";
+            if (rep.open) throw ExitCode(1);
             return;
         }
         std::cout << "hexnode run (n <= " << o->max_n << ")\n";
         std::cout << "  enumerate  " << counts.total() << " node types (";
         for (int n = 4; n <= g.max_n; ++n) std::cout << (n > 4 ? ", " : "") << counts.by_n[n];
         std::cout << ") in " << std::fixed << std::setprecision(2) << secs << " s -> " << path << "\n";
+        std::cout << "  certify    " << certified << " certified, " << leaves << " leaves, " << rep.open << " open; "
+                  << rep.exceptions.size() << " exceptions resolved by the fixpoint; " << rep.seconds << " s -> " << db_path << "\n";
         for (auto& l : later) std::cout << "  " << std::left << std::setw(10) << l[0] << " not built yet (" << l[1] << ")\n";
+        if (rep.open) {
+            std::cout << "run: " << rep.open << " types are not decomposable within the universe\n";
+            throw ExitCode(1);
+        }
     });
 }
 

@@ -15,6 +15,16 @@ void add_info(CLI::App& app);
 void add_split(CLI::App& app);
 void add_run(CLI::App& app);
 void add_enumerate(CLI::App& app);
+void add_certify(CLI::App& app);
+void add_query(CLI::App& app);
+void add_splits(CLI::App& app);
+void add_check_recipe(CLI::App& app);
+
+/// Thrown by a subcommand that finished its report and wants this exit code
+/// (1: a check did not hold).
+struct ExitCode {
+    int code;
+};
 
 /// An input stream for a path, "-" meaning standard input (read whole, so
 /// that the format can be detected). Throws InputError if it cannot be opened.

@@ -15,12 +15,18 @@ int main(int argc, char** argv) {
     hexnode::cli::add_info(app);
     hexnode::cli::add_enumerate(app);
     hexnode::cli::add_split(app);
+    hexnode::cli::add_certify(app);
+    hexnode::cli::add_query(app);
+    hexnode::cli::add_splits(app);
+    hexnode::cli::add_check_recipe(app);
     hexnode::cli::add_run(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         int code = app.exit(e);
         return code == 0 ? 0 : 2;
+    } catch (const hexnode::cli::ExitCode& e) {
+        return e.code;
     } catch (const hexnode::InputError& e) {
         std::cerr << "hexnode: error: " << e.what() << "\n";
         return 2;

@@ -96,3 +96,47 @@ TEST_CASE("cli: enumerate output round-trips through info and nauty-labelg", "[c
     CHECK(out.find("expected 1 <= i <= m") != std::string::npos);
     std::system(("rm -rf " + dir).c_str());
 }
+
+TEST_CASE("cli: the paper's recipes are confirmed by check-recipe", "[cli][certifier]") {
+    std::string out;
+    for (std::string r : {"(4,0,0)=(2,3,0)+4(2,3,0)", "(0,3,6)=(0,4,4)+5(0,4,4)", "(0,2,8)=(0,3,6)+5(0,4,4)",
+                          "(2,0,6)=(1,3,3)+4(1,3,3)", "(0,0,12)=(0,2,8,1)+6(0,4,4,1)", "(0,2,8,1)=(0,3,6)+5(0,3,6)",
+                          "(0,4,4,1)=(0,4,4)+5(0,4,4)", "(2,3,0,2)=(0,6,0,2)+4(2,3,0)"}) {
+        INFO(r);
+        CHECK(fixtures::run(bin + " check-recipe '" + r + "'", out) == 0);
+        CHECK(out.find(": yes, split type ") != std::string::npos);
+    }
+    // The split the paper could not find does not exist.
+    CHECK(fixtures::run(bin + " check-recipe '(0,0,12)=(0,4,4)+n(0,2,8)'", out) == 1);
+    CHECK(out == "no such split: (0,0,12) = (0,4,4) +4 (0,2,8) (exhaustive: all 30 simple 4-cycles of the 1 types with signature (0,0,12))\n");
+    CHECK(fixtures::run(bin + " check-recipe '(0,0,12)=(0,4,4)+5(0,2,8)'", out) == 1);
+    CHECK(out.find("needs k = |T1| + |T2| - |T| - 2 = 4") != std::string::npos);
+    CHECK(fixtures::run(bin + " check-recipe '(1,1,1)=(0,4,4)+5(0,2,8)' 2>&1", out) == 2);
+    CHECK(out.find("has no triangulation") != std::string::npos);
+}
+
+TEST_CASE("cli: certify and query", "[cli][certifier]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run(bin + " certify -N 9 --db " + dir + "/c.sqlite", out) == 0);
+    CHECK(out.find("   9       50      1     48          1         0     0   (0, 0)\n") != std::string::npos);
+    CHECK(out.find("exceptions (no shrinking split with decomposable children): 4\n") != std::string::npos);
+    CHECK(fixtures::run(bin + " certify -N 9 --db " + dir + "/c.sqlite 2>&1", out) == 2);
+    CHECK(out.find("exists: pass --resume") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " query '(1,3,3)' --db " + dir + "/c.sqlite", out) == 0);
+    CHECK(out ==
+          "(1,3,3)  key=FJz\\w  n=7  aut=6  class=node  splits=2  depth=2  rule=fixpoint\n"
+          "  (1,3,3) = (0,5,2) +4 (2,2,2)\n"
+          "    (0,5,2) curve, valence 5\n"
+          "    (2,2,2) = (2,3,0) +4 (0,5,2)\n"
+          "      (2,3,0) curve, valence 3\n"
+          "      (0,5,2) curve, valence 5\n");
+    REQUIRE(fixtures::run(bin + " query '(0,4,4)' --json --db " + dir + "/c.sqlite", out) == 0);
+    CHECK(out.find("\"leaf\": \"(0,5,2) curve, valence 5\"") != std::string::npos);
+    CHECK(fixtures::run(bin + " query '(0,0,12)' --db " + dir + "/c.sqlite 2>&1", out) == 2);
+    CHECK(out.find("no type with signature (0,0,12) in") != std::string::npos);
+    std::ofstream(dir + "/junk.sqlite") << "not a database at all, but long enough to look like a file";
+    CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + dir + "/junk.sqlite 2>&1", out) == 2);
+    CHECK(out.find("file is not a database") != std::string::npos);
+    std::system(("rm -rf " + dir).c_str());
+}

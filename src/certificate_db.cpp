@@ -1,0 +1,328 @@
+#include "certificate_db.h"
+
+#include <sqlite3.h>
+
+#include <sstream>
+
+#include "error.h"
+#include "planar_code.h"
+
+namespace hexnode {
+
+namespace {
+const char* kSchemaVersion = "1";
+
+const char* kSchema = R"SQL(
+CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS types(
+  key TEXT PRIMARY KEY,
+  n INTEGER NOT NULL,
+  signature TEXT NOT NULL,
+  max_valence INTEGER NOT NULL,
+  aut INTEGER NOT NULL,
+  chiral INTEGER NOT NULL,
+  class TEXT NOT NULL,
+  planar_code BLOB NOT NULL,
+  status TEXT NOT NULL,
+  rule TEXT NOT NULL,
+  prop1 TEXT NOT NULL,
+  tree_size INTEGER NOT NULL,
+  depth INTEGER NOT NULL);
+CREATE INDEX IF NOT EXISTS types_signature ON types(signature);
+CREATE INDEX IF NOT EXISTS types_n ON types(n);
+CREATE TABLE IF NOT EXISTS splits(
+  parent TEXT PRIMARY KEY REFERENCES types(key),
+  cycle TEXT NOT NULL,
+  k INTEGER NOT NULL,
+  child1 TEXT NOT NULL REFERENCES types(key),
+  child2 TEXT NOT NULL REFERENCES types(key),
+  map1 TEXT NOT NULL,
+  map2 TEXT NOT NULL,
+  tree_size INTEGER NOT NULL,
+  depth INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS complete(
+  n INTEGER PRIMARY KEY,
+  count INTEGER NOT NULL,
+  max_valence INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS runs(
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  tool_version TEXT NOT NULL,
+  git_commit TEXT NOT NULL,
+  command TEXT NOT NULL,
+  bounds TEXT NOT NULL,
+  started TEXT NOT NULL,
+  seconds REAL NOT NULL,
+  summary TEXT NOT NULL);
+)SQL";
+
+struct Stmt {
+    sqlite3_stmt* s = nullptr;
+    Stmt(sqlite3* db, const char* sql) {
+        if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK)
+            throw InputError(std::string("database: ") + sqlite3_errmsg(db));
+    }
+    ~Stmt() { sqlite3_finalize(s); }
+    Stmt& text(int i, const std::string& v) {
+        sqlite3_bind_text(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+        return *this;
+    }
+    Stmt& blob(int i, const std::string& v) {
+        sqlite3_bind_blob(s, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+        return *this;
+    }
+    Stmt& integer(int i, long v) {
+        sqlite3_bind_int64(s, i, v);
+        return *this;
+    }
+    bool step() {
+        int rc = sqlite3_step(s);
+        if (rc == SQLITE_ROW) return true;
+        if (rc == SQLITE_DONE) return false;
+        throw InputError(std::string("database: ") + sqlite3_errmsg(sqlite3_db_handle(s)));
+    }
+    std::string col_text(int i) {
+        auto p = reinterpret_cast<const char*>(sqlite3_column_text(s, i));
+        return p ? std::string(p, sqlite3_column_bytes(s, i)) : std::string();
+    }
+    std::string col_blob(int i) {
+        auto p = static_cast<const char*>(sqlite3_column_blob(s, i));
+        return p ? std::string(p, sqlite3_column_bytes(s, i)) : std::string();
+    }
+    long col_int(int i) { return sqlite3_column_int64(s, i); }
+};
+
+TypeRow read_type(Stmt& q) {
+    TypeRow t;
+    t.key = q.col_text(0);
+    t.n = static_cast<int>(q.col_int(1));
+    t.signature = q.col_text(2);
+    t.max_valence = static_cast<int>(q.col_int(3));
+    t.aut = q.col_int(4);
+    t.chiral = q.col_int(5) != 0;
+    t.cls = q.col_text(6);
+    t.planar_code = q.col_blob(7);
+    t.status = q.col_text(8);
+    t.rule = q.col_text(9);
+    t.prop1 = q.col_text(10);
+    t.tree_size = q.col_int(11);
+    t.depth = static_cast<int>(q.col_int(12));
+    return t;
+}
+const char* kTypeCols = "key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, prop1, tree_size, depth";
+}  // namespace
+
+std::string join_ints(const std::vector<int>& v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (i) s += ',';
+        s += std::to_string(v[i]);
+    }
+    return s;
+}
+
+std::vector<int> split_ints(const std::string& s) {
+    std::vector<int> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        size_t used = 0;
+        int v = -1;
+        try {
+            v = std::stoi(item, &used);
+        } catch (...) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size()) throw InputError("malformed integer list \"" + s + "\"");
+        out.push_back(v);
+    }
+    return out;
+}
+
+void CertificateDb::fail(const std::string& what) {
+    throw InputError("database " + path_ + ": " + what);
+}
+
+void CertificateDb::exec(const std::string& sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+        std::string m = err ? err : "unknown error";
+        sqlite3_free(err);
+        fail(m);
+    }
+}
+
+CertificateDb::CertificateDb(const std::string& path, bool create) : path_(path) {
+    int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+        std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw InputError("database " + path + ": " + m);
+    }
+    try {
+        exec("PRAGMA foreign_keys = OFF");
+        // Is it a database at all, and intact?
+        {
+            Stmt q(db_, "PRAGMA quick_check");
+            while (q.step()) {
+                std::string r = q.col_text(0);
+                if (r != "ok") fail("integrity check failed: " + r);
+            }
+        }
+        bool has_meta = false;
+        {
+            Stmt q(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='meta'");
+            if (q.step()) has_meta = q.col_int(0) > 0;
+        }
+        if (!has_meta) {
+            Stmt q(db_, "SELECT count(*) FROM sqlite_master");
+            q.step();
+            if (q.col_int(0) > 0) fail("not a hexnode certificate database (no meta table)");
+            if (!create) fail("empty database (no hexnode schema)");
+            exec(kSchema);
+            set_meta("schema_version", kSchemaVersion);
+        } else {
+            auto v = meta("schema_version");
+            if (!v) fail("no schema_version in meta");
+            if (*v != kSchemaVersion) fail("schema version " + *v + ", this hexnode reads version " + kSchemaVersion);
+            exec(kSchema);  // IF NOT EXISTS: checks the tables are creatable; no-op on a good file
+        }
+    } catch (const InputError& e) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        std::string m = e.what();
+        if (m.rfind("database: ", 0) == 0) m = m.substr(10);
+        if (m.rfind("database ", 0) != 0) m = "database " + path + ": " + m;
+        throw InputError(m);
+    }
+}
+
+CertificateDb::~CertificateDb() {
+    if (db_) sqlite3_close(db_);
+}
+
+void CertificateDb::begin() { exec("BEGIN IMMEDIATE"); }
+void CertificateDb::commit() { exec("COMMIT"); }
+void CertificateDb::rollback() { exec("ROLLBACK"); }
+
+void CertificateDb::put_type(const TypeRow& t) {
+    Stmt q(db_, "INSERT OR REPLACE INTO types(key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, "
+                "prop1, tree_size, depth) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    q.text(1, t.key).integer(2, t.n).text(3, t.signature).integer(4, t.max_valence).integer(5, t.aut);
+    q.integer(6, t.chiral).text(7, t.cls).blob(8, t.planar_code).text(9, t.status).text(10, t.rule);
+    q.text(11, t.prop1).integer(12, t.tree_size).integer(13, t.depth);
+    q.step();
+}
+
+void CertificateDb::put_split(const SplitRow& s) {
+    Stmt q(db_, "INSERT OR REPLACE INTO splits(parent, cycle, k, child1, child2, map1, map2, tree_size, depth) "
+                "VALUES(?,?,?,?,?,?,?,?,?)");
+    q.text(1, s.parent).text(2, join_ints(s.cycle)).integer(3, s.k).text(4, s.child1).text(5, s.child2);
+    q.text(6, join_ints(s.map1)).text(7, join_ints(s.map2)).integer(8, s.tree_size).integer(9, s.depth);
+    q.step();
+}
+
+std::optional<TypeRow> CertificateDb::type(const std::string& key) {
+    Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types WHERE key = ?").c_str());
+    q.text(1, key);
+    if (!q.step()) return std::nullopt;
+    return read_type(q);
+}
+
+std::optional<SplitRow> CertificateDb::split_of(const std::string& parent) {
+    Stmt q(db_, "SELECT parent, cycle, k, child1, child2, map1, map2, tree_size, depth FROM splits WHERE parent = ?");
+    q.text(1, parent);
+    if (!q.step()) return std::nullopt;
+    SplitRow s;
+    s.parent = q.col_text(0);
+    try {
+        s.cycle = split_ints(q.col_text(1));
+        s.map1 = split_ints(q.col_text(5));
+        s.map2 = split_ints(q.col_text(6));
+    } catch (const InputError& e) {
+        fail("split of " + parent + ": " + e.what());
+    }
+    s.k = static_cast<int>(q.col_int(2));
+    s.child1 = q.col_text(3);
+    s.child2 = q.col_text(4);
+    s.tree_size = q.col_int(7);
+    s.depth = static_cast<int>(q.col_int(8));
+    return s;
+}
+
+std::vector<TypeRow> CertificateDb::types_with_signature(const std::string& signature) {
+    Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types WHERE signature = ? ORDER BY n, key").c_str());
+    q.text(1, signature);
+    std::vector<TypeRow> out;
+    while (q.step()) out.push_back(read_type(q));
+    return out;
+}
+
+std::vector<TypeRow> CertificateDb::all_types() {
+    Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types ORDER BY n, key").c_str());
+    std::vector<TypeRow> out;
+    while (q.step()) out.push_back(read_type(q));
+    return out;
+}
+
+long CertificateDb::count_types() {
+    Stmt q(db_, "SELECT count(*) FROM types");
+    q.step();
+    return q.col_int(0);
+}
+
+long CertificateDb::count_splits() {
+    Stmt q(db_, "SELECT count(*) FROM splits");
+    q.step();
+    return q.col_int(0);
+}
+
+void CertificateDb::claim_complete(int n, long count, int max_valence) {
+    Stmt q(db_, "INSERT OR REPLACE INTO complete(n, count, max_valence) VALUES(?,?,?)");
+    q.integer(1, n).integer(2, count).integer(3, max_valence);
+    q.step();
+}
+
+std::vector<std::pair<int, long>> CertificateDb::claims() {
+    Stmt q(db_, "SELECT n, count FROM complete ORDER BY n");
+    std::vector<std::pair<int, long>> out;
+    while (q.step()) out.push_back({static_cast<int>(q.col_int(0)), q.col_int(1)});
+    return out;
+}
+
+void CertificateDb::set_meta(const std::string& key, const std::string& value) {
+    Stmt q(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?,?)");
+    q.text(1, key).text(2, value);
+    q.step();
+}
+
+std::optional<std::string> CertificateDb::meta(const std::string& key) {
+    Stmt q(db_, "SELECT value FROM meta WHERE key = ?");
+    q.text(1, key);
+    if (!q.step()) return std::nullopt;
+    return q.col_text(0);
+}
+
+void CertificateDb::add_run(const std::string& command, const std::string& bounds, const std::string& started,
+                            double seconds, const std::string& summary_json) {
+    Stmt q(db_, "INSERT INTO runs(tool_version, git_commit, command, bounds, started, seconds, summary) VALUES(?,?,?,?,?,?,?)");
+    q.text(1, HEXNODE_VERSION).text(2, HEXNODE_GIT_COMMIT).text(3, command).text(4, bounds).text(5, started);
+    sqlite3_bind_double(q.s, 6, seconds);
+    q.text(7, summary_json);
+    q.step();
+}
+
+Triangulation CertificateDb::decode(const TypeRow& row) {
+    // The header makes a first byte of '>' (n = 62) unambiguous.
+    std::istringstream in(std::string(planar_code_header()) + row.planar_code);
+    PlanarCodeReader r(in);
+    try {
+        auto t = r.next();
+        if (!t) throw InputError("empty planar code");
+        return *t;
+    } catch (const InputError& e) {
+        throw InputError("type " + row.key + ": stored planar code: " + e.what());
+    }
+}
+
+}  // namespace hexnode

@@ -1,0 +1,64 @@
+// certifier.h - find a decomposition of every node type of a class and store
+// it as certificates.
+//
+// Pass 1, types in increasing n: a leaf (curve, regular) needs nothing; else
+// Proposition 1's construction is tried, then any shrinking split; a split is
+// taken when both children (smaller, hence settled first) are decomposable.
+// Types that pass 1 cannot settle are the exceptions. Pass 2, a least
+// fixpoint over a bounded universe: every split of every exception whose
+// children have at most N + slack vertices is explored (children that are
+// not yet settled are settled the same way or explored in turn), and
+// Knuth's generalisation of Dijkstra's algorithm assigns each exception the
+// cheapest tree (fewest splits) over that split graph. What is still
+// unsettled after pass 2 is reported open.
+//
+// With `minimal`, every type explores all its splits (pass 2 for
+// everything): tree sizes are then exact minima within the universe.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "certificate_db.h"
+#include "triangulation.h"
+
+namespace hexnode {
+
+struct CertifyOptions {
+    int max_n = 10;        ///< the class: all types with n <= max_n ...
+    int max_valence = 0;   ///< ... and maximum degree <= max_valence (0 = any)
+    int slack = 2;         ///< pass 2 universe: children with <= max_n + slack vertices
+    bool minimal = false;  ///< explore all splits of every type (exact minimal trees)
+    int threads = 1;       ///< for the enumeration
+    bool resume = false;   ///< keep what the database already settled
+    /// Called now and then with a one-line status (may be null).
+    std::function<void(const std::string&)> progress;
+};
+
+struct CertifyRow {
+    int n = 0;
+    long total = 0, leaf = 0, prop1 = 0, shrinking = 0, fixpoint = 0, open = 0;
+    long prop1_no_path = 0, prop1_not_shrinking = 0;  ///< degree >= 6, construction failed
+    double seconds = 0;
+};
+
+struct CertifyReport {
+    std::vector<CertifyRow> rows;  ///< the class, per n
+    long extra_types = 0;          ///< children outside the class that were stored
+    long splits_stored = 0;
+    struct Exception {
+        std::string key, signature, rule;
+        long tree_size = 0;
+    };
+    std::vector<Exception> exceptions;  ///< class types pass 1 did not settle
+    double seconds = 0;
+    long open = 0;
+};
+
+/// Certify the class into db (one transaction per n in pass 1, one for
+/// pass 2). Throws InputError for bad bounds (the message names them).
+CertifyReport certify(CertificateDb& db, const CertifyOptions& o);
+
+}  // namespace hexnode

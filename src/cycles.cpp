@@ -1,0 +1,70 @@
+#include "cycles.h"
+
+#include "error.h"
+
+namespace hexnode {
+
+long for_each_simple_cycle(const Triangulation& t, int min_length, int max_length,
+                           const std::function<bool(const std::vector<int>&)>& visit) {
+    const int n = t.n();
+    min_length = std::max(min_length, 3);
+    max_length = std::min(max_length, n);
+    std::vector<int> path;
+    std::vector<char> on(n, 0);
+    long count = 0;
+    bool stop = false;
+    std::function<void(int)> dfs = [&](int v) {
+        const int s = path[0];
+        for (int w : t.neighbours(v)) {
+            if (stop) return;
+            if (w == s) {
+                const int len = static_cast<int>(path.size());
+                if (len >= min_length && path[1] < path.back()) {
+                    ++count;
+                    if (!visit(path)) stop = true;
+                }
+                continue;
+            }
+            if (w < s || on[w] || static_cast<int>(path.size()) >= max_length) continue;
+            on[w] = 1;
+            path.push_back(w);
+            dfs(w);
+            path.pop_back();
+            on[w] = 0;
+        }
+    };
+    for (int s = 0; s < n && !stop; ++s) {
+        path.assign(1, s);
+        on[s] = 1;
+        dfs(s);
+        on[s] = 0;
+    }
+    return count;
+}
+
+std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& cycle) {
+    const int n = t.n(), k = static_cast<int>(cycle.size());
+    std::vector<int> side(n, -1);
+    for (int c : cycle) side[c] = 0;
+    std::vector<int> stack;
+    for (int i = 0; i < k; ++i) {
+        int c = cycle[i], nx = cycle[(i + 1) % k], pv = cycle[(i + k - 1) % k];
+        int d = t.find_dart(c, nx), e = t.find_dart(c, pv);
+        if (d < 0 || e < 0) throw InputError("cycle_sides: not a cycle of the triangulation");
+        for (int f = t.next_ccw(d); t.head(f) != pv; f = t.next_ccw(f))
+            if (side[t.head(f)] == -1) side[t.head(f)] = 1, stack.push_back(t.head(f));
+        for (int f = t.next_ccw(e); t.head(f) != nx; f = t.next_ccw(f))
+            if (side[t.head(f)] == -1) side[t.head(f)] = 2, stack.push_back(t.head(f));
+    }
+    while (!stack.empty()) {
+        int v = stack.back();
+        stack.pop_back();
+        for (int w : t.neighbours(v))
+            if (side[w] == -1) side[w] = side[v], stack.push_back(w);
+    }
+    int a = 0, b = 0;
+    for (int v = 0; v < n; ++v) a += side[v] == 1, b += side[v] == 2;
+    return {a, b};
+}
+
+}  // namespace hexnode

@@ -1,0 +1,24 @@
+// cycles.h - simple cycles of a triangulation.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "triangulation.h"
+
+namespace hexnode {
+
+/// Calls visit(cycle) once for every simple cycle of t with
+/// min_length <= length <= max_length, each undirected cycle once: the cycle
+/// starts at its smallest vertex and its second vertex is smaller than its
+/// last. visit returns false to stop the enumeration. Returns the number of
+/// cycles visited. Cost: proportional to the number of simple paths explored
+/// (exponential in n; fine for node types, n <= ~16).
+long for_each_simple_cycle(const Triangulation& t, int min_length, int max_length,
+                           const std::function<bool(const std::vector<int>&)>& visit);
+
+/// Sides of a simple cycle: the number of vertices strictly left and right
+/// of the directed cycle (the interiors of D1 and D2). Cost O(n + E).
+std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& cycle);
+
+}  // namespace hexnode

@@ -1,0 +1,148 @@
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <unistd.h>
+
+#include "canonical.h"
+#include "certificate_db.h"
+#include "certifier.h"
+#include "error.h"
+#include "fixtures.h"
+#include "signature.h"
+#include "split.h"
+
+using namespace hexnode;
+
+namespace {
+/// Every stored split reproduces its stored children (the verifier's check 2,
+/// done here with the library's own split()).
+void check_splits(CertificateDb& db) {
+    for (auto& row : db.all_types()) {
+        if (row.status == "leaf") continue;
+        REQUIRE(row.status == "certified");
+        auto s = db.split_of(row.key);
+        REQUIRE(s);
+        auto parent = CertificateDb::decode(row);
+        auto r = split(parent, s->cycle);
+        for (auto [child, map, key] : {std::tuple{r.t1, s->map1, s->child1}, std::tuple{r.t2, s->map2, s->child2}}) {
+            auto stored = db.type(key);
+            REQUIRE(stored);
+            auto st = CertificateDb::decode(*stored).normalised();
+            auto mine = child.relabelled(map);
+            CHECK((mine == st || mine.mirrored() == st));
+        }
+        auto c1 = db.type(s->child1), c2 = db.type(s->child2);
+        CHECK(row.tree_size == 1 + c1->tree_size + c2->tree_size);
+        CHECK(row.depth == 1 + std::max(c1->depth, c2->depth));
+    }
+}
+
+std::map<std::string, long> tree_sizes(CertificateDb& db) {
+    std::map<std::string, long> m;
+    for (auto& r : db.all_types())
+        if (r.n <= 12 && (r.signature == "(4,0,0)" || r.signature == "(2,2,2)" || r.signature == "(0,4,4)" ||
+                          r.signature == "(1,3,3)" || r.signature == "(0,3,6)" || r.signature == "(0,2,8)" ||
+                          r.signature == "(2,0,6)" || r.signature == "(0,0,12)"))
+            m[r.signature] = r.tree_size;
+    return m;
+}
+}  // namespace
+
+TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    CertificateDb db(dir + "/c.sqlite", true);
+    CertifyOptions o;
+    o.max_n = 10;
+    auto rep = certify(db, o);
+    const std::vector<long> totals{1, 1, 2, 5, 14, 50, 233};
+    REQUIRE(rep.rows.size() == 7);
+    for (size_t i = 0; i < 7; ++i) {
+        INFO("n = " << rep.rows[i].n);
+        CHECK(rep.rows[i].total == totals[i]);
+        CHECK(rep.rows[i].open == 0);
+        CHECK(rep.rows[i].leaf + rep.rows[i].prop1 + rep.rows[i].shrinking + rep.rows[i].fixpoint == totals[i]);
+    }
+    CHECK(rep.open == 0);
+    // Exceptions: types no shrinking split settles.
+    std::vector<std::string> exc;
+    for (auto& e : rep.exceptions) exc.push_back(e.signature);
+    std::sort(exc.begin(), exc.end());
+    CHECK(exc == std::vector<std::string>{"(1,3,3)", "(2,2,2)", "(3,0,3,1)", "(4,0,0)"});
+    CHECK(db.count_types() == 306);
+    CHECK(db.count_splits() == 306 - 6);  // all but the leaves: octahedron, bipyramids n = 5, 7..10
+    // The paper's nodes with n <= 10 have certificates.
+    for (std::string s : {"(4,0,0)", "(2,2,2)", "(0,4,4)", "(1,3,3)", "(0,3,6)", "(0,2,8)", "(2,0,6)"}) {
+        auto rows = db.types_with_signature(s);
+        REQUIRE(rows.size() == 1);
+        CHECK(rows[0].status == "certified");
+        CHECK(db.split_of(rows[0].key));
+    }
+    check_splits(db);
+    auto claims = db.claims();
+    REQUIRE(claims.size() == 7);
+    CHECK(claims.back() == std::pair<int, long>{10, 233});
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    CertificateDb db(dir + "/m.sqlite", true);
+    CertifyOptions o;
+    o.max_n = 8;
+    o.minimal = true;
+    auto rep = certify(db, o);
+    CHECK(rep.open == 0);
+    auto m = tree_sizes(db);
+    CHECK(m["(4,0,0)"] == 1);
+    CHECK(m["(2,2,2)"] == 1);
+    CHECK(m["(0,4,4)"] == 1);
+    CHECK(m["(1,3,3)"] == 2);
+    CHECK(m["(2,0,6)"] == 4);  // the paper needs 7 inflations
+    check_splits(db);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    {
+        CertificateDb db(dir + "/r.sqlite", true);
+        CertifyOptions o;
+        o.max_n = 8;
+        certify(db, o);
+    }
+    CertificateDb db(dir + "/r.sqlite", false);
+    CertifyOptions o;
+    o.max_n = 10;
+    o.resume = true;
+    auto rep = certify(db, o);
+    CHECK(rep.open == 0);
+    CHECK(db.count_types() == 306);
+    CHECK(db.claims().size() == 7);
+    check_splits(db);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][errors]") {
+    auto dir = fixtures::temp_dir();
+    std::ofstream(dir + "/junk.sqlite") << "this is not a database, just text that is long enough to be read";
+    CHECK_THROWS_WITH(CertificateDb(dir + "/junk.sqlite", false), Catch::Contains("database " + dir + "/junk.sqlite: file is not a database"));
+    CHECK_THROWS_WITH(CertificateDb(dir + "/missing.sqlite", false), Catch::Contains("unable to open database file"));
+    {
+        CertificateDb db(dir + "/t.sqlite", true);
+        CertifyOptions o;
+        o.max_n = 6;
+        certify(db, o);
+    }
+    // Truncate: the header survives, the pages do not.
+    std::FILE* f = std::fopen((dir + "/t.sqlite").c_str(), "r+");
+    REQUIRE(f);
+    REQUIRE(::ftruncate(fileno(f), 2048) == 0);
+    std::fclose(f);
+    CHECK_THROWS_AS(CertificateDb(dir + "/t.sqlite", false), InputError);
+    CertificateDb fresh(dir + "/u.sqlite", true);
+    CertifyOptions bad;
+    bad.max_n = 40;
+    CHECK_THROWS_WITH(certify(fresh, bad), Catch::Contains("--max-vertices 40 outside 4..16"));
+    std::system(("rm -rf " + dir).c_str());
+}
