@@ -36,6 +36,7 @@ add_library(hexnode_core STATIC
   src/canonical.cpp
   src/face_list.cpp
   src/generator.cpp
+  src/minimal_tree.cpp
   src/graph6.cpp
   src/planar_code.cpp
   src/reader.cpp

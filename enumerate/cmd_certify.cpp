@@ -14,6 +14,7 @@
 #include "decomposer.h"
 #include "error.h"
 #include "generator.h"
+#include "minimal_tree.h"
 #include "reader.h"
 #include "signature.h"
 
@@ -337,6 +338,61 @@ void add_check_recipe(CLI::App& app) {
     cmd->callback([o] {
         int rc = check_recipe_main(o->recipe, o->json);
         if (rc != 0) throw ExitCode(rc);
+    });
+}
+
+}  // namespace hexnode::cli
+
+namespace hexnode::cli {
+
+void add_minimal(CLI::App& app) {
+    auto* cmd = app.add_subcommand("minimal", "The decomposition with the fewest splits of a type (exact within a universe; no database)");
+    struct Opt {
+        std::string what;
+        int slack = 2, max_splits = 12;
+        bool json = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("type", o->what, "a signature or a file")->required();
+    cmd->add_option("--slack", o->slack, "universe: types with at most n + slack vertices")->capture_default_str();
+    cmd->add_option("--max-splits", o->max_splits, "give up beyond this many splits")->capture_default_str();
+    cmd->add_flag("--json", o->json, "JSON output");
+    cmd->callback([o] {
+        auto types = looks_like_signature(o->what) ? types_of_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
+        if (types.empty()) throw InputError("no type with signature " + o->what);
+        nlohmann::json all = nlohmann::json::array();
+        bool all_found = true;
+        for (auto& t : types) {
+            auto m = minimal_tree(t, t.n() + o->slack, o->max_splits);
+            nlohmann::json j{{"key", canonical_key(t)}, {"signature", signature_of(t).str()}, {"found", m.found},
+                             {"splits", m.cost}, {"universe_max_vertices", t.n() + o->slack},
+                             {"types_explored", m.types_explored}, {"splits_examined", m.splits_examined}};
+            std::vector<std::string> lines;
+            std::function<void(int, int)> walk = [&](int i, int depth) {
+                const auto& x = m.nodes[i];
+                if (x.left < 0) return;
+                const std::string pad(2 * depth, ' ');
+                lines.push_back(pad + x.signature + " = " + m.nodes[x.left].signature + " +" + std::to_string(x.k) + " " +
+                                m.nodes[x.right].signature);
+                walk(x.left, depth + 1);
+                walk(x.right, depth + 1);
+            };
+            if (m.found) walk(0, 0);
+            j["recipe"] = lines;
+            all.push_back(j);
+            all_found = all_found && m.found;
+            if (o->json) continue;
+            std::cout << j["signature"].get<std::string>() << "  key=" << j["key"].get<std::string>() << "  ";
+            if (!m.found) {
+                std::cout << "no decomposition with <= " << o->max_splits << " splits within n <= " << t.n() + o->slack << "\n";
+                continue;
+            }
+            std::cout << "fewest splits: " << m.cost << "  (universe n <= " << t.n() + o->slack << ", " << m.types_explored
+                      << " types explored)\n";
+            for (auto& l : lines) std::cout << "  " << l << "\n";
+        }
+        if (o->json) std::cout << all.dump(2) << "\n";
+        if (!all_found) throw ExitCode(1);
     });
 }
 

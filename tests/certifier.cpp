@@ -9,6 +9,7 @@
 #include "certifier.h"
 #include "error.h"
 #include "fixtures.h"
+#include "minimal_tree.h"
 #include "signature.h"
 #include "split.h"
 
@@ -145,4 +146,31 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     bad.max_n = 40;
     CHECK_THROWS_WITH(certify(fresh, bad), Catch::Contains("--max-vertices 40 outside 4..16"));
     std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("minimal_tree: fewest splits of the paper's nodes", "[certifier]") {
+    // Exact within the universe of types with at most n + 2 vertices.
+    auto fam = fixtures::degree5_family();
+    std::map<std::string, int> got;
+    for (auto& f : fam) {
+        if (f.t.n() > 9) continue;  // (0,2,8): see the slow test below
+        auto m = minimal_tree(f.t, f.t.n() + 2, 8);
+        REQUIRE(m.found);
+        got[f.signature] = m.cost;
+        // The tree is consistent: costs add up, leaves are curves/regular.
+        for (auto& x : m.nodes)
+            if (x.left >= 0) CHECK(x.cost == 1 + m.nodes[x.left].cost + m.nodes[x.right].cost);
+    }
+    std::map<std::string, int> expected{{"(4,0,0)", 1}, {"(2,3,0)", 0}, {"(0,6,0)", 0}, {"(2,2,2)", 1},
+                                        {"(0,5,2)", 0}, {"(1,3,3)", 2}, {"(0,4,4)", 1}, {"(2,0,6)", 4},
+                                        {"(0,3,6)", 3}};
+    CHECK(got == expected);
+    CHECK_THROWS_WITH(minimal_tree(fam[0].t, 30, 3), Catch::Contains("universe bound 30"));
+}
+
+TEST_CASE("minimal_tree: (0,2,8) needs five splits", "[certifier][.slow]") {
+    auto t = fixtures::from(fixtures::gyroelongated_bipyramid(4));
+    auto m = minimal_tree(t, 12, 8);
+    REQUIRE(m.found);
+    CHECK(m.cost == 5);
 }
