@@ -80,11 +80,18 @@ add_executable(hexnode_tests
 )
 target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2)
 target_compile_definitions(hexnode_tests PRIVATE
-  HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(hexnode_tests hexnode)
+  HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>"
+  HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(hexnode_tests hexnode hexnode-verify)
 catch_discover_tests(hexnode_tests)
 
 # Benchmarks (not tests): build/bench_enumerate.
 add_executable(bench_enumerate tests/bench_enumerate.cpp)
 target_link_libraries(bench_enumerate PRIVATE hexnode_core)
 set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# build/hexnode-verify: the independent checker. Its own sources only, plus
+# SQLite to read the file: it links neither nauty nor the library above.
+add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp)
+target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3)
+set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

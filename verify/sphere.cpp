@@ -1,0 +1,275 @@
+#include "sphere.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace verify {
+
+namespace {
+std::string S(long x) { return std::to_string(x); }
+
+int index_of(const std::vector<int>& l, int w) {
+    for (size_t i = 0; i < l.size(); ++i)
+        if (l[i] == w) return static_cast<int>(i);
+    return -1;
+}
+
+/// BFS code from root (v, i) in orientation dir (+1 ccw, -1 cw), bounded by
+/// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger.
+int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& code, const std::vector<uint8_t>* best) {
+    const int n = static_cast<int>(r.size());
+    std::vector<int> num(n, 0), order{v0}, start{i0};
+    num[v0] = 1;
+    code.clear();
+    bool less = best == nullptr;
+    for (size_t q = 0; q < order.size(); ++q) {
+        const int v = order[q], d = static_cast<int>(r[v].size());
+        for (int t = 0; t < d; ++t) {
+            const int w = r[v][((start[q] + dir * t) % d + d) % d];
+            if (!num[w]) {
+                num[w] = static_cast<int>(order.size()) + 1;
+                order.push_back(w);
+                start.push_back(index_of(r[w], v));
+            }
+            code.push_back(static_cast<uint8_t>(num[w]));
+            if (!less) {
+                uint8_t b = (*best)[code.size() - 1];
+                if (code.back() > b) return 1;
+                if (code.back() < b) less = true;
+            }
+        }
+        code.push_back(0);
+        if (!less && (*best)[code.size() - 1] != 0) less = true;
+    }
+    return less ? -1 : 0;
+}
+}  // namespace
+
+std::string decode_planar_code(const std::string& b, Rotation& out) {
+    if (b.empty()) return "empty planar code";
+    const int n = static_cast<unsigned char>(b[0]);
+    if (n < 4) return "planar code with n = " + S(n);
+    out.assign(n, {});
+    size_t p = 1;
+    for (int v = 0; v < n; ++v) {
+        for (;;) {
+            if (p >= b.size()) return "planar code truncated at vertex " + S(v + 1);
+            int w = static_cast<unsigned char>(b[p++]);
+            if (w == 0) break;
+            if (w > n) return "planar code: neighbour " + S(w) + " of vertex " + S(v + 1) + " > n = " + S(n);
+            out[v].push_back(w - 1);
+        }
+        std::reverse(out[v].begin(), out[v].end());  // clockwise -> counter-clockwise
+    }
+    if (p != b.size()) return "planar code has " + S(static_cast<long>(b.size() - p)) + " trailing bytes";
+    return "";
+}
+
+std::string check_sphere(const Rotation& r) {
+    const int n = static_cast<int>(r.size());
+    if (n < 4) return "fewer than 4 vertices";
+    long darts = 0;
+    for (int v = 0; v < n; ++v) {
+        if (r[v].size() < 3) return "vertex " + S(v) + " has degree " + S(static_cast<long>(r[v].size())) + " < 3";
+        std::set<int> seen;
+        for (int w : r[v]) {
+            if (w < 0 || w >= n) return "vertex " + S(v) + " lists " + S(w) + ", out of range";
+            if (w == v) return "loop at vertex " + S(v);
+            if (!seen.insert(w).second) return "double edge " + S(v) + "-" + S(w);
+            if (index_of(r[w], v) < 0) return "edge " + S(v) + "-" + S(w) + " is not listed at " + S(w);
+        }
+        darts += static_cast<long>(r[v].size());
+    }
+    // Faces: the face left of v->w continues w->x, x preceding v around w.
+    for (int v = 0; v < n; ++v) {
+        const int d = static_cast<int>(r[v].size());
+        for (int i = 0; i < d; ++i) {
+            int a = v, b = r[v][i];
+            int len = 0;
+            do {
+                const int db = static_cast<int>(r[b].size());
+                int c = r[b][(index_of(r[b], a) + db - 1) % db];
+                a = b;
+                b = c;
+                ++len;
+            } while (!(a == v && b == r[v][i]) && len <= darts);
+            if (len != 3) return "the face left of " + S(v) + "->" + S(r[v][i]) + " has " + S(len) + " sides";
+            // Link: consecutive neighbours adjacent.
+            if (index_of(r[r[v][i]], r[v][(i + 1) % d]) < 0) return "the link of " + S(v) + " is not a cycle";
+        }
+    }
+    std::vector<int> stack{0}, seen(n, 0);
+    seen[0] = 1;
+    int reached = 1;
+    while (!stack.empty()) {
+        int v = stack.back();
+        stack.pop_back();
+        for (int w : r[v])
+            if (!seen[w]) seen[w] = 1, ++reached, stack.push_back(w);
+    }
+    if (reached != n) return "not connected";
+    const long e = darts / 2, f = darts / 3;
+    if (n - e + f != 2) return "Euler characteristic " + S(n - e + f);
+    return "";
+}
+
+int max_degree(const Rotation& r) {
+    size_t m = 0;
+    for (auto& l : r) m = std::max(m, l.size());
+    return static_cast<int>(m);
+}
+
+std::string signature(const Rotation& r) {
+    std::vector<int> c(std::max(3, max_degree(r) - 2), 0);
+    for (auto& l : r) ++c[l.size() - 3];
+    std::string s = "(";
+    for (size_t i = 0; i < c.size(); ++i) {
+        if (i) s += ',';
+        s += S(c[i]);
+    }
+    return s + ")";
+}
+
+std::string type_class(const Rotation& r) {
+    std::vector<size_t> odd;
+    for (auto& l : r)
+        if (l.size() != 4) odd.push_back(l.size());
+    if (odd.empty()) return "regular";
+    if (odd.size() >= 3) return "node";
+    if (odd.size() == 2 && odd[0] == odd[1]) return "curve";
+    return "anomaly";
+}
+
+std::string graph6(const Rotation& r) {
+    const int n = static_cast<int>(r.size());
+    std::string s;
+    if (n < 63) s += static_cast<char>(63 + n);
+    else s += {static_cast<char>(126), static_cast<char>(63 + (n >> 12 & 63)), static_cast<char>(63 + (n >> 6 & 63)),
+               static_cast<char>(63 + (n & 63))};
+    int acc = 0, bits = 0;
+    for (int j = 1; j < n; ++j)
+        for (int i = 0; i < j; ++i) {
+            acc = acc << 1 | (index_of(r[i], j) >= 0);
+            if (++bits == 6) s += static_cast<char>(63 + acc), acc = bits = 0;
+        }
+    if (bits) s += static_cast<char>(63 + (acc << (6 - bits)));
+    return s;
+}
+
+std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, Rotation& right) {
+    const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
+    if (k < 3) return "cycle of length " + S(k);
+    std::vector<int> pos(n, -1), side(n, -1);
+    for (int i = 0; i < k; ++i) {
+        if (c[i] < 0 || c[i] >= n) return "cycle vertex " + S(c[i]) + " out of range";
+        if (pos[c[i]] >= 0) return "cycle vertex " + S(c[i]) + " repeated";
+        pos[c[i]] = i;
+        side[c[i]] = 0;
+    }
+    for (int i = 0; i < k; ++i)
+        if (index_of(r[c[i]], c[(i + 1) % k]) < 0) return "cycle edge " + S(c[i]) + "-" + S(c[(i + 1) % k]) + " missing";
+    // Wedges: left of the cycle at c_i runs ccw from c_{i+1} to c_{i-1}.
+    std::vector<int> stack;
+    auto wedge = [&](int v, int from, int to, int s) {
+        const int d = static_cast<int>(r[v].size());
+        for (int j = (index_of(r[v], from) + 1) % d; r[v][j] != to; j = (j + 1) % d)
+            if (side[r[v][j]] == -1) side[r[v][j]] = s, stack.push_back(r[v][j]);
+    };
+    for (int i = 0; i < k; ++i) {
+        wedge(c[i], c[(i + 1) % k], c[(i + k - 1) % k], 1);
+        wedge(c[i], c[(i + k - 1) % k], c[(i + 1) % k], 2);
+    }
+    while (!stack.empty()) {
+        int v = stack.back();
+        stack.pop_back();
+        for (int w : r[v]) {
+            if (side[w] == -1) side[w] = side[v], stack.push_back(w);
+            else if (side[w] > 0 && side[w] != side[v]) return "the cycle does not separate";
+        }
+    }
+    for (int s = 1; s <= 2; ++s) {
+        Rotation& out = s == 1 ? left : right;
+        std::vector<int> map(n, -1);
+        int m = 0;
+        for (int v = 0; v < n; ++v)
+            if (side[v] == 0 || side[v] == s) map[v] = m++;
+        const int apex = m;
+        out.assign(m + 1, {});
+        for (int v = 0; v < n; ++v) {
+            if (map[v] < 0) continue;
+            if (side[v] == s) {
+                for (int w : r[v]) out[map[v]].push_back(map[w]);
+                continue;
+            }
+            const int i = pos[v], nx = c[(i + 1) % k], pv = c[(i + k - 1) % k];
+            const int from = s == 1 ? nx : pv, to = s == 1 ? pv : nx;
+            const int d = static_cast<int>(r[v].size());
+            for (int j = index_of(r[v], from);; j = (j + 1) % d) {
+                out[map[v]].push_back(map[r[v][j]]);
+                if (r[v][j] == to) break;
+            }
+            out[map[v]].push_back(apex);
+        }
+        for (int i = 0; i < k; ++i) out[apex].push_back(map[c[s == 1 ? k - 1 - i : i]]);
+    }
+    return "";
+}
+
+std::string relabel(const Rotation& r, const std::vector<int>& map, Rotation& out) {
+    const int n = static_cast<int>(r.size());
+    if (static_cast<int>(map.size()) != n) return "vertex map has " + S(static_cast<long>(map.size())) + " entries for " + S(n) + " vertices";
+    std::vector<int> used(n, 0);
+    for (int v = 0; v < n; ++v) {
+        if (map[v] < 0 || map[v] >= n || used[map[v]]++) return "vertex map is not a permutation (entry " + S(v) + ")";
+    }
+    out.assign(n, {});
+    for (int v = 0; v < n; ++v)
+        for (int w : r[v]) out[map[v]].push_back(map[w]);
+    return "";
+}
+
+bool same_map_up_to_reversal(const Rotation& a, const Rotation& b) {
+    if (a.size() != b.size()) return false;
+    // dir = +1: a[v] is a cyclic rotation of b[v]; dir = -1: of b[v] reversed.
+    auto matches = [&](int dir) {
+        for (size_t v = 0; v < a.size(); ++v) {
+            const auto &x = a[v], &y = b[v];
+            const int d = static_cast<int>(x.size());
+            if (static_cast<int>(y.size()) != d) return false;
+            const int s = index_of(x, y[0]);
+            if (s < 0) return false;
+            for (int i = 1; i < d; ++i)
+                if (x[((s + dir * i) % d + d) % d] != y[i]) return false;
+        }
+        return true;
+    };
+    return matches(1) || matches(-1);
+}
+
+std::vector<uint8_t> canonical_code(const Rotation& r) {
+    std::vector<uint8_t> best, cur;
+    for (int dir : {1, -1})
+        for (size_t v = 0; v < r.size(); ++v)
+            for (size_t i = 0; i < r[v].size(); ++i) {
+                int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), dir, cur, best.empty() ? nullptr : &best);
+                if (best.empty() || c < 0) best = cur;
+            }
+    return best;
+}
+
+void symmetry(const Rotation& r, long& aut, bool& chiral) {
+    std::vector<uint8_t> best[2], cur;
+    long count[2] = {0, 0};
+    for (int o = 0; o < 2; ++o)
+        for (size_t v = 0; v < r.size(); ++v)
+            for (size_t i = 0; i < r[v].size(); ++i) {
+                int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), o ? -1 : 1, cur, best[o].empty() ? nullptr : &best[o]);
+                if (best[o].empty() || c < 0) best[o] = cur, count[o] = 0;
+                if (c <= 0) ++count[o];
+            }
+    chiral = best[0] != best[1];
+    aut = chiral ? count[0] : count[0] + count[1];
+}
+
+}  // namespace verify
