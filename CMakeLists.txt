@@ -69,6 +69,7 @@ add_executable(hexnode_tests
   tests/main.cpp
   tests/fixtures.cpp
   tests/triangulation.cpp
+  tests/verify.cpp
   tests/signature.cpp
   tests/formats.cpp
   tests/generator.cpp

@@ -2,6 +2,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
+#include <cstdio>
 #include <iostream>
 #include <thread>
 
@@ -78,11 +79,27 @@ void add_run(CLI::App& app) {
         summary["stages"]["certify"] = {{"certified", certified}, {"leaves", leaves}, {"open", rep.open},
                                         {"exceptions", rep.exceptions.size()}, {"extra_types", rep.extra_types},
                                         {"seconds", rep.seconds}, {"file", db_path}};
-        const char* later[][2] = {{"verify", "issue 5"}, {"tables", "issue 7"}};
+        // Stage 3: verify with the independent checker, the program next to
+        // this one.
+        const auto verifier = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "hexnode-verify";
+        std::string verdict = "hexnode-verify not found next to hexnode";
+        int vrc = -1;
+        if (std::filesystem::exists(verifier)) {
+            std::string cmd = "'" + verifier.string() + "' '" + db_path + "' 2>&1";
+            FILE* p = popen(cmd.c_str(), "r");
+            verdict.clear();
+            char buf[512];
+            while (p && fgets(buf, sizeof buf, p)) verdict += buf;
+            vrc = p ? pclose(p) : -1;
+            while (!verdict.empty() && verdict.back() == '\n') verdict.pop_back();
+        }
+        const bool verified = vrc == 0;
+        summary["stages"]["verify"] = {{"verified", verified}, {"output", verdict}};
+        const char* later[][2] = {{"tables", "issue 7"}};
         for (auto& l : later) summary["stages"][l[0]] = {{"built", false}, {"issue", l[1]}};
         if (o->json) {
             std::cout << summary.dump(2) << "\n";
-            if (rep.open) throw ExitCode(1);
+            if (rep.open || !verified) throw ExitCode(1);
             return;
         }
         std::cout << "hexnode run (n <= " << o->max_n << ")\n";
@@ -91,7 +108,12 @@ void add_run(CLI::App& app) {
         std::cout << ") in " << std::fixed << std::setprecision(2) << secs << " s -> " << path << "\n";
         std::cout << "  certify    " << certified << " certified, " << leaves << " leaves, " << rep.open << " open; "
                   << rep.exceptions.size() << " exceptions resolved by the fixpoint; " << rep.seconds << " s -> " << db_path << "\n";
+        std::cout << "  verify     " << verdict << "\n";
         for (auto& l : later) std::cout << "  " << std::left << std::setw(10) << l[0] << " not built yet (" << l[1] << ")\n";
+        if (!verified) {
+            std::cout << "run: the certificate database did not verify\n";
+            throw ExitCode(1);
+        }
         if (rep.open) {
             std::cout << "run: " << rep.open << " types are not decomposable within the universe\n";
             throw ExitCode(1);

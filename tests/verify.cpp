@@ -1,0 +1,177 @@
+// The tamper suite: hexnode-verify must reject every mutation of a valid
+// database with a message naming it, and accept the unmodified database.
+#include <catch2/catch.hpp>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "certificate_db.h"
+#include "certifier.h"
+#include "fixtures.h"
+
+using namespace hexnode;
+
+namespace {
+const std::string verifier = HEXNODE_VERIFY;
+
+struct Fixture {
+    std::string dir, good;
+    Fixture() {
+        dir = fixtures::temp_dir();
+        good = dir + "/good.sqlite";
+        CertificateDb db(good, true);
+        CertifyOptions o;
+        o.max_n = 8;
+        certify(db, o);
+    }
+    ~Fixture() { std::filesystem::remove_all(dir); }
+
+    std::string query1(const std::string& sql) {
+        sqlite3* db = nullptr;
+        sqlite3_open(good.c_str(), &db);
+        sqlite3_stmt* s = nullptr;
+        REQUIRE(sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) == SQLITE_OK);
+        std::string out;
+        if (sqlite3_step(s) == SQLITE_ROW) out = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+        sqlite3_finalize(s);
+        sqlite3_close(db);
+        return out;
+    }
+
+    /// Copy the good database, run `sql` on the copy, verify it; returns the
+    /// verifier's exit code and output.
+    int tamper(const std::string& name, const std::string& sql, std::string& out) {
+        std::string p = dir + "/" + name + ".sqlite";
+        std::filesystem::copy_file(good, p, std::filesystem::copy_options::overwrite_existing);
+        if (!sql.empty()) {
+            sqlite3* db = nullptr;
+            REQUIRE(sqlite3_open(p.c_str(), &db) == SQLITE_OK);
+            char* err = nullptr;
+            int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+            INFO((err ? err : ""));
+            REQUIRE(rc == SQLITE_OK);
+            sqlite3_close(db);
+        }
+        return fixtures::run(verifier + " '" + p + "'", out);
+    }
+};
+
+std::string quote(const std::string& s) {
+    std::string o = "'";
+    for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
+    return o + "'";
+}
+}  // namespace
+
+TEST_CASE("verify: the unmodified database verifies", "[verify]") {
+    Fixture f;
+    std::string out;
+    CHECK(f.tamper("same", "", out) == 0);
+    CHECK(out == "VERIFIED: 23 types, 19 splits, n <= 8 complete\n");
+}
+
+TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]") {
+    Fixture f;
+    std::string out;
+    // A certified type of n = 8 and its split; (0,4,4) splits into two curves.
+    const std::string p = f.query1("SELECT key FROM types WHERE signature = '(0,4,4)'");
+    const std::string cyc = f.query1("SELECT cycle FROM splits WHERE parent = " + quote(p));
+    const std::string m1 = f.query1("SELECT map1 FROM splits WHERE parent = " + quote(p));
+    REQUIRE(!p.empty());
+    auto where = "WHERE parent = " + quote(p);
+    auto ints = split_ints(cyc);
+    REQUIRE(ints.size() == 4);
+
+    SECTION("one cycle vertex changed") {
+        // Replace a cycle vertex by one not on the cycle.
+        int other = 0;
+        while (std::find(ints.begin(), ints.end(), other) != ints.end()) ++other;
+        auto c = ints;
+        c[1] = other;
+        CHECK(f.tamper("cycle", "UPDATE splits SET cycle = '" + join_ints(c) + "' " + where, out) == 1);
+        CHECK(out.find("split of " + p + ":") != std::string::npos);
+    }
+    SECTION("part of the cycle reversed") {
+        auto c = ints;
+        std::swap(c[1], c[2]);
+        CHECK(f.tamper("reverse", "UPDATE splits SET cycle = '" + join_ints(c) + "' " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": the cycle is not a simple cycle of the parent") != std::string::npos);
+    }
+    SECTION("a child key changed") {
+        const std::string other = f.query1("SELECT key FROM types WHERE signature = '(2,3,0)'");
+        CHECK(f.tamper("child", "UPDATE splits SET child1 = " + quote(other) + " " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": child 1 (" + other + ")") != std::string::npos);
+    }
+    SECTION("one entry of a vertex map changed") {
+        auto m = split_ints(m1);
+        m[0] = m[1];
+        CHECK(f.tamper("map", "UPDATE splits SET map1 = '" + join_ints(m) + "' " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": child 1 (") != std::string::npos);
+        CHECK(out.find("vertex map is not a permutation (entry 1)") != std::string::npos);
+    }
+    SECTION("the children's maps swapped") {
+        // Use a split whose children differ in size: (2,2,2) = (2,3,0) +4 (0,5,2).
+        const std::string q = f.query1("SELECT key FROM types WHERE signature = '(2,2,2)'");
+        CHECK(f.tamper("swap", "UPDATE splits SET map1 = map2, map2 = map1 WHERE parent = " + quote(q), out) == 1);
+        CHECK(out.find("split of " + q + ": child 1") != std::string::npos);
+        CHECK(out.find("vertex map has") != std::string::npos);
+    }
+    SECTION("a type row a split needs deleted") {
+        const std::string c1 = f.query1("SELECT child1 FROM splits " + where);
+        CHECK(f.tamper("delete", "DELETE FROM types WHERE key = " + quote(c1), out) == 1);
+        CHECK(out.find("split of " + p + ": child 1 " + c1 + " is missing from types") != std::string::npos);
+    }
+    SECTION("a type duplicated under a different key") {
+        CHECK(f.tamper("dup",
+                       "INSERT INTO types SELECT 'G~~~~~~', n, signature, max_valence, aut, chiral, class, planar_code, status, rule, "
+                       "prop1, tree_size, depth FROM types WHERE key = " + quote(p),
+                       out) == 1);
+        CHECK(out.find("type G~~~~~~: the key is not the graph6 of the stored triangulation") != std::string::npos);
+        CHECK(out.find("is isomorphic to another stored type") != std::string::npos);
+        CHECK(out.find("claim n = 8: 14 types claimed, 15 stored") != std::string::npos);
+    }
+    SECTION("a split closing a cycle in the split graph") {
+        // (1,3,3) = (0,5,2) +4 (2,2,2) in this database; let (2,2,2) split
+        // back into (1,3,3).
+        const std::string a = f.query1("SELECT key FROM types WHERE signature = '(1,3,3)'");
+        const std::string b = f.query1("SELECT child2 FROM splits WHERE parent = " + quote(a));
+        const std::string c = f.query1("SELECT child1 FROM splits WHERE parent = " + quote(a));
+        const std::string bb = f.query1("SELECT status FROM types WHERE key = " + quote(b)) == "certified" ? b : c;
+        CHECK(f.tamper("loop", "UPDATE splits SET child1 = " + quote(a) + " WHERE parent = " + quote(bb), out) == 1);
+        CHECK(out.find("the split graph has a cycle: ") != std::string::npos);
+    }
+    SECTION("a stored signature changed") {
+        CHECK(f.tamper("sig", "UPDATE types SET signature = '(0,5,3)' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored signature (0,5,3) but the triangulation has (0,4,4)") != std::string::npos);
+    }
+    SECTION("a stored class changed") {
+        CHECK(f.tamper("class", "UPDATE types SET class = 'curve' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored class curve but the triangulation is node") != std::string::npos);
+    }
+    SECTION("a wrong n-count claim") {
+        CHECK(f.tamper("count", "UPDATE complete SET count = 13 WHERE n = 8", out) == 1);
+        CHECK(out.find("claim n = 8: 13 types claimed, 14 stored") != std::string::npos);
+        CHECK(out.find("but there are 14 (OEIS A000109)") != std::string::npos);
+    }
+    SECTION("an unparsable row") {
+        CHECK(f.tamper("parse", "UPDATE splits SET map2 = '1,,2' " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": row cannot be parsed") != std::string::npos);
+    }
+    SECTION("the file truncated") {
+        std::string t = f.dir + "/trunc.sqlite";
+        std::filesystem::copy_file(f.good, t);
+        std::filesystem::resize_file(t, std::filesystem::file_size(t) / 2);
+        CHECK(fixtures::run(verifier + " " + t, out) == 1);
+        CHECK(out.rfind("NOT VERIFIED", 0) == 0);
+        CHECK(out.find("damaged") != std::string::npos);
+    }
+}
+
+TEST_CASE("verify: the committed certificate database verifies", "[verify]") {
+    std::string out;
+    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+    REQUIRE(std::filesystem::exists(db));
+    CHECK(fixtures::run(verifier + " " + db, out) == 0);
+    CHECK(out == "VERIFIED: 9150 types, 9142 splits, n <= 12 complete\n");
+}
