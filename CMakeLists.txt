@@ -39,6 +39,7 @@ add_library(hexnode_core STATIC
   src/minimal_tree.cpp
   src/graph6.cpp
   src/planar_code.cpp
+  src/prover.cpp
   src/reader.cpp
   src/signature.cpp
   src/split.cpp
@@ -55,6 +56,7 @@ add_executable(hexnode
   enumerate/cmd_certify.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
+  enumerate/cmd_prove.cpp
   enumerate/cmd_split.cpp
   enumerate/cmd_run.cpp
 )

@@ -20,6 +20,7 @@ void add_query(CLI::App& app);
 void add_splits(CLI::App& app);
 void add_check_recipe(CLI::App& app);
 void add_minimal(CLI::App& app);
+void add_prove(CLI::App& app);
 
 /// Thrown by a subcommand that finished its report and wants this exit code
 /// (1: a check did not hold).

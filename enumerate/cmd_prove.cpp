@@ -1,0 +1,131 @@
+// hexnode prove: every node type up to a vertex bound is decomposable.
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "certificate_db.h"
+#include "commands.h"
+#include "error.h"
+#include "prover.h"
+
+namespace hexnode::cli {
+
+namespace {
+
+void print_table(const nlohmann::json& j) {
+    std::cout << "   n        total     leaf   base       prop1   shrinking  exceptions  unresolved   (prop1: no path, not shrinking)   seconds\n";
+    for (auto& r : j.at("rows"))
+        std::cout << std::setw(4) << r.at("n").get<int>() << std::setw(13) << r.at("total").get<long>() << std::setw(9)
+                  << r.at("leaf").get<long>() << std::setw(7) << r.at("base").get<long>() << std::setw(12) << r.at("prop1").get<long>()
+                  << std::setw(12) << r.at("shrinking").get<long>() << std::setw(12) << r.at("exceptions").get<long>()
+                  << std::setw(12) << r.at("unresolved").get<long>() << "   (" << r.at("prop1_no_path").get<long>() << ", "
+                  << r.at("prop1_not_shrinking").get<long>() << ")" << std::setw(20) << std::fixed << std::setprecision(1)
+                  << r.at("seconds").get<double>() << "\n";
+    std::cout << "exceptions (no leaf, base or shrinking split): " << j.at("exceptions").size() << "\n";
+    for (auto& e : j.at("exceptions")) {
+        std::cout << "  " << e.at("signature").get<std::string>() << "  key=" << e.at("key").get<std::string>() << "  "
+                  << (e.at("resolved").get<bool>() ? "resolved with " + std::to_string(e.at("splits").get<int>()) + " splits" : "UNRESOLVED")
+                  << "\n";
+        for (auto& l : e.at("recipe")) std::cout << "      " << l.get<std::string>() << "\n";
+    }
+}
+
+/// The base types (all degrees <= 5) must be certified in the database.
+void check_base(const std::string& db_path) {
+    if (!std::filesystem::exists(db_path))
+        throw InputError("database " + db_path + " does not exist: the base types (all degrees <= 5) must be certified in it");
+    CertificateDb db(db_path, false);
+    long base = 0;
+    for (auto& r : db.all_types())
+        if (r.max_valence <= 5) {
+            if (r.status != "leaf" && r.status != "certified")
+                throw InputError("database " + db_path + ": base type " + r.signature + " is " + r.status);
+            ++base;
+        }
+    if (base != 11)
+        throw InputError("database " + db_path + " holds " + std::to_string(base) + " of the 11 base types (all degrees <= 5)");
+}
+
+}  // namespace
+
+void add_prove(CLI::App& app) {
+    auto* cmd = app.add_subcommand("prove", "Check that every node type with n <= N is decomposable (streaming, chunked, resumable)");
+    struct Opt {
+        int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
+        std::string part = "1/1", checkpoint, out, db = "results/certificates-n12.sqlite";
+        std::vector<std::string> merge;
+        bool json = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("--max-vertices,-N", o->max_n, "N (4..20)");
+    cmd->add_option("--min-vertices,-M", o->min_n, "M: check n >= M only (the induction then relies on an earlier run)")->capture_default_str();
+    cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
+    cmd->add_option("--chunks", o->chunks, "K: the run is cut into K chunks")->capture_default_str();
+    cmd->add_option("--part", o->part, "take chunks k with k % m == i - 1 (i/m)")->capture_default_str();
+    cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file: completed chunks are kept there and skipped on restart");
+    cmd->add_option("--slack", o->slack, "exception search universe: n + slack vertices")->capture_default_str();
+    cmd->add_option("--db", o->db, "database certifying the base types")->capture_default_str();
+    cmd->add_option("-o,--output", o->out, "write the report (JSON) here, atomically");
+    cmd->add_option("--merge", o->merge, "merge part reports (written with --part) instead of running");
+    cmd->add_flag("--json", o->json, "print the report as JSON");
+    cmd->callback([o] {
+        nlohmann::json j;
+        if (!o->merge.empty()) {
+            std::vector<nlohmann::json> parts;
+            for (auto& f : o->merge) {
+                std::ifstream in(f);
+                if (!in) throw InputError("--merge: cannot open " + f);
+                try {
+                    parts.push_back(nlohmann::json::parse(in));
+                } catch (const std::exception& e) {
+                    throw InputError("--merge: " + f + " is not valid JSON: " + e.what());
+                }
+            }
+            j = merge_prove_reports(parts);
+            j["command"] = "hexnode prove --merge (" + std::to_string(parts.size()) + " parts)";
+        } else {
+            if (o->max_n == 0) throw InputError("--max-vertices is required (or --merge)");
+            check_base(o->db);
+            ProveOptions p;
+            p.max_n = o->max_n;
+            p.min_n = o->min_n;
+            p.chunks = o->chunks;
+            p.slack = o->slack;
+            p.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
+            auto slash = o->part.find('/');
+            try {
+                p.part = std::stoi(o->part.substr(0, slash)) - 1;
+                p.parts = std::stoi(o->part.substr(slash + 1));
+            } catch (...) {
+                throw InputError("--part \"" + o->part + "\": expected i/m");
+            }
+            p.checkpoint = o->checkpoint;
+            if (stderr_is_terminal()) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+            const auto t0 = std::chrono::steady_clock::now();
+            j = prove(p);
+            if (stderr_is_terminal()) std::cerr << "\r\033[K";
+            j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            j["threads"] = p.threads;
+            j["command"] = "hexnode prove --max-vertices " + std::to_string(o->max_n) + " --min-vertices " + std::to_string(o->min_n) +
+                           " --chunks " + std::to_string(o->chunks) + " --part " + o->part;
+        }
+        j["commit"] = HEXNODE_GIT_COMMIT;
+        j["tool"] = std::string("hexnode ") + HEXNODE_VERSION;
+        long unresolved = 0;
+        for (auto& r : j["rows"]) unresolved += r["unresolved"].get<long>();
+        j["theorem_holds"] = unresolved == 0;
+        if (!o->out.empty()) {
+            AtomicFile f(o->out);
+            f.stream() << j.dump(2) << "\n";
+            f.commit();
+        }
+        if (o->json) std::cout << j.dump(2) << "\n";
+        else print_table(j);
+        if (unresolved) throw ExitCode(1);
+    });
+}
+
+}  // namespace hexnode::cli

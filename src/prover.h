@@ -1,0 +1,66 @@
+// prover.h - the theorem run: every node type up to a bound is decomposable.
+//
+// Induction on n. A type is settled when it is a leaf (curve, regular), a
+// base type (all degrees <= 5: the eleven types certified in the database),
+// or has a split whose children both have fewer vertices (settled by the
+// induction, since every smaller type is covered): Proposition 1's
+// construction first, then any shrinking split. Every split used is
+// re-checked (simple cycle, valid children, both smaller) before it counts.
+// The rest are exceptions, resolved afterwards by an exact decomposition
+// search (minimal_tree.h).
+//
+// Work is cut into K chunks (parts of the enumeration); a run takes the
+// chunks of its --part, processes them on its threads, and checkpoints each
+// completed chunk, so an interrupted run resumes from its last completed
+// chunk and part files can be merged.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "triangulation.h"
+
+namespace hexnode {
+
+enum class ProveRule { leaf, base, prop1, shrinking, exception };
+const char* prove_rule_name(ProveRule r);
+
+struct ProveVerdict {
+    ProveRule rule = ProveRule::exception;
+    std::vector<int> cycle;     ///< the split used (prop1, shrinking)
+    std::string prop1;          ///< not_applicable | no_path | found | found_not_shrinking
+};
+
+/// Decide one type (rules above, in order). The split is re-checked with
+/// split() and validate(); a failed re-check throws std::logic_error (a bug,
+/// never an exception of the theorem). Cost: Proposition 1 is O(n deg^2 E);
+/// the shrinking search enumerates cycles until one works.
+ProveVerdict prove_one(const Triangulation& t);
+
+struct ProveOptions {
+    int max_n = 12, min_n = 4;
+    int chunks = 64;            ///< K, the number of chunks of the whole run
+    int part = 0, parts = 1;    ///< this run takes chunks k with k % parts == part
+    int threads = 1;
+    int slack = 2;              ///< exception search universe: n + slack vertices
+    int max_splits = 12;        ///< exception search budget
+    std::string checkpoint;     ///< JSON file of completed chunks ("" = none)
+    std::function<void(const std::string&)> progress;
+};
+
+/// Run (or resume) the chunks of this part and return the report as JSON:
+/// {max_vertices, min_vertices, chunks, part, rows: [{n, total, leaf, base,
+/// prop1, shrinking, exceptions, unresolved, prop1_no_path,
+/// prop1_not_shrinking, seconds}], exceptions: [{key, signature, n,
+/// resolved, splits, recipe}], chunks_done: [k...]}. Throws InputError for
+/// bad options or an unreadable/mismatched checkpoint.
+nlohmann::json prove(const ProveOptions& o);
+
+/// Sum part reports of one run; throws InputError unless they share N, M, K
+/// and cover every chunk exactly once.
+nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts);
+
+}  // namespace hexnode
