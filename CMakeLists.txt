@@ -75,6 +75,7 @@ add_executable(hexnode_tests
   tests/signature.cpp
   tests/formats.cpp
   tests/generator.cpp
+  tests/prover.cpp
   tests/canonical.cpp
   tests/certifier.cpp
   tests/decomposer.cpp
@@ -98,3 +99,6 @@ set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp)
 target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(bench_prove tests/bench_prove.cpp)
+target_link_libraries(bench_prove PRIVATE hexnode_core)
+set_target_properties(bench_prove PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

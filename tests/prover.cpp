@@ -1,0 +1,107 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <set>
+
+#include "canonical.h"
+#include "cycles.h"
+#include "decomposer.h"
+#include "error.h"
+#include "fixtures.h"
+#include "generator.h"
+#include "prover.h"
+
+using namespace hexnode;
+
+namespace {
+ProveOptions opts(int n, int chunks = 8) {
+    ProveOptions o;
+    o.max_n = n;
+    o.chunks = chunks;
+    o.threads = 2;
+    return o;
+}
+nlohmann::json strip_times(nlohmann::json j) {
+    for (auto& r : j["rows"]) r.erase("seconds");
+    j.erase("part");
+    j.erase("chunk_reports");
+    return j;
+}
+}  // namespace
+
+TEST_CASE("prover: totals for n <= 10 and the rules", "[prover]") {
+    auto j = prove(opts(10));
+    const std::vector<long> totals{1, 1, 2, 5, 14, 50, 233};
+    REQUIRE(j["rows"].size() == 7);
+    for (size_t i = 0; i < 7; ++i) {
+        auto& r = j["rows"][i];
+        INFO("n = " << r["n"]);
+        CHECK(r["total"].get<long>() == totals[i]);
+        CHECK(r["leaf"].get<long>() + r["base"].get<long>() + r["prop1"].get<long>() + r["shrinking"].get<long>() +
+                  r["exceptions"].get<long>() ==
+              totals[i]);
+        CHECK(r["unresolved"].get<long>() == 0);
+    }
+    // One exception up to n = 10: (3,0,3,1), resolved with three splits.
+    REQUIRE(j["exceptions"].size() == 1);
+    CHECK(j["exceptions"][0]["signature"] == "(3,0,3,1)");
+    CHECK(j["exceptions"][0]["splits"] == 3);
+    CHECK(j["exceptions"][0]["resolved"] == true);
+    CHECK(j["rows"][3]["prop1_no_path"] == 1);  // n = 7
+    CHECK(j["rows"][4]["prop1_no_path"] == 1);  // n = 8, the triakis tetrahedron
+}
+
+TEST_CASE("prover: exceptions equal brute force over all cycles (n <= 9)", "[prover]") {
+    std::set<std::string> brute;
+    GeneratorOptions g;
+    g.max_n = 9;
+    generate(g, [&](const GeneratedMap& m) {
+        auto t = m.to_triangulation();
+        if (is_leaf(t) || t.max_degree() <= 5) return;
+        bool shrinking = false;
+        for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
+            auto [l, r] = cycle_sides(t, c);
+            shrinking = shrinking || (l >= 2 && r >= 2);
+            return true;  // all cycles, no early stop
+        });
+        if (!shrinking) brute.insert(canonical_key(t));
+    });
+    auto j = prove(opts(9));
+    std::set<std::string> streamed;
+    for (auto& e : j["exceptions"]) streamed.insert(e["key"].get<std::string>());
+    CHECK(streamed == brute);
+    CHECK(brute.size() == 1);
+}
+
+TEST_CASE("prover: checkpoints resume and parts merge", "[prover]") {
+    auto dir = fixtures::temp_dir();
+    auto whole = strip_times(prove(opts(10)));
+    // Part 1 of 2 with a checkpoint, then the whole run on the same file:
+    // the completed chunks are not redone, and the answer is the same.
+    auto o = opts(10);
+    o.checkpoint = dir + "/ck.json";
+    o.part = 0;
+    o.parts = 2;
+    auto half = prove(o);
+    CHECK(half["chunks_done"].size() == 4);
+    o.part = 0;
+    o.parts = 1;
+    auto resumed = prove(o);
+    CHECK(resumed["chunks_done"].size() == 8);
+    CHECK(strip_times(resumed) == whole);
+    // Merge of three parts.
+    std::vector<nlohmann::json> parts;
+    for (int i = 0; i < 3; ++i) {
+        auto p = opts(10);
+        p.part = i;
+        p.parts = 3;
+        parts.push_back(prove(p));
+    }
+    CHECK(strip_times(merge_prove_reports(parts)) == whole);
+    CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[1]}), Catch::Contains("--merge: chunk 2 of 8 is missing"));
+    CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[0], parts[1], parts[2]}), Catch::Contains("appears in more than one part"));
+    // A checkpoint of another run is refused.
+    auto other = opts(9);
+    other.checkpoint = dir + "/ck.json";
+    CHECK_THROWS_WITH(prove(other), Catch::Contains("belongs to another run"));
+    std::filesystem::remove_all(dir);
+}
