@@ -38,6 +38,7 @@ add_library(hexnode_core STATIC
   src/generator.cpp
   src/minimal_tree.cpp
   src/graph6.cpp
+  src/paper_tables.cpp
   src/planar_code.cpp
   src/prover.cpp
   src/reader.cpp
@@ -58,6 +59,7 @@ add_executable(hexnode
   enumerate/cmd_info.cpp
   enumerate/cmd_prove.cpp
   enumerate/cmd_split.cpp
+  enumerate/cmd_tables.cpp
   enumerate/cmd_run.cpp
 )
 target_link_libraries(hexnode PRIVATE hexnode_core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
@@ -75,6 +77,7 @@ add_executable(hexnode_tests
   tests/signature.cpp
   tests/formats.cpp
   tests/generator.cpp
+  tests/paper_tables.cpp
   tests/prover.cpp
   tests/canonical.cpp
   tests/certifier.cpp

@@ -34,35 +34,7 @@ bool looks_like_signature(const std::string& s) {
     return p != std::string::npos && s[p] == '(';
 }
 
-/// All types with a signature, by generation (n = sum of counts).
-std::vector<Triangulation> types_of_signature(const Signature& sig, int threads) {
-    if (!sig.euler_consistent())
-        throw InputError("signature " + sig.str() + " has no triangulation: sum of (6 - d) * count must be 12");
-    if (sig.n() > 16) throw InputError("signature " + sig.str() + " has n = " + std::to_string(sig.n()) + " > 16: too many types to generate");
-    GeneratorOptions g;
-    g.min_n = g.max_n = sig.n();
-    g.max_degree = std::max(3, sig.max_degree());
-    g.threads = threads;
-    std::vector<Triangulation> out;
-    std::mutex mu;
-    generate(g, [&](const GeneratedMap& m) {
-        auto t = m.to_triangulation();
-        if (signature_of(t) == sig) {
-            std::lock_guard<std::mutex> lock(mu);
-            out.push_back(std::move(t));
-        }
-    });
-    // Deterministic order: by key.
-    std::vector<std::pair<std::string, Triangulation>> keyed;
-    for (auto& t : out) {
-        auto cf = canonical_form(t);
-        keyed.push_back({cf.key, t.relabelled(cf.canon)});
-    }
-    std::sort(keyed.begin(), keyed.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    out.clear();
-    for (auto& k : keyed) out.push_back(k.second);
-    return out;
-}
+std::vector<Triangulation> types_of_signature(const Signature& sig, int threads) { return types_with_signature(sig, threads); }
 
 std::vector<Triangulation> read_types(const std::string& file) {
     auto in = open_input(file);
@@ -280,11 +252,8 @@ void add_splits(CLI::App& app) {
 
 int check_recipe_main(const std::string& text, bool json) {
     auto r = parse_recipe(text);
-    for (const Signature* s : {&r.parent, &r.left, &r.right})
-        if (!s->euler_consistent())
-            throw InputError("signature " + s->str() + " has no triangulation: sum of (6 - d) * count must be 12");
+    auto c = check_recipe(r, default_threads());
     const int n = r.parent.n(), n1 = r.left.n(), n2 = r.right.n();
-    const int k_sizes = n1 + n2 - n - 2;
     nlohmann::json j{{"recipe", r.str()}};
     auto say = [&](bool ok, const std::string& msg) {
         j["exists"] = ok;
@@ -293,37 +262,21 @@ int check_recipe_main(const std::string& text, bool json) {
         else std::cout << msg << "\n";
         return ok ? 0 : 1;
     };
-    if (r.k && r.k != k_sizes)
-        return say(false, "no such split: " + r.str() + " needs k = |T1| + |T2| - |T| - 2 = " + std::to_string(k_sizes) +
-                              " (sizes " + std::to_string(n1) + " + " + std::to_string(n2) + " - " + std::to_string(n) + " - 2)");
-    if (k_sizes < 3) return say(false, "no such split: the sizes give join valence " + std::to_string(k_sizes) + " < 3");
-    const int k = k_sizes;
-    auto parents = types_of_signature(r.parent, default_threads());
-    long cycles = 0;
-    for (auto& t : parents) {
-        std::vector<int> found;
-        cycles += for_each_simple_cycle(t, k, k, [&](const std::vector<int>& c) {
-            auto sp = split(t, c);
-            auto s1 = signature_of(sp.t1), s2 = signature_of(sp.t2);
-            if ((s1 == r.left && s2 == r.right) || (s1 == r.right && s2 == r.left)) {
-                found = c;
-                return false;
-            }
-            return true;
-        });
-        if (!found.empty()) {
-            j["parent_key"] = canonical_key(t);
-            j["cycle"] = found;
-            r.k = k;
-            return say(true, r.str() + ": yes, split type " + canonical_key(t) + " along the " + std::to_string(k) + "-cycle " +
-                                 join_ints(found) + " (vertex labels of the key)");
-        }
+    if (c.k_mismatch)
+        return say(false, "no such split: " + r.str() + " needs k = |T1| + |T2| - |T| - 2 = " + std::to_string(c.k) + " (sizes " +
+                              std::to_string(n1) + " + " + std::to_string(n2) + " - " + std::to_string(n) + " - 2)");
+    if (c.k < 3) return say(false, "no such split: the sizes give join valence " + std::to_string(c.k) + " < 3");
+    r.k = c.k;
+    if (c.exists) {
+        j["parent_key"] = c.parent_key;
+        j["cycle"] = c.cycle;
+        return say(true, r.str() + ": yes, split type " + c.parent_key + " along the " + std::to_string(c.k) + "-cycle " +
+                             join_ints(c.cycle) + " (vertex labels of the key)");
     }
-    r.k = k;
-    j["types"] = parents.size();
-    j["cycles_checked"] = cycles;
-    return say(false, "no such split: " + r.str() + " (exhaustive: all " + std::to_string(cycles) + " simple " + std::to_string(k) +
-                          "-cycles of the " + std::to_string(parents.size()) + " types with signature " + r.parent.str() + ")");
+    j["types"] = c.types;
+    j["cycles_checked"] = c.cycles;
+    return say(false, "no such split: " + r.str() + " (exhaustive: all " + std::to_string(c.cycles) + " simple " + std::to_string(c.k) +
+                          "-cycles of the " + std::to_string(c.types) + " types with signature " + r.parent.str() + ")");
 }
 
 void add_check_recipe(CLI::App& app) {

@@ -15,7 +15,7 @@
 namespace hexnode::cli {
 
 void add_run(CLI::App& app) {
-    auto* cmd = app.add_subcommand("run", "The main job: enumerate, certify, verify and regenerate the tables (default n <= 10)");
+    auto* cmd = app.add_subcommand("run", "The main job: enumerate and certify n <= 10, verify, regenerate paper_tables/");
     struct Opt {
         int max_n = 10;
         std::string results = "results";
@@ -95,8 +95,18 @@ void add_run(CLI::App& app) {
         }
         const bool verified = vrc == 0;
         summary["stages"]["verify"] = {{"verified", verified}, {"output", verdict}};
-        const char* later[][2] = {{"tables", "issue 7"}};
-        for (auto& l : later) summary["stages"][l[0]] = {{"built", false}, {"issue", l[1]}};
+        // Stage 4: the paper's tables, from the committed n <= 12 database and
+        // theorem run (deterministic: regenerates paper_tables/ byte for byte).
+        std::string tables_msg;
+        const std::string tdb = o->results + "/certificates-n12.sqlite", tprove = o->results + "/prove-n16.json";
+        if (std::filesystem::exists(tdb)) {
+            auto files = write_tables(tdb, std::filesystem::exists(tprove) ? tprove : "", "paper_tables");
+            tables_msg = std::to_string(files.size()) + " files -> paper_tables/ (from " + tdb + ")";
+            summary["stages"]["tables"] = {{"files", files.size()}, {"from", tdb}};
+        } else {
+            tables_msg = "skipped: " + tdb + " is missing (hexnode certify -N 12 --db " + tdb + ")";
+            summary["stages"]["tables"] = {{"skipped", tables_msg}};
+        }
         if (o->json) {
             std::cout << summary.dump(2) << "\n";
             if (rep.open || !verified) throw ExitCode(1);
@@ -109,7 +119,7 @@ void add_run(CLI::App& app) {
         std::cout << "  certify    " << certified << " certified, " << leaves << " leaves, " << rep.open << " open; "
                   << rep.exceptions.size() << " exceptions resolved by the fixpoint; " << rep.seconds << " s -> " << db_path << "\n";
         std::cout << "  verify     " << verdict << "\n";
-        for (auto& l : later) std::cout << "  " << std::left << std::setw(10) << l[0] << " not built yet (" << l[1] << ")\n";
+        std::cout << "  tables     " << tables_msg << "\n";
         if (!verified) {
             std::cout << "run: the certificate database did not verify\n";
             throw ExitCode(1);

@@ -21,6 +21,9 @@ void add_splits(CLI::App& app);
 void add_check_recipe(CLI::App& app);
 void add_minimal(CLI::App& app);
 void add_prove(CLI::App& app);
+void add_tables(CLI::App& app);
+/// Write every table (.md, .tex, .csv) into out_dir; returns the files.
+std::vector<std::string> write_tables(const std::string& db, const std::string& prove, const std::string& out_dir);
 
 /// Thrown by a subcommand that finished its report and wants this exit code
 /// (1: a check did not hold).

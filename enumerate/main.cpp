@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     hexnode::cli::add_check_recipe(app);
     hexnode::cli::add_minimal(app);
     hexnode::cli::add_prove(app);
+    hexnode::cli::add_tables(app);
     hexnode::cli::add_run(app);
     try {
         app.parse(argc, argv);

@@ -8,6 +8,8 @@
 #include "canonical.h"
 #include "cycles.h"
 #include "error.h"
+#include "generator.h"
+#include <mutex>
 
 namespace hexnode {
 
@@ -204,6 +206,65 @@ Recipe parse_recipe(const std::string& text) {
         if (r.k < 3 || r.k > 1000) fail("join valence " + kk + " outside 3..1000");
     }
     return r;
+}
+
+}  // namespace hexnode
+
+namespace hexnode {
+
+std::vector<Triangulation> types_with_signature(const Signature& sig, int threads) {
+    if (!sig.euler_consistent())
+        throw InputError("signature " + sig.str() + " has no triangulation: sum of (6 - d) * count must be 12");
+    if (sig.n() > 16) throw InputError("signature " + sig.str() + " has n = " + std::to_string(sig.n()) + " > 16: too many types to generate");
+    GeneratorOptions g;
+    g.min_n = g.max_n = sig.n();
+    g.max_degree = std::max(3, sig.max_degree());
+    g.threads = std::max(1, threads);
+    std::vector<std::pair<std::string, Triangulation>> keyed;
+    std::mutex mu;
+    generate(g, [&](const GeneratedMap& m) {
+        auto t = m.to_triangulation();
+        if (!(signature_of(t) == sig)) return;
+        auto cf = canonical_form(t);
+        std::lock_guard<std::mutex> lock(mu);
+        keyed.push_back({cf.key, t.relabelled(cf.canon)});
+    });
+    std::sort(keyed.begin(), keyed.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    std::vector<Triangulation> out;
+    for (auto& k : keyed) out.push_back(std::move(k.second));
+    return out;
+}
+
+RecipeCheck check_recipe(const Recipe& r, int threads) {
+    for (const Signature* s : {&r.parent, &r.left, &r.right})
+        if (!s->euler_consistent())
+            throw InputError("signature " + s->str() + " has no triangulation: sum of (6 - d) * count must be 12");
+    RecipeCheck c;
+    c.k = r.left.n() + r.right.n() - r.parent.n() - 2;
+    if (r.k && r.k != c.k) {
+        c.k_mismatch = true;
+        return c;
+    }
+    if (c.k < 3) return c;
+    auto parents = types_with_signature(r.parent, threads);
+    c.types = static_cast<long>(parents.size());
+    for (auto& t : parents) {
+        c.cycles += for_each_simple_cycle(t, c.k, c.k, [&](const std::vector<int>& cyc) {
+            auto sp = split(t, cyc);
+            auto s1 = signature_of(sp.t1), s2 = signature_of(sp.t2);
+            if ((s1 == r.left && s2 == r.right) || (s1 == r.right && s2 == r.left)) {
+                c.exists = true;
+                c.cycle = cyc;
+                return false;
+            }
+            return true;
+        });
+        if (c.exists) {
+            c.parent_key = canonical_key(t);
+            break;
+        }
+    }
+    return c;
 }
 
 }  // namespace hexnode

@@ -77,4 +77,23 @@ struct Recipe {
 /// naming the position of the problem.
 Recipe parse_recipe(const std::string& text);
 
+/// Every type with signature `sig` (n = sum of counts <= 16), generated,
+/// each in its canonical labelling, sorted by key. Throws InputError for a
+/// signature with no triangulation (Euler) or n > 16.
+std::vector<Triangulation> types_with_signature(const Signature& sig, int threads = 1);
+
+/// Exhaustive check of a recipe: is there a type with the parent's signature
+/// and a split along a k-cycle into the two children's signatures? k is
+/// forced by the sizes (|T1| + |T2| = |T| + k + 2).
+struct RecipeCheck {
+    bool exists = false;
+    int k = 0;                 ///< the join valence the sizes force (< 3: impossible)
+    bool k_mismatch = false;   ///< the recipe named another k
+    std::string parent_key;    ///< when found
+    std::vector<int> cycle;    ///< when found, in the key's labels
+    long types = 0, cycles = 0;  ///< how much was searched
+};
+/// Throws InputError for signatures without triangulations.
+RecipeCheck check_recipe(const Recipe& r, int threads = 1);
+
 }  // namespace hexnode

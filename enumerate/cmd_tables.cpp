@@ -1,0 +1,68 @@
+// hexnode tables: regenerate paper_tables/ from the database and the theorem run.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "certificate_db.h"
+#include "commands.h"
+#include "error.h"
+#include "paper_tables.h"
+
+namespace hexnode::cli {
+
+std::vector<std::string> write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir) {
+    if (!std::filesystem::exists(db_path)) throw InputError("database " + db_path + " does not exist");
+    CertificateDb db(db_path, false);
+    nlohmann::json prove;
+    bool have_prove = false;
+    if (!prove_path.empty()) {
+        std::ifstream in(prove_path);
+        if (!in) throw InputError("cannot open the theorem run " + prove_path);
+        try {
+            prove = nlohmann::json::parse(in);
+            prove.at("rows");
+            prove.at("exceptions");
+        } catch (const std::exception& e) {
+            throw InputError("theorem run " + prove_path + " is not a prove report: " + e.what());
+        }
+        have_prove = true;
+    }
+    auto tables = paper_tables(db, db_path, have_prove ? &prove : nullptr, prove_path,
+                               std::max(1u, std::thread::hardware_concurrency()));
+    std::filesystem::create_directories(out_dir);
+    std::vector<std::string> files;
+    for (auto& t : tables)
+        for (auto [ext, text] : {std::pair{".md", to_markdown(t)}, std::pair{".tex", to_latex(t)}, std::pair{".csv", to_csv(t)}}) {
+            std::string p = out_dir + "/" + t.id + ext;
+            AtomicFile f(p);
+            f.stream() << text;
+            f.commit();
+            files.push_back(p);
+        }
+    return files;
+}
+
+void add_tables(CLI::App& app) {
+    auto* cmd = app.add_subcommand("tables", "Regenerate the paper's tables (Markdown, LaTeX, CSV) from the database and the theorem run");
+    struct Opt {
+        std::string db = "results/certificates-n12.sqlite", prove = "results/prove-n16.json", out = "paper_tables";
+        bool json = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("--db", o->db, "certificate database")->capture_default_str();
+    cmd->add_option("--prove", o->prove, "theorem run report (\"\" for none)")->capture_default_str();
+    cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+    cmd->add_flag("--json", o->json, "list the files written as JSON");
+    cmd->callback([o] {
+        auto files = write_tables(o->db, o->prove, o->out);
+        if (o->json) {
+            std::cout << nlohmann::json{{"files", files}}.dump(2) << "\n";
+            return;
+        }
+        std::cout << "tables: " << files.size() << " files in " << o->out << "\n";
+    });
+}
+
+}  // namespace hexnode::cli
