@@ -1,8 +1,8 @@
 // hexnode split: split one triangulation along a cycle.
 #include <iostream>
-#include <sstream>
 
 #include "canonical.h"
+#include "certificate_db.h"
 #include "commands.h"
 #include "error.h"
 #include "planar_code.h"
@@ -14,22 +14,11 @@ namespace hexnode::cli {
 
 namespace {
 std::vector<int> parse_cycle(const std::string& s) {
-    std::vector<int> c;
-    std::stringstream ss(s);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        size_t used = 0;
-        int v = -1;
-        try {
-            v = std::stoi(item, &used);
-        } catch (...) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || v < 0)
-            throw InputError("--cycle: \"" + item + "\" is not a vertex index (expected e.g. 0,3,5)");
-        c.push_back(v);
+    try {
+        return split_ints(s);
+    } catch (const InputError& e) {
+        throw InputError(std::string("--cycle: ") + e.what() + " (expected vertex indices, e.g. 0,3,5)");
     }
-    return c;
 }
 
 std::string code_text(const Triangulation& t) {

@@ -132,7 +132,8 @@ std::vector<int> split_ints(const std::string& s) {
         } catch (...) {
             used = 0;
         }
-        if (used == 0 || used != item.size()) throw InputError("malformed integer list \"" + s + "\"");
+        if (used == 0 || used != item.size() || v < 0)
+            throw InputError("\"" + item + "\" is not a non-negative integer (in the list \"" + s + "\")");
         out.push_back(v);
     }
     return out;

@@ -89,7 +89,8 @@ private:
     [[noreturn]] void fail(const std::string& what);
 };
 
-/// "0,3,5" <-> {0, 3, 5}. Throws InputError on a malformed list.
+/// "0,3,5" <-> {0, 3, 5}. split_ints throws InputError naming the item
+/// that is not a non-negative integer.
 std::string join_ints(const std::vector<int>& v);
 std::vector<int> split_ints(const std::string& s);
 

@@ -57,7 +57,7 @@ TEST_CASE("cli: bad input exits with code 2 and names the problem", "[cli][error
     CHECK(fixtures::run(bin + " split " + o + " --cycle 2,4,0 2>&1", out) == 2);
     CHECK(out.find("cycle vertices 2 and 4 (positions 1, 2) are not adjacent") != std::string::npos);
     CHECK(fixtures::run(bin + " split " + o + " --cycle 2,x 2>&1", out) == 2);
-    CHECK(out.find("\"x\" is not a vertex index") != std::string::npos);
+    CHECK(out.find("--cycle: \"x\" is not a non-negative integer (in the list \"2,x\")") != std::string::npos);
     CHECK(fixtures::run(bin + " nosuchcommand 2>&1", out) == 2);
     std::system(("rm -rf " + dir).c_str());
 }
