@@ -36,6 +36,8 @@ add_library(hexnode_core STATIC
   src/canonical.cpp
   src/face_list.cpp
   src/generator.cpp
+  src/hex_mesh.cpp
+  src/local_mesh.cpp
   src/minimal_tree.cpp
   src/graph6.cpp
   src/paper_tables.cpp
@@ -43,6 +45,7 @@ add_library(hexnode_core STATIC
   src/prover.cpp
   src/reader.cpp
   src/signature.cpp
+  src/singular_graph.cpp
   src/split.cpp
   src/triangulation.cpp
 )
@@ -61,6 +64,7 @@ add_executable(hexnode
   enumerate/cmd_split.cpp
   enumerate/cmd_tables.cpp
   enumerate/cmd_run.cpp
+  enumerate/cmd_scan.cpp
 )
 target_link_libraries(hexnode PRIVATE hexnode_core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
 set_target_properties(hexnode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -79,13 +83,14 @@ add_executable(hexnode_tests
   tests/generator.cpp
   tests/paper_tables.cpp
   tests/prover.cpp
+  tests/scan.cpp
   tests/canonical.cpp
   tests/certifier.cpp
   tests/decomposer.cpp
   tests/split.cpp
   tests/cli.cpp
 )
-target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2)
+target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(hexnode_tests PRIVATE
   HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>"
   HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

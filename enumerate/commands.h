@@ -22,6 +22,10 @@ void add_check_recipe(CLI::App& app);
 void add_minimal(CLI::App& app);
 void add_prove(CLI::App& app);
 void add_tables(CLI::App& app);
+void add_scan(CLI::App& app);
+void add_local_mesh(CLI::App& app);
+/// The scan report of a mesh (see hexnode scan --json).
+nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 /// Write every table (.md, .tex, .csv) into out_dir; returns the files.
 std::vector<std::string> write_tables(const std::string& db, const std::string& prove, const std::string& out_dir);
 

@@ -151,3 +151,63 @@ MinimalTree minimal_tree(const Triangulation& t, int max_vertices, int max_split
 }
 
 }  // namespace hexnode
+
+#include "cycles.h"
+
+namespace hexnode {
+
+namespace {
+/// Appends the tree of t to out; returns its root index or -1.
+int quick(const Triangulation& t, MinimalTree& out) {
+    if (t.n() <= 9 || is_leaf(t)) {
+        auto m = minimal_tree(t, t.n() + 2, 12);
+        if (!m.found) return -1;
+        const int base = static_cast<int>(out.nodes.size());
+        for (auto x : m.nodes) {
+            if (x.left >= 0) x.left += base, x.right += base;
+            out.nodes.push_back(x);
+        }
+        return base;
+    }
+    std::vector<int> cycle;
+    auto p = proposition1(t);
+    if (p.status == Prop1Result::Status::found && p.shrinking) cycle = p.cycle;
+    if (cycle.empty())
+        for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
+            auto [l, r] = cycle_sides(t, c);
+            if (l >= 2 && r >= 2) cycle = c;
+            return cycle.empty();
+        });
+    if (cycle.empty()) return -1;
+    auto s = split(t, cycle);
+    MinimalTree::Node n;
+    n.key = canonical_key(t);
+    n.signature = signature_of(t).str();
+    n.k = s.k;
+    n.cycle = cycle;
+    const int me = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(n);
+    int l = quick(s.t1, out);
+    if (l < 0) return -1;
+    int r = quick(s.t2, out);
+    if (r < 0) return -1;
+    out.nodes[me].left = l;
+    out.nodes[me].right = r;
+    out.nodes[me].cost = 1 + out.nodes[l].cost + out.nodes[r].cost;
+    return me;
+}
+}  // namespace
+
+MinimalTree quick_tree(const Triangulation& t) {
+    MinimalTree out;
+    int root = quick(t, out);
+    if (root < 0) {
+        out.nodes.clear();
+        return out;
+    }
+    out.found = true;
+    out.cost = out.nodes[root].cost;
+    return out;
+}
+
+}  // namespace hexnode

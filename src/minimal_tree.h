@@ -36,3 +36,13 @@ struct MinimalTree {
 MinimalTree minimal_tree(const Triangulation& t, int max_vertices, int max_splits);
 
 }  // namespace hexnode
+
+namespace hexnode {
+
+/// A decomposition, not necessarily minimal, found quickly: the exact search
+/// for n <= 9 (universe n + 2), else a shrinking split (Proposition 1's
+/// construction first) with both children decomposed the same way. `cost`
+/// counts its splits. found = false if some type on the way has neither.
+MinimalTree quick_tree(const Triangulation& t);
+
+}  // namespace hexnode

@@ -1,7 +1,9 @@
 // End-to-end tests of build/hexnode: output and exit codes.
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "face_list.h"
 #include "fixtures.h"
@@ -138,5 +140,45 @@ TEST_CASE("cli: certify and query", "[cli][certifier]") {
     std::ofstream(dir + "/junk.sqlite") << "not a database at all, but long enough to look like a file";
     CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + dir + "/junk.sqlite 2>&1", out) == 2);
     CHECK(out.find("file is not a database") != std::string::npos);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: scan and local-mesh", "[cli][scan]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    REQUIRE(fixtures::run(bin + " local-mesh '(0,4,4)' -o " + dir + "/n.vtk", out) == 0);
+    CHECK(out.find("local mesh of (0,4,4): 12 hexes") != std::string::npos);
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " scan " + dir + "/n.vtk --json", out) == 0);
+    auto j = nlohmann::json::parse(out);
+    REQUIRE(j["nodes"].size() == 1);
+    CHECK(j["nodes"][0]["vertex"] == 0);
+    CHECK(j["nodes"][0]["signature"] == "(0,4,4)");
+    CHECK(j["nodes"][0]["key"] == "G`zTzw");
+    CHECK(j["nodes"][0]["recipe"] == "(0,4,4) = (0,5,2) +4 (0,5,2)");
+    CHECK(j["nodes"][0]["recipe_source"] == "database");
+    CHECK(j["inverted_hexes"] == 0);
+    CHECK(fixtures::run(bin + " local-mesh '(2,2,2,2)' -o " + dir + "/x.vtk 2>&1", out) == 2);
+    CHECK(out.find("2 types have signature (2,2,2,2); choose one with --key:") != std::string::npos);
+    CHECK(fixtures::run(bin + " scan " + dir + "/missing.vtk 2>&1", out) == 2);
+    CHECK(out.find("cannot open") != std::string::npos);
+    const std::string meshes = src + "/../shared/meshes";
+    if (!std::filesystem::exists(meshes)) {
+        WARN("SKIPPED the shared-mesh half: " << meshes << " is absent");
+    } else {
+        // Every node type met in the shared meshes has a recipe from the database.
+        for (std::string f : {"lever_arm.mesh", "knob.mesh", "cube_minus_sphere.mesh", "Cpadded.vtk"}) {
+            INFO(f);
+            REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " scan " + meshes + "/" + f + " --json --vtk " + dir + "/g.vtk", out) == 0);
+            auto s = nlohmann::json::parse(out);
+            CHECK(!s["nodes"].empty());
+            for (auto& n : s["nodes"]) {
+                CHECK(n["recipe_source"] == "database");
+                CHECK(n["recipe"].get<std::string>().find(" = ") != std::string::npos);
+                CHECK(n["splits"].get<long>() >= 1);
+            }
+            CHECK(std::filesystem::file_size(dir + "/g.vtk") > 100);
+        }
+    }
     std::system(("rm -rf " + dir).c_str());
 }

@@ -1,0 +1,278 @@
+#include "hex_mesh.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "error.h"
+
+namespace hexnode {
+
+const int kCornerFrame[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
+                                {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
+
+namespace {
+
+/// Whitespace-separated tokens with line numbers, for error messages.
+class Tokens {
+public:
+    Tokens(const std::string& path) : path_(path), in_(path) {
+        if (!in_) throw InputError("cannot open " + path);
+    }
+    bool next(std::string& tok) {
+        while (!(ss_ >> tok)) {
+            std::string line;
+            if (!std::getline(in_, line)) return false;
+            ++line_;
+            auto hash = line.find('#');
+            if (medit_comments_ && hash != std::string::npos) line = line.substr(0, hash);
+            ss_.clear();
+            ss_.str(line);
+        }
+        return true;
+    }
+    std::string need(const std::string& what) {
+        std::string t;
+        if (!next(t)) fail("unexpected end of file, expected " + what);
+        return t;
+    }
+    long integer(const std::string& what) {
+        std::string t = need(what);
+        size_t used = 0;
+        long v = 0;
+        try {
+            v = std::stol(t, &used);
+        } catch (...) {
+            used = 0;
+        }
+        if (used != t.size()) fail("expected " + what + ", got \"" + t + "\"");
+        return v;
+    }
+    double real(const std::string& what) {
+        std::string t = need(what);
+        size_t used = 0;
+        double v = 0;
+        try {
+            v = std::stod(t, &used);
+        } catch (...) {
+            used = 0;
+        }
+        if (used != t.size()) fail("expected " + what + ", got \"" + t + "\"");
+        return v;
+    }
+    [[noreturn]] void fail(const std::string& what) const {
+        throw InputError(path_ + ":" + std::to_string(line_) + ": " + what);
+    }
+    std::string skip_line() {
+        std::string rest, t;
+        while (ss_ >> t) rest += (rest.empty() ? "" : " ") + t;
+        return rest;
+    }
+    bool medit_comments_ = false;
+
+private:
+    std::string path_;
+    std::ifstream in_;
+    std::istringstream ss_;
+    long line_ = 0;
+};
+
+void check_corners(Tokens& tk, const std::array<int, 8>& h, long n_points, long cell) {
+    for (int i = 0; i < 8; ++i) {
+        if (h[i] < 0 || h[i] >= n_points)
+            tk.fail("hex " + std::to_string(cell) + ": corner index " + std::to_string(h[i]) + " is outside 0.." +
+                    std::to_string(n_points - 1));
+        for (int j = 0; j < i; ++j)
+            if (h[i] == h[j]) tk.fail("hex " + std::to_string(cell) + ": corner " + std::to_string(h[i]) + " is repeated");
+    }
+}
+
+}  // namespace
+
+HexMesh read_vtk(const std::string& path, bool strict) {
+    Tokens tk(path);
+    HexMesh m;
+    std::string t;
+    // Header: "# vtk DataFile Version x", title line, ASCII, DATASET UNSTRUCTURED_GRID.
+    {
+        std::ifstream in(path);
+        std::string l1;
+        std::getline(in, l1);
+        if (l1.rfind("# vtk DataFile", 0) != 0) tk.fail("not a legacy VTK file (first line \"" + l1.substr(0, 40) + "\")");
+    }
+    while (tk.next(t) && t != "ASCII" && t != "BINARY") {
+    }
+    if (t == "BINARY") tk.fail("binary VTK is not supported (write it as ASCII)");
+    if (t != "ASCII") tk.fail("no ASCII keyword");
+    if (tk.need("DATASET") != "DATASET" || tk.need("UNSTRUCTURED_GRID") != "UNSTRUCTURED_GRID")
+        tk.fail("expected DATASET UNSTRUCTURED_GRID");
+    std::vector<std::vector<long>> cells;
+    std::vector<long> types;
+    while (tk.next(t)) {
+        if (t == "POINTS") {
+            long n = tk.integer("the point count");
+            tk.need("the point type");
+            if (n < 0 || n > 100000000) tk.fail("absurd point count " + std::to_string(n));
+            m.points.resize(n);
+            for (long i = 0; i < n; ++i)
+                for (int k = 0; k < 3; ++k) m.points[i][k] = tk.real("a coordinate of point " + std::to_string(i));
+        } else if (t == "CELLS") {
+            long n = tk.integer("the cell count");
+            long size = tk.integer("the cell list size");
+            if (n < 0 || n > 100000000 || size < n) tk.fail("absurd CELLS header");
+            cells.resize(n);
+            for (long i = 0; i < n; ++i) {
+                long k = tk.integer("the corner count of cell " + std::to_string(i));
+                if (k < 1 || k > 1000) tk.fail("cell " + std::to_string(i) + " has " + std::to_string(k) + " corners");
+                cells[i].resize(k);
+                for (long j = 0; j < k; ++j) cells[i][j] = tk.integer("a corner of cell " + std::to_string(i));
+            }
+        } else if (t == "CELL_TYPES") {
+            long n = tk.integer("the cell type count");
+            if (n != static_cast<long>(cells.size())) tk.fail("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cells.size()));
+            types.resize(n);
+            for (long i = 0; i < n; ++i) types[i] = tk.integer("the type of cell " + std::to_string(i));
+        } else if (t == "CELL_DATA" || t == "POINT_DATA") {
+            break;  // attributes are not needed
+        }
+    }
+    if (types.size() != cells.size()) tk.fail("missing CELL_TYPES");
+    long relabelled = 0;
+    for (size_t i = 0; i < cells.size(); ++i) {
+        if (types[i] != 12 && cells[i].size() == 8 && !strict) {
+            // Some writers label hexahedra with another type; 8 corners can
+            // only be a hexahedron (or a voxel, which we do not meet here).
+            ++relabelled;
+            types[i] = 12;
+        }
+        if (types[i] != 12) {
+            if (strict) tk.fail("cell " + std::to_string(i) + " has type " + std::to_string(types[i]) + ", not 12 (hexahedron), and --strict is on");
+            ++m.ignored_cells;
+            continue;
+        }
+        if (cells[i].size() != 8) tk.fail("hexahedron " + std::to_string(i) + " has " + std::to_string(cells[i].size()) + " corners");
+        std::array<int, 8> h{};
+        for (int k = 0; k < 8; ++k) h[k] = static_cast<int>(cells[i][k]);
+        check_corners(tk, h, static_cast<long>(m.points.size()), static_cast<long>(i));
+        m.hexes.push_back(h);
+    }
+    if (m.ignored_cells) m.warnings.push_back(path + ": ignored " + std::to_string(m.ignored_cells) + " cells that are not hexahedra");
+    if (relabelled)
+        m.warnings.push_back(path + ": " + std::to_string(relabelled) +
+                             " cells with 8 corners carry a cell type other than 12; read as hexahedra (VTK corner order)");
+    if (m.hexes.empty()) tk.fail("no hexahedra");
+    return m;
+}
+
+HexMesh read_medit(const std::string& path, bool strict) {
+    Tokens tk(path);
+    tk.medit_comments_ = true;
+    HexMesh m;
+    std::string t;
+    bool have_vertices = false;
+    while (tk.next(t)) {
+        if (t == "MeshVersionFormatted" || t == "Dimension") {
+            long v = tk.integer(t + "'s value");
+            if (t == "Dimension" && v != 3) tk.fail("Dimension " + std::to_string(v) + ", expected 3");
+        } else if (t == "Vertices") {
+            long n = tk.integer("the vertex count");
+            if (n < 0 || n > 100000000) tk.fail("absurd vertex count " + std::to_string(n));
+            m.points.resize(n);
+            for (long i = 0; i < n; ++i) {
+                for (int k = 0; k < 3; ++k) m.points[i][k] = tk.real("a coordinate of vertex " + std::to_string(i + 1));
+                tk.integer("the reference of vertex " + std::to_string(i + 1));
+            }
+            have_vertices = true;
+        } else if (t == "Hexahedra") {
+            if (!have_vertices) tk.fail("Hexahedra before Vertices");
+            long n = tk.integer("the hexahedron count");
+            if (n < 0 || n > 100000000) tk.fail("absurd hexahedron count " + std::to_string(n));
+            for (long i = 0; i < n; ++i) {
+                std::array<int, 8> h{};
+                for (int k = 0; k < 8; ++k) h[k] = static_cast<int>(tk.integer("a corner of hexahedron " + std::to_string(i + 1)) - 1);
+                tk.integer("the reference of hexahedron " + std::to_string(i + 1));
+                check_corners(tk, h, static_cast<long>(m.points.size()), i + 1);
+                m.hexes.push_back(h);
+            }
+        } else if (t == "End") {
+            break;
+        } else {
+            // Another section: a count, then rows we skip by the known widths.
+            static const std::map<std::string, int> width{{"Edges", 3}, {"Triangles", 4}, {"Quadrilaterals", 5}, {"Quads", 5},
+                                                          {"Tetrahedra", 5}, {"Prisms", 7}, {"Pyramids", 6},
+                                                          {"Corners", 1}, {"Ridges", 1}, {"RequiredVertices", 1}};
+            auto w = width.find(t);
+            if (w == width.end()) tk.fail("unknown MEDIT section \"" + t + "\"");
+            long n = tk.integer(t + " count");
+            if (n > 0 && strict && (t == "Tetrahedra" || t == "Prisms" || t == "Pyramids"))
+                tk.fail(std::to_string(n) + " " + t + " and --strict is on");
+            for (long i = 0; i < n * w->second; ++i) tk.integer("an entry of " + t);
+            if (n > 0 && (t == "Tetrahedra" || t == "Prisms" || t == "Pyramids")) {
+                m.ignored_cells += n;
+                m.warnings.push_back(path + ": ignored " + std::to_string(n) + " " + t);
+            }
+        }
+    }
+    if (m.hexes.empty()) tk.fail("no Hexahedra");
+    return m;
+}
+
+HexMesh read_hex_mesh(const std::string& path, bool strict) {
+    auto ends = [&](const std::string& e) { return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0; };
+    if (ends(".vtk")) return read_vtk(path, strict);
+    if (ends(".mesh")) return read_medit(path, strict);
+    throw InputError(path + ": unknown mesh format (expected .vtk or .mesh)");
+}
+
+void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title) {
+    out << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m.points.size() << " double\n";
+    out.precision(17);
+    for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    out << "CELLS " << m.hexes.size() << " " << 9 * m.hexes.size() << "\n";
+    for (auto& h : m.hexes) {
+        out << 8;
+        for (int c : h) out << " " << c;
+        out << "\n";
+    }
+    out << "CELL_TYPES " << m.hexes.size() << "\n";
+    for (size_t i = 0; i < m.hexes.size(); ++i) out << "12\n";
+}
+
+std::vector<int> inverted_hexes(const HexMesh& m) {
+    std::vector<int> bad;
+    for (size_t i = 0; i < m.hexes.size(); ++i) {
+        const auto& h = m.hexes[i];
+        for (int c = 0; c < 8; ++c) {
+            const auto& o = m.points[h[c]];
+            std::array<std::array<double, 3>, 3> e{};
+            for (int k = 0; k < 3; ++k)
+                for (int j = 0; j < 3; ++j) e[k][j] = m.points[h[kCornerFrame[c][k]]][j] - o[j];
+            double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+            if (!(det > 0)) {
+                bad.push_back(static_cast<int>(i));
+                break;
+            }
+        }
+    }
+    return bad;
+}
+
+void check_faces(const HexMesh& m) {
+    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    std::map<std::array<int, 4>, std::vector<int>> faces;
+    for (size_t i = 0; i < m.hexes.size(); ++i)
+        for (auto& f : F) {
+            std::array<int, 4> q{m.hexes[i][f[0]], m.hexes[i][f[1]], m.hexes[i][f[2]], m.hexes[i][f[3]]};
+            std::sort(q.begin(), q.end());
+            auto& v = faces[q];
+            v.push_back(static_cast<int>(i));
+            if (v.size() > 2)
+                throw InputError("the face (" + std::to_string(q[0]) + "," + std::to_string(q[1]) + "," + std::to_string(q[2]) + "," +
+                                 std::to_string(q[3]) + ") is shared by more than two hexes (" + std::to_string(v[0]) + ", " +
+                                 std::to_string(v[1]) + ", " + std::to_string(v[2]) + ")");
+        }
+}
+
+}  // namespace hexnode

@@ -1,0 +1,58 @@
+// hex_mesh.h - hexahedral meshes: reading, writing, checking.
+//
+// Corner order (VTK_HEXAHEDRON, cell type 12; MEDIT's Hexahedra use the
+// same order, 1-based) - the only place it is written down:
+//
+//          7--------6          corner | its three edges, as a right-handed
+//         /|       /|                 | frame (a, b, c) when the hex is not
+//        4--------5 |                 | inverted
+//        | |      | |          0      | 1 3 4      4 | 7 5 0
+//        | 3------|-2          1      | 2 0 5      5 | 4 6 1
+//        |/       |/           2      | 3 1 6      6 | 5 7 2
+//        0--------1            3      | 0 2 7      7 | 6 4 3
+//
+// Bottom face 0 1 2 3 is counter-clockwise seen from above (from 4 5 6 7).
+// Around a mesh vertex v, the corner of each hex at v contributes the triangle
+// (a, b, c) of its frame to v's link T(v), counter-clockwise seen from outside
+// the small sphere around v.
+#pragma once
+
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace hexnode {
+
+struct HexMesh {
+    std::vector<std::array<double, 3>> points;
+    std::vector<std::array<int, 8>> hexes;  ///< 0-based corner indices, VTK order
+    long ignored_cells = 0;                 ///< cells of other types (warned about)
+    std::vector<std::string> warnings;
+};
+
+/// The frame table above: kCornerFrame[i] = the corners joined to corner i.
+extern const int kCornerFrame[8][3];
+
+/// Legacy VTK ASCII unstructured grid (hexahedra = cell type 12). Other cell
+/// types are counted in ignored_cells with a warning, or rejected when strict.
+/// Throws InputError naming the file, line and problem (bad header, counts,
+/// indices out of range, a repeated corner, truncation).
+HexMesh read_vtk(const std::string& path, bool strict = false);
+/// MEDIT .mesh: Vertices and Hexahedra sections (1-based, reference tag
+/// last); other element sections are ignored (with a warning) or rejected.
+HexMesh read_medit(const std::string& path, bool strict = false);
+/// By extension: .vtk or .mesh.
+HexMesh read_hex_mesh(const std::string& path, bool strict = false);
+
+/// Legacy VTK ASCII of the hexes (cell type 12).
+void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title);
+
+/// Scaled Jacobian sign check: the hexes with a corner whose frame has
+/// determinant <= 0 (inverted or degenerate), by index.
+std::vector<int> inverted_hexes(const HexMesh& m);
+
+/// Throws InputError naming the faces shared by more than two hexes.
+void check_faces(const HexMesh& m);
+
+}  // namespace hexnode

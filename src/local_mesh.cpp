@@ -1,0 +1,163 @@
+#include "local_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "error.h"
+
+namespace hexnode {
+
+namespace {
+using V3 = std::array<double, 3>;
+V3 add(V3 a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+V3 scale(V3 a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 unit(V3 a) { return scale(a, 1.0 / std::sqrt(dot(a, a))); }
+double det(const V3& a, const V3& b, const V3& c) {
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+int bad_faces(const Triangulation& t, const std::vector<V3>& u) {
+    int bad = 0;
+    for (auto& f : t.faces())
+        if (!(det(u[f[0]], u[f[1]], u[f[2]]) > 1e-12)) ++bad;
+    return bad;
+}
+}  // namespace
+
+namespace {
+
+/// One attempt with `outer` as the outer face of the Tutte embedding;
+/// returns the number of faces left inverted (0: success) and the vectors.
+int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double alpha, std::vector<V3>& result) {
+    const int n = t.n();
+    auto faces = t.faces();
+    std::vector<std::array<double, 2>> p(n, {0, 0});
+    std::vector<char> fixed(n, 0);
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < 3; ++i) {
+        // Clockwise in the plane: seen from the sphere's outside after the
+        // projection the outer face then turns counter-clockwise.
+        p[outer[i]] = {std::cos(-2 * pi * i / 3), std::sin(-2 * pi * i / 3)};
+        fixed[outer[i]] = 1;
+    }
+    for (int it = 0; it < 4000; ++it)
+        for (int v = 0; v < n; ++v) {
+            if (fixed[v]) continue;
+            std::array<double, 2> s{0, 0};
+            for (int w : t.neighbours(v)) s[0] += p[w][0], s[1] += p[w][1];
+            p[v] = {s[0] / t.degree(v), s[1] / t.degree(v)};
+        }
+    // Inverse stereographic projection; the scale puts the mean height near 0.
+    auto lift = [&](double s) {
+        std::vector<V3> u(n);
+        for (int v = 0; v < n; ++v) {
+            double x = p[v][0] * s, y = p[v][1] * s, r = x * x + y * y;
+            u[v] = {2 * x / (r + 1), 2 * y / (r + 1), (1 - r) / (r + 1)};
+        }
+        return u;
+    };
+    double lo = 0.01, hi = 100;
+    for (int it = 0; it < 60; ++it) {
+        double mid = std::sqrt(lo * hi), z = 0;
+        for (auto& x : lift(mid)) z += x[2];
+        (z > 0 ? lo : hi) = mid;
+    }
+    auto u = lift(std::sqrt(lo * hi));
+    // Orientation: if most faces are negative, mirror.
+    long neg = 0;
+    for (auto& f : faces) neg += det(u[f[0]], u[f[1]], u[f[2]]) < 0;
+    if (2 * neg > static_cast<long>(faces.size()))
+        for (auto& x : u) x[2] = -x[2];
+    // Relax on the sphere, keeping the best (fewest bad faces, then most
+    // uniform) configuration seen.
+    auto best = u;
+    int best_bad = bad_faces(t, u);
+    for (int it = 0; it < 3000 && best_bad > 0; ++it) {
+        std::vector<V3> nu(n);
+        for (int v = 0; v < n; ++v) {
+            V3 s{0, 0, 0};
+            for (int w : t.neighbours(v)) s = add(s, u[w]);
+            nu[v] = unit(add(scale(u[v], 1 - alpha), scale(unit(s), alpha)));
+        }
+        V3 c{0, 0, 0};
+        for (auto& x : nu) c = add(c, x);
+        c = scale(c, 1.0 / n);
+        for (auto& x : nu) x = unit(add(x, scale(c, -1)));
+        u = nu;
+        int b = bad_faces(t, u);
+        if (b < best_bad) best_bad = b, best = u;
+    }
+    // A few more sweeps to even out the shapes once valid.
+    if (best_bad == 0) {
+        u = best;
+        for (int it = 0; it < 200; ++it) {
+            std::vector<V3> nu(n);
+            for (int v = 0; v < n; ++v) {
+                V3 s{0, 0, 0};
+                for (int w : t.neighbours(v)) s = add(s, u[w]);
+                nu[v] = unit(add(scale(u[v], 1 - alpha), scale(unit(s), alpha)));
+            }
+            V3 c{0, 0, 0};
+            for (auto& x : nu) c = add(c, x);
+            c = scale(c, 1.0 / n);
+            for (auto& x : nu) x = unit(add(x, scale(c, -1)));
+            if (bad_faces(t, nu) != 0) break;
+            u = nu;
+        }
+        best = u;
+    }
+    result = best;
+    return best_bad;
+}
+
+}  // namespace
+
+std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t) {
+    // The outer face matters: try the faces in turn, largest degree sum first
+    // (a well-connected outer face spreads the drawing best).
+    auto faces = t.faces();
+    std::stable_sort(faces.begin(), faces.end(), [&](auto& a, auto& b) {
+        return t.degree(a[0]) + t.degree(a[1]) + t.degree(a[2]) > t.degree(b[0]) + t.degree(b[1]) + t.degree(b[2]);
+    });
+    int least = 1 << 30;
+    for (double alpha : {0.5, 0.15, 0.9})
+        for (size_t i = 0; i < faces.size() && i < 64; ++i) {
+            std::vector<V3> u;
+            int bad = embed_from(t, faces[i], alpha, u);
+            if (bad == 0) return u;
+            least = std::min(least, bad);
+        }
+    throw InputError("no spherical embedding found (at best " + std::to_string(least) + " faces stay inverted)");
+}
+
+HexMesh local_mesh(const Triangulation& t) {
+    auto u = spherical_embedding(t);
+    HexMesh m;
+    m.points.push_back({0, 0, 0});
+    for (auto& x : u) m.points.push_back(x);
+    std::map<std::pair<int, int>, int> edge_point;
+    auto ep = [&](int a, int b) {
+        auto key = std::minmax(a, b);
+        auto it = edge_point.find(key);
+        if (it != edge_point.end()) return it->second;
+        int id = static_cast<int>(m.points.size());
+        m.points.push_back(scale(unit(add(u[a], u[b])), std::sqrt(2.0)));
+        edge_point[key] = id;
+        return id;
+    };
+    for (auto& f : t.faces()) {
+        const int a = f[0], b = f[1], c = f[2];
+        const int pf = static_cast<int>(m.points.size());
+        m.points.push_back(scale(unit(add(add(u[a], u[b]), u[c])), std::sqrt(3.0)));
+        // Corner 0 centre; frame (1, 3, 4) = (a, b, c); 2 = ab, 5 = ac, 7 = bc, 6 = face.
+        std::array<int, 8> h{0, 1 + a, ep(a, b), 1 + b, 1 + c, ep(a, c), pf, ep(b, c)};
+        m.hexes.push_back(h);
+    }
+    auto inv = inverted_hexes(m);
+    if (!inv.empty()) throw InputError("local mesh: " + std::to_string(inv.size()) + " hexes would be inverted");
+    return m;
+}
+
+}  // namespace hexnode
