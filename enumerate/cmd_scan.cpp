@@ -1,5 +1,6 @@
 // hexnode scan / local-mesh: node types of real hex meshes, and the local
 // mesh of a node type.
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -164,9 +165,12 @@ void add_scan(CLI::App& app) {
         std::cout << "\ncurves per valence:";
         for (auto& [k, v] : j["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;
         std::cout << "\n";
-        if (!j["nodes"].empty()) std::cout << "  vertex  signature      splits  recipe (source)  key\n";
+        if (!j["nodes"].empty()) std::cout << "  vertex  position                      signature      splits  recipe (source)  key\n";
         for (auto& n : j["nodes"]) {
-            std::cout << std::setw(8) << n["vertex"].get<int>() << "  ";
+            char pos[96];
+            std::snprintf(pos, sizeof pos, "(%.3f, %.3f, %.3f)", n["position"][0].get<double>(), n["position"][1].get<double>(),
+                          n["position"][2].get<double>());
+            std::cout << std::setw(8) << n["vertex"].get<int>() << "  " << std::left << std::setw(28) << pos << std::right << "  ";
             if (n.contains("error")) {
                 std::cout << "non-manifold: " << n["error"].get<std::string>() << "\n";
                 continue;
