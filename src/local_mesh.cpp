@@ -70,22 +70,26 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
     for (auto& f : faces) neg += det(u[f[0]], u[f[1]], u[f[2]]) < 0;
     if (2 * neg > static_cast<long>(faces.size()))
         for (auto& x : u) x[2] = -x[2];
-    // Relax on the sphere, keeping the best (fewest bad faces, then most
-    // uniform) configuration seen.
-    auto best = u;
-    int best_bad = bad_faces(t, u);
-    for (int it = 0; it < 3000 && best_bad > 0; ++it) {
+    // One relaxation sweep: each vertex moves towards the normalised mean of
+    // its neighbours, then all are re-centred on the sphere.
+    auto sweep = [&](const std::vector<V3>& from) {
         std::vector<V3> nu(n);
         for (int v = 0; v < n; ++v) {
             V3 s{0, 0, 0};
-            for (int w : t.neighbours(v)) s = add(s, u[w]);
-            nu[v] = unit(add(scale(u[v], 1 - alpha), scale(unit(s), alpha)));
+            for (int w : t.neighbours(v)) s = add(s, from[w]);
+            nu[v] = unit(add(scale(from[v], 1 - alpha), scale(unit(s), alpha)));
         }
         V3 c{0, 0, 0};
         for (auto& x : nu) c = add(c, x);
         c = scale(c, 1.0 / n);
         for (auto& x : nu) x = unit(add(x, scale(c, -1)));
-        u = nu;
+        return nu;
+    };
+    // Relax, keeping the configuration with the fewest inverted faces seen.
+    auto best = u;
+    int best_bad = bad_faces(t, u);
+    for (int it = 0; it < 3000 && best_bad > 0; ++it) {
+        u = sweep(u);
         int b = bad_faces(t, u);
         if (b < best_bad) best_bad = b, best = u;
     }
@@ -93,16 +97,7 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
     if (best_bad == 0) {
         u = best;
         for (int it = 0; it < 200; ++it) {
-            std::vector<V3> nu(n);
-            for (int v = 0; v < n; ++v) {
-                V3 s{0, 0, 0};
-                for (int w : t.neighbours(v)) s = add(s, u[w]);
-                nu[v] = unit(add(scale(u[v], 1 - alpha), scale(unit(s), alpha)));
-            }
-            V3 c{0, 0, 0};
-            for (auto& x : nu) c = add(c, x);
-            c = scale(c, 1.0 / n);
-            for (auto& x : nu) x = unit(add(x, scale(c, -1)));
+            auto nu = sweep(u);
             if (bad_faces(t, nu) != 0) break;
             u = nu;
         }
