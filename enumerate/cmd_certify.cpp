@@ -97,7 +97,7 @@ nlohmann::json recipe(CertificateDb& db, const std::string& key, int indent, std
 void add_certify(CLI::App& app) {
     auto* cmd = app.add_subcommand("certify", "Find a decomposition of every node type with n <= N and store the certificates in an SQLite database");
     struct Opt {
-        int max_n = 0, max_valence = 0, slack = 2, threads = 0;
+        int max_n = 0, max_valence = 0, slack = 2, threads = 0, max_leaf_valence = 0;
         bool minimal = false, resume = false, json = false;
         std::string db;
     };
@@ -106,6 +106,7 @@ void add_certify(CLI::App& app) {
     cmd->add_option("--max-valence,-D", o->max_valence, "... and maximum degree <= D (children may exceed it)");
     cmd->add_option("--slack", o->slack, "fallback universe: children with <= N + slack vertices")->capture_default_str();
     cmd->add_flag("--minimal", o->minimal, "explore every split of every type: exact minimal split counts (slow)");
+    cmd->add_option("--max-leaf-valence", o->max_leaf_valence, "accept only curves of valence <= V as leaves (5: only valence 3 and 5 curves)");
     cmd->add_option("--db", o->db, "the database file")->required();
     cmd->add_flag("--resume", o->resume, "continue an interrupted run in the same database");
     cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)");
@@ -119,6 +120,7 @@ void add_certify(CLI::App& app) {
         c.max_valence = o->max_valence;
         c.slack = o->slack;
         c.minimal = o->minimal;
+        c.max_leaf_valence = o->max_leaf_valence;
         c.resume = o->resume;
         c.threads = o->threads > 0 ? o->threads : default_threads();
         const bool tty = stderr_is_terminal();
@@ -146,7 +148,8 @@ void add_certify(CLI::App& app) {
         j["open"] = rep.open;
         j["seconds"] = rep.seconds;
         std::string bounds = "n<=" + std::to_string(o->max_n) + (o->max_valence ? " valence<=" + std::to_string(o->max_valence) : "") +
-                             " slack=" + std::to_string(o->slack) + (o->minimal ? " minimal" : "");
+                             " slack=" + std::to_string(o->slack) + (o->minimal ? " minimal" : "") +
+                             (o->max_leaf_valence ? " leaves<=" + std::to_string(o->max_leaf_valence) : "");
         db.begin();
         db.add_run("hexnode certify " + bounds, bounds, started, rep.seconds, j.dump());
         db.set_meta("class", bounds);

@@ -50,6 +50,8 @@ public:
         if (o_.max_n < 4 || o_.max_n > 16)
             throw InputError("--max-vertices " + std::to_string(o_.max_n) + " outside 4..16 (certification enumerates every cycle)");
         if (o_.slack < 0 || o_.slack > 6) throw InputError("--slack " + std::to_string(o_.slack) + " outside 0..6");
+        if (o_.max_leaf_valence != 0 && (o_.max_leaf_valence < 3 || o_.max_leaf_valence > 63))
+            throw InputError("--max-leaf-valence " + std::to_string(o_.max_leaf_valence) + " outside 3..63");
         if (o_.max_valence != 0 && (o_.max_valence < 3 || o_.max_valence > 63))
             throw InputError("--max-valence " + std::to_string(o_.max_valence) + " outside 3..63");
         if (o_.resume) load_settled();
@@ -139,6 +141,12 @@ private:
 
     int universe_max() const { return o_.max_n + o_.slack; }
 
+    bool leaf_allowed(const Triangulation& t) const {
+        if (o_.max_leaf_valence == 0) return true;
+        auto c = classify(t);
+        return c.kind == TypeClass::regular || c.valences.at(0) <= o_.max_leaf_valence;
+    }
+
     void load_settled() {
         for (auto& row : db_.all_types()) {
             if (row.status != "leaf" && row.status != "certified") continue;
@@ -175,7 +183,7 @@ private:
         x.n = t.n();
         x.max_deg = t.max_degree();
         x.in_class = in_class;
-        if (is_leaf(x.t)) {
+        if (is_leaf(x.t) && leaf_allowed(x.t)) {
             x.state = Node::settled;
             x.cost = 0;
             x.depth = 0;

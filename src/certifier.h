@@ -31,6 +31,10 @@ struct CertifyOptions {
     int max_valence = 0;   ///< ... and maximum degree <= max_valence (0 = any)
     int slack = 2;         ///< pass 2 universe: children with <= max_n + slack vertices
     bool minimal = false;  ///< explore all splits of every type (exact minimal trees)
+    /// Curves of higher valence are not accepted as leaves (0 = any): with 5,
+    /// every tree ends in valence-3 and valence-5 curves (and octahedra), as
+    /// the paper prefers. Such curves are then decomposed like nodes.
+    int max_leaf_valence = 0;
     int threads = 1;       ///< for the enumeration
     bool resume = false;   ///< keep what the database already settled
     /// Called now and then with a one-line status (may be null).

@@ -174,3 +174,31 @@ TEST_CASE("minimal_tree: (0,2,8) needs five splits", "[certifier][.slow]") {
     REQUIRE(m.found);
     CHECK(m.cost == 5);
 }
+
+TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    CertificateDb db(dir + "/l.sqlite", true);
+    CertifyOptions o;
+    o.max_n = 9;
+    o.max_leaf_valence = 5;
+    auto rep = certify(db, o);
+    CHECK(rep.open == 0);
+    long leaves = 0;
+    for (auto& r : db.all_types()) {
+        if (r.status != "leaf") continue;
+        ++leaves;
+        auto c = classify(CertificateDb::decode(r));
+        CHECK((c.kind == TypeClass::regular || c.valences[0] <= 5));
+    }
+    CHECK(leaves == 3);  // the octahedron and the valence-3 and valence-5 curves
+    // The valence-6 curve is two valence-5 curves, as in the paper.
+    auto b6 = db.types_with_signature("(0,6,0,2)");
+    REQUIRE(b6.size() == 1);
+    CHECK(b6[0].status == "certified");
+    auto s = db.split_of(b6[0].key);
+    REQUIRE(s);
+    CHECK(db.type(s->child1)->signature == "(0,5,2)");
+    CHECK(db.type(s->child2)->signature == "(0,5,2)");
+    check_splits(db);
+    std::system(("rm -rf " + dir).c_str());
+}

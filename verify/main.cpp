@@ -193,7 +193,8 @@ int main(int argc, char** argv) {
                           if (!leafy) rep.fail(who + "status leaf but class " + verify::type_class(t.rot));
                           if (t.tree_size != 0 || t.depth != 0) rep.fail(who + "a leaf with tree size/depth != 0");
                       } else if (t.status == "certified") {
-                          if (leafy) rep.fail(who + "a curve/regular type marked certified instead of leaf");
+                          // Any class: a curve may be decomposed further when
+                          // the run forbade high-valence leaves.
                       } else if (t.status == "open") {
                           rep.fail(who + "open: no decomposition is certified");
                       } else {
