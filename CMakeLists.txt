@@ -34,6 +34,7 @@ add_library(hexnode_core STATIC
   src/cycles.cpp
   src/decomposer.cpp
   src/canonical.cpp
+  src/drawing.cpp
   src/face_list.cpp
   src/generator.cpp
   src/hex_mesh.cpp
@@ -79,6 +80,7 @@ add_executable(hexnode_tests
   tests/triangulation.cpp
   tests/verify.cpp
   tests/signature.cpp
+  tests/drawing.cpp
   tests/formats.cpp
   tests/generator.cpp
   tests/paper_tables.cpp

@@ -18,6 +18,7 @@
 #include "reader.h"
 #include "signature.h"
 #include "singular_graph.h"
+#include "split.h"
 
 namespace hexnode::cli {
 
@@ -221,6 +222,52 @@ void add_local_mesh(CLI::App& app) {
         f.commit();
         std::cout << "local mesh of " << signature_of(types[0]).str() << ": " << m.hexes.size() << " hexes, " << m.points.size()
                   << " points -> " << o->out << "\n";
+    });
+}
+
+}  // namespace hexnode::cli
+
+#include "drawing.h"
+
+namespace hexnode::cli {
+
+void add_draw(CLI::App& app) {
+    auto* cmd = app.add_subcommand("draw", "A planar drawing (SVG) of a type, vertices coloured by degree; optionally a split cycle highlighted");
+    struct Opt {
+        std::string what, out, key, cycle;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("type", o->what, "a signature or a file with one triangulation")->required();
+    cmd->add_option("-o,--output", o->out, "the SVG file to write")->required();
+    cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
+    cmd->add_option("--cycle", o->cycle, "highlight this cycle (vertex indices of the type's canonical labelling)");
+    cmd->callback([o] {
+        std::vector<Triangulation> types;
+        if (!o->what.empty() && o->what[0] == '(') {
+            types = types_with_signature(parse_signature(o->what), 1);
+        } else {
+            auto in = open_input(o->what);
+            TriangulationReader r(*in);
+            while (auto t = r.next()) types.push_back(t->relabelled(canonical_form(*t).canon));
+        }
+        if (!o->key.empty()) {
+            std::vector<Triangulation> k;
+            for (auto& t : types)
+                if (canonical_key(t) == o->key) k.push_back(t);
+            types = k;
+        }
+        if (types.size() != 1)
+            throw InputError(types.empty() ? "no such type: " + o->what
+                                           : std::to_string(types.size()) + " types have signature " + o->what + "; choose one with --key");
+        DrawOptions d;
+        if (!o->cycle.empty()) {
+            d.cycle = split_ints(o->cycle);
+            split(types[0], d.cycle);  // throws unless a simple cycle of the type
+        }
+        AtomicFile f(o->out);
+        f.stream() << svg_drawing(types[0], d);
+        f.commit();
+        std::cout << "drawing of " << signature_of(types[0]).str() << " -> " << o->out << "\n";
     });
 }
 

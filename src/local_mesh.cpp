@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "drawing.h"
 #include "error.h"
 
 namespace hexnode {
@@ -33,22 +34,9 @@ namespace {
 int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double alpha, std::vector<V3>& result) {
     const int n = t.n();
     auto faces = t.faces();
-    std::vector<std::array<double, 2>> p(n, {0, 0});
-    std::vector<char> fixed(n, 0);
-    const double pi = std::acos(-1.0);
-    for (int i = 0; i < 3; ++i) {
-        // Clockwise in the plane: seen from the sphere's outside after the
-        // projection the outer face then turns counter-clockwise.
-        p[outer[i]] = {std::cos(-2 * pi * i / 3), std::sin(-2 * pi * i / 3)};
-        fixed[outer[i]] = 1;
-    }
-    for (int it = 0; it < 4000; ++it)
-        for (int v = 0; v < n; ++v) {
-            if (fixed[v]) continue;
-            std::array<double, 2> s{0, 0};
-            for (int w : t.neighbours(v)) s[0] += p[w][0], s[1] += p[w][1];
-            p[v] = {s[0] / t.degree(v), s[1] / t.degree(v)};
-        }
+    // Tutte embedding (outer face traversed clockwise in the plane: seen from
+    // the sphere's outside after the projection it turns counter-clockwise).
+    auto p = tutte_embedding(t, outer);
     // Inverse stereographic projection; the scale puts the mean height near 0.
     auto lift = [&](double s) {
         std::vector<V3> u(n);

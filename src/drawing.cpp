@@ -1,0 +1,88 @@
+#include "drawing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "signature.h"
+#include "split.h"
+
+namespace hexnode {
+
+std::vector<std::array<double, 2>> tutte_embedding(const Triangulation& t, const std::array<int, 3>& outer) {
+    const int n = t.n();
+    std::vector<std::array<double, 2>> p(n, {0, 0});
+    std::vector<char> fixed(n, 0);
+    const double pi = std::acos(-1.0);
+    for (int i = 0; i < 3; ++i) {
+        p[outer[i]] = {std::cos(pi / 2 - 2 * pi * i / 3), std::sin(pi / 2 - 2 * pi * i / 3)};
+        fixed[outer[i]] = 1;
+    }
+    for (int it = 0; it < 20000; ++it) {
+        double moved = 0;
+        for (int v = 0; v < n; ++v) {
+            if (fixed[v]) continue;
+            std::array<double, 2> s{0, 0};
+            for (int w : t.neighbours(v)) s[0] += p[w][0], s[1] += p[w][1];
+            std::array<double, 2> q{s[0] / t.degree(v), s[1] / t.degree(v)};
+            moved = std::max(moved, std::abs(q[0] - p[v][0]) + std::abs(q[1] - p[v][1]));
+            p[v] = q;
+        }
+        if (moved < 1e-13) break;
+    }
+    return p;
+}
+
+std::array<int, 3> best_outer_face(const Triangulation& t) {
+    auto faces = t.faces();
+    std::array<int, 3> best = faces[0];
+    int score = -1;
+    for (auto& f : faces) {
+        int s = t.degree(f[0]) + t.degree(f[1]) + t.degree(f[2]);
+        if (s > score) score = s, best = f;
+    }
+    return best;
+}
+
+std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
+    auto p = tutte_embedding(t, best_outer_face(t));
+    const double S = o.size, margin = 28, R = (S - 2 * margin) / 2;
+    auto X = [&](int v) { return S / 2 + R * p[v][0]; };
+    auto Y = [&](int v) { return S / 2 - R * p[v][1] + 8; };
+    auto color = [](int d) { return d == 3 ? "#d62728" : d == 4 ? "#9e9e9e" : d == 5 ? "#2ca02c" : "#1f5fbf"; };
+    std::string s;
+    char b[256];
+    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n",
+                  S, S + 24, S, S + 24);
+    s += b;
+    s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"#444\" stroke-width=\"1.2\">\n";
+    std::vector<std::pair<int, int>> thick;
+    for (size_t i = 0; i < o.cycle.size(); ++i) {
+        int a = o.cycle[i], c = o.cycle[(i + 1) % o.cycle.size()];
+        thick.push_back({std::min(a, c), std::max(a, c)});
+    }
+    for (int v = 0; v < t.n(); ++v)
+        for (int w : t.neighbours(v)) {
+            if (w < v) continue;
+            bool hl = std::find(thick.begin(), thick.end(), std::make_pair(v, w)) != thick.end();
+            std::snprintf(b, sizeof b, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\"%s/>\n", X(v), Y(v), X(w), Y(w),
+                          hl ? " stroke=\"#ff7f0e\" stroke-width=\"5\"" : "");
+            s += b;
+        }
+    s += "</g>\n<g font-family=\"sans-serif\" font-size=\"10\" text-anchor=\"middle\">\n";
+    for (int v = 0; v < t.n(); ++v) {
+        std::snprintf(b, sizeof b,
+                      "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"8\" fill=\"%s\" stroke=\"black\"><title>vertex %d, degree %d</title></circle>"
+                      "<text x=\"%.2f\" y=\"%.2f\" fill=\"white\">%d</text>\n",
+                      X(v), Y(v), color(t.degree(v)), v, t.degree(v), X(v), Y(v) + 3.5, t.degree(v));
+        s += b;
+    }
+    const std::string cap = o.caption.empty() ? signature_of(t).str() : o.caption;
+    std::snprintf(b, sizeof b, "</g>\n<text x=\"%.0f\" y=\"18\" font-family=\"sans-serif\" font-size=\"15\" text-anchor=\"middle\">", S / 2);
+    s += b;
+    for (char c : cap) s += c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : c == '>' ? std::string("&gt;") : std::string(1, c);
+    s += "</text>\n</svg>\n";
+    return s;
+}
+
+}  // namespace hexnode

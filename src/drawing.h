@@ -1,0 +1,35 @@
+// drawing.h - planar drawings of sphere triangulations (SVG).
+//
+// Tutte's barycentric embedding with one face outside: straight lines, no
+// crossings, every face convex (T is 3-connected). Vertices are coloured by
+// degree as in the paper: 3 red, 4 grey, 5 green, 6 and more blue, with the
+// degree written on the vertex; the signature is the caption.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "triangulation.h"
+
+namespace hexnode {
+
+/// Tutte embedding: `outer` (a face, counter-clockwise) on a triangle of
+/// circumradius 1 traversed clockwise, every other vertex at the mean of its
+/// neighbours (Gauss-Seidel to convergence). Cost O(n E) per sweep.
+std::vector<std::array<double, 2>> tutte_embedding(const Triangulation& t, const std::array<int, 3>& outer);
+
+/// The face with the largest degree sum (ties: the first in faces() order),
+/// the outer face that spreads a drawing best.
+std::array<int, 3> best_outer_face(const Triangulation& t);
+
+struct DrawOptions {
+    std::vector<int> cycle;  ///< drawn thick (a split), empty for none
+    double size = 480;       ///< picture width and height in px
+    std::string caption;     ///< default: the signature
+};
+
+/// A standalone SVG document. Deterministic.
+std::string svg_drawing(const Triangulation& t, const DrawOptions& o = {});
+
+}  // namespace hexnode
