@@ -183,6 +183,40 @@ void add_scan(CLI::App& app) {
     });
 }
 
+namespace {
+
+/// The one type named by a signature (with --key when several share it) or
+/// by a file holding one triangulation, in its canonical labelling. Throws
+/// InputError listing the keys when the choice is ambiguous.
+Triangulation resolve_one_type(const std::string& what, const std::string& key) {
+    std::vector<Triangulation> types;
+    if (!what.empty() && what[0] == '(') {
+        types = types_with_signature(parse_signature(what), 1);
+    } else {
+        auto in = open_input(what);
+        TriangulationReader r(*in);
+        while (auto t = r.next()) types.push_back(t->relabelled(canonical_form(*t).canon));
+    }
+    if (!key.empty()) {
+        std::vector<Triangulation> k;
+        for (auto& t : types)
+            if (canonical_key(t) == key) k.push_back(t);
+        types = k;
+    }
+    if (types.empty()) throw InputError("no such type: " + what + (key.empty() ? "" : " with key " + key));
+    if (types.size() > 1) {
+        std::string keys;
+        for (auto& t : types) {
+            keys += ' ';
+            keys += canonical_key(t);
+        }
+        throw InputError(std::to_string(types.size()) + " types have signature " + what + "; choose one with --key:" + keys);
+    }
+    return types[0];
+}
+
+}  // namespace
+
 void add_local_mesh(CLI::App& app) {
     auto* cmd = app.add_subcommand("local-mesh", "The hex mesh of the star of a node of a type (one hex per triangle of T)");
     struct Opt {
@@ -193,34 +227,12 @@ void add_local_mesh(CLI::App& app) {
     cmd->add_option("-o,--output", o->out, "the VTK file to write")->required();
     cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
     cmd->callback([o] {
-        std::vector<Triangulation> types;
-        if (!o->what.empty() && o->what[0] == '(') {
-            types = types_with_signature(parse_signature(o->what), 1);
-        } else {
-            auto in = open_input(o->what);
-            TriangulationReader r(*in);
-            while (auto t = r.next()) types.push_back(*t);
-        }
-        if (!o->key.empty()) {
-            std::vector<Triangulation> k;
-            for (auto& t : types)
-                if (canonical_key(t) == o->key) k.push_back(t);
-            types = k;
-        }
-        if (types.empty()) throw InputError("no such type: " + o->what + (o->key.empty() ? "" : " with key " + o->key));
-        if (types.size() > 1) {
-            std::string keys;
-            for (auto& t : types) {
-                keys += ' ';
-                keys += canonical_key(t);
-            }
-            throw InputError(std::to_string(types.size()) + " types have signature " + o->what + "; choose one with --key:" + keys);
-        }
-        auto m = local_mesh(types[0]);
+        const Triangulation t = resolve_one_type(o->what, o->key);
+        auto m = local_mesh(t);
         AtomicFile f(o->out);
-        write_vtk(m, f.stream(), "hexnode local mesh of " + signature_of(types[0]).str() + " key " + canonical_key(types[0]));
+        write_vtk(m, f.stream(), "hexnode local mesh of " + signature_of(t).str() + " key " + canonical_key(t));
         f.commit();
-        std::cout << "local mesh of " << signature_of(types[0]).str() << ": " << m.hexes.size() << " hexes, " << m.points.size()
+        std::cout << "local mesh of " << signature_of(t).str() << ": " << m.hexes.size() << " hexes, " << m.points.size()
                   << " points -> " << o->out << "\n";
     });
 }
@@ -242,32 +254,16 @@ void add_draw(CLI::App& app) {
     cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
     cmd->add_option("--cycle", o->cycle, "highlight this cycle (vertex indices of the type's canonical labelling)");
     cmd->callback([o] {
-        std::vector<Triangulation> types;
-        if (!o->what.empty() && o->what[0] == '(') {
-            types = types_with_signature(parse_signature(o->what), 1);
-        } else {
-            auto in = open_input(o->what);
-            TriangulationReader r(*in);
-            while (auto t = r.next()) types.push_back(t->relabelled(canonical_form(*t).canon));
-        }
-        if (!o->key.empty()) {
-            std::vector<Triangulation> k;
-            for (auto& t : types)
-                if (canonical_key(t) == o->key) k.push_back(t);
-            types = k;
-        }
-        if (types.size() != 1)
-            throw InputError(types.empty() ? "no such type: " + o->what
-                                           : std::to_string(types.size()) + " types have signature " + o->what + "; choose one with --key");
+        const Triangulation t = resolve_one_type(o->what, o->key);
         DrawOptions d;
         if (!o->cycle.empty()) {
             d.cycle = split_ints(o->cycle);
-            split(types[0], d.cycle);  // throws unless a simple cycle of the type
+            split(t, d.cycle);  // throws unless a simple cycle of the type
         }
         AtomicFile f(o->out);
-        f.stream() << svg_drawing(types[0], d);
+        f.stream() << svg_drawing(t, d);
         f.commit();
-        std::cout << "drawing of " << signature_of(types[0]).str() << " -> " << o->out << "\n";
+        std::cout << "drawing of " << signature_of(t).str() << " -> " << o->out << "\n";
     });
 }
 
