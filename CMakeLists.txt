@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra)
 # Dependencies: Debian packages only (see README "Quick start").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 find_package(Boost 1.74 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -40,6 +41,8 @@ add_library(hexnode_core STATIC
   src/hex_mesh.cpp
   src/local_mesh.cpp
   src/minimal_tree.cpp
+  src/recipe_tree.cpp
+  src/recipe_drawing.cpp
   src/graph6.cpp
   src/paper_tables.cpp
   src/planar_code.cpp
@@ -52,6 +55,7 @@ add_library(hexnode_core STATIC
 )
 target_include_directories(hexnode_core PUBLIC src)
 target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
+target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC)
 target_compile_definitions(hexnode_core PUBLIC
   HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
 
@@ -81,6 +85,8 @@ add_executable(hexnode_tests
   tests/verify.cpp
   tests/signature.cpp
   tests/drawing.cpp
+  tests/recipe_tree.cpp
+  tests/recipe_drawing.cpp
   tests/formats.cpp
   tests/generator.cpp
   tests/paper_tables.cpp

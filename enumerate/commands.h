@@ -25,6 +25,7 @@ void add_tables(CLI::App& app);
 void add_scan(CLI::App& app);
 void add_local_mesh(CLI::App& app);
 void add_draw(CLI::App& app);
+void add_draw_recipe(CLI::App& app);
 /// The scan report of a mesh (see hexnode scan --json).
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 /// Write every table (.md, .tex, .csv) into out_dir; returns the files.

@@ -46,9 +46,13 @@ std::array<int, 3> best_outer_face(const Triangulation& t) {
 
 std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
     auto p = tutte_embedding(t, best_outer_face(t));
-    const double S = o.size, margin = 28, R = (S - 2 * margin) / 2;
-    auto X = [&](int v) { return S / 2 + R * p[v][0]; };
-    auto Y = [&](int v) { return S / 2 - R * p[v][1] + 8; };
+    // An affine map (which keeps straight-line drawings planar) fits the
+    // embedding's bounding box to the area below the caption.
+    const double S = o.size, margin = 14, top = 32;
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (auto& q : p) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]), y0 = std::min(y0, q[1]), y1 = std::max(y1, q[1]);
+    auto X = [&](int v) { return margin + (S - 2 * margin) * (p[v][0] - x0) / (x1 - x0); };
+    auto Y = [&](int v) { return top + (S + 24 - margin - top) * (y1 - p[v][1]) / (y1 - y0); };
     auto color = [](int d) { return d == 3 ? "#d62728" : d == 4 ? "#9e9e9e" : d == 5 ? "#2ca02c" : "#1f5fbf"; };
     std::string s;
     char b[256];

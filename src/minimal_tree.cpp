@@ -158,7 +158,9 @@ namespace hexnode {
 
 namespace {
 /// Appends the tree of t to out; returns its root index or -1.
-int quick(const Triangulation& t, MinimalTree& out) {
+int quick(const Triangulation& input, MinimalTree& out) {
+    const auto cf = canonical_form(input);
+    const Triangulation t = input.relabelled(cf.canon);  // cycles are stored in canonical labels
     if (t.n() <= 9 || is_leaf(t)) {
         auto m = minimal_tree(t, t.n() + 2, 12);
         if (!m.found) return -1;
@@ -181,7 +183,7 @@ int quick(const Triangulation& t, MinimalTree& out) {
     if (cycle.empty()) return -1;
     auto s = split(t, cycle);
     MinimalTree::Node n;
-    n.key = canonical_key(t);
+    n.key = cf.key;
     n.signature = signature_of(t).str();
     n.k = s.k;
     n.cycle = cycle;

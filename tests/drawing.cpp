@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 #include "drawing.h"
 #include "fixtures.h"
 #include "generator.h"
@@ -44,6 +46,15 @@ TEST_CASE("drawing: Tutte drawings have no crossing edges and stay inside the pi
                 if (crosses(p[a], p[b], p[c], p[d])) ok = false;
             }
         CHECK(ok);
+        // and in the SVG, every vertex disc lies inside the picture (480 x 504)
+        const auto svg = svg_drawing(t);
+        const std::regex disc("<circle cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\" r=\"8\"");
+        int discs = 0;
+        for (auto it = std::sregex_iterator(svg.begin(), svg.end(), disc); it != std::sregex_iterator(); ++it, ++discs) {
+            const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+            CHECK((x >= 8 && x <= 480 - 8 && y >= 8 && y <= 504 - 8));
+        }
+        CHECK(discs == t.n());
         ++drawn;
     });
     CHECK(drawn == 306);
