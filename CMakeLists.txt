@@ -40,6 +40,7 @@ add_library(hexnode_core STATIC
   src/generator.cpp
   src/hex_mesh.cpp
   src/local_mesh.cpp
+  src/markup.cpp
   src/minimal_tree.cpp
   src/recipe_tree.cpp
   src/recipe_drawing.cpp

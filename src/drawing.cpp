@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "markup.h"
 #include "signature.h"
 #include "split.h"
 
@@ -44,7 +45,7 @@ std::array<int, 3> best_outer_face(const Triangulation& t) {
     return best;
 }
 
-std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
+std::string svg_drawing_elements(const Triangulation& t, const DrawOptions& o) {
     auto p = tutte_embedding(t, best_outer_face(t));
     // An affine map (which keeps straight-line drawings planar) fits the
     // embedding's bounding box to the area below the caption.
@@ -56,10 +57,8 @@ std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
     auto color = [](int d) { return d == 3 ? "#d62728" : d == 4 ? "#9e9e9e" : d == 5 ? "#2ca02c" : "#1f5fbf"; };
     std::string s;
     char b[256];
-    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n",
-                  S, S + 24, S, S + 24);
+    std::snprintf(b, sizeof b, "<rect width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n<g stroke=\"#444\" stroke-width=\"1.2\">\n", S, S + 24);
     s += b;
-    s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"#444\" stroke-width=\"1.2\">\n";
     std::vector<std::pair<int, int>> thick;
     for (size_t i = 0; i < o.cycle.size(); ++i) {
         int a = o.cycle[i], c = o.cycle[(i + 1) % o.cycle.size()];
@@ -84,9 +83,15 @@ std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
     const std::string cap = o.caption.empty() ? signature_of(t).str() : o.caption;
     std::snprintf(b, sizeof b, "</g>\n<text x=\"%.0f\" y=\"18\" font-family=\"sans-serif\" font-size=\"15\" text-anchor=\"middle\">", S / 2);
     s += b;
-    for (char c : cap) s += c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : c == '>' ? std::string("&gt;") : std::string(1, c);
-    s += "</text>\n</svg>\n";
+    s += xml_escape(cap) + "</text>\n";
     return s;
+}
+
+std::string svg_drawing(const Triangulation& t, const DrawOptions& o) {
+    char b[160];
+    std::snprintf(b, sizeof b, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n",
+                  o.size, o.size + 24, o.size, o.size + 24);
+    return b + svg_drawing_elements(t, o) + "</svg>\n";
 }
 
 }  // namespace hexnode

@@ -29,7 +29,12 @@ struct DrawOptions {
     std::string caption;     ///< default: the signature
 };
 
-/// A standalone SVG document. Deterministic.
+/// A standalone SVG document, o.size x (o.size + 24) px (the caption band
+/// on top). Deterministic. Cost: one Tutte embedding.
 std::string svg_drawing(const Triangulation& t, const DrawOptions& o = {});
+
+/// The same picture's elements without the <svg> wrapper, drawn at the
+/// origin: for embedding in a larger SVG (inside a translated <g>).
+std::string svg_drawing_elements(const Triangulation& t, const DrawOptions& o = {});
 
 }  // namespace hexnode

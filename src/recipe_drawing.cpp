@@ -8,24 +8,11 @@
 
 #include "drawing.h"
 #include "error.h"
+#include "markup.h"
 
 namespace hexnode {
 
 namespace {
-
-std::string xml_escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        switch (c) {
-            case '<': o += "&lt;"; break;
-            case '>': o += "&gt;"; break;
-            case '&': o += "&amp;"; break;
-            case '"': o += "&quot;"; break;
-            default: o += c;
-        }
-    }
-    return o;
-}
 
 /// Graphviz's C API takes char* for names it does not modify.
 char* cs(const char* s) { return const_cast<char*>(s); }
@@ -113,7 +100,7 @@ std::string svg_recipe_tree(const RecipeTree& tree, const RecipeDrawOptions& o) 
         DrawOptions d;
         d.size = S;
         d.cycle = n.cycle;
-        s += svg_drawing(n.t, d);  // a nested <svg> at the box's origin
+        s += svg_drawing_elements(n.t, d);
         const std::string line = n.is_leaf() ? n.leaf
                                              : "= " + tree.nodes[n.left].signature + " +" + std::to_string(n.k) + " " + tree.nodes[n.right].signature;
         std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"13\" text-anchor=\"middle\">", W / 2, H - 6);
