@@ -31,6 +31,7 @@ endif()
 add_library(hexnode_core STATIC
   src/atomic_file.cpp
   src/certificate_db.cpp
+  src/atlas.cpp
   src/certifier.cpp
   src/cycles.cpp
   src/decomposer.cpp
@@ -63,6 +64,7 @@ target_compile_definitions(hexnode_core PUBLIC
 # build/hexnode: the command-line front end.
 add_executable(hexnode
   enumerate/main.cpp
+  enumerate/cmd_atlas.cpp
   enumerate/cmd_certify.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
@@ -85,6 +87,7 @@ add_executable(hexnode_tests
   tests/triangulation.cpp
   tests/verify.cpp
   tests/signature.cpp
+  tests/atlas.cpp
   tests/drawing.cpp
   tests/recipe_tree.cpp
   tests/recipe_drawing.cpp

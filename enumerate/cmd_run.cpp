@@ -15,15 +15,16 @@
 namespace hexnode::cli {
 
 void add_run(CLI::App& app) {
-    auto* cmd = app.add_subcommand("run", "The main job: enumerate and certify n <= 10, verify, regenerate paper_tables/");
+    auto* cmd = app.add_subcommand("run", "The main job: enumerate and certify n <= 10, verify, regenerate paper_tables/ and results/atlas/");
     struct Opt {
         int max_n = 10;
-        std::string results = "results";
+        std::string results = "results", meshes = "../shared/meshes";
         bool json = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--max-vertices,-N", o->max_n, "the vertex bound of the run")->capture_default_str();
     cmd->add_option("--results", o->results, "the results folder")->capture_default_str();
+    cmd->add_option("--meshes", o->meshes, "hex meshes whose node types join the atlas (skipped when absent)")->capture_default_str();
     cmd->add_flag("--json", o->json, "summary as JSON");
     cmd->callback([o] {
         nlohmann::json summary;
@@ -107,6 +108,20 @@ void add_run(CLI::App& app) {
             tables_msg = "skipped: " + tdb + " is missing (hexnode certify -N 12 --db " + tdb + ")";
             summary["stages"]["tables"] = {{"skipped", tables_msg}};
         }
+        // Stage 5: the atlas (types n <= 9, the paper's, the shared meshes'
+        // when that folder is present), from the same database.
+        std::string atlas_msg;
+        if (std::filesystem::exists(tdb)) {
+            std::vector<std::string> meshes;
+            if (std::filesystem::is_directory(o->meshes)) meshes.push_back(o->meshes);
+            auto a = build_atlas(tdb, o->results + "/atlas", 9, true, meshes);
+            atlas_msg = std::to_string(a["types"].get<long>()) + " types, " + std::to_string(a["meshes"].size()) + " meshes scanned" +
+                        (meshes.empty() ? " (" + o->meshes + " is absent)" : "") + " -> " + o->results + "/atlas/index.html";
+            summary["stages"]["atlas"] = a;
+        } else {
+            atlas_msg = "skipped: " + tdb + " is missing";
+            summary["stages"]["atlas"] = {{"skipped", atlas_msg}};
+        }
         if (o->json) {
             std::cout << summary.dump(2) << "\n";
             if (rep.open || !verified) throw ExitCode(1);
@@ -120,6 +135,7 @@ void add_run(CLI::App& app) {
                   << rep.exceptions.size() << " exceptions resolved by the fixpoint; " << rep.seconds << " s -> " << db_path << "\n";
         std::cout << "  verify     " << verdict << "\n";
         std::cout << "  tables     " << tables_msg << "\n";
+        std::cout << "  atlas      " << atlas_msg << "\n";
         if (!verified) {
             std::cout << "run: the certificate database did not verify\n";
             throw ExitCode(1);

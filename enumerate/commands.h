@@ -26,6 +26,9 @@ void add_scan(CLI::App& app);
 void add_local_mesh(CLI::App& app);
 void add_draw(CLI::App& app);
 void add_draw_recipe(CLI::App& app);
+void add_atlas(CLI::App& app);
+/// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
+nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
 /// The scan report of a mesh (see hexnode scan --json).
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 /// Write every table (.md, .tex, .csv) into out_dir; returns the files.

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     hexnode::cli::add_local_mesh(app);
     hexnode::cli::add_draw(app);
     hexnode::cli::add_draw_recipe(app);
+    hexnode::cli::add_atlas(app);
     hexnode::cli::add_run(app);
     try {
         app.parse(argc, argv);

@@ -34,13 +34,32 @@ std::vector<std::array<double, 2>> tutte_embedding(const Triangulation& t, const
     return p;
 }
 
+namespace {
+
+/// Smallest distance between two vertices once the drawing's bounding box
+/// is stretched to the unit square (what svg_drawing does).
+double spread(const std::vector<std::array<double, 2>>& p) {
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (auto& q : p) x0 = std::min(x0, q[0]), x1 = std::max(x1, q[0]), y0 = std::min(y0, q[1]), y1 = std::max(y1, q[1]);
+    double best = 1e9;
+    for (size_t a = 0; a < p.size(); ++a)
+        for (size_t b = a + 1; b < p.size(); ++b)
+            best = std::min(best, std::hypot((p[a][0] - p[b][0]) / (x1 - x0), (p[a][1] - p[b][1]) / (y1 - y0)));
+    return best;
+}
+
+}  // namespace
+
 std::array<int, 3> best_outer_face(const Triangulation& t) {
     auto faces = t.faces();
+    auto degree_sum = [&](const std::array<int, 3>& f) { return t.degree(f[0]) + t.degree(f[1]) + t.degree(f[2]); };
+    std::stable_sort(faces.begin(), faces.end(), [&](auto& a, auto& b) { return degree_sum(a) > degree_sum(b); });
+    if (faces.size() > kOuterFaceTrials) faces.resize(kOuterFaceTrials);
     std::array<int, 3> best = faces[0];
-    int score = -1;
+    double best_spread = -1;
     for (auto& f : faces) {
-        int s = t.degree(f[0]) + t.degree(f[1]) + t.degree(f[2]);
-        if (s > score) score = s, best = f;
+        const double s = spread(tutte_embedding(t, f));
+        if (s > best_spread + 1e-12) best_spread = s, best = f;
     }
     return best;
 }

@@ -19,8 +19,14 @@ namespace hexnode {
 /// neighbours (Gauss-Seidel to convergence). Cost O(n E) per sweep.
 std::vector<std::array<double, 2>> tutte_embedding(const Triangulation& t, const std::array<int, 3>& outer);
 
-/// The face with the largest degree sum (ties: the first in faces() order),
-/// the outer face that spreads a drawing best.
+/// How many outer faces best_outer_face tries at most.
+constexpr size_t kOuterFaceTrials = 48;
+
+/// The outer face whose Tutte drawing spreads the vertices best: the
+/// largest smallest distance between two vertices once the drawing is
+/// fitted to a square. Faces are tried in decreasing order of degree sum
+/// (at most kOuterFaceTrials of them); ties keep the first. Cost:
+/// kOuterFaceTrials Tutte embeddings and O(n^2) each.
 std::array<int, 3> best_outer_face(const Triangulation& t);
 
 struct DrawOptions {

@@ -90,6 +90,27 @@ const std::vector<PaperNode>& paper_nodes() {
     return v;
 }
 
+}  // namespace
+
+std::vector<PaperSignature> paper_signatures() {
+    std::vector<PaperSignature> out;
+    auto add = [&](const std::string& sig, const std::string& where) {
+        for (auto& p : out)
+            if (p.signature == sig) return;
+        out.push_back({sig, where});
+    };
+    for (auto& p : paper_nodes()) add(p.signature, "node (" + p.recipe_source + ")");
+    for (auto& p : paper_nodes()) {
+        if (p.recipe.empty()) continue;
+        auto r = parse_recipe(p.recipe);
+        add(r.left.str(), "in the recipe of " + p.signature);
+        add(r.right.str(), "in the recipe of " + p.signature);
+    }
+    return out;
+}
+
+namespace {
+
 Table table1(CertificateDb& db, int threads) {
     Table t;
     t.id = "table1_valence5";

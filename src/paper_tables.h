@@ -29,6 +29,15 @@ struct Table {
 std::vector<Table> paper_tables(CertificateDb& db, const std::string& db_label, const nlohmann::json* prove,
                                 const std::string& prove_label, int threads);
 
+/// A signature the paper names, and where: its eight nodes, and every
+/// signature in their recipes.
+struct PaperSignature {
+    std::string signature;  ///< "(0,3,6)"
+    std::string where;      ///< "node (Sec. 3)", "in the recipe of (0,0,12)"
+};
+/// In the paper's order, each signature once (a node's entry first).
+std::vector<PaperSignature> paper_signatures();
+
 std::string to_markdown(const Table& t);
 std::string to_latex(const Table& t);  ///< a booktabs tabular inside a table environment
 std::string to_csv(const Table& t);    ///< RFC 4180 quoting; notes are not included

@@ -92,8 +92,6 @@ std::string svg_recipe_tree(const RecipeTree& tree, const RecipeDrawOptions& o) 
         const auto& n = tree.nodes[i];
         const pointf c = ND_coord(nodes[i]);
         const double x0 = X(c.x) - W / 2, y0 = Y(c.y) - H / 2;
-        const std::string href = o.link ? o.link(n.key) : "";
-        if (!href.empty()) s += "<a href=\"" + xml_escape(href) + "\">";
         std::snprintf(b, sizeof b, "<g transform=\"translate(%.1f,%.1f)\"><rect x=\"-4\" y=\"-4\" width=\"%.0f\" height=\"%.0f\" rx=\"6\" fill=\"%s\" stroke=\"%s\"/>",
                       x0, y0, W + 8, H + 8, n.is_leaf() ? "#f4f7fb" : "white", n.is_leaf() ? "#8aa" : "#333");
         s += b;
@@ -106,7 +104,6 @@ std::string svg_recipe_tree(const RecipeTree& tree, const RecipeDrawOptions& o) 
         std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"%.1f\" font-family=\"sans-serif\" font-size=\"13\" text-anchor=\"middle\">", W / 2, H - 6);
         s += b;
         s += xml_escape(line) + "</text></g>";
-        if (!href.empty()) s += "</a>";
         s += "\n";
     }
     s += "</svg>\n";

@@ -8,7 +8,6 @@
 // self-contained SVG file (no external images).
 #pragma once
 
-#include <functional>
 #include <string>
 
 #include "recipe_tree.h"
@@ -17,9 +16,6 @@ namespace hexnode {
 
 struct RecipeDrawOptions {
     double box = 200;  ///< width and height of each drawing in px (>= 80)
-    /// When set: href for a node's type page (by key); "" for no link.
-    /// Boxes with an href become SVG links.
-    std::function<std::string(const std::string& key)> link;
 };
 
 /// The standalone SVG of a tree (precondition: tree.found()). Deterministic.

@@ -182,3 +182,31 @@ TEST_CASE("cli: scan and local-mesh", "[cli][scan]") {
     }
     std::system(("rm -rf " + dir).c_str());
 }
+
+TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    const std::string db = src + "/results/certificates-n12.sqlite";
+    REQUIRE(fixtures::run(bin + " draw-recipe '(0,3,6)' --db " + db + " -o " + dir + "/t.svg", out) == 0);
+    CHECK(out == "decomposition of (0,3,6): 3 splits, depth 2 (database " + db + ") -> " + dir + "/t.svg\n");
+    CHECK(std::filesystem::file_size(dir + "/t.svg") > 1000);
+    REQUIRE(fixtures::run(bin + " draw-recipe '(0,3,6)' --db " + dir + "/none.sqlite -o " + dir + "/u.svg 2>&1", out) == 0);
+    CHECK(out.find("not found: the tree is found on the fly") != std::string::npos);
+    CHECK(out.find("3 splits, depth 2 (on the fly)") != std::string::npos);
+    CHECK(fixtures::run(bin + " draw-recipe '(0,3,5)' -o " + dir + "/v.svg 2>&1", out) == 2);
+    CHECK(out.find("(0,3,5)") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/v.svg"));
+
+    REQUIRE(fixtures::run(bin + " atlas --db " + db + " --max-n 7 --no-paper -o " + dir + "/atlas --json", out) == 0);
+    auto j = nlohmann::json::parse(out);
+    CHECK(j["types"] == 9);  // 1 + 1 + 2 + 5, closed under their trees
+    CHECK(std::filesystem::exists(dir + "/atlas/index.html"));
+    CHECK(fixtures::run(bin + " atlas --db " + db + " --max-n 40 -o " + dir + "/b 2>&1", out) == 2);
+    CHECK(out.find("--max-n must be in 4..12") != std::string::npos);
+    CHECK(fixtures::run(bin + " atlas --db " + dir + "/none.sqlite -o " + dir + "/b 2>&1", out) == 2);
+    CHECK(out.find("does not exist") != std::string::npos);
+    CHECK(fixtures::run(bin + " atlas --db " + db + " --meshes " + dir + "/t.svg -o " + dir + "/b 2>&1", out) == 2);
+    CHECK(!std::filesystem::exists(dir + "/b"));
+    std::system(("rm -rf " + dir).c_str());
+}

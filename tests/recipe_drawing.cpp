@@ -61,13 +61,10 @@ TEST_CASE("recipe_drawing: one box per tree node, two arrows per split, boxes ap
     }
 }
 
-TEST_CASE("recipe_drawing: captions and links", "[recipe_drawing]") {
+TEST_CASE("recipe_drawing: captions", "[recipe_drawing]") {
     CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", false);
     auto tree = recipe_tree(&db, fixtures::from(fixtures::triaugmented_prism()));
-    RecipeDrawOptions o;
-    o.link = [&](const std::string& key) { return key == tree.nodes[0].key ? std::string() : "t/" + key + ".html"; };
-    const auto svg = svg_recipe_tree(tree, o);
-    CHECK(count(svg, "<a href=\"t/") == 6);
+    const auto svg = svg_recipe_tree(tree);
     CHECK(count(svg, ">= (0,4,4) +5 (0,4,4)</text>") == 1);
     CHECK(count(svg, ">= (0,5,2) +4 (0,5,2)</text>") == 2);
     CHECK(count(svg, ">curve, valence 5</text>") == 4);
