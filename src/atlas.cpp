@@ -156,7 +156,7 @@ std::string class_text(const Classification& c) {
 /// The directory swap: dir.tmp-<pid> is filled, then renamed over dir.
 class StagedDir {
 public:
-    explicit StagedDir(const fs::path& dir) : dir_(dir) {
+    explicit StagedDir(fs::path dir) : dir_(dir.has_filename() ? dir : dir.parent_path()) {  // "atlas/" -> "atlas"
         if (fs::exists(dir_) && !(fs::is_directory(dir_) && (fs::exists(dir_ / "atlas.json") || fs::is_empty(dir_))))
             throw InputError(dir_.string() + " exists and is not an atlas (no atlas.json): refusing to replace it");
         tmp_ = dir_;
@@ -178,7 +178,11 @@ public:
         if (fs::exists(dir_)) fs::rename(dir_, old, ec);
         if (ec) throw InputError("cannot move the old atlas " + dir_.string() + " aside: " + ec.message());
         fs::rename(tmp_, dir_, ec);
-        if (ec) throw InputError("cannot rename " + tmp_.string() + " to " + dir_.string() + ": " + ec.message());
+        if (ec) {
+            std::error_code back;
+            if (fs::exists(old)) fs::rename(old, dir_, back);
+            throw InputError("cannot rename " + tmp_.string() + " to " + dir_.string() + ": " + ec.message());
+        }
         done_ = true;
         fs::remove_all(old, ec);
     }
@@ -188,274 +192,285 @@ private:
     bool done_ = false;
 };
 
-}  // namespace
+/// Builds the atlas in stages: collect the types (each with its reasons),
+/// decompose them (adding every type in a tree), number them, write.
+class Builder {
+public:
+    Builder(CertificateDb& db, const AtlasOptions& o) : db_(db), o_(o) {}
 
-AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOptions& o) {
-    if (o.max_n < 4 || o.max_n > 12) throw InputError("atlas: --max-n must be in 4..12 (got " + std::to_string(o.max_n) + ")");
-    AtlasReport rep;
-    auto progress = [&](const std::string& s) {
-        if (o.progress) o.progress(s);
-    };
+    void collect_enumeration();
+    void collect_paper();
+    void collect_meshes();
+    void decompose();
+    void assign_ids();
+    AtlasReport write(const std::string& dir);
 
-    // 1. The types and why each is in the atlas.
-    std::map<std::string, Entry> types;  // by key
-    auto add = [&](const Triangulation& any, Source src) -> Entry& {
-        auto cf = canonical_form(any);
-        auto [it, fresh] = types.try_emplace(cf.key);
-        Entry& e = it->second;
-        if (fresh) {
-            e.t = any.relabelled(cf.canon);
-            e.key = cf.key;
-            e.signature = signature_of(e.t).str();
-            e.row = db.type(cf.key);
-            e.aut = cf.aut_order;
-            e.chiral = map_symmetry(e.t).chiral;
-            e.cls = classify(e.t);
-        }
-        for (auto& s : e.sources)
-            if (s.tag == src.tag && s.text == src.text) return e;
-        e.sources.push_back(std::move(src));
-        return e;
-    };
+private:
+    CertificateDb& db_;
+    const AtlasOptions& o_;
+    std::map<std::string, Entry> types_;  // by key; std::map keeps references valid on insertion
+    std::vector<Entry*> order_;           // index order: n, signature, key
+    AtlasReport rep_;
 
-    std::map<int, long> claimed;
-    for (auto [n, count] : db.claims()) claimed[n] = count;
-    std::map<int, long> per_n;
-    for (int n = 4; n <= o.max_n; ++n)
-        if (!claimed.count(n) || claimed[n] != static_cast<long>(a000109(n)))
-            throw InputError("database " + db.path() + " does not claim all " + std::to_string(a000109(n)) + " types with n = " +
-                             std::to_string(n) + " (atlas --max-n " + std::to_string(o.max_n) + " needs them)");
-    progress("atlas: reading the database");
-    for (auto& r : db.all_types())
-        if (r.n <= o.max_n) {
-            add(CertificateDb::decode(r), {"enumeration", "n \xe2\x89\xa4 " + std::to_string(o.max_n), ""});
-            ++per_n[r.n];
-        }
-    for (int n = 4; n <= o.max_n; ++n)
-        if (per_n[n] != static_cast<long>(a000109(n)))
-            throw InputError("database " + db.path() + " claims the types with n = " + std::to_string(n) + " complete but holds " +
-                             std::to_string(per_n[n]));
-    rep.enumerated = static_cast<long>(types.size());
-
-    if (o.paper) {
-        for (auto& p : paper_signatures())
-            for (auto& r : db.types_with_signature(p.signature)) {
-                add(CertificateDb::decode(r), {"paper", p.signature + ": " + p.where, ""});
-            }
-        for (auto& r : db.all_types())
-            if (r.max_valence <= 5) {
-                add(CertificateDb::decode(r), {"paper", "Table 1: all valences \xe2\x89\xa4 5", ""});
-            }
+    void progress(const std::string& s) const {
+        if (o_.progress) o_.progress(s);
     }
+    Entry& add(const Triangulation& any, Source src);
+    std::string type_link(const std::string& key) const {
+        const Entry& e = types_.at(key);
+        return "<a href=\"" + h(e.id) + ".html\">" + h(e.signature) + "</a>";
+    }
+    nlohmann::json write_type(const fs::path& td, size_t idx);
+    std::string index_body() const;
+};
 
-    for (auto& path : o.meshes) {
+Entry& Builder::add(const Triangulation& any, Source src) {
+    auto cf = canonical_form(any);
+    auto [it, fresh] = types_.try_emplace(cf.key);
+    Entry& e = it->second;
+    if (fresh) {
+        e.t = any.relabelled(cf.canon);
+        e.key = cf.key;
+        e.signature = signature_of(e.t).str();
+        e.row = db_.type(cf.key);
+        e.aut = cf.aut_order;
+        e.chiral = map_symmetry(e.t).chiral;
+        e.cls = classify(e.t);
+    }
+    for (auto& s : e.sources)
+        if (s.tag == src.tag && s.text == src.text && s.link_key == src.link_key) return e;
+    e.sources.push_back(std::move(src));
+    return e;
+}
+
+void Builder::collect_enumeration() {
+    std::map<int, long> claimed, held;
+    for (auto [n, count] : db_.claims()) claimed[n] = count;
+    for (int n = 4; n <= o_.max_n; ++n)
+        if (!claimed.count(n) || claimed[n] != static_cast<long>(a000109(n)))
+            throw InputError("database " + db_.path() + " does not claim all " + std::to_string(a000109(n)) + " types with n = " +
+                             std::to_string(n) + " (atlas --max-n " + std::to_string(o_.max_n) + " needs them)");
+    progress("atlas: reading the database");
+    for (auto& r : db_.all_types())
+        if (r.n <= o_.max_n) {
+            add(CertificateDb::decode(r), {"enumeration", "n \xe2\x89\xa4 " + std::to_string(o_.max_n), ""});
+            ++held[r.n];
+        }
+    for (int n = 4; n <= o_.max_n; ++n)
+        if (held[n] != static_cast<long>(a000109(n)))
+            throw InputError("database " + db_.path() + " claims the types with n = " + std::to_string(n) + " complete but holds " +
+                             std::to_string(held[n]));
+    rep_.enumerated = static_cast<long>(types_.size());
+}
+
+void Builder::collect_paper() {
+    for (auto& p : paper_signatures())
+        for (auto& r : db_.types_with_signature(p.signature)) add(CertificateDb::decode(r), {"paper", p.signature + ": " + p.where, ""});
+    for (auto& r : db_.all_types())
+        if (r.max_valence <= 5) add(CertificateDb::decode(r), {"paper", "Table 1: all valences \xe2\x89\xa4 5", ""});
+}
+
+void Builder::collect_meshes() {
+    for (auto& path : o_.meshes) {
         progress("atlas: scanning " + path);
         HexMesh m = read_hex_mesh(path);
         check_faces(m);
         auto g = singular_graph(m);
-        std::map<std::string, std::pair<Triangulation, long>> found;
+        std::map<std::string, std::pair<Triangulation, long>> found;  // key -> (T(v), nodes)
         for (int v : g.nodes) {
             try {
                 auto t = vertex_link(m, g, v);
-                auto key = canonical_key(t);
-                auto [it, fresh] = found.try_emplace(key, t, 0);
+                auto [it, fresh] = found.try_emplace(canonical_key(t), t, 0);
                 ++it->second.second;
             } catch (const InputError& e) {
-                rep.warnings.push_back(path + ": node " + std::to_string(v) + " skipped: " + e.what());
+                rep_.warnings.push_back(path + ": node " + std::to_string(v) + " skipped: " + e.what());
             }
         }
         const std::string name = fs::path(path).filename().string();
-        for (auto& [key, tc] : found) {
+        for (auto& [key, tc] : found)
             add(tc.first, {"mesh", name + ": " + std::to_string(tc.second) + (tc.second == 1 ? " node" : " nodes"), ""});
-        }
     }
+}
 
-    // 2. Trees, and the closure: every type in a tree gets a page.
+void Builder::decompose() {
     std::set<std::string> done;
     for (bool grew = true; grew;) {
         grew = false;
         std::vector<std::string> todo;
-        for (auto& [key, e] : types)
+        for (auto& [key, e] : types_)
             if (!done.count(key)) todo.push_back(key);
         for (auto& key : todo) {
             done.insert(key);
-            Entry& e = types.at(key);
+            Entry& e = types_.at(key);
             progress("atlas: decomposing " + e.signature);
-            e.tree = recipe_tree(&db, e.t);
-            if (e.tree.found() && e.tree.source == "on the fly") ++rep.on_the_fly;
-            for (size_t i = 1; i < e.tree.nodes.size(); ++i) {  // std::map: `add` keeps e valid
-                grew |= !types.count(e.tree.nodes[i].key);
+            e.tree = recipe_tree(&db_, e.t);
+            if (e.tree.found() && e.tree.source == "on the fly") ++rep_.on_the_fly;
+            for (size_t i = 1; i < e.tree.nodes.size(); ++i) {
+                grew |= !types_.count(e.tree.nodes[i].key);
                 add(e.tree.nodes[i].t, {"recipe", "in the decomposition of ", key});
             }
         }
     }
+}
 
-    // 3. Ids: i numbers the types of a signature by key, over the database's
-    // types of that signature and the atlas's (stable when the atlas grows).
+void Builder::assign_ids() {
+    // i numbers the types of a signature by key, over the database's types of
+    // that signature and the atlas's (so ids stay when the atlas grows).
     std::map<std::string, std::set<std::string>> keys_of_signature;
-    for (auto& [key, e] : types) {
+    for (auto& [key, e] : types_) {
         auto& ks = keys_of_signature[e.signature];
         if (ks.empty())
-            for (auto& r : db.types_with_signature(e.signature)) ks.insert(r.key);
+            for (auto& r : db_.types_with_signature(e.signature)) ks.insert(r.key);
         ks.insert(key);
     }
-    for (auto& [key, e] : types) {
+    for (auto& [key, e] : types_) {
         const auto& ks = keys_of_signature[e.signature];
-        const long i = std::distance(ks.begin(), ks.find(key)) + 1;
         char b[16];
         std::snprintf(b, sizeof b, "n%02d-", e.t.n());
-        e.id = b + signature_digits(signature_of(e.t)) + "-" + std::to_string(i);
+        e.id = b + signature_digits(signature_of(e.t)) + "-" + std::to_string(std::distance(ks.begin(), ks.find(key)) + 1);
+        order_.push_back(&e);
     }
-    // Index order: n, signature, key.
-    std::vector<Entry*> order;
-    for (auto& [key, e] : types) order.push_back(&e);
-    std::sort(order.begin(), order.end(), [](const Entry* a, const Entry* b) {
-        auto sa = signature_of(a->t), sb = signature_of(b->t);
+    std::sort(order_.begin(), order_.end(), [](const Entry* a, const Entry* b) {
         if (a->t.n() != b->t.n()) return a->t.n() < b->t.n();
+        auto sa = signature_of(a->t), sb = signature_of(b->t);
         if (sa != sb) return sa < sb;
         return a->key < b->key;
     });
-    auto type_link = [&](const std::string& key) { return "<a href=\"" + h(types.at(key).id) + ".html\">" + h(types.at(key).signature) + "</a>"; };
+}
 
-    StagedDir out(dir);
-    const fs::path td = out.path() / "types";
-    write_text(out.path() / "atlas.css", kCss);
-    write_text(out.path() / "atlas.js", kJs);
-
-    nlohmann::json manifest;
-    manifest["generator"] = std::string("hexnode atlas ") + HEXNODE_VERSION;
-    manifest["database"] = db.path();
-    manifest["max_n"] = o.max_n;
-    manifest["paper"] = o.paper;
-    manifest["meshes"] = nlohmann::json::array();
-    for (auto& m : o.meshes) manifest["meshes"].push_back(fs::path(m).filename().string());
-    manifest["types"] = nlohmann::json::array();
-
-    // 4. One page per type.
-    for (size_t idx = 0; idx < order.size(); ++idx) {
-        Entry& e = *order[idx];
-        progress("atlas: page " + std::to_string(idx + 1) + "/" + std::to_string(order.size()) + " " + e.signature);
-        const Signature sig = signature_of(e.t);
-        // files
-        write_text(td / (e.id + ".svg"), svg_drawing(e.t));
-        std::string tree_svg;
-        if (e.tree.found()) {
-            RecipeDrawOptions ro;
-            ro.box = 180;
-            tree_svg = svg_recipe_tree(e.tree, ro);
-        }
-        bool have_vtk = false;
-        long hexes = 0;
-        std::string vtk_error;
-        try {
-            auto m = local_mesh(e.t);
-            std::ostringstream vtk;
-            write_vtk(m, vtk, "hexnode local mesh of " + e.signature + " key " + e.key);
-            write_text(td / (e.id + ".vtk"), vtk.str());
-            have_vtk = true;
-            hexes = static_cast<long>(m.hexes.size());
-            ++rep.local_meshes;
-        } catch (const InputError& err) {
-            vtk_error = err.what();
-            rep.no_local_mesh.push_back(e.id);
-        }
-
-        // body
-        std::string nav = "<a href=\"../index.html\">hexnode atlas</a> \xe2\x80\xba n = " + std::to_string(e.t.n()) + " \xe2\x80\xba " + h(e.signature);
-        if (idx > 0) nav += " \xc2\xb7 <a href=\"" + h(order[idx - 1]->id) + ".html\" rel=\"prev\">previous</a>";
-        if (idx + 1 < order.size()) nav += " \xc2\xb7 <a href=\"" + h(order[idx + 1]->id) + ".html\" rel=\"next\">next</a>";
-        std::string b = "<h1>" + h(e.signature) + " <span class=\"cls\">" + h(class_text(e.cls)) + "</span></h1>\n<div class=\"cols\">\n";
-        b += "<figure class=\"drawing\">\n" + svg_drawing(e.t) + "<figcaption>Tutte drawing, one face outside; vertex colour and number: degree "
-             "(edge valence). <a href=\"" + h(e.id) + ".svg\">SVG file</a></figcaption>\n</figure>\n";
-        std::vector<int> degs;
-        for (int v = 0; v < e.t.n(); ++v) degs.push_back(e.t.degree(v));
-        std::sort(degs.rbegin(), degs.rend());
-        std::string degtext;
-        for (int d : degs) {
-            if (!degtext.empty()) degtext += ' ';
-            degtext += std::to_string(d);
-        }
-        auto fact = [&](const std::string& k, const std::string& v) { b += "<tr><th scope=\"row\">" + k + "</th><td>" + v + "</td></tr>\n"; };
-        b += "<table class=\"facts\">\n";
-        fact("signature", h(e.signature));
-        fact("vertices n (mesh edges at the node)", std::to_string(e.t.n()));
-        fact("triangles (hex corners at the node)", std::to_string(2 * e.t.n() - 4));
-        fact("edges", std::to_string(3 * e.t.n() - 6));
-        fact("degrees (valences)", degtext);
-        fact("class", h(class_text(e.cls)));
-        fact("|Aut|", std::to_string(e.aut));
-        fact("chiral", e.chiral ? "yes (its mirror image is another map)" : "no");
-        fact("canonical key (graph6, nauty)", "<code>" + h(e.key) + "</code>");
-        if (e.row) {
-            fact("database", h(e.row->status) + (e.row->rule.empty() || e.row->rule == "leaf" ? "" : " (rule " + h(e.row->rule) + ")"));
-            fact("Proposition 1's construction", h(e.row->prop1));
-        } else {
-            fact("database", "not in " + h(db.path()));
-        }
-        b += "</table>\n</div>\n";
-
-        b += "<h2>Decomposition</h2>\n";
-        if (!e.tree.found()) {
-            b += "<p>No decomposition found (neither in the database nor by the quick search).</p>\n";
-        } else if (e.tree.nodes[0].is_leaf()) {
-            b += "<p>A leaf: " + h(e.tree.nodes[0].leaf) + ". Nothing to split.</p>\n";
-        } else {
-            b += "<p>" + std::to_string(e.tree.splits()) + " splits, depth " + std::to_string(e.tree.depth()) + "; from the " +
-                 h(e.tree.source) + ". Each split <code>T = T1 +k T2</code> cuts along a k-cycle (thick in the tree) and closes each side "
-                 "with a vertex of degree k; in the mesh it is a sheet inflation.</p>\n";
-            std::function<void(int)> li = [&](int i) {
-                const auto& n = e.tree.nodes[i];
-                b += "<li>" + type_link(n.key);
-                if (n.is_leaf()) {
-                    b += " " + h(n.leaf) + "</li>\n";
-                    return;
-                }
-                b += " = " + type_link(e.tree.nodes[n.left].key) + " +" + std::to_string(n.k) + " " + type_link(e.tree.nodes[n.right].key) +
-                     "\n<ul>\n";
-                li(n.left);
-                li(n.right);
-                b += "</ul></li>\n";
-            };
-            b += "<ul class=\"recipe\">\n";
-            li(0);
-            b += "</ul>\n<figure class=\"tree\">\n" + tree_svg + "<figcaption>The decomposition tree: each split's cycle is drawn thick; T1 is on the left. "
-                 "As one SVG file: <code>hexnode draw-recipe</code> (below).</figcaption>\n</figure>\n";
-        }
-
-        b += "<h2>Where it is met</h2>\n<ul>\n";
-        for (auto& s : e.sources) {
-            b += "<li><span class=\"tag " + s.tag + "\">" + s.tag + "</span> " + h(s.text);
-            if (!s.link_key.empty()) b += type_link(s.link_key);
-            b += "</li>\n";
-        }
-        b += "</ul>\n<h2>Local mesh</h2>\n";
-        if (have_vtk)
-            b += "<p><a href=\"" + h(e.id) + ".vtk\" download>" + h(e.id) + ".vtk</a>: the star of a node of this type, " +
-                 std::to_string(hexes) + " hexahedra (one per triangle), legacy VTK for ParaView; hexnode scan finds this node in it.</p>\n";
-        else
-            b += "<p>No local mesh: " + h(vtk_error) + "</p>\n";
-        b += "<h2>Data and commands</h2>\n<details><summary>plantri ascii code (canonical labels, counter-clockwise)</summary>\n<pre>" +
-             h(serialise(e.t, Format::ascii)) + "</pre></details>\n";
-        const std::string sel = "'" + e.signature + "' --key '" + e.key + "'";
-        b += "<pre>hexnode draw " + h(sel) + " -o t.svg\nhexnode draw-recipe " + h(sel) + " -o tree.svg\nhexnode local-mesh " + h(sel) +
-             " -o t.vtk\nhexnode splits '" + h(e.signature) + "'</pre>\n";
-        write_text(td / (e.id + ".html"), page(e.signature + " \xc2\xb7 hexnode atlas", "../", nav, b, false));
-
-        nlohmann::json j{{"id", e.id},         {"key", e.key},         {"n", e.t.n()},
-                         {"signature", e.signature}, {"class", e.cls.str()}, {"aut", e.aut},
-                         {"chiral", e.chiral}, {"page", "types/" + e.id + ".html"}, {"drawing", "types/" + e.id + ".svg"}};
-        j["splits"] = e.tree.found() ? nlohmann::json(e.tree.splits()) : nlohmann::json(nullptr);
-        j["tree_source"] = e.tree.source;
-        j["local_mesh"] = have_vtk ? nlohmann::json("types/" + e.id + ".vtk") : nlohmann::json(nullptr);
-        j["sources"] = nlohmann::json::array();
-        for (auto& s : e.sources) j["sources"].push_back({{"tag", s.tag}, {"text", s.text + (s.link_key.empty() ? "" : types.at(s.link_key).signature)}});
-        manifest["types"].push_back(j);
+/// Writes order_[idx]'s page, drawing and local mesh; returns its manifest record.
+nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
+    Entry& e = *order_[idx];
+    write_text(td / (e.id + ".svg"), svg_drawing(e.t));
+    bool have_vtk = false;
+    long hexes = 0;
+    std::string vtk_error;
+    try {
+        auto m = local_mesh(e.t);
+        std::ostringstream vtk;
+        write_vtk(m, vtk, "hexnode local mesh of " + e.signature + " key " + e.key);
+        write_text(td / (e.id + ".vtk"), vtk.str());
+        have_vtk = true;
+        hexes = static_cast<long>(m.hexes.size());
+        ++rep_.local_meshes;
+    } catch (const InputError& err) {
+        vtk_error = err.what();
+        rep_.no_local_mesh.push_back(e.id);
     }
 
-    // 5. The index.
+    std::string nav = "<a href=\"../index.html\">hexnode atlas</a> \xe2\x80\xba n = " + std::to_string(e.t.n()) + " \xe2\x80\xba " + h(e.signature);
+    if (idx > 0) nav += " \xc2\xb7 <a href=\"" + h(order_[idx - 1]->id) + ".html\" rel=\"prev\">previous</a>";
+    if (idx + 1 < order_.size()) nav += " \xc2\xb7 <a href=\"" + h(order_[idx + 1]->id) + ".html\" rel=\"next\">next</a>";
+
+    // Drawing and facts.
+    std::string b = "<h1>" + h(e.signature) + " <span class=\"cls\">" + h(class_text(e.cls)) + "</span></h1>\n<div class=\"cols\">\n";
+    b += "<figure class=\"drawing\">\n" + svg_drawing(e.t) + "<figcaption>Tutte drawing, one face outside; vertex colour and number: degree "
+         "(edge valence). <a href=\"" + h(e.id) + ".svg\">SVG file</a></figcaption>\n</figure>\n";
+    std::vector<int> degs;
+    for (int v = 0; v < e.t.n(); ++v) degs.push_back(e.t.degree(v));
+    std::sort(degs.rbegin(), degs.rend());
+    std::string degtext;
+    for (int d : degs) {
+        if (!degtext.empty()) degtext += ' ';
+        degtext += std::to_string(d);
+    }
+    auto fact = [&](const std::string& k, const std::string& v) { b += "<tr><th scope=\"row\">" + k + "</th><td>" + v + "</td></tr>\n"; };
+    b += "<table class=\"facts\">\n";
+    fact("signature", h(e.signature));
+    fact("vertices n (mesh edges at the node)", std::to_string(e.t.n()));
+    fact("triangles (hex corners at the node)", std::to_string(2 * e.t.n() - 4));
+    fact("edges", std::to_string(3 * e.t.n() - 6));
+    fact("degrees (valences)", degtext);
+    fact("class", h(class_text(e.cls)));
+    fact("|Aut|", std::to_string(e.aut));
+    fact("chiral", e.chiral ? "yes (its mirror image is another map)" : "no");
+    fact("canonical key (graph6, nauty)", "<code>" + h(e.key) + "</code>");
+    if (e.row) {
+        fact("database", h(e.row->status) + (e.row->rule.empty() || e.row->rule == "leaf" ? "" : " (rule " + h(e.row->rule) + ")"));
+        fact("Proposition 1's construction", h(e.row->prop1));
+    } else {
+        fact("database", "not in " + h(db_.path()));
+    }
+    b += "</table>\n</div>\n";
+
+    // Decomposition: the recipe as nested lists, then the tree.
+    b += "<h2>Decomposition</h2>\n";
+    if (!e.tree.found()) {
+        b += "<p>No decomposition found (neither in the database nor by the quick search).</p>\n";
+    } else if (e.tree.nodes[0].is_leaf()) {
+        b += "<p>A leaf: " + h(e.tree.nodes[0].leaf) + ". Nothing to split.</p>\n";
+    } else {
+        b += "<p>" + std::to_string(e.tree.splits()) + " splits, depth " + std::to_string(e.tree.depth()) + "; from the " + h(e.tree.source) +
+             ". Each split <code>T = T1 +k T2</code> cuts along a k-cycle (thick in the tree) and closes each side "
+             "with a vertex of degree k; in the mesh it is a sheet inflation.</p>\n";
+        std::function<void(int)> li = [&](int i) {
+            const auto& n = e.tree.nodes[i];
+            b += "<li>" + type_link(n.key);
+            if (n.is_leaf()) {
+                b += " " + h(n.leaf) + "</li>\n";
+                return;
+            }
+            b += " = " + type_link(e.tree.nodes[n.left].key) + " +" + std::to_string(n.k) + " " + type_link(e.tree.nodes[n.right].key) + "\n<ul>\n";
+            li(n.left);
+            li(n.right);
+            b += "</ul></li>\n";
+        };
+        b += "<ul class=\"recipe\">\n";
+        li(0);
+        RecipeDrawOptions ro;
+        ro.box = 180;
+        b += "</ul>\n<figure class=\"tree\">\n" + svg_recipe_tree(e.tree, ro) +
+             "<figcaption>The decomposition tree: each split's cycle is drawn thick; T1 is on the left. "
+             "As one SVG file: <code>hexnode draw-recipe</code> (below).</figcaption>\n</figure>\n";
+    }
+
+    // Where it is met, local mesh, data.
+    b += "<h2>Where it is met</h2>\n<ul>\n";
+    std::vector<const Entry*> in_trees_of;
+    for (auto& s : e.sources) {
+        if (s.tag == "recipe") {
+            in_trees_of.push_back(&types_.at(s.link_key));
+            continue;
+        }
+        b += "<li><span class=\"tag " + s.tag + "\">" + s.tag + "</span> " + h(s.text) + "</li>\n";
+    }
+    if (!in_trees_of.empty()) {
+        std::sort(in_trees_of.begin(), in_trees_of.end(), [&](const Entry* x, const Entry* y) {
+            return std::find(order_.begin(), order_.end(), x) < std::find(order_.begin(), order_.end(), y);
+        });
+        b += "<li><span class=\"tag recipe\">recipe</span> in the decomposition" + std::string(in_trees_of.size() > 1 ? "s" : "") + " of";
+        for (size_t i = 0; i < in_trees_of.size(); ++i) b += (i ? ", " : " ") + type_link(in_trees_of[i]->key);
+        b += "</li>\n";
+    }
+    b += "</ul>\n<h2>Local mesh</h2>\n";
+    if (have_vtk)
+        b += "<p><a href=\"" + h(e.id) + ".vtk\" download>" + h(e.id) + ".vtk</a>: the star of a node of this type, " + std::to_string(hexes) +
+             " hexahedra (one per triangle), legacy VTK for ParaView; hexnode scan finds this node in it.</p>\n";
+    else
+        b += "<p>No local mesh: " + h(vtk_error) + "</p>\n";
+    b += "<h2>Data and commands</h2>\n<details><summary>plantri ascii code (canonical labels, counter-clockwise)</summary>\n<pre>" +
+         h(serialise(e.t, Format::ascii)) + "</pre></details>\n";
+    const std::string sel = "'" + e.signature + "' --key '" + e.key + "'";
+    b += "<pre>hexnode draw " + h(sel) + " -o t.svg\nhexnode draw-recipe " + h(sel) + " -o tree.svg\nhexnode local-mesh " + h(sel) +
+         " -o t.vtk\nhexnode splits '" + h(e.signature) + "'</pre>\n";
+    write_text(td / (e.id + ".html"), page(e.signature + " \xc2\xb7 hexnode atlas", "../", nav, b, false));
+
+    nlohmann::json j{{"id", e.id},           {"key", e.key},         {"n", e.t.n()},
+                     {"signature", e.signature}, {"class", e.cls.str()}, {"aut", e.aut},
+                     {"chiral", e.chiral},   {"page", "types/" + e.id + ".html"}, {"drawing", "types/" + e.id + ".svg"}};
+    j["splits"] = e.tree.found() ? nlohmann::json(e.tree.splits()) : nlohmann::json(nullptr);
+    j["tree_source"] = e.tree.source;
+    j["local_mesh"] = have_vtk ? nlohmann::json("types/" + e.id + ".vtk") : nlohmann::json(nullptr);
+    j["sources"] = nlohmann::json::array();
+    for (auto& s : e.sources)
+        j["sources"].push_back({{"tag", s.tag}, {"text", s.text + (s.link_key.empty() ? "" : types_.at(s.link_key).signature)}});
+    return j;
+}
+
+std::string Builder::index_body() const {
     std::map<int, long> count_n;
     std::map<std::string, long> count_tag;
-    for (auto* e : order) {
+    for (auto* e : order_) {
         ++count_n[e->t.n()];
         std::set<std::string> tags;
         for (auto& s : e->sources) tags.insert(s.tag);
@@ -463,14 +478,14 @@ AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOp
     }
     std::string b = "<h1>hexnode atlas: singular node types and their decompositions</h1>\n";
     b += "<p>A node of a hex mesh is described by its sphere triangulation T: one triangle per hex corner at the node, one vertex per "
-         "mesh edge, of degree the edge's valence. This atlas lists " + std::to_string(order.size()) + " types: all " +
-         std::to_string(count_tag["enumeration"]) + " with n \xe2\x89\xa4 " + std::to_string(o.max_n) + " vertices";
-    if (o.paper) b += ", the " + std::to_string(count_tag["paper"]) + " named in the paper (its nodes, recipes and Table 1)";
-    if (!o.meshes.empty()) b += ", the " + std::to_string(count_tag["mesh"]) + " met in " + std::to_string(o.meshes.size()) + " hex meshes";
+         "mesh edge, of degree the edge's valence. This atlas lists " + std::to_string(order_.size()) + " types: all " +
+         std::to_string(count_tag["enumeration"]) + " with n \xe2\x89\xa4 " + std::to_string(o_.max_n) + " vertices";
+    if (o_.paper) b += ", the " + std::to_string(count_tag["paper"]) + " named in the paper (its nodes, recipes and Table 1)";
+    if (!o_.meshes.empty()) b += ", the " + std::to_string(count_tag["mesh"]) + " met in " + std::to_string(o_.meshes.size()) + " hex meshes";
     b += ", and every type in their decompositions. Each links to its page: drawing, facts, decomposition tree and local mesh.</p>\n";
     b += "<p class=\"legend\">Vertices are coloured by degree (the edge's valence): <span style=\"background:#d62728\">3</span> red, "
          "<span style=\"background:#9e9e9e\">4</span> grey (regular), <span style=\"background:#2ca02c\">5</span> green, "
-         "<span style=\"background:#1f5fbf\">6</span> blue for 6 and more. Trees from " + h(db.path()) + ".</p>\n";
+         "<span style=\"background:#1f5fbf\">6</span> blue for 6 and more. Trees from " + h(db_.path()) + ".</p>\n";
     b += "<p>Types per n:";
     for (auto& [n, c] : count_n) b += " " + std::to_string(n) + ": " + std::to_string(c) + ";";
     b.back() = '.';
@@ -478,8 +493,8 @@ AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOp
     b += "<table id=\"types\">\n<thead><tr><th data-sort=\"n\" aria-sort=\"ascending\"><button type=\"button\">n</button></th>"
          "<th data-sort=\"signature\"><button type=\"button\">signature</button></th><th>class</th><th>|Aut|</th><th>splits</th>"
          "<th>met in</th></tr></thead>\n<tbody>\n";
-    for (size_t idx = 0; idx < order.size(); ++idx) {
-        const Entry& e = *order[idx];
+    for (size_t idx = 0; idx < order_.size(); ++idx) {
+        const Entry& e = *order_[idx];
         std::set<std::string> tags;
         std::string met;
         for (auto& s : e.sources)
@@ -491,15 +506,51 @@ AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOp
              met + "</td></tr>\n";
     }
     b += "</tbody>\n</table>\n<p>Machine-readable: <a href=\"atlas.json\">atlas.json</a>. Regenerate with <code>hexnode atlas --db " +
-         h(db.path()) + " -o DIR</code>.</p>\n";
-    write_text(out.path() / "index.html", page("hexnode atlas", "", "hexnode atlas", b, true));
+         h(db_.path()) + " -o DIR</code>.</p>\n";
+    return b;
+}
+
+AtlasReport Builder::write(const std::string& dir) {
+    StagedDir out(dir);
+    write_text(out.path() / "atlas.css", kCss);
+    write_text(out.path() / "atlas.js", kJs);
+    nlohmann::json manifest;
+    manifest["generator"] = std::string("hexnode atlas ") + HEXNODE_VERSION;
+    manifest["database"] = db_.path();
+    manifest["max_n"] = o_.max_n;
+    manifest["paper"] = o_.paper;
+    manifest["meshes"] = nlohmann::json::array();
+    for (auto& m : o_.meshes) manifest["meshes"].push_back(fs::path(m).filename().string());
+    manifest["types"] = nlohmann::json::array();
+    for (size_t idx = 0; idx < order_.size(); ++idx) {
+        progress("atlas: page " + std::to_string(idx + 1) + "/" + std::to_string(order_.size()) + " " + order_[idx]->signature);
+        manifest["types"].push_back(write_type(out.path() / "types", idx));
+    }
+    write_text(out.path() / "index.html", page("hexnode atlas", "", "hexnode atlas", index_body(), true));
     write_text(out.path() / "atlas.json", manifest.dump(1) + "\n");
     out.commit();
-    rep.types = static_cast<long>(order.size());
-    rep.paper = count_tag["paper"];
-    rep.from_meshes = count_tag["mesh"];
-    rep.from_recipes = count_tag["recipe"];
-    return rep;
+    rep_.types = static_cast<long>(order_.size());
+    for (auto* e : order_) {
+        std::set<std::string> tags;
+        for (auto& s : e->sources) tags.insert(s.tag);
+        rep_.paper += tags.count("paper");
+        rep_.from_meshes += tags.count("mesh");
+        rep_.from_recipes += tags.count("recipe");
+    }
+    return rep_;
+}
+
+}  // namespace
+
+AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOptions& o) {
+    if (o.max_n < 4 || o.max_n > 12) throw InputError("atlas: --max-n must be in 4..12 (got " + std::to_string(o.max_n) + ")");
+    Builder b(db, o);
+    b.collect_enumeration();
+    if (o.paper) b.collect_paper();
+    b.collect_meshes();
+    b.decompose();
+    b.assign_ids();
+    return b.write(dir);
 }
 
 }  // namespace hexnode
