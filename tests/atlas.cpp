@@ -216,7 +216,7 @@ window.addEventListener('load', function () {
 </script></body></html>
 )";
     const std::string cmd = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-                            "--disable-extensions --no-first-run --allow-file-access-from-files --user-data-dir='" +
+                            "--disable-extensions --disable-dev-shm-usage --no-first-run --allow-file-access-from-files --user-data-dir='" +
                             d + "/profile' --virtual-time-budget=10000 --dump-dom 'file://" + d + "/harness.html' 2>/dev/null";
     REQUIRE(fixtures::run(cmd, out) == 0);
     std::smatch m;
