@@ -14,7 +14,7 @@
 #include "error.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
-#include "minimal_tree.h"
+#include "recipe_tree.h"
 #include "reader.h"
 #include "signature.h"
 #include "singular_graph.h"
@@ -29,34 +29,18 @@ struct Recipe1 {
     long splits = -1;
 };
 
-/// The first split of a type's decomposition: from the database, else
-/// certified on the fly (fewest splits within n + 2 vertices).
-Recipe1 recipe_of(CertificateDb* db, const std::string& key, const Triangulation& t) {
+/// The first split of a type's decomposition and its size: from the
+/// database, else found on the fly (recipe_tree).
+Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
+    auto tree = recipe_tree(db, t);
     Recipe1 r;
-    if (db) {
-        if (auto row = db->type(key)) {
-            r.source = "database";
-            r.splits = row->tree_size;
-            if (row->status == "leaf") {
-                r.recipe = "leaf";
-                return r;
-            }
-            if (auto s = db->split_of(key)) {
-                auto a = db->type(s->child1), b = db->type(s->child2);
-                if (a && b) r.recipe = row->signature + " = " + a->signature + " +" + std::to_string(s->k) + " " + b->signature;
-                return r;
-            }
-        }
-    }
-    auto m = quick_tree(t);
-    r.source = "on the fly";
-    if (!m.found) {
+    r.source = tree.source.rfind("database", 0) == 0 ? "database" : "on the fly";
+    if (!tree.found()) {
         r.recipe = "none found";
         return r;
     }
-    r.splits = m.cost;
-    const auto& x = m.nodes[0];
-    r.recipe = x.left < 0 ? "leaf" : x.signature + " = " + m.nodes[x.left].signature + " +" + std::to_string(x.k) + " " + m.nodes[x.right].signature;
+    r.splits = tree.splits();
+    r.recipe = tree.lines().front();  // "(0,4,4) = (0,5,2) +4 (0,5,2)", or the leaf's class
     return r;
 }
 
@@ -87,7 +71,7 @@ nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string
         try {
             auto t = vertex_link(m, g, v);
             auto key = canonical_key(t);
-            auto r = recipe_of(db.get(), key, t);
+            auto r = recipe_of(db.get(), t);
             n["signature"] = signature_of(t).str();
             n["key"] = key;
             n["recipe"] = r.recipe;
@@ -270,7 +254,6 @@ void add_draw(CLI::App& app) {
 }  // namespace hexnode::cli
 
 #include "recipe_drawing.h"
-#include "recipe_tree.h"
 
 namespace hexnode::cli {
 
