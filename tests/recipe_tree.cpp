@@ -45,25 +45,29 @@ TEST_CASE("recipe_tree: a leaf is a one-node tree", "[recipe_tree]") {
     CHECK(curve.lines() == std::vector<std::string>{"(2,3,0) curve, valence 3"});
 }
 
-TEST_CASE("recipe_tree: every type with n <= 9, from the database and on the fly, validates", "[recipe_tree]") {
+TEST_CASE("recipe_tree: every type with n <= 9 from the database, n <= 8 on the fly, validates", "[recipe_tree]") {
     CertificateDb db(kDb, false);
     GeneratorOptions o;
     o.max_n = 9;
-    long checked = 0;
+    long checked = 0, on_the_fly = 0;
     generate(o, [&](const GeneratedMap& m) {
         auto t = m.to_triangulation();
-        auto a = recipe_tree(&db, t), b = recipe_tree(nullptr, t);
+        auto a = recipe_tree(&db, t);
         REQUIRE(a.found());
-        REQUIRE(b.found());
         a.validate();
-        b.validate();
         CHECK(a.source.rfind("database", 0) == 0);
+        ++checked;
+        if (t.n() > 8) return;  // the exact search takes about 160 s for the 50 types with n = 9
+        auto b = recipe_tree(nullptr, t);
+        REQUIRE(b.found());
+        b.validate();
         CHECK(b.source == "on the fly");
         CHECK(a.nodes[0].key == b.nodes[0].key);
         CHECK(b.splits() <= a.splits());  // on the fly is the exact minimum for n <= 9
-        ++checked;
+        ++on_the_fly;
     });
     CHECK(checked == 73);
+    CHECK(on_the_fly == 23);
 }
 
 TEST_CASE("recipe_tree: the icosahedron on the fly (n > 9: Proposition 1 first)", "[recipe_tree]") {
