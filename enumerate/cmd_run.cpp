@@ -109,17 +109,19 @@ void add_run(CLI::App& app) {
             summary["stages"]["tables"] = {{"skipped", tables_msg}};
         }
         // Stage 5: the atlas (types n <= 9, the paper's, the shared meshes'
-        // when that folder is present), from the same database.
+        // when that folder is present), with the fewest-split trees of the
+        // committed minimal database.
         std::string atlas_msg;
-        if (std::filesystem::exists(tdb)) {
+        const std::string adb = o->results + "/certificates-n9-minimal.sqlite";
+        if (std::filesystem::exists(adb)) {
             std::vector<std::string> meshes;
             if (std::filesystem::is_directory(o->meshes)) meshes.push_back(o->meshes);
-            auto a = build_atlas(tdb, o->results + "/atlas", 9, true, meshes);
+            auto a = build_atlas(adb, o->results + "/atlas", 9, true, meshes);
             atlas_msg = std::to_string(a["types"].get<long>()) + " types, " + std::to_string(a["meshes"].size()) + " meshes scanned" +
                         (meshes.empty() ? " (" + o->meshes + " is absent)" : "") + " -> " + o->results + "/atlas/index.html";
             summary["stages"]["atlas"] = a;
         } else {
-            atlas_msg = "skipped: " + tdb + " is missing";
+            atlas_msg = "skipped: " + adb + " is missing (hexnode certify -N 9 --minimal --db " + adb + ")";
             summary["stages"]["atlas"] = {{"skipped", atlas_msg}};
         }
         if (o->json) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "canonical.h"
+#include "decomposer.h"
 #include "certificate_db.h"
 #include "drawing.h"
 #include "error.h"
@@ -196,7 +197,7 @@ private:
 /// decompose them (adding every type in a tree), number them, write.
 class Builder {
 public:
-    Builder(CertificateDb& db, const AtlasOptions& o) : db_(db), o_(o) {}
+    Builder(CertificateDb& db, const AtlasOptions& o) : db_(db), o_(o), db_class_(db.meta("class").value_or("")) {}
 
     void collect_enumeration();
     void collect_paper();
@@ -208,6 +209,7 @@ public:
 private:
     CertificateDb& db_;
     const AtlasOptions& o_;
+    const std::string db_class_;          // how the database was built, e.g. "n<=9 slack=2 minimal"
     std::map<std::string, Entry> types_;  // by key; std::map keeps references valid on insertion
     std::vector<Entry*> order_;           // index order: n, signature, key
     AtlasReport rep_;
@@ -264,10 +266,14 @@ void Builder::collect_enumeration() {
 }
 
 void Builder::collect_paper() {
+    // Generated, not read from the database, which need not hold them all.
+    progress("atlas: the paper's types");
     for (auto& p : paper_signatures())
-        for (auto& r : db_.types_with_signature(p.signature)) add(CertificateDb::decode(r), {"paper", p.signature + ": " + p.where, ""});
-    for (auto& r : db_.all_types())
-        if (r.max_valence <= 5) add(CertificateDb::decode(r), {"paper", "Table 1: all valences \xe2\x89\xa4 5", ""});
+        for (auto& t : types_with_signature(parse_signature(p.signature))) add(t, {"paper", p.signature + ": " + p.where, ""});
+    GeneratorOptions g;  // the 11 types with all valences <= 5 have n <= 12
+    g.max_n = 12;
+    g.max_degree = 5;
+    generate(g, [&](const GeneratedMap& m) { add(m.to_triangulation(), {"paper", "Table 1: all valences \xe2\x89\xa4 5", ""}); });
 }
 
 void Builder::collect_meshes() {
@@ -400,8 +406,15 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
     } else if (e.tree.nodes[0].is_leaf()) {
         b += "<p>A leaf: " + h(e.tree.nodes[0].leaf) + ". Nothing to split.</p>\n";
     } else {
-        b += "<p>" + std::to_string(e.tree.splits()) + " splits, depth " + std::to_string(e.tree.depth()) + "; from the " + h(e.tree.source) +
-             ". Each split <code>T = T1 +k T2</code> cuts along a k-cycle (thick in the tree) and closes each side "
+        std::string how;
+        if (e.tree.source == "on the fly")
+            how = "found on the fly (the exact search up to 9 vertices, Proposition 1's split first above), not necessarily the fewest";
+        else if (db_class_.find("minimal") != std::string::npos)
+            how = "from the " + h(e.tree.source) + ", built by <code>certify --minimal</code> (" + h(db_class_) +
+                  "): the fewest splits through types within its bounds";
+        else
+            how = "from the " + h(e.tree.source) + " (" + h(db_class_) + "; the first decomposition found, not necessarily the fewest)";
+        b += "<p>" + std::to_string(e.tree.splits()) + " splits, depth " + std::to_string(e.tree.depth()) + "; " + how + ". Each split <code>T = T1 +k T2</code> cuts along a k-cycle (thick in the tree) and closes each side "
              "with a vertex of degree k; in the mesh it is a sheet inflation.</p>\n";
         std::function<void(int)> li = [&](int i) {
             const auto& n = e.tree.nodes[i];

@@ -175,3 +175,11 @@ TEST_CASE("verify: the committed certificate database verifies", "[verify]") {
     CHECK(fixtures::run(verifier + " " + db, out) == 0);
     CHECK(out == "VERIFIED: 9150 types, 9142 splits, n <= 12 complete\n");
 }
+
+TEST_CASE("verify: the committed minimal database (the atlas's trees) verifies", "[verify]") {
+    std::string out;
+    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n9-minimal.sqlite";
+    REQUIRE(std::filesystem::exists(db));
+    CHECK(fixtures::run(verifier + " " + db, out) == 0);
+    CHECK(out == "VERIFIED: 1555 types, 1548 splits, n <= 9 complete\n");
+}
