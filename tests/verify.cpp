@@ -168,18 +168,17 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
     }
 }
 
-TEST_CASE("verify: the committed certificate database verifies", "[verify]") {
-    std::string out;
-    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
-    REQUIRE(std::filesystem::exists(db));
-    CHECK(fixtures::run(verifier + " " + db, out) == 0);
-    CHECK(out == "VERIFIED: 9150 types, 9142 splits, n <= 12 complete\n");
-}
-
-TEST_CASE("verify: the committed minimal database (the atlas's trees) verifies", "[verify]") {
-    std::string out;
-    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n9-minimal.sqlite";
-    REQUIRE(std::filesystem::exists(db));
-    CHECK(fixtures::run(verifier + " " + db, out) == 0);
-    CHECK(out == "VERIFIED: 1555 types, 1548 splits, n <= 9 complete\n");
+TEST_CASE("verify: the committed certificate databases verify", "[verify]") {
+    const std::pair<const char*, const char*> dbs[] = {
+        {"certificates-n12.sqlite", "VERIFIED: 9150 types, 9142 splits, n <= 12 complete\n"},
+        {"certificates-n9-minimal.sqlite", "VERIFIED: 1555 types, 1548 splits, n <= 9 complete\n"},  // the atlas's trees
+    };
+    for (auto [file, verdict] : dbs) {
+        const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/" + file;
+        INFO(db);
+        REQUIRE(std::filesystem::exists(db));
+        std::string out;
+        CHECK(fixtures::run(verifier + " " + db, out) == 0);
+        CHECK(out == verdict);
+    }
 }
