@@ -29,31 +29,39 @@ endif()
 
 # The library.
 add_library(hexnode_core STATIC
-  src/atomic_file.cpp
-  src/certificate_db.cpp
   src/atlas.cpp
+  src/atomic_file.cpp
+  src/canonical.cpp
+  src/certificate.cpp
+  src/certificate_db.cpp
+  src/certification.cpp
   src/certifier.cpp
   src/cycles.cpp
-  src/decomposer.cpp
-  src/canonical.cpp
   src/drawing.cpp
   src/face_list.cpp
   src/generator.cpp
+  src/graph6.cpp
   src/hex_mesh.cpp
   src/local_mesh.cpp
   src/markup.cpp
+  src/mesh_format.cpp
+  src/mesh_scan.cpp
   src/minimal_tree.cpp
-  src/recipe_tree.cpp
-  src/recipe_drawing.cpp
-  src/graph6.cpp
   src/paper_tables.cpp
   src/planar_code.cpp
+  src/proposition1.cpp
   src/prover.cpp
   src/reader.cpp
+  src/recipe.cpp
+  src/recipe_drawing.cpp
+  src/recipe_tree.cpp
   src/signature.cpp
   src/singular_graph.cpp
   src/split.cpp
+  src/split_orbits.cpp
   src/triangulation.cpp
+  src/tutte_embedding.cpp
+  src/vocabulary.cpp
 )
 target_include_directories(hexnode_core PUBLIC src)
 target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
@@ -84,23 +92,31 @@ include(Catch)
 add_executable(hexnode_tests
   tests/main.cpp
   tests/fixtures.cpp
-  tests/triangulation.cpp
-  tests/verify.cpp
-  tests/signature.cpp
   tests/atlas.cpp
+  tests/canonical.cpp
+  tests/certificate.cpp
+  tests/certifier.cpp
+  tests/cli.cpp
+  tests/cycles.cpp
   tests/drawing.cpp
-  tests/recipe_tree.cpp
-  tests/recipe_drawing.cpp
   tests/formats.cpp
   tests/generator.cpp
+  tests/mesh_format.cpp
+  tests/mesh_scan.cpp
   tests/paper_tables.cpp
+  tests/proposition1.cpp
   tests/prover.cpp
+  tests/recipe.cpp
+  tests/recipe_drawing.cpp
+  tests/recipe_tree.cpp
   tests/scan.cpp
-  tests/canonical.cpp
-  tests/certifier.cpp
-  tests/decomposer.cpp
+  tests/signature.cpp
   tests/split.cpp
-  tests/cli.cpp
+  tests/split_orbits.cpp
+  tests/triangulation.cpp
+  tests/tutte_embedding.cpp
+  tests/verify.cpp
+  tests/vocabulary.cpp
 )
 target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(hexnode_tests PRIVATE

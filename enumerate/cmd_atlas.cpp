@@ -7,6 +7,7 @@
 #include "certificate_db.h"
 #include "commands.h"
 #include "error.h"
+#include "mesh_format.h"
 
 namespace hexnode::cli {
 
@@ -20,8 +21,7 @@ std::vector<std::string> mesh_files(const std::vector<std::string>& given) {
         }
         std::vector<std::string> in_dir;
         for (auto& f : std::filesystem::directory_iterator(g)) {
-            auto ext = f.path().extension().string();
-            if (f.is_regular_file() && (ext == ".vtk" || ext == ".mesh")) in_dir.push_back(f.path().string());
+            if (f.is_regular_file() && mesh_format_of(f.path().string())) in_dir.push_back(f.path().string());
         }
         std::sort(in_dir.begin(), in_dir.end());
         out.insert(out.end(), in_dir.begin(), in_dir.end());

@@ -3,38 +3,29 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <set>
 #include <thread>
 
 #include "canonical.h"
 #include "certificate_db.h"
-#include "certifier.h"
+#include "certification.h"
 #include "commands.h"
-#include "cycles.h"
-#include "decomposer.h"
 #include "error.h"
 #include "generator.h"
 #include "minimal_tree.h"
 #include "reader.h"
+#include "recipe.h"
+#include "recipe_tree.h"
 #include "signature.h"
+#include "split_orbits.h"
 
 namespace hexnode::cli {
 
 namespace {
 
-std::string now_utc() {
-    std::time_t t = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-    return buf;
-}
-
 bool looks_like_signature(const std::string& s) {
     auto p = s.find_first_not_of(" \t");
     return p != std::string::npos && s[p] == '(';
 }
-
-std::vector<Triangulation> types_of_signature(const Signature& sig, int threads) { return types_with_signature(sig, threads); }
 
 std::vector<Triangulation> read_types(const std::string& file) {
     auto in = open_input(file);
@@ -53,43 +44,29 @@ std::string default_db() {
     return "results/certificates-n12.sqlite";
 }
 
-std::string leaf_text(const TypeRow& r, const Triangulation& t) {
-    auto c = classify(t);
-    if (c.kind == TypeClass::regular) return r.signature + " regular";
-    return r.signature + " curve, valence " + std::to_string(c.valences.at(0));
+/// "(2,3,0) curve, valence 3": a leaf's line in a recipe.
+std::string leaf_line(const RecipeTree::Node& x) { return x.signature + " " + x.leaf; }
+
+/// The JSON of the database tree below node i: the type's stored facts, and
+/// its leaf line or its split with both children.
+nlohmann::json tree_json(const RecipeTree& tree, int i) {
+    const auto& x = tree.nodes[i];
+    const TypeRow& r = *x.row;
+    nlohmann::json j{{"key", r.key}, {"signature", r.signature}, {"n", r.n}, {"class", name(r.cls)},
+                     {"status", name(r.status)}, {"tree_size", r.tree_size}, {"depth", r.depth}};
+    if (x.is_leaf()) {
+        j["leaf"] = leaf_line(x);
+        return j;
+    }
+    j["split"] = {{"k", x.k}, {"cycle", x.cycle}, {"rule", name(r.rule)}, {"left", tree_json(tree, x.left)},
+                  {"right", tree_json(tree, x.right)}};
+    return j;
 }
 
-/// The recipe tree below `key`, as text lines and JSON.
-nlohmann::json recipe(CertificateDb& db, const std::string& key, int indent, std::vector<std::string>& lines, int guard = 0) {
-    if (guard > 200) throw InputError("database: the split graph below " + key + " is deeper than 200 (a cycle?)");
-    auto row = db.type(key);
-    if (!row) throw InputError("database " + db.path() + ": type " + key + " is referenced but missing");
-    auto t = CertificateDb::decode(*row);
-    nlohmann::json j{{"key", key}, {"signature", row->signature}, {"n", row->n}, {"class", row->cls},
-                     {"status", row->status}, {"tree_size", row->tree_size}, {"depth", row->depth}};
-    const std::string pad(2 * indent, ' ');
-    if (row->status == "leaf") {
-        j["leaf"] = leaf_text(*row, t);
-        return j;
-    }
-    auto s = db.split_of(key);
-    if (!s) {
-        lines.push_back(pad + row->signature + " has no certificate (status " + row->status + ")");
-        return j;
-    }
-    auto c1 = db.type(s->child1), c2 = db.type(s->child2);
-    if (!c1 || !c2) throw InputError("database " + db.path() + ": a child of " + key + " is missing");
-    lines.push_back(pad + row->signature + " = " + c1->signature + " +" + std::to_string(s->k) + " " + c2->signature);
-    j["split"] = {{"k", s->k}, {"cycle", s->cycle}, {"rule", row->rule}};
-    for (auto [side, ck, cr] : {std::tuple{"left", s->child1, *c1}, std::tuple{"right", s->child2, *c2}}) {
-        if (cr.status == "leaf") {
-            lines.push_back(pad + "  " + leaf_text(cr, CertificateDb::decode(cr)));
-            j["split"][side] = recipe(db, ck, indent + 1, lines, guard + 1);
-        } else {
-            j["split"][side] = recipe(db, ck, indent + 1, lines, guard + 1);
-        }
-    }
-    return j;
+/// The JSON of a type with no certificate in the database.
+nlohmann::json uncertified_json(const TypeRow& r) {
+    return {{"key", r.key}, {"signature", r.signature}, {"n", r.n}, {"class", name(r.cls)},
+            {"status", name(r.status)}, {"tree_size", r.tree_size}, {"depth", r.depth}};
 }
 
 }  // namespace
@@ -121,41 +98,14 @@ void add_certify(CLI::App& app) {
         c.slack = o->slack;
         c.minimal = o->minimal;
         c.max_leaf_valence = o->max_leaf_valence;
-        c.resume = o->resume;
         c.threads = o->threads > 0 ? o->threads : default_threads();
         const bool tty = stderr_is_terminal();
         if (tty) c.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
-        const std::string started = now_utc();
-        auto rep = certify(db, c);
+        const std::string bounds = class_bounds(c);
+        auto rep = certify_database(db, c, o->resume, "hexnode certify " + bounds);
         if (tty) std::cerr << "\r\033[K";
-        nlohmann::json j;
-        j["db"] = o->db;
-        j["max_vertices"] = o->max_n;
-        j["max_valence"] = o->max_valence;
-        j["slack"] = o->slack;
-        j["minimal"] = o->minimal;
-        j["rows"] = nlohmann::json::array();
-        for (auto& r : rep.rows)
-            j["rows"].push_back({{"n", r.n}, {"total", r.total}, {"leaf", r.leaf}, {"prop1", r.prop1},
-                                 {"shrinking", r.shrinking}, {"fixpoint", r.fixpoint}, {"open", r.open},
-                                 {"prop1_no_path", r.prop1_no_path}, {"prop1_not_shrinking", r.prop1_not_shrinking},
-                                 {"seconds", r.seconds}});
-        j["exceptions"] = nlohmann::json::array();
-        for (auto& e : rep.exceptions)
-            j["exceptions"].push_back({{"key", e.key}, {"signature", e.signature}, {"resolved_by", e.rule}, {"tree_size", e.tree_size}});
-        j["extra_types"] = rep.extra_types;
-        j["splits"] = rep.splits_stored;
-        j["open"] = rep.open;
-        j["seconds"] = rep.seconds;
-        std::string bounds = "n<=" + std::to_string(o->max_n) + (o->max_valence ? " valence<=" + std::to_string(o->max_valence) : "") +
-                             " slack=" + std::to_string(o->slack) + (o->minimal ? " minimal" : "") +
-                             (o->max_leaf_valence ? " leaves<=" + std::to_string(o->max_leaf_valence) : "");
-        db.begin();
-        db.add_run("hexnode certify " + bounds, bounds, started, rep.seconds, j.dump());
-        db.set_meta("class", bounds);
-        db.commit();
         if (o->json) {
-            std::cout << j.dump(2) << "\n";
+            std::cout << certify_report_json(rep, c, o->db).dump(2) << "\n";
         } else {
             std::cout << "certify " << bounds << " -> " << o->db << "\n";
             std::cout << "   n    total   leaf  prop1  shrinking  fixpoint  open   (prop1: no path, not shrinking)\n";
@@ -165,13 +115,16 @@ void add_certify(CLI::App& app) {
                           << r.prop1_no_path << ", " << r.prop1_not_shrinking << ")\n";
             std::cout << "exceptions (no shrinking split with decomposable children): " << rep.exceptions.size() << "\n";
             for (auto& e : rep.exceptions)
-                std::cout << "  " << e.signature << "  key=" << e.key << "  resolved by " << e.rule
-                          << (e.rule == "open" ? "" : " with " + std::to_string(e.tree_size) + " splits") << "\n";
+                std::cout << "  " << e.signature << "  key=" << e.key << "  resolved by " << resolution_name(e)
+                          << (e.rule == Rule::none ? "" : " with " + std::to_string(e.tree_size) + " splits") << "\n";
             std::cout << "stored: " << db.count_types() << " types (" << rep.extra_types << " outside the class), "
                       << rep.splits_stored << " splits; open: " << rep.open << "; " << std::fixed << std::setprecision(2)
                       << rep.seconds << " s\n";
         }
-        if (rep.open > 0) throw InputError(std::to_string(rep.open) + " types stay open (not decomposable within the universe); see the report");
+        if (rep.open > 0) {
+            std::cerr << "hexnode: " << rep.open << " types stay open (not decomposable within the universe); see the report\n";
+            throw ExitCode{kExitOpen};
+        }
     });
 }
 
@@ -204,17 +157,17 @@ void add_query(CLI::App& app) {
         }
         nlohmann::json all = nlohmann::json::array();
         for (auto& r : rows) {
-            std::vector<std::string> lines;
-            auto j = recipe(db, r.key, 0, lines);
-            all.push_back(j);
+            const RecipeTree tree = database_tree(db, r.key);
+            all.push_back(tree.found() ? tree_json(tree, 0) : uncertified_json(r));
             if (o->json) continue;
-            std::cout << r.signature << "  key=" << r.key << "  n=" << r.n << "  aut=" << r.aut << "  class=" << r.cls;
-            if (r.status == "leaf") {
-                std::cout << "  (a leaf: " << leaf_text(r, CertificateDb::decode(r)) << ")\n";
+            std::cout << r.signature << "  key=" << r.key << "  n=" << r.n << "  aut=" << r.aut << "  class=" << name(r.cls);
+            if (r.status == TypeStatus::leaf) {
+                std::cout << "  (a leaf: " << leaf_line(tree.nodes.at(0)) << ")\n";
                 continue;
             }
-            std::cout << "  splits=" << r.tree_size << "  depth=" << r.depth << "  rule=" << r.rule << "\n";
-            for (auto& l : lines) std::cout << "  " << l << "\n";
+            std::cout << "  splits=" << r.tree_size << "  depth=" << r.depth << "  rule=" << name(r.rule) << "\n";
+            if (!tree.found()) std::cout << "  " << r.signature << " has no certificate (status " << name(r.status) << ")\n";
+            for (auto& l : tree.lines()) std::cout << "  " << l << "\n";
         }
         if (o->json) std::cout << all.dump(2) << "\n";
     });
@@ -232,7 +185,7 @@ void add_splits(CLI::App& app) {
     cmd->add_option("--max-length", o->max_length, "longest cycle considered (default: all)");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        auto types = looks_like_signature(o->what) ? types_of_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
+        auto types = looks_like_signature(o->what) ? types_with_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
         if (types.empty()) throw InputError("no type with signature " + o->what);
         nlohmann::json all = nlohmann::json::array();
         for (auto& t : types) {
@@ -263,7 +216,7 @@ int check_recipe_main(const std::string& text, bool json) {
         j["message"] = msg;
         if (json) std::cout << j.dump(2) << "\n";
         else std::cout << msg << "\n";
-        return ok ? 0 : 1;
+        return ok ? kExitOk : kExitNo;
     };
     if (c.k_mismatch)
         return say(false, "no such split: " + r.str() + " needs k = |T1| + |T2| - |T| - 2 = " + std::to_string(c.k) + " (sizes " +
@@ -293,7 +246,7 @@ void add_check_recipe(CLI::App& app) {
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         int rc = check_recipe_main(o->recipe, o->json);
-        if (rc != 0) throw ExitCode(rc);
+        if (rc != 0) throw ExitCode{rc};
     });
 }
 
@@ -314,7 +267,7 @@ void add_minimal(CLI::App& app) {
     cmd->add_option("--max-splits", o->max_splits, "give up beyond this many splits")->capture_default_str();
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        auto types = looks_like_signature(o->what) ? types_of_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
+        auto types = looks_like_signature(o->what) ? types_with_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
         if (types.empty()) throw InputError("no type with signature " + o->what);
         nlohmann::json all = nlohmann::json::array();
         bool all_found = true;
@@ -323,17 +276,7 @@ void add_minimal(CLI::App& app) {
             nlohmann::json j{{"key", canonical_key(t)}, {"signature", signature_of(t).str()}, {"found", m.found},
                              {"splits", m.cost}, {"universe_max_vertices", t.n() + o->slack},
                              {"types_explored", m.types_explored}, {"splits_examined", m.splits_examined}};
-            std::vector<std::string> lines;
-            std::function<void(int, int)> walk = [&](int i, int depth) {
-                const auto& x = m.nodes[i];
-                if (x.left < 0) return;
-                const std::string pad(2 * depth, ' ');
-                lines.push_back(pad + x.signature + " = " + m.nodes[x.left].signature + " +" + std::to_string(x.k) + " " +
-                                m.nodes[x.right].signature);
-                walk(x.left, depth + 1);
-                walk(x.right, depth + 1);
-            };
-            if (m.found) walk(0, 0);
+            const auto lines = m.recipe_lines();
             j["recipe"] = lines;
             all.push_back(j);
             all_found = all_found && m.found;
@@ -348,7 +291,7 @@ void add_minimal(CLI::App& app) {
             for (auto& l : lines) std::cout << "  " << l << "\n";
         }
         if (o->json) std::cout << all.dump(2) << "\n";
-        if (!all_found) throw ExitCode(1);
+        if (!all_found) throw ExitCode{kExitOpen};
     });
 }
 

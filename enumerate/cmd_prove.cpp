@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "atomic_file.h"
-#include "certificate_db.h"
 #include "commands.h"
 #include "error.h"
 #include "prover.h"
@@ -31,22 +30,6 @@ void print_table(const nlohmann::json& j) {
                   << "\n";
         for (auto& l : e.at("recipe")) std::cout << "      " << l.get<std::string>() << "\n";
     }
-}
-
-/// The base types (all degrees <= 5) must be certified in the database.
-void check_base(const std::string& db_path) {
-    if (!std::filesystem::exists(db_path))
-        throw InputError("database " + db_path + " does not exist: the base types (all degrees <= 5) must be certified in it");
-    CertificateDb db(db_path, false);
-    long base = 0;
-    for (auto& r : db.all_types())
-        if (r.max_valence <= 5) {
-            if (r.status != "leaf" && r.status != "certified")
-                throw InputError("database " + db_path + ": base type " + r.signature + " is " + r.status);
-            ++base;
-        }
-    if (base != 11)
-        throw InputError("database " + db_path + " holds " + std::to_string(base) + " of the 11 base types (all degrees <= 5)");
 }
 
 }  // namespace
@@ -88,7 +71,7 @@ void add_prove(CLI::App& app) {
             j["command"] = "hexnode prove --merge (" + std::to_string(parts.size()) + " parts)";
         } else {
             if (o->max_n == 0) throw InputError("--max-vertices is required (or --merge)");
-            check_base(o->db);
+            check_base_types(o->db);
             ProveOptions p;
             p.max_n = o->max_n;
             p.min_n = o->min_n;
@@ -124,7 +107,7 @@ void add_prove(CLI::App& app) {
         }
         if (o->json) std::cout << j.dump(2) << "\n";
         else print_table(j);
-        if (unresolved) throw ExitCode(1);
+        if (unresolved) throw ExitCode{kExitOpen};
     });
 }
 

@@ -7,8 +7,7 @@
 #include <thread>
 
 #include "atomic_file.h"
-#include "certificate_db.h"
-#include "certifier.h"
+#include "certification.h"
 #include "commands.h"
 #include "generator.h"
 
@@ -66,13 +65,7 @@ void add_run(CLI::App& app) {
             CertifyOptions c;
             c.max_n = o->max_n;
             c.threads = g.threads;
-            rep = certify(db, c);
-            nlohmann::json s{{"open", rep.open}, {"exceptions", rep.exceptions.size()}, {"seconds", rep.seconds}};
-            db.begin();
-            db.add_run("hexnode run --max-vertices " + std::to_string(o->max_n), "n<=" + std::to_string(o->max_n) + " slack=2",
-                       "", rep.seconds, s.dump());
-            db.set_meta("class", "n<=" + std::to_string(o->max_n) + " slack=2");
-            db.commit();
+            rep = certify_database(db, c, false, "hexnode run --max-vertices " + std::to_string(o->max_n));
         }
         std::filesystem::rename(tmp, db_path);
         long certified = 0, leaves = 0;
@@ -126,7 +119,8 @@ void add_run(CLI::App& app) {
         }
         if (o->json) {
             std::cout << summary.dump(2) << "\n";
-            if (rep.open || !verified) throw ExitCode(1);
+            if (!verified) throw ExitCode{kExitNo};
+            if (rep.open) throw ExitCode{kExitOpen};
             return;
         }
         std::cout << "hexnode run (n <= " << o->max_n << ")\n";
@@ -140,11 +134,11 @@ void add_run(CLI::App& app) {
         std::cout << "  atlas      " << atlas_msg << "\n";
         if (!verified) {
             std::cout << "run: the certificate database did not verify\n";
-            throw ExitCode(1);
+            throw ExitCode{kExitNo};
         }
         if (rep.open) {
             std::cout << "run: " << rep.open << " types are not decomposable within the universe\n";
-            throw ExitCode(1);
+            throw ExitCode{kExitOpen};
         }
     });
 }

@@ -9,97 +9,20 @@
 #include "atomic_file.h"
 #include "canonical.h"
 #include "certificate_db.h"
-#include "decomposer.h"
 #include "commands.h"
 #include "error.h"
+#include "generator.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
-#include "recipe_tree.h"
+#include "mesh_format.h"
+#include "mesh_scan.h"
 #include "reader.h"
+#include "recipe_tree.h"
 #include "signature.h"
 #include "singular_graph.h"
 #include "split.h"
 
 namespace hexnode::cli {
-
-namespace {
-
-struct Recipe1 {
-    std::string recipe, source;
-    long splits = -1;
-};
-
-/// The first split of a type's decomposition and its size: from the
-/// database, else found on the fly (recipe_tree).
-Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
-    auto tree = recipe_tree(db, t);
-    Recipe1 r;
-    r.source = tree.source.rfind("database", 0) == 0 ? "database" : "on the fly";
-    if (!tree.found()) {
-        r.recipe = "none found";
-        return r;
-    }
-    r.splits = tree.splits();
-    r.recipe = tree.lines().front();  // "(0,4,4) = (0,5,2) +4 (0,5,2)", or the leaf's class
-    return r;
-}
-
-}  // namespace
-
-nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path) {
-    HexMesh m = read_hex_mesh(path, strict);
-    check_faces(m);
-    auto g = singular_graph(m);
-    std::unique_ptr<CertificateDb> db;
-    if (!db_path.empty() && std::filesystem::exists(db_path)) db = std::make_unique<CertificateDb>(db_path, false);
-    else if (!db_path.empty()) m.warnings.push_back("database " + db_path + " not found: every recipe is certified on the fly");
-    nlohmann::json j;
-    j["file"] = path;
-    j["hexes"] = m.hexes.size();
-    j["vertices"] = m.points.size();
-    j["ignored_cells"] = m.ignored_cells;
-    j["warnings"] = m.warnings;
-    auto inv = inverted_hexes(m);
-    j["inverted_hexes"] = inv.size();
-    long sing_edges = 0;
-    for (auto& e : g.edges) sing_edges += e.singular();
-    j["singular_edges"] = sing_edges;
-    j["nodes"] = nlohmann::json::array();
-    std::map<std::string, long> per_sig;
-    for (int v : g.nodes) {
-        nlohmann::json n{{"vertex", v}, {"position", m.points[v]}};
-        try {
-            auto t = vertex_link(m, g, v);
-            auto key = canonical_key(t);
-            auto r = recipe_of(db.get(), t);
-            n["signature"] = signature_of(t).str();
-            n["key"] = key;
-            n["recipe"] = r.recipe;
-            n["splits"] = r.splits;
-            n["recipe_source"] = r.source;
-            ++per_sig[n["signature"].get<std::string>()];
-        } catch (const InputError& e) {
-            n["signature"] = "";
-            n["error"] = e.what();
-            ++per_sig["non-manifold"];
-        }
-        j["nodes"].push_back(n);
-    }
-    j["curves"] = nlohmann::json::array();
-    std::map<int, long> per_val;
-    long closed = 0;
-    for (auto& c : g.curves) {
-        j["curves"].push_back({{"valence", c.valence}, {"closed", c.closed}, {"edges", c.vertices.size() - 1},
-                               {"ends", {c.vertices.front(), c.vertices.back()}}});
-        ++per_val[c.valence];
-        closed += c.closed;
-    }
-    j["summary"] = {{"nodes_per_signature", per_sig}, {"closed_curves", closed}};
-    nlohmann::json pv = nlohmann::json::object();
-    for (auto& [k, c] : per_val) pv[std::to_string(k)] = c;
-    j["summary"]["curves_per_valence"] = pv;
-    return j;
-}
 
 void add_scan(CLI::App& app) {
     auto* cmd = app.add_subcommand("scan", "Find the singular nodes of a hex mesh (VTK or MEDIT), their types and recipes");
@@ -118,52 +41,12 @@ void add_scan(CLI::App& app) {
         for (auto& w : j["warnings"]) std::cerr << "hexnode: warning: " << w.get<std::string>() << "\n";
         if (!o->vtk.empty()) {
             HexMesh m = read_hex_mesh(o->file, o->strict);
-            auto g = singular_graph(m);
             AtomicFile f(o->vtk);
-            auto& out = f.stream();
-            std::vector<const SingularGraph::Edge*> se;
-            for (auto& e : g.edges)
-                if (e.singular()) se.push_back(&e);
-            out << "# vtk DataFile Version 3.0\nsingular graph of " << o->file << "\nASCII\nDATASET POLYDATA\nPOINTS " << m.points.size()
-                << " double\n";
-            out.precision(17);
-            for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-            out << "VERTICES " << g.nodes.size() << " " << 2 * g.nodes.size() << "\n";
-            for (int v : g.nodes) out << "1 " << v << "\n";
-            out << "LINES " << se.size() << " " << 3 * se.size() << "\n";
-            for (auto* e : se) out << "2 " << e->a << " " << e->b << "\n";
-            out << "CELL_DATA " << g.nodes.size() + se.size() << "\nSCALARS valence int 1\nLOOKUP_TABLE default\n";
-            for (size_t i = 0; i < g.nodes.size(); ++i) out << "0\n";
-            for (auto* e : se) out << e->valence << "\n";
+            write_singular_graph_vtk(m, singular_graph(m), f.stream(), "singular graph of " + o->file);
             f.commit();
         }
-        if (o->json) {
-            std::cout << j.dump(2) << "\n";
-            return;
-        }
-        std::cout << o->file << ": " << j["hexes"] << " hexes, " << j["vertices"] << " vertices, " << j["singular_edges"]
-                  << " singular edges, " << j["nodes"].size() << " nodes, " << j["curves"].size() << " curves ("
-                  << j["summary"]["closed_curves"] << " closed)";
-        if (j["inverted_hexes"].get<long>()) std::cout << ", " << j["inverted_hexes"] << " INVERTED hexes";
-        std::cout << "\nnodes per signature:";
-        for (auto& [k, v] : j["summary"]["nodes_per_signature"].items()) std::cout << "  " << k << ": " << v;
-        std::cout << "\ncurves per valence:";
-        for (auto& [k, v] : j["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;
-        std::cout << "\n";
-        if (!j["nodes"].empty()) std::cout << "  vertex  position                      signature      splits  recipe (source)  key\n";
-        for (auto& n : j["nodes"]) {
-            char pos[96];
-            std::snprintf(pos, sizeof pos, "(%.3f, %.3f, %.3f)", n["position"][0].get<double>(), n["position"][1].get<double>(),
-                          n["position"][2].get<double>());
-            std::cout << std::setw(8) << n["vertex"].get<int>() << "  " << std::left << std::setw(28) << pos << std::right << "  ";
-            if (n.contains("error")) {
-                std::cout << "non-manifold: " << n["error"].get<std::string>() << "\n";
-                continue;
-            }
-            std::cout << std::left << std::setw(14) << n["signature"].get<std::string>() << std::right << std::setw(7)
-                      << n["splits"].get<long>() << "  " << n["recipe"].get<std::string>() << " (" << n["recipe_source"].get<std::string>()
-                      << ")  " << n["key"].get<std::string>() << "\n";
-        }
+        if (o->json) std::cout << j.dump(2) << "\n";
+        else write_scan_text(j, std::cout);
     });
 }
 
@@ -208,13 +91,13 @@ void add_local_mesh(CLI::App& app) {
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature or a file with one triangulation")->required();
-    cmd->add_option("-o,--output", o->out, "the VTK file to write")->required();
+    cmd->add_option("-o,--output", o->out, "the mesh file to write (.vtk or .mesh)")->required();
     cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
     cmd->callback([o] {
         const Triangulation t = resolve_one_type(o->what, o->key);
         auto m = local_mesh(t);
         AtomicFile f(o->out);
-        write_vtk(m, f.stream(), "hexnode local mesh of " + signature_of(t).str() + " key " + canonical_key(t));
+        write_hex_mesh(m, o->out, f.stream(), "hexnode local mesh of " + signature_of(t).str() + " key " + canonical_key(t));
         f.commit();
         std::cout << "local mesh of " << signature_of(t).str() << ": " << m.hexes.size() << " hexes, " << m.points.size()
                   << " points -> " << o->out << "\n";

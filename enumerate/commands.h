@@ -29,13 +29,21 @@ void add_draw_recipe(CLI::App& app);
 void add_atlas(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
-/// The scan report of a mesh (see hexnode scan --json).
-nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 /// Write every table (.md, .tex, .csv) into out_dir; returns the files.
 std::vector<std::string> write_tables(const std::string& db, const std::string& prove, const std::string& out_dir);
 
-/// Thrown by a subcommand that finished its report and wants this exit code
-/// (1: a check did not hold).
+/// The exit codes of build/hexnode (README "Exit codes"); main() alone
+/// returns them.
+///
+///   code  meaning                                   who
+///   0     done, or a check answered yes             every command
+///   1     a check answered no                       check-recipe; run (the database did not verify)
+///   2     bad input or usage                        every command (InputError, CLI11's parse errors)
+///   3     the search ended with open types          certify, minimal, prove, run
+///   4     internal error (a bug: please report it)  any
+constexpr int kExitOk = 0, kExitNo = 1, kExitBadInput = 2, kExitOpen = 3, kExitInternal = 4;
+
+/// Thrown by a subcommand that finished its report and wants this exit code.
 struct ExitCode {
     int code;
 };

@@ -1,6 +1,7 @@
 // build/hexnode: the command-line front end. Only this file turns library
-// exceptions into exit codes: 0 success, 1 a check that did not hold,
-// 2 bad input (the message names the problem and where).
+// exceptions into exit codes (the table is in commands.h and the README):
+// 0 done, 1 a check answered no, 2 bad input (the message names the problem
+// and where), 3 the search ended with open types, 4 internal error.
 #include <iostream>
 
 #include "commands.h"
@@ -32,15 +33,15 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         int code = app.exit(e);
-        return code == 0 ? 0 : 2;
+        return code == 0 ? hexnode::cli::kExitOk : hexnode::cli::kExitBadInput;
     } catch (const hexnode::cli::ExitCode& e) {
         return e.code;
     } catch (const hexnode::InputError& e) {
         std::cerr << "hexnode: error: " << e.what() << "\n";
-        return 2;
+        return hexnode::cli::kExitBadInput;
     } catch (const std::exception& e) {
         std::cerr << "hexnode: internal error: " << e.what() << "\n";
-        return 3;
+        return hexnode::cli::kExitInternal;
     }
-    return 0;
+    return hexnode::cli::kExitOk;
 }

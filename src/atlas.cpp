@@ -15,13 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "canonical.h"
-#include "decomposer.h"
 #include "certificate_db.h"
 #include "drawing.h"
 #include "error.h"
 #include "generator.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
+#include "mesh_format.h"
 #include "markup.h"
 #include "paper_tables.h"
 #include "reader.h"
@@ -247,7 +247,7 @@ Entry& Builder::add(const Triangulation& any, Source src) {
 
 void Builder::collect_enumeration() {
     std::map<int, long> claimed, held;
-    for (auto [n, count] : db_.claims()) claimed[n] = count;
+    for (auto& c : db_.claims()) claimed[c.n] = c.count;
     for (int n = 4; n <= o_.max_n; ++n)
         if (!claimed.count(n) || claimed[n] != static_cast<long>(a000109(n)))
             throw InputError("database " + db_.path() + " does not claim all " + std::to_string(a000109(n)) + " types with n = " +
@@ -392,8 +392,9 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
     fact("chiral", e.chiral ? "yes (its mirror image is another map)" : "no");
     fact("canonical key (graph6, nauty)", "<code>" + h(e.key) + "</code>");
     if (e.row) {
-        fact("database", h(e.row->status) + (e.row->rule.empty() || e.row->rule == "leaf" ? "" : " (rule " + h(e.row->rule) + ")"));
-        fact("Proposition 1's construction", h(e.row->prop1));
+        fact("database", h(name(e.row->status)) +
+                             (e.row->rule == Rule::none || e.row->rule == Rule::leaf ? "" : " (rule " + h(name(e.row->rule)) + ")"));
+        fact("Proposition 1's construction", h(name(e.row->prop1)));
     } else {
         fact("database", "not in " + h(db_.path()));
     }

@@ -112,4 +112,49 @@ MapSymmetry map_symmetry(const Triangulation& t) {
     return s;
 }
 
+std::vector<std::vector<int>> automorphisms(const Triangulation& t, bool oriented) {
+    // Codes from every root; roots with the minimal code map onto each other.
+    const int n = t.n();
+    std::vector<std::pair<int, bool>> best_roots;
+    std::vector<uint16_t> best;
+    for (int m = 0; m < (oriented ? 1 : 2); ++m)
+        for (int d = 0; d < t.num_darts(); ++d) {
+            auto c = map_code(t, d, m == 1);
+            if (best.empty() || c < best) {
+                best = c;
+                best_roots.clear();
+            }
+            if (c == best) best_roots.push_back({d, m == 1});
+        }
+    // BFS order from a root: the vertex numbering the code uses.
+    auto order = [&](int root, bool mirror) {
+        std::vector<int> num(n, -1), ord;
+        std::vector<int> start{root};
+        num[t.tail(root)] = 0;
+        ord.push_back(t.tail(root));
+        for (size_t i = 0; i < start.size(); ++i) {
+            int d0 = start[i], d = d0;
+            do {
+                int w = t.head(d);
+                if (num[w] < 0) {
+                    num[w] = static_cast<int>(ord.size());
+                    ord.push_back(w);
+                    start.push_back(t.twin(d));
+                }
+                d = mirror ? t.prev_ccw(d) : t.next_ccw(d);
+            } while (d != d0);
+        }
+        return ord;
+    };
+    auto base = order(best_roots[0].first, best_roots[0].second);
+    std::vector<std::vector<int>> out;
+    for (auto [d, m] : best_roots) {
+        auto o = order(d, m);
+        std::vector<int> p(n);
+        for (int i = 0; i < n; ++i) p[base[i]] = o[i];
+        out.push_back(p);
+    }
+    return out;
+}
+
 }  // namespace hexnode

@@ -63,4 +63,9 @@ struct MapSymmetry {
 /// All map codes of t, and what they say about symmetry. Cost O(E^2).
 MapSymmetry map_symmetry(const Triangulation& t);
 
+/// Automorphisms of t as vertex permutations (perm[v] = image of v),
+/// reflections included unless `oriented`. From breadth-first map codes.
+/// Cost O(E^2).
+std::vector<std::vector<int>> automorphisms(const Triangulation& t, bool oriented = false);
+
 }  // namespace hexnode

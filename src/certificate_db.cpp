@@ -91,7 +91,14 @@ struct Stmt {
     long col_int(int i) { return sqlite3_column_int64(s, i); }
 };
 
-TypeRow read_type(Stmt& q) {
+/// The enum whose stored word is `text`; throws naming the column.
+template <class E>
+E word(const std::string& path, const std::string& key, const char* column, const std::string& text) {
+    if (auto v = parse<E>(text)) return *v;
+    throw InputError("database " + path + ": type " + key + ": " + column + " \"" + text + "\" is not a word hexnode knows");
+}
+
+TypeRow read_type(Stmt& q, const std::string& path) {
     TypeRow t;
     t.key = q.col_text(0);
     t.n = static_cast<int>(q.col_int(1));
@@ -99,11 +106,11 @@ TypeRow read_type(Stmt& q) {
     t.max_valence = static_cast<int>(q.col_int(3));
     t.aut = q.col_int(4);
     t.chiral = q.col_int(5) != 0;
-    t.cls = q.col_text(6);
+    t.cls = word<TypeClass>(path, t.key, "class", q.col_text(6));
     t.planar_code = q.col_blob(7);
-    t.status = q.col_text(8);
-    t.rule = q.col_text(9);
-    t.prop1 = q.col_text(10);
+    t.status = word<TypeStatus>(path, t.key, "status", q.col_text(8));
+    t.rule = word<Rule>(path, t.key, "rule", q.col_text(9));
+    t.prop1 = word<Prop1Status>(path, t.key, "prop1", q.col_text(10));
     t.tree_size = q.col_int(11);
     t.depth = static_cast<int>(q.col_int(12));
     return t;
@@ -210,8 +217,8 @@ void CertificateDb::put_type(const TypeRow& t) {
     Stmt q(db_, "INSERT OR REPLACE INTO types(key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, "
                 "prop1, tree_size, depth) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
     q.text(1, t.key).integer(2, t.n).text(3, t.signature).integer(4, t.max_valence).integer(5, t.aut);
-    q.integer(6, t.chiral).text(7, t.cls).blob(8, t.planar_code).text(9, t.status).text(10, t.rule);
-    q.text(11, t.prop1).integer(12, t.tree_size).integer(13, t.depth);
+    q.integer(6, t.chiral).text(7, name(t.cls)).blob(8, t.planar_code).text(9, name(t.status)).text(10, name(t.rule));
+    q.text(11, name(t.prop1)).integer(12, t.tree_size).integer(13, t.depth);
     q.step();
 }
 
@@ -227,7 +234,7 @@ std::optional<TypeRow> CertificateDb::type(const std::string& key) {
     Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types WHERE key = ?").c_str());
     q.text(1, key);
     if (!q.step()) return std::nullopt;
-    return read_type(q);
+    return read_type(q, path_);
 }
 
 std::optional<SplitRow> CertificateDb::split_of(const std::string& parent) {
@@ -255,14 +262,14 @@ std::vector<TypeRow> CertificateDb::types_with_signature(const std::string& sign
     Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types WHERE signature = ? ORDER BY n, key").c_str());
     q.text(1, signature);
     std::vector<TypeRow> out;
-    while (q.step()) out.push_back(read_type(q));
+    while (q.step()) out.push_back(read_type(q, path_));
     return out;
 }
 
 std::vector<TypeRow> CertificateDb::all_types() {
     Stmt q(db_, (std::string("SELECT ") + kTypeCols + " FROM types ORDER BY n, key").c_str());
     std::vector<TypeRow> out;
-    while (q.step()) out.push_back(read_type(q));
+    while (q.step()) out.push_back(read_type(q, path_));
     return out;
 }
 
@@ -278,16 +285,45 @@ long CertificateDb::count_splits() {
     return q.col_int(0);
 }
 
-void CertificateDb::claim_complete(int n, long count, int max_valence) {
+void CertificateDb::claim_complete(const CompletenessClaim& c) {
     Stmt q(db_, "INSERT OR REPLACE INTO complete(n, count, max_valence) VALUES(?,?,?)");
-    q.integer(1, n).integer(2, count).integer(3, max_valence);
+    q.integer(1, c.n).integer(2, c.count).integer(3, c.max_valence);
     q.step();
 }
 
-std::vector<std::pair<int, long>> CertificateDb::claims() {
-    Stmt q(db_, "SELECT n, count FROM complete ORDER BY n");
-    std::vector<std::pair<int, long>> out;
-    while (q.step()) out.push_back({static_cast<int>(q.col_int(0)), q.col_int(1)});
+std::vector<CompletenessClaim> CertificateDb::claims() {
+    Stmt q(db_, "SELECT n, count, max_valence FROM complete ORDER BY n");
+    std::vector<CompletenessClaim> out;
+    while (q.step()) out.push_back({static_cast<int>(q.col_int(0)), q.col_int(1), static_cast<int>(q.col_int(2))});
+    return out;
+}
+
+void CertificateDb::store(const CertificateBatch& batch) {
+    begin();
+    try {
+        for (const auto& c : batch.certificates) {
+            put_type(c.type);
+            if (c.split) put_split(*c.split);
+        }
+        for (const auto& c : batch.claims) claim_complete(c);
+        commit();
+    } catch (...) {
+        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        throw;
+    }
+}
+
+std::vector<Certificate> CertificateDb::settled_certificates() {
+    std::vector<Certificate> out;
+    for (auto& row : all_types()) {
+        if (row.status == TypeStatus::open) continue;
+        Certificate c{row, std::nullopt};
+        if (row.status == TypeStatus::certified) {
+            c.split = split_of(row.key);
+            if (!c.split) continue;
+        }
+        out.push_back(std::move(c));
+    }
     return out;
 }
 

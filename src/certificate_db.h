@@ -2,47 +2,23 @@
 //
 // One row per node type (keyed by its nauty canonical graph6 key, stored in
 // its canonical labelling as binary planar_code), one row per chosen split
-// (the certificate), completeness claims per n, and run metadata. All writes
-// go through transactions: an interrupted writer leaves the last committed
-// state, which is valid.
+// (the certificate, certificate.h), completeness claims per n, and run
+// metadata. All writes go through transactions: an interrupted writer leaves
+// the last committed state, which is valid. This is the only place where
+// the enums of vocabulary.h become stored text and back.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "certificate.h"
 #include "triangulation.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
 
 namespace hexnode {
-
-struct TypeRow {
-    std::string key;
-    int n = 0;
-    std::string signature;
-    int max_valence = 0;
-    long aut = 0;
-    bool chiral = false;
-    std::string cls;          ///< regular | curve | node | anomaly
-    std::string planar_code;  ///< binary planar_code (no header), canonical labels
-    std::string status;       ///< leaf | certified | open
-    std::string rule;         ///< leaf | prop1 | shrinking | fixpoint | "" (open)
-    std::string prop1;        ///< not_applicable | no_path | found | found_not_shrinking
-    long tree_size = 0;       ///< splits in the decomposition tree
-    int depth = 0;            ///< height of the tree (0 for a leaf)
-};
-
-struct SplitRow {
-    std::string parent;
-    std::vector<int> cycle;  ///< in the parent's canonical labels
-    int k = 0;
-    std::string child1, child2;     ///< keys of the left and right child
-    std::vector<int> map1, map2;    ///< computed child vertex -> stored child label
-    long tree_size = 0;
-    int depth = 0;
-};
 
 class CertificateDb {
 public:
@@ -60,17 +36,25 @@ public:
 
     void put_type(const TypeRow& t);          ///< insert or replace
     void put_split(const SplitRow& s);        ///< insert or replace (one per parent)
+    /// The batch's certificates and claims, in one transaction (rolled back
+    /// and rethrown on failure).
+    void store(const CertificateBatch& batch);
+    /// A type row, or nullopt. Throws InputError naming the database, the
+    /// key and the column for a stored word that vocabulary.h does not know.
     std::optional<TypeRow> type(const std::string& key);
     std::optional<SplitRow> split_of(const std::string& parent);
     std::vector<TypeRow> types_with_signature(const std::string& signature);
     std::vector<TypeRow> all_types();
+    /// Every leaf, and every certified type with its split (what a resumed
+    /// search may keep), in (n, key) order.
+    std::vector<Certificate> settled_certificates();
     long count_types();
     long count_splits();
 
     /// Completeness claim: the database holds all `count` types with n vertices
     /// (and max valence <= max_valence, 0 = unbounded).
-    void claim_complete(int n, long count, int max_valence);
-    std::vector<std::pair<int, long>> claims();
+    void claim_complete(const CompletenessClaim& c);
+    std::vector<CompletenessClaim> claims();
 
     void set_meta(const std::string& key, const std::string& value);
     std::optional<std::string> meta(const std::string& key);

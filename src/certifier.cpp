@@ -8,7 +8,7 @@
 
 #include "canonical.h"
 #include "cycles.h"
-#include "decomposer.h"
+#include "proposition1.h"
 #include "error.h"
 #include "generator.h"
 #include "planar_code.h"
@@ -30,7 +30,8 @@ struct Node {
     enum State { fresh, settled, pending, open } state = fresh;
     long cost = kInfinity;  // splits in the tree
     int depth = 0;
-    std::string rule, prop1 = "not_applicable";
+    Rule rule = Rule::none;
+    Prop1Status prop1 = Prop1Status::not_applicable;
     SplitRow split;
     bool explored = false;  // pass 2: all splits listed
     bool dirty = false;     // to be written
@@ -43,9 +44,9 @@ struct Edge {
 
 class Certifier {
 public:
-    Certifier(CertificateDb& db, const CertifyOptions& o) : db_(db), o_(o) {}
+    Certifier(const CertifyOptions& o, const CertificateSink& save) : save_(save), o_(o) {}
 
-    CertifyReport run() {
+    CertifyReport run(const std::vector<Certificate>& settled) {
         const auto t0 = std::chrono::steady_clock::now();
         if (o_.max_n < 4 || o_.max_n > 16)
             throw InputError("--max-vertices " + std::to_string(o_.max_n) + " outside 4..16 (certification enumerates every cycle)");
@@ -54,7 +55,7 @@ public:
             throw InputError("--max-leaf-valence " + std::to_string(o_.max_leaf_valence) + " outside 3..63");
         if (o_.max_valence != 0 && (o_.max_valence < 3 || o_.max_valence > 63))
             throw InputError("--max-valence " + std::to_string(o_.max_valence) + " outside 3..63");
-        if (o_.resume) load_settled();
+        load_settled(settled);
 
         // The class, grouped by n.
         GeneratorOptions g;
@@ -96,12 +97,12 @@ public:
                 const Node& x = nodes_[id];
                 ++r.total;
                 if (x.state != Node::settled) ++r.open;
-                else if (x.rule == "leaf") ++r.leaf;
-                else if (x.rule == "prop1") ++r.prop1;
-                else if (x.rule == "shrinking") ++r.shrinking;
+                else if (x.rule == Rule::leaf) ++r.leaf;
+                else if (x.rule == Rule::prop1) ++r.prop1;
+                else if (x.rule == Rule::shrinking) ++r.shrinking;
                 else ++r.fixpoint;
-                if (x.prop1 == "no_path") ++r.prop1_no_path;
-                if (x.prop1 == "found_not_shrinking") ++r.prop1_not_shrinking;
+                if (x.prop1 == Prop1Status::no_path) ++r.prop1_no_path;
+                if (x.prop1 == Prop1Status::found_not_shrinking) ++r.prop1_not_shrinking;
             }
             rep.rows.push_back(r);
         }
@@ -110,27 +111,27 @@ public:
         // fixpoint, or stay open).
         for (auto& ids : class_ids_)
             for (int id : ids)
-                if (nodes_[id].state != Node::settled || nodes_[id].rule == "fixpoint") exceptions.push_back(id);
+                if (nodes_[id].state != Node::settled || nodes_[id].rule == Rule::fixpoint) exceptions.push_back(id);
         for (int id : exceptions) {
             const Node& x = nodes_[id];
-            rep.exceptions.push_back({x.key, signature_of(x.t).str(), x.state == Node::settled ? x.rule : "open", x.cost});
+            rep.exceptions.push_back({x.key, signature_of(x.t).str(), x.state == Node::settled ? x.rule : Rule::none, x.cost});
         }
         // Claims and counts.
-        db_.begin();
+        CertificateBatch claims;
         for (auto& ids : class_ids_)
-            if (!ids.empty()) db_.claim_complete(nodes_[ids[0]].n, static_cast<long>(ids.size()), o_.max_valence);
-        db_.commit();
+            if (!ids.empty()) claims.claims.push_back({nodes_[ids[0]].n, static_cast<long>(ids.size()), o_.max_valence});
+        save_(claims);
         for (auto& x : nodes_) {
             if (!x.in_class) ++rep.extra_types;
             if (x.state != Node::settled) ++rep.open;
+            if (x.state == Node::settled && x.rule != Rule::leaf) ++rep.splits_stored;
         }
-        rep.splits_stored = db_.count_splits();
         rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return rep;
     }
 
 private:
-    CertificateDb& db_;
+    const CertificateSink& save_;
     const CertifyOptions& o_;
     std::vector<Node> nodes_;
     std::unordered_map<std::string, int> index_;
@@ -147,10 +148,10 @@ private:
         return c.kind == TypeClass::regular || c.valences.at(0) <= o_.max_leaf_valence;
     }
 
-    void load_settled() {
-        for (auto& row : db_.all_types()) {
-            if (row.status != "leaf" && row.status != "certified") continue;
-            if (row.status == "certified" && !db_.split_of(row.key)) continue;
+    void load_settled(const std::vector<Certificate>& settled) {
+        for (auto& c : settled) {
+            const TypeRow& row = c.type;
+            if (row.status == TypeStatus::open || (row.status == TypeStatus::certified && !c.split)) continue;
             Node x;
             x.key = row.key;
             x.n = row.n;
@@ -187,7 +188,7 @@ private:
             x.state = Node::settled;
             x.cost = 0;
             x.depth = 0;
-            x.rule = "leaf";
+            x.rule = Rule::leaf;
             x.dirty = true;
         }
         const int id = static_cast<int>(nodes_.size());
@@ -212,7 +213,7 @@ private:
         return e;
     }
 
-    void take(int p, Edge& e, const std::string& rule) {
+    void take(int p, Edge& e, Rule rule) {
         Node& x = nodes_[p];
         const Node &a = nodes_[e.c1], &b = nodes_[e.c2];
         x.state = Node::settled;
@@ -233,11 +234,8 @@ private:
         nodes_[id].dirty = true;
         const Triangulation t = nodes_[id].t;  // a copy: nodes_ grows below
         auto p1 = proposition1(t);
-        if (p1.status == Prop1Result::Status::found)
-            nodes_[id].prop1 = p1.shrinking ? "found" : "found_not_shrinking";
-        else
-            nodes_[id].prop1 = prop1_status_name(p1.status);
-        auto try_cycle = [&](const std::vector<int>& c, const std::string& rule) {
+        nodes_[id].prop1 = p1.status;
+        auto try_cycle = [&](const std::vector<int>& c, Rule rule) {
             Edge e = make_edge(id, c);
             if (nodes_[e.c1].n >= nodes_[id].n || nodes_[e.c2].n >= nodes_[id].n) return false;
             settle(e.c1);
@@ -248,12 +246,12 @@ private:
             }
             return false;
         };
-        if (p1.status == Prop1Result::Status::found && p1.shrinking && try_cycle(p1.cycle, "prop1")) return;
+        if (p1.status == Prop1Status::found && try_cycle(p1.cycle, Rule::prop1)) return;
         bool done = false;
         for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
             auto [l, r] = cycle_sides(t, c);
             if (l < 2 || r < 2) return true;
-            done = try_cycle(c, "shrinking");
+            done = try_cycle(c, Rule::shrinking);
             return !done;
         });
         if (!done) mark_pending(id);
@@ -261,7 +259,7 @@ private:
 
     void mark_pending(int id) {
         Node& x = nodes_[id];
-        if (x.state == Node::settled && x.rule == "leaf") return;
+        if (x.state == Node::settled && x.rule == Rule::leaf) return;
         x.state = Node::pending;
         x.dirty = true;
         if (!x.explored) explore_queue_.push_back(id);
@@ -350,7 +348,7 @@ private:
             pq.pop();
             Edge& e = edges_[ei];
             if (final_(e.parent)) continue;
-            take(e.parent, e, "fixpoint");
+            take(e.parent, e, Rule::fixpoint);
             for (int w : waiting[e.parent])
                 if (--missing[w] == 0) candidate(w);
         }
@@ -360,19 +358,17 @@ private:
     void settle_minimal(int id) {
         Node& x = nodes_[id];
         if (x.state != Node::fresh) return;
-        auto p1 = proposition1(x.t);
-        if (p1.status == Prop1Result::Status::found)
-            x.prop1 = p1.shrinking ? "found" : "found_not_shrinking";
-        else
-            x.prop1 = prop1_status_name(p1.status);
+        x.prop1 = proposition1(x.t).status;
         mark_pending(id);
     }
 
+    /// Hands every new or changed node to the store, as one batch.
     void flush() {
-        db_.begin();
+        CertificateBatch batch;
         for (auto& x : nodes_) {
             if (!x.dirty || x.t.n() == 0) continue;
-            TypeRow r;
+            Certificate c;
+            TypeRow& r = c.type;
             r.key = x.key;
             r.n = x.n;
             r.signature = signature_of(x.t).str();
@@ -380,26 +376,33 @@ private:
             auto ms = map_symmetry(x.t);
             r.aut = ms.automorphisms;
             r.chiral = ms.chiral;
-            r.cls = classify(x.t).name();
+            r.cls = classify(x.t).kind;
             append_planar_code(x.t, r.planar_code);
-            r.status = x.state == Node::settled ? (x.rule == "leaf" ? "leaf" : "certified") : "open";
-            r.rule = x.state == Node::settled ? x.rule : "";
+            const bool settled = x.state == Node::settled;
+            r.status = settled ? (x.rule == Rule::leaf ? TypeStatus::leaf : TypeStatus::certified) : TypeStatus::open;
+            r.rule = settled ? x.rule : Rule::none;
             r.prop1 = x.prop1;
-            r.tree_size = x.state == Node::settled ? x.cost : -1;
-            r.depth = x.state == Node::settled ? x.depth : -1;
-            db_.put_type(r);
-            if (x.state == Node::settled && x.rule != "leaf") db_.put_split(x.split);
+            r.tree_size = settled ? x.cost : -1;
+            r.depth = settled ? x.depth : -1;
+            if (settled && x.rule != Rule::leaf) c.split = x.split;
+            batch.certificates.push_back(std::move(c));
             x.dirty = false;
         }
-        db_.commit();
+        save_(batch);
     }
 };
 
 }  // namespace
 
-CertifyReport certify(CertificateDb& db, const CertifyOptions& o) {
-    Certifier c(db, o);
-    return c.run();
+CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& settled, const CertificateSink& save) {
+    Certifier c(o, save);
+    return c.run(settled);
+}
+
+std::string class_bounds(const CertifyOptions& o) {
+    return "n<=" + std::to_string(o.max_n) + (o.max_valence ? " valence<=" + std::to_string(o.max_valence) : "") +
+           " slack=" + std::to_string(o.slack) + (o.minimal ? " minimal" : "") +
+           (o.max_leaf_valence ? " leaves<=" + std::to_string(o.max_leaf_valence) : "");
 }
 
 }  // namespace hexnode

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "certificate_db.h"
+#include "certificate.h"
 #include "triangulation.h"
 
 namespace hexnode {
@@ -36,7 +36,6 @@ struct CertifyOptions {
     /// the paper prefers. Such curves are then decomposed like nodes.
     int max_leaf_valence = 0;
     int threads = 1;       ///< for the enumeration
-    bool resume = false;   ///< keep what the database already settled
     /// Called now and then with a one-line status (may be null).
     std::function<void(const std::string&)> progress;
 };
@@ -53,7 +52,8 @@ struct CertifyReport {
     long extra_types = 0;          ///< children outside the class that were stored
     long splits_stored = 0;
     struct Exception {
-        std::string key, signature, rule;
+        std::string key, signature;
+        Rule rule = Rule::none;  ///< fixpoint, or none when it stays open
         long tree_size = 0;
     };
     std::vector<Exception> exceptions;  ///< class types pass 1 did not settle
@@ -61,8 +61,21 @@ struct CertifyReport {
     long open = 0;
 };
 
-/// Certify the class into db (one transaction per n in pass 1, one for
-/// pass 2). Throws InputError for bad bounds (the message names them).
-CertifyReport certify(CertificateDb& db, const CertifyOptions& o);
+/// Receives the search's results: one batch per completed n (the types
+/// settled or met on the way, with their splits), then one with the
+/// completeness claims. A store writes each batch atomically.
+using CertificateSink = std::function<void(const CertificateBatch&)>;
+
+/// Certify the class. `settled` holds certificates an earlier run stored
+/// (leaves, and certified types with their splits; empty for a fresh run):
+/// they are kept as they are and not handed to `save` again. Throws
+/// InputError for bad bounds (the message names them); what `save` throws
+/// is passed on. Cost: the enumeration, one Proposition 1 construction and
+/// a cycle search per type, and in pass 2 every split of each exception.
+CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& settled, const CertificateSink& save);
+
+/// The text of a class's bounds, as stored in meta and runs:
+/// "n<=12 slack=2", "n<=9 valence<=6 slack=2 minimal leaves<=5".
+std::string class_bounds(const CertifyOptions& o);
 
 }  // namespace hexnode

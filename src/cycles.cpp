@@ -1,5 +1,7 @@
 #include "cycles.h"
 
+#include <algorithm>
+
 #include "error.h"
 
 namespace hexnode {
@@ -65,6 +67,22 @@ std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& 
     int a = 0, b = 0;
     for (int v = 0; v < n; ++v) a += side[v] == 1, b += side[v] == 2;
     return {a, b};
+}
+
+std::vector<int> normal_cycle(const std::vector<int>& c) {
+    const int k = static_cast<int>(c.size());
+    int s = static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
+    std::vector<int> fwd(k), bwd(k);
+    for (int i = 0; i < k; ++i) {
+        fwd[i] = c[(s + i) % k];
+        bwd[i] = c[(s - i + k) % k];
+    }
+    return std::min(fwd, bwd);
+}
+
+bool is_shrinking(const Triangulation& t, const std::vector<int>& cycle) {
+    auto [a, b] = cycle_sides(t, cycle);
+    return a >= 2 && b >= 2;
 }
 
 }  // namespace hexnode

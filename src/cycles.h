@@ -21,4 +21,14 @@ long for_each_simple_cycle(const Triangulation& t, int min_length, int max_lengt
 /// of the directed cycle (the interiors of D1 and D2). Cost O(n + E).
 std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& cycle);
 
+/// A split along a simple cycle is shrinking when both children have fewer
+/// vertices than t, i.e. both sides hold at least two vertices (a child has
+/// |side| + k + 1 vertices). Precondition: cycle is a simple cycle of t.
+/// Cost O(n + E).
+bool is_shrinking(const Triangulation& t, const std::vector<int>& cycle);
+
+/// A cycle in normal form: rotated to start at its smallest vertex, and
+/// traversed in the direction whose second vertex is smaller. Cost O(k).
+std::vector<int> normal_cycle(const std::vector<int>& cycle);
+
 }  // namespace hexnode

@@ -11,13 +11,9 @@
 #include <vector>
 
 #include "triangulation.h"
+#include "tutte_embedding.h"
 
 namespace hexnode {
-
-/// Tutte embedding: `outer` (a face, counter-clockwise) on a triangle of
-/// circumradius 1 traversed clockwise, every other vertex at the mean of its
-/// neighbours (Gauss-Seidel to convergence). Cost O(n E) per sweep.
-std::vector<std::array<double, 2>> tutte_embedding(const Triangulation& t, const std::array<int, 3>& outer);
 
 /// How many outer faces best_outer_face tries at most.
 constexpr size_t kOuterFaceTrials = 48;

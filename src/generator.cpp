@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "canonical.h"
 #include "error.h"
 
 namespace hexnode {
@@ -877,6 +878,29 @@ GeneratorCounts generate_serialised(const GeneratorOptions& o,
     for (auto& x : th) x.join();
     if (failure) std::rethrow_exception(failure);
     return total;
+}
+
+std::vector<Triangulation> types_with_signature(const Signature& sig, int threads) {
+    if (!sig.euler_consistent())
+        throw InputError("signature " + sig.str() + " has no triangulation: sum of (6 - d) * count must be 12");
+    if (sig.n() > 16) throw InputError("signature " + sig.str() + " has n = " + std::to_string(sig.n()) + " > 16: too many types to generate");
+    GeneratorOptions g;
+    g.min_n = g.max_n = sig.n();
+    g.max_degree = std::max(3, sig.max_degree());
+    g.threads = std::max(1, threads);
+    std::vector<std::pair<std::string, Triangulation>> keyed;
+    std::mutex mu;
+    generate(g, [&](const GeneratedMap& m) {
+        auto t = m.to_triangulation();
+        if (!(signature_of(t) == sig)) return;
+        auto cf = canonical_form(t);
+        std::lock_guard<std::mutex> lock(mu);
+        keyed.push_back({cf.key, t.relabelled(cf.canon)});
+    });
+    std::sort(keyed.begin(), keyed.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    std::vector<Triangulation> out;
+    for (auto& k : keyed) out.push_back(std::move(k.second));
+    return out;
 }
 
 }  // namespace hexnode

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "signature.h"
 #include "triangulation.h"
 
 namespace hexnode {
@@ -109,5 +110,11 @@ GeneratorCounts generate_serialised(const GeneratorOptions& o,
 /// reflection, for n = 4..23 (0 outside). Used to choose split levels and
 /// in messages; the tests compare generated counts against it.
 uint64_t a000109(int n);
+
+/// Every type with signature `sig` (n = sum of counts <= 16), generated,
+/// each in its canonical labelling, sorted by key. Throws InputError for a
+/// signature with no triangulation (Euler) or n > 16. Cost: the generation
+/// of every type with n vertices and maximum degree <= sig's.
+std::vector<Triangulation> types_with_signature(const Signature& sig, int threads = 1);
 
 }  // namespace hexnode

@@ -218,15 +218,11 @@ HexMesh read_medit(const std::string& path, bool strict) {
     return m;
 }
 
-HexMesh read_hex_mesh(const std::string& path, bool strict) {
-    auto ends = [&](const std::string& e) { return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0; };
-    if (ends(".vtk")) return read_vtk(path, strict);
-    if (ends(".mesh")) return read_medit(path, strict);
-    throw InputError(path + ": unknown mesh format (expected .vtk or .mesh)");
-}
-
 void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title) {
-    out << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m.points.size() << " double\n";
+    std::string line = title;  // the title is one line of the format
+    for (char& c : line)
+        if (c == '\n' || c == '\r') c = ' ';
+    out << "# vtk DataFile Version 3.0\n" << line << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m.points.size() << " double\n";
     out.precision(17);
     for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
     out << "CELLS " << m.hexes.size() << " " << 9 * m.hexes.size() << "\n";
@@ -237,6 +233,21 @@ void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title) {
     }
     out << "CELL_TYPES " << m.hexes.size() << "\n";
     for (size_t i = 0; i < m.hexes.size(); ++i) out << "12\n";
+}
+
+void write_medit(const HexMesh& m, std::ostream& out, const std::string& title) {
+    std::string comment = title;
+    for (char& c : comment)
+        if (c == '\n' || c == '\r') c = ' ';
+    out << "# " << comment << "\nMeshVersionFormatted 2\nDimension 3\nVertices\n" << m.points.size() << "\n";
+    out.precision(17);
+    for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << " 0\n";
+    out << "Hexahedra\n" << m.hexes.size() << "\n";
+    for (auto& h : m.hexes) {
+        for (int c : h) out << c + 1 << " ";
+        out << "0\n";
+    }
+    out << "End\n";
 }
 
 std::vector<int> inverted_hexes(const HexMesh& m) {

@@ -42,11 +42,14 @@ HexMesh read_vtk(const std::string& path, bool strict = false);
 /// MEDIT .mesh: Vertices and Hexahedra sections (1-based, reference tag
 /// last); other element sections are ignored (with a warning) or rejected.
 HexMesh read_medit(const std::string& path, bool strict = false);
-/// By extension: .vtk or .mesh.
-HexMesh read_hex_mesh(const std::string& path, bool strict = false);
 
-/// Legacy VTK ASCII of the hexes (cell type 12).
+/// Legacy VTK ASCII of the hexes (cell type 12). `title` is the VTK title
+/// line (one line). Never throws; cost O(size).
 void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title);
+
+/// MEDIT .mesh (version 2, 1-based, reference 0) of the hexes; `title`
+/// becomes a comment line. Never throws; cost O(size).
+void write_medit(const HexMesh& m, std::ostream& out, const std::string& title);
 
 /// Scaled Jacobian sign check: the hexes with a corner whose frame has
 /// determinant <= 0 (inverted or degenerate), by index.

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "drawing.h"
+#include "tutte_embedding.h"
 #include "error.h"
 
 namespace hexnode {

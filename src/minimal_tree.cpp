@@ -1,16 +1,32 @@
 #include "minimal_tree.h"
 
+#include <functional>
+
 #include <algorithm>
 #include <unordered_map>
 
 #include "canonical.h"
 #include "cycles.h"
-#include "decomposer.h"
+#include "proposition1.h"
 #include "error.h"
 #include "signature.h"
 #include "split.h"
 
 namespace hexnode {
+
+std::vector<std::string> MinimalTree::recipe_lines() const {
+    std::vector<std::string> lines;
+    std::function<void(int, int)> walk = [&](int i, int depth) {
+        const Node& x = nodes[i];
+        if (x.left < 0) return;
+        lines.push_back(std::string(2 * depth, ' ') + x.signature + " = " + nodes[x.left].signature + " +" + std::to_string(x.k) +
+                        " " + nodes[x.right].signature);
+        walk(x.left, depth + 1);
+        walk(x.right, depth + 1);
+    };
+    if (found) walk(0, 0);
+    return lines;
+}
 
 namespace {
 
@@ -173,7 +189,7 @@ int quick(const Triangulation& input, MinimalTree& out) {
     }
     std::vector<int> cycle;
     auto p = proposition1(t);
-    if (p.status == Prop1Result::Status::found && p.shrinking) cycle = p.cycle;
+    if (p.status == Prop1Status::found) cycle = p.cycle;
     if (cycle.empty())
         for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
             auto [l, r] = cycle_sides(t, c);

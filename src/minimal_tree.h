@@ -27,6 +27,9 @@ struct MinimalTree {
     int cost = -1;            ///< fewest splits
     long types_explored = 0;
     long splits_examined = 0;
+    /// One line per split, preorder, indented two spaces per depth:
+    /// "(0,3,6) = (0,4,4) +5 (0,4,4)"; empty when not found.
+    std::vector<std::string> recipe_lines() const;
 };
 
 /// Fewest-split decomposition of t with at most `max_splits` splits, over

@@ -6,7 +6,10 @@
 #include <set>
 
 #include "canonical.h"
-#include "decomposer.h"
+#include "generator.h"
+#include "proposition1.h"
+#include "recipe.h"
+#include "split_orbits.h"
 #include "error.h"
 #include "minimal_tree.h"
 #include "signature.h"
@@ -40,9 +43,9 @@ std::string join(const std::vector<std::string>& v, const std::string& sep) {
 
 /// First split of a certified type, in recipe notation.
 std::string db_recipe(CertificateDb& db, const TypeRow& r) {
-    if (r.status == "leaf") return "leaf";
+    if (r.status == TypeStatus::leaf) return "leaf";
     auto s = db.split_of(r.key);
-    if (!s) return r.status;
+    if (!s) return name(r.status);
     auto a = db.type(s->child1), b = db.type(s->child2);
     if (!a || !b) throw InputError("database: a child of " + r.key + " is missing");
     return r.signature + " = " + a->signature + " +" + std::to_string(s->k) + " " + b->signature;
@@ -53,7 +56,7 @@ void db_leaves(CertificateDb& db, const std::string& key, std::vector<std::strin
     if (guard > 200) throw InputError("database: split graph deeper than 200 below " + key);
     auto r = db.type(key);
     if (!r) throw InputError("database: type " + key + " missing");
-    if (r->status == "leaf") {
+    if (r->status == TypeStatus::leaf) {
         out.push_back(leaf_name(r->signature));
         return;
     }
@@ -127,9 +130,9 @@ Table table1(CertificateDb& db, int threads) {
     std::map<std::string, PaperNode> paper;
     for (auto& p : paper_nodes()) paper[p.signature] = p;
     for (auto& r : rows) {
-        std::vector<std::string> row{r.signature, std::to_string(r.n), std::to_string(r.aut), r.cls};
+        std::vector<std::string> row{r.signature, std::to_string(r.n), std::to_string(r.aut), name(r.cls)};
         auto p = paper.find(r.signature);
-        if (r.status == "leaf") {
+        if (r.status == TypeStatus::leaf) {
             row.insert(row.end(), {"leaf", "", "leaf", "0", "0", leaf_name(r.signature)});
             t.rows.push_back(row);
             continue;
@@ -189,7 +192,7 @@ Table table2(CertificateDb& db) {
         auto rows = db.types_with_signature(sig);
         if (rows.empty()) throw InputError("database has no type with signature " + sig);
         for (auto& r : rows) t.rows.push_back({sig, r.key, std::to_string(r.n), std::to_string(r.aut), db_recipe(db, r),
-                                               std::to_string(r.tree_size), r.rule});
+                                               std::to_string(r.tree_size), name(r.rule)});
     }
     t.notes = {"every type of each signature (a signature can be shared by several types); splits: size of the stored tree; "
                "rule: how certify settled it (prop1 = Proposition 1's construction, fixpoint = needs a non-shrinking split)."};
@@ -271,9 +274,9 @@ Table table5(CertificateDb& db) {
     std::map<int, long> tot;
     for (auto& r : db.all_types())
         if (r.n <= 12) ++c[r.n][r.max_valence], ++tot[r.n];
-    for (auto& [claim_n, count] : db.claims())
-        if (claim_n <= 12 && tot[claim_n] != count)
-            throw InputError("database: n = " + std::to_string(claim_n) + " holds " + std::to_string(tot[claim_n]) + " types but claims " + std::to_string(count));
+    for (auto& c : db.claims())
+        if (c.n <= 12 && tot[c.n] != c.count)
+            throw InputError("database: n = " + std::to_string(c.n) + " holds " + std::to_string(tot[c.n]) + " types but claims " + std::to_string(c.count));
     for (int n = 4; n <= 12; ++n) {
         std::vector<std::string> row{std::to_string(n), std::to_string(tot[n])};
         for (int d = 3; d <= 11; ++d) row.push_back(std::to_string(c[n][d]));

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -10,8 +11,9 @@
 
 #include "atomic_file.h"
 #include "canonical.h"
+#include "certificate_db.h"
 #include "cycles.h"
-#include "decomposer.h"
+#include "proposition1.h"
 #include "error.h"
 #include "generator.h"
 #include "minimal_tree.h"
@@ -19,17 +21,6 @@
 #include "split.h"
 
 namespace hexnode {
-
-const char* prove_rule_name(ProveRule r) {
-    switch (r) {
-        case ProveRule::leaf: return "leaf";
-        case ProveRule::base: return "base";
-        case ProveRule::prop1: return "prop1";
-        case ProveRule::shrinking: return "shrinking";
-        case ProveRule::exception: return "exception";
-    }
-    return "?";
-}
 
 namespace {
 
@@ -46,20 +37,19 @@ bool recheck(const Triangulation& t, const std::vector<int>& cycle) {
 ProveVerdict prove_one(const Triangulation& t) {
     ProveVerdict v;
     if (is_leaf(t)) {
-        v.rule = ProveRule::leaf;
-        v.prop1 = "not_applicable";
+        v.rule = Rule::leaf;
+        v.prop1 = Prop1Status::not_applicable;
         return v;
     }
     auto p = proposition1(t);
-    v.prop1 = p.status == Prop1Result::Status::found ? (p.shrinking ? "found" : "found_not_shrinking")
-                                                       : prop1_status_name(p.status);
+    v.prop1 = p.status;
     if (t.max_degree() <= 5) {
-        v.rule = ProveRule::base;
+        v.rule = Rule::base;
         return v;
     }
-    if (p.status == Prop1Result::Status::found && p.shrinking) {
+    if (p.status == Prop1Status::found) {
         if (!recheck(t, p.cycle)) throw std::logic_error("Proposition 1 split failed its re-check");
-        v.rule = ProveRule::prop1;
+        v.rule = Rule::prop1;
         v.cycle = p.cycle;
         return v;
     }
@@ -67,11 +57,11 @@ ProveVerdict prove_one(const Triangulation& t) {
         auto [l, r] = cycle_sides(t, c);
         if (l < 2 || r < 2) return true;
         if (!recheck(t, c)) throw std::logic_error("shrinking split failed its re-check");
-        v.rule = ProveRule::shrinking;
+        v.rule = Rule::shrinking;
         v.cycle = c;
         return false;
     });
-    if (v.rule != ProveRule::shrinking) v.rule = ProveRule::exception;
+    if (v.rule != Rule::shrinking) v.rule = Rule::exception;
     return v;
 }
 
@@ -104,18 +94,8 @@ Row row_of(const nlohmann::json& j) {
 nlohmann::json resolve(const Triangulation& t, int slack, int max_splits) {
     auto cf = canonical_form(t);
     auto m = minimal_tree(t, t.n() + slack, max_splits);
-    std::vector<std::string> lines;
-    std::function<void(int, int)> walk = [&](int i, int depth) {
-        const auto& x = m.nodes[i];
-        if (x.left < 0) return;
-        lines.push_back(std::string(2 * depth, ' ') + x.signature + " = " + m.nodes[x.left].signature + " +" +
-                        std::to_string(x.k) + " " + m.nodes[x.right].signature);
-        walk(x.left, depth + 1);
-        walk(x.right, depth + 1);
-    };
-    if (m.found) walk(0, 0);
     return {{"key", cf.key}, {"signature", signature_of(t).str()}, {"n", t.n()}, {"resolved", m.found},
-            {"splits", m.cost}, {"recipe", lines}};
+            {"splits", m.cost}, {"recipe", m.recipe_lines()}};
 }
 
 /// Aggregate chunk reports into rows and the exception list.
@@ -215,14 +195,15 @@ nlohmann::json prove(const ProveOptions& o) {
                     ProveVerdict v = prove_one(t);
                     Row& r = rows[t.n()];
                     ++r.total;
-                    if (v.prop1 == "no_path") ++r.no_path;
-                    if (v.prop1 == "found_not_shrinking") ++r.not_shrinking;
+                    if (v.prop1 == Prop1Status::no_path) ++r.no_path;
+                    if (v.prop1 == Prop1Status::found_not_shrinking) ++r.not_shrinking;
                     switch (v.rule) {
-                        case ProveRule::leaf: ++r.leaf; break;
-                        case ProveRule::base: ++r.base; break;
-                        case ProveRule::prop1: ++r.prop1; break;
-                        case ProveRule::shrinking: ++r.shrinking; break;
-                        case ProveRule::exception:
+                        case Rule::leaf: ++r.leaf; break;
+                        case Rule::base: ++r.base; break;
+                        case Rule::prop1: ++r.prop1; break;
+                        case Rule::shrinking: ++r.shrinking; break;
+                        case Rule::none: case Rule::fixpoint: throw std::logic_error("prove_one gave a rule of certify");
+                        case Rule::exception:
                             ++r.exceptions;
                             exc.push_back(resolve(t, o.slack, o.max_splits));
                             break;
@@ -277,6 +258,21 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
         if (!done.count(k)) throw InputError("--merge: chunk " + std::to_string(k) + " of " + std::to_string(o.chunks) + " is missing");
     o.parts = 1;
     return summarise(o, done);
+}
+
+void check_base_types(const std::string& db_path) {
+    if (!std::filesystem::exists(db_path))
+        throw InputError("database " + db_path + " does not exist: the base types (all degrees <= 5) must be certified in it");
+    CertificateDb db(db_path, false);
+    long base = 0;
+    for (auto& r : db.all_types())
+        if (r.max_valence <= 5) {
+            if (r.status == TypeStatus::open)
+                throw InputError("database " + db_path + ": base type " + r.signature + " is " + name(r.status));
+            ++base;
+        }
+    if (base != 11)
+        throw InputError("database " + db_path + " holds " + std::to_string(base) + " of the 11 base types (all degrees <= 5)");
 }
 
 }  // namespace hexnode

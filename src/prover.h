@@ -22,16 +22,16 @@
 #include <nlohmann/json.hpp>
 
 #include "triangulation.h"
+#include "vocabulary.h"
 
 namespace hexnode {
 
-enum class ProveRule { leaf, base, prop1, shrinking, exception };
-const char* prove_rule_name(ProveRule r);
-
+/// The verdict on one type. rule is one of leaf, base, prop1, shrinking or
+/// exception (vocabulary.h); prop1 says what Proposition 1's construction did.
 struct ProveVerdict {
-    ProveRule rule = ProveRule::exception;
+    Rule rule = Rule::exception;
     std::vector<int> cycle;     ///< the split used (prop1, shrinking)
-    std::string prop1;          ///< not_applicable | no_path | found | found_not_shrinking
+    Prop1Status prop1 = Prop1Status::not_applicable;
 };
 
 /// Decide one type (rules above, in order). The split is re-checked with
@@ -58,6 +58,11 @@ struct ProveOptions {
 /// resolved, splits, recipe}], chunks_done: [k...]}. Throws InputError for
 /// bad options or an unreadable/mismatched checkpoint.
 nlohmann::json prove(const ProveOptions& o);
+
+/// The induction's base: the database at db_path must hold all 11 base
+/// types (every degree <= 5), each a leaf or certified. Throws InputError
+/// naming the database and what is missing. Cost: one read of every type.
+void check_base_types(const std::string& db_path);
 
 /// Sum part reports of one run; throws InputError unless they share N, M, K
 /// and cover every chunk exactly once.

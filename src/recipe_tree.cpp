@@ -5,7 +5,7 @@
 
 #include "canonical.h"
 #include "certificate_db.h"
-#include "decomposer.h"
+#include "signature.h"
 #include "error.h"
 #include "minimal_tree.h"
 #include "signature.h"
@@ -36,8 +36,9 @@ int from_db(CertificateDb& db, const std::string& key, RecipeTree& out, int dept
     n.t = CertificateDb::decode(*row);
     n.key = key;
     n.signature = row->signature;
+    n.row = row;
     const int me = static_cast<int>(out.nodes.size());
-    if (row->status == "leaf") {
+    if (row->status == TypeStatus::leaf) {
         n.leaf = leaf_text(n.t);
         out.nodes.push_back(std::move(n));
         return me;
@@ -108,16 +109,20 @@ void RecipeTree::validate() const {
     }
 }
 
-RecipeTree recipe_tree(CertificateDb* db, const Triangulation& t) {
+RecipeTree database_tree(CertificateDb& db, const std::string& key) {
     RecipeTree out;
+    if (from_db(db, key, out, 0) == 0) out.source = "database " + db.path();
+    else out.nodes.clear();
+    return out;
+}
+
+RecipeTree recipe_tree(CertificateDb* db, const Triangulation& t) {
     const auto cf = canonical_form(t);
     if (db) {
-        if (from_db(*db, cf.key, out, 0) == 0) {
-            out.source = "database " + db->path();
-            return out;
-        }
-        out.nodes.clear();
+        auto from = database_tree(*db, cf.key);
+        if (from.found()) return from;
     }
+    RecipeTree out;
     auto m = quick_tree(t);
     if (!m.found) return out;
     out.source = "on the fly";

@@ -11,9 +11,11 @@
 //   nodes[i].right ---> T2 (right of cycle)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "certificate.h"
 #include "triangulation.h"
 
 namespace hexnode {
@@ -28,6 +30,7 @@ struct RecipeTree {
         int k = 0;                  ///< join valence (cycle length), 0 for a leaf
         std::vector<int> cycle;     ///< in t's labels, empty for a leaf
         int left = -1, right = -1;  ///< children (indices into nodes), -1 for a leaf
+        std::optional<TypeRow> row; ///< the database's facts (trees from a database only)
         bool is_leaf() const { return left < 0; }
     };
     std::vector<Node> nodes;  ///< preorder, nodes[0] the root; empty when not found
@@ -52,5 +55,11 @@ struct RecipeTree {
 /// quick_tree's decomposition. Returns an empty tree when no decomposition
 /// is found. Cost: O(tree size) database reads, or quick_tree's search.
 RecipeTree recipe_tree(CertificateDb* db, const Triangulation& t);
+
+/// The database's tree below `key` alone: empty when the type is not in db
+/// or neither a leaf nor certified there. Throws InputError naming the
+/// database for a missing child row, a child without a certificate, or a
+/// split graph deeper than 200 (a cycle). Cost: O(tree size) reads.
+RecipeTree database_tree(CertificateDb& db, const std::string& key);
 
 }  // namespace hexnode

@@ -86,17 +86,7 @@ Signature parse_signature(const std::string& text) {
     return s;
 }
 
-const char* type_class_name(TypeClass c) {
-    switch (c) {
-        case TypeClass::regular: return "regular";
-        case TypeClass::curve: return "curve";
-        case TypeClass::node: return "node";
-        case TypeClass::anomaly: return "anomaly";
-    }
-    return "?";
-}
-
-std::string Classification::name() const { return type_class_name(kind); }
+std::string Classification::name() const { return hexnode::name(kind); }
 
 std::string Classification::str() const {
     std::string s = name();
@@ -132,6 +122,11 @@ Classification classify(const Triangulation& t) {
         c.valences = odd;
     }
     return c;
+}
+
+bool is_leaf(const Triangulation& t) {
+    auto c = classify(t).kind;
+    return c == TypeClass::regular || c == TypeClass::curve;
 }
 
 }  // namespace hexnode

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "triangulation.h"
+#include "vocabulary.h"
 
 namespace hexnode {
 
@@ -40,13 +41,10 @@ Signature signature_of(const Triangulation& t);
 /// position. Trailing zeros beyond the third entry are dropped.
 Signature parse_signature(const std::string& text);
 
-/// The class of a type.
-enum class TypeClass {
-    regular,  ///< every vertex of degree 4: the octahedron
-    curve,    ///< exactly two vertices of degree != 4, of equal degree (a bipyramid)
-    node,     ///< three or more vertices of degree != 4
-    anomaly,  ///< one vertex of degree != 4, or two of unequal degree (never seen; reported, not hidden)
-};
+// The class of a type: TypeClass (vocabulary.h) - regular (every degree 4,
+// the octahedron), curve (exactly two vertices of degree != 4, of equal
+// degree: a bipyramid), node (three or more), anomaly (one, or two of
+// unequal degree: never seen; reported, not hidden).
 
 struct Classification {
     TypeClass kind = TypeClass::node;
@@ -59,7 +57,11 @@ struct Classification {
     std::string str() const;
 };
 
+/// The class of t. Cost: O(n).
 Classification classify(const Triangulation& t);
-const char* type_class_name(TypeClass c);
+
+/// Leaves of a decomposition: the regular octahedron and the curves.
+/// Cost: O(n).
+bool is_leaf(const Triangulation& t);
 
 }  // namespace hexnode

@@ -1,5 +1,7 @@
 #include "singular_graph.h"
 
+#include <ostream>
+
 #include <algorithm>
 #include <map>
 
@@ -117,6 +119,22 @@ Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::
     } catch (const InputError& e) {
         throw InputError("vertex " + std::to_string(v) + ": its hexes do not form a sphere around it: " + e.what());
     }
+}
+
+void write_singular_graph_vtk(const HexMesh& m, const SingularGraph& g, std::ostream& out, const std::string& title) {
+    std::vector<const SingularGraph::Edge*> se;
+    for (auto& e : g.edges)
+        if (e.singular()) se.push_back(&e);
+    out << "# vtk DataFile Version 3.0\n" << title << "\nASCII\nDATASET POLYDATA\nPOINTS " << m.points.size() << " double\n";
+    out.precision(17);
+    for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+    out << "VERTICES " << g.nodes.size() << " " << 2 * g.nodes.size() << "\n";
+    for (int v : g.nodes) out << "1 " << v << "\n";
+    out << "LINES " << se.size() << " " << 3 * se.size() << "\n";
+    for (auto* e : se) out << "2 " << e->a << " " << e->b << "\n";
+    out << "CELL_DATA " << g.nodes.size() + se.size() << "\nSCALARS valence int 1\nLOOKUP_TABLE default\n";
+    for (size_t i = 0; i < g.nodes.size(); ++i) out << "0\n";
+    for (auto* e : se) out << e->valence << "\n";
 }
 
 }  // namespace hexnode

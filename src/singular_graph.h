@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "hex_mesh.h"
+#include <iosfwd>
+#include <string>
+
 #include "triangulation.h"
 
 namespace hexnode {
@@ -42,5 +45,10 @@ SingularGraph singular_graph(const HexMesh& m);
 /// do not close into a sphere (a boundary or non-manifold vertex, or
 /// inconsistently oriented hexes).
 Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::vector<int>* ends = nullptr);
+
+/// The singular graph as legacy VTK POLYDATA for ParaView: all of m's points,
+/// one VERTEX cell per node (cell data valence 0) and one LINE per singular
+/// edge (cell data its valence). Never throws; cost O(size).
+void write_singular_graph_vtk(const HexMesh& m, const SingularGraph& g, std::ostream& out, const std::string& title);
 
 }  // namespace hexnode

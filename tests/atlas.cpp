@@ -184,7 +184,7 @@ TEST_CASE("atlas: deterministic, replaces only an atlas, names bad requests", "[
 
     // A database that holds only n <= 6 cannot give the n <= 9 atlas.
     CertificateDb small(d + "/small.sqlite", true);
-    small.claim_complete(4, 1, 0);
+    small.claim_complete({4, 1, 0});
     o.meshes.clear();
     CHECK_THROWS_WITH(write_atlas(small, d + "/y", o), Catch::Contains("does not claim all"));
 }

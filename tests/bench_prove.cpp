@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
         long settled = 0;
         t0 = std::chrono::steady_clock::now();
         hexnode::generate(o, [&](const hexnode::GeneratedMap& m) {
-            settled += hexnode::prove_one(m.to_triangulation()).rule != hexnode::ProveRule::exception;
+            settled += hexnode::prove_one(m.to_triangulation()).rule != hexnode::Rule::exception;
         });
         double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::printf("%4d %10llu %12.3f %12.3f %14.0f %9.1f%%\n", n, static_cast<unsigned long long>(c), gen, all, c / all,

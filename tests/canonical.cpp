@@ -106,3 +106,15 @@ TEST_CASE("canonical: keys equal nauty-labelg output", "[canonical][nauty]") {
     }
     std::system(("rm -rf " + dir).c_str());
 }
+
+TEST_CASE("canonical: automorphisms agree with nauty", "[canonical]") {
+    for (auto& f : fixtures::degree5_family()) {
+        auto aut = automorphisms(f.t);
+        CHECK(static_cast<long>(aut.size()) == canonical_form(f.t).aut_order);
+        for (auto& p : aut)
+            for (int v = 0; v < f.t.n(); ++v)
+                for (int w : f.t.neighbours(v)) CHECK(f.t.adjacent(p[v], p[w]));
+    }
+    // Orientation-preserving only: half of them for the achiral octahedron.
+    CHECK(automorphisms(fixtures::from(fixtures::bipyramid(4)), true).size() == 24);
+}

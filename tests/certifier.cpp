@@ -6,6 +6,7 @@
 
 #include "canonical.h"
 #include "certificate_db.h"
+#include "certification.h"
 #include "certifier.h"
 #include "error.h"
 #include "fixtures.h"
@@ -20,8 +21,8 @@ namespace {
 /// done here with the library's own split()).
 void check_splits(CertificateDb& db) {
     for (auto& row : db.all_types()) {
-        if (row.status == "leaf") continue;
-        REQUIRE(row.status == "certified");
+        if (row.status == TypeStatus::leaf) continue;
+        REQUIRE(row.status == TypeStatus::certified);
         auto s = db.split_of(row.key);
         REQUIRE(s);
         auto parent = CertificateDb::decode(row);
@@ -55,7 +56,7 @@ TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
     CertificateDb db(dir + "/c.sqlite", true);
     CertifyOptions o;
     o.max_n = 10;
-    auto rep = certify(db, o);
+    auto rep = certify_database(db, o, false, "test");
     const std::vector<long> totals{1, 1, 2, 5, 14, 50, 233};
     REQUIRE(rep.rows.size() == 7);
     for (size_t i = 0; i < 7; ++i) {
@@ -76,13 +77,15 @@ TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
     for (std::string s : {"(4,0,0)", "(2,2,2)", "(0,4,4)", "(1,3,3)", "(0,3,6)", "(0,2,8)", "(2,0,6)"}) {
         auto rows = db.types_with_signature(s);
         REQUIRE(rows.size() == 1);
-        CHECK(rows[0].status == "certified");
+        CHECK(rows[0].status == TypeStatus::certified);
         CHECK(db.split_of(rows[0].key));
     }
     check_splits(db);
     auto claims = db.claims();
     REQUIRE(claims.size() == 7);
-    CHECK(claims.back() == std::pair<int, long>{10, 233});
+    CHECK(claims.back().n == 10);
+    CHECK(claims.back().count == 233);
+    CHECK(claims.back().max_valence == 0);
     std::system(("rm -rf " + dir).c_str());
 }
 
@@ -92,7 +95,7 @@ TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certif
     CertifyOptions o;
     o.max_n = 8;
     o.minimal = true;
-    auto rep = certify(db, o);
+    auto rep = certify_database(db, o, false, "test");
     CHECK(rep.open == 0);
     auto m = tree_sizes(db);
     CHECK(m["(4,0,0)"] == 1);
@@ -110,13 +113,12 @@ TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
         CertificateDb db(dir + "/r.sqlite", true);
         CertifyOptions o;
         o.max_n = 8;
-        certify(db, o);
+        certify_database(db, o, false, "test");
     }
     CertificateDb db(dir + "/r.sqlite", false);
     CertifyOptions o;
     o.max_n = 10;
-    o.resume = true;
-    auto rep = certify(db, o);
+    auto rep = certify_database(db, o, true, "test --resume");
     CHECK(rep.open == 0);
     CHECK(db.count_types() == 306);
     CHECK(db.claims().size() == 7);
@@ -133,7 +135,7 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
         CertificateDb db(dir + "/t.sqlite", true);
         CertifyOptions o;
         o.max_n = 6;
-        certify(db, o);
+        certify_database(db, o, false, "test");
     }
     // Truncate: the header survives, the pages do not.
     std::FILE* f = std::fopen((dir + "/t.sqlite").c_str(), "r+");
@@ -144,7 +146,7 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     CertificateDb fresh(dir + "/u.sqlite", true);
     CertifyOptions bad;
     bad.max_n = 40;
-    CHECK_THROWS_WITH(certify(fresh, bad), Catch::Contains("--max-vertices 40 outside 4..16"));
+    CHECK_THROWS_WITH(certify_database(fresh, bad, false, "test"), Catch::Contains("--max-vertices 40 outside 4..16"));
     std::system(("rm -rf " + dir).c_str());
 }
 
@@ -181,11 +183,11 @@ TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[ce
     CertifyOptions o;
     o.max_n = 9;
     o.max_leaf_valence = 5;
-    auto rep = certify(db, o);
+    auto rep = certify_database(db, o, false, "test");
     CHECK(rep.open == 0);
     long leaves = 0;
     for (auto& r : db.all_types()) {
-        if (r.status != "leaf") continue;
+        if (r.status != TypeStatus::leaf) continue;
         ++leaves;
         auto c = classify(CertificateDb::decode(r));
         CHECK((c.kind == TypeClass::regular || c.valences[0] <= 5));
@@ -194,11 +196,69 @@ TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[ce
     // The valence-6 curve is two valence-5 curves, as in the paper.
     auto b6 = db.types_with_signature("(0,6,0,2)");
     REQUIRE(b6.size() == 1);
-    CHECK(b6[0].status == "certified");
+    CHECK(b6[0].status == TypeStatus::certified);
     auto s = db.split_of(b6[0].key);
     REQUIRE(s);
     CHECK(db.type(s->child1)->signature == "(0,5,2)");
     CHECK(db.type(s->child2)->signature == "(0,5,2)");
     check_splits(db);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("certifier: the search alone, into memory (no SQLite)", "[certifier]") {
+    CertificateSet store;
+    long batches = 0;
+    CertifyOptions o;
+    o.max_n = 8;
+    auto rep = certify(o, {}, [&](const CertificateBatch& b) {
+        ++batches;
+        store.add(b);
+    });
+    CHECK(batches == 5 + 1);  // one per n = 4..8, then the claims
+    CHECK(rep.open == 0);
+    CHECK(rep.splits_stored == 19);
+    REQUIRE(store.size() == 23);
+    REQUIRE(store.claims().size() == 5);
+    CHECK(store.claims().back().n == 8);
+    CHECK(store.claims().back().count == 14);
+    long leaves = 0, with_split = 0;
+    for (const auto& c : store.all()) {
+        INFO(c.type.signature);
+        CHECK(c.type.status != TypeStatus::open);
+        CHECK((c.type.status == TypeStatus::leaf) == !c.split.has_value());
+        CHECK((c.type.rule == Rule::leaf) == (c.type.status == TypeStatus::leaf));
+        if (!c.split) {
+            ++leaves;
+            continue;
+        }
+        ++with_split;
+        const Certificate* a = store.find(c.split->child1);
+        const Certificate* b = store.find(c.split->child2);
+        REQUIRE(a);
+        REQUIRE(b);
+        CHECK(c.type.tree_size == 1 + a->type.tree_size + b->type.tree_size);
+    }
+    CHECK(leaves == 4);  // the octahedron and the bipyramids with n = 5, 7, 8
+    CHECK(with_split == 19);
+    // (4,0,0) needs the fixpoint; (0,4,4) is split by a shrinking split.
+    for (const auto& c : store.all()) {
+        if (c.type.signature == "(4,0,0)") CHECK(c.type.rule == Rule::fixpoint);
+        if (c.type.signature == "(0,4,4)") CHECK(c.type.rule == Rule::shrinking);
+    }
+}
+
+TEST_CASE("certification: certify() leaves the database's meta alone; certify_database records the run", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    CertificateDb db(dir + "/c.sqlite", true);
+    CertifyOptions o;
+    o.max_n = 6;
+    certify(o, {}, [&](const CertificateBatch& b) { db.store(b); });
+    CHECK_FALSE(db.meta("class"));
+    CHECK(db.count_types() == 4);
+    o.max_n = 7;
+    o.minimal = true;
+    certify_database(db, o, true, "hexnode certify test");
+    CHECK(db.meta("class") == std::optional<std::string>("n<=7 slack=2 minimal"));
+    CHECK(db.count_types() == 9);
     std::system(("rm -rf " + dir).c_str());
 }

@@ -4,7 +4,7 @@
 
 #include "canonical.h"
 #include "cycles.h"
-#include "decomposer.h"
+#include "signature.h"
 #include "error.h"
 #include "fixtures.h"
 #include "generator.h"

@@ -4,7 +4,7 @@
 
 #include "canonical.h"
 #include "certificate_db.h"
-#include "decomposer.h"
+#include "generator.h"
 #include "error.h"
 #include "fixtures.h"
 #include "generator.h"

@@ -9,6 +9,7 @@
 #include "fixtures.h"
 #include "generator.h"
 #include "hex_mesh.h"
+#include "mesh_format.h"
 #include "local_mesh.h"
 #include "signature.h"
 #include "singular_graph.h"

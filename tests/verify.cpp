@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "certificate_db.h"
-#include "certifier.h"
+#include "certification.h"
 #include "fixtures.h"
 
 using namespace hexnode;
@@ -23,7 +23,7 @@ struct Fixture {
         CertificateDb db(good, true);
         CertifyOptions o;
         o.max_n = 8;
-        certify(db, o);
+        certify_database(db, o, false, "test");
     }
     ~Fixture() { std::filesystem::remove_all(dir); }
 

@@ -1,0 +1,47 @@
+#include "mesh_format.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "error.h"
+
+namespace hexnode {
+
+const std::vector<MeshFormat>& mesh_formats() {
+    static const std::vector<MeshFormat> formats{
+        {"VTK", ".vtk", read_vtk, write_vtk},
+        {"MEDIT", ".mesh", read_medit, write_medit},
+    };
+    return formats;
+}
+
+const MeshFormat* mesh_format_of(const std::string& path) {
+    std::string lower = path;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (const auto& f : mesh_formats()) {
+        const std::string e = f.extension;
+        if (lower.size() >= e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0) return &f;
+    }
+    return nullptr;
+}
+
+std::string mesh_extensions_text() {
+    std::string s = "expected ";
+    const auto& f = mesh_formats();
+    for (size_t i = 0; i < f.size(); ++i) s += std::string(i == 0 ? "" : i + 1 == f.size() ? " or " : ", ") + f[i].extension;
+    return s;
+}
+
+HexMesh read_hex_mesh(const std::string& path, bool strict) {
+    const MeshFormat* f = mesh_format_of(path);
+    if (!f) throw InputError(path + ": unknown mesh format (" + mesh_extensions_text() + ")");
+    return f->read(path, strict);
+}
+
+void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const std::string& title) {
+    const MeshFormat* f = mesh_format_of(path);
+    if (!f) throw InputError(path + ": unknown mesh format (" + mesh_extensions_text() + ")");
+    f->write(m, out, title);
+}
+
+}  // namespace hexnode

@@ -1,0 +1,126 @@
+#include "mesh_scan.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <ostream>
+
+#include "canonical.h"
+#include "certificate_db.h"
+#include "error.h"
+#include "hex_mesh.h"
+#include "mesh_format.h"
+#include "recipe_tree.h"
+#include "signature.h"
+#include "singular_graph.h"
+
+namespace hexnode {
+
+namespace {
+
+struct Recipe1 {
+    std::string recipe, source;
+    long splits = -1;
+};
+
+/// The first split of a type's decomposition and its size: from the
+/// database, else found on the fly (recipe_tree).
+Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
+    auto tree = recipe_tree(db, t);
+    Recipe1 r;
+    r.source = tree.source.rfind("database", 0) == 0 ? "database" : "on the fly";
+    if (!tree.found()) {
+        r.recipe = "none found";
+        return r;
+    }
+    r.splits = tree.splits();
+    r.recipe = tree.lines().front();  // "(0,4,4) = (0,5,2) +4 (0,5,2)", or the leaf's class
+    return r;
+}
+
+}  // namespace
+
+nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path) {
+    HexMesh m = read_hex_mesh(path, strict);
+    check_faces(m);
+    auto g = singular_graph(m);
+    std::unique_ptr<CertificateDb> db;
+    if (!db_path.empty() && std::filesystem::exists(db_path)) db = std::make_unique<CertificateDb>(db_path, false);
+    else if (!db_path.empty()) m.warnings.push_back("database " + db_path + " not found: every recipe is certified on the fly");
+    nlohmann::json j;
+    j["file"] = path;
+    j["hexes"] = m.hexes.size();
+    j["vertices"] = m.points.size();
+    j["ignored_cells"] = m.ignored_cells;
+    j["warnings"] = m.warnings;
+    auto inv = inverted_hexes(m);
+    j["inverted_hexes"] = inv.size();
+    long sing_edges = 0;
+    for (auto& e : g.edges) sing_edges += e.singular();
+    j["singular_edges"] = sing_edges;
+    j["nodes"] = nlohmann::json::array();
+    std::map<std::string, long> per_sig;
+    for (int v : g.nodes) {
+        nlohmann::json n{{"vertex", v}, {"position", m.points[v]}};
+        try {
+            auto t = vertex_link(m, g, v);
+            auto key = canonical_key(t);
+            auto r = recipe_of(db.get(), t);
+            n["signature"] = signature_of(t).str();
+            n["key"] = key;
+            n["recipe"] = r.recipe;
+            n["splits"] = r.splits;
+            n["recipe_source"] = r.source;
+            ++per_sig[n["signature"].get<std::string>()];
+        } catch (const InputError& e) {
+            n["signature"] = "";
+            n["error"] = e.what();
+            ++per_sig["non-manifold"];
+        }
+        j["nodes"].push_back(n);
+    }
+    j["curves"] = nlohmann::json::array();
+    std::map<int, long> per_val;
+    long closed = 0;
+    for (auto& c : g.curves) {
+        j["curves"].push_back({{"valence", c.valence}, {"closed", c.closed}, {"edges", c.vertices.size() - 1},
+                               {"ends", {c.vertices.front(), c.vertices.back()}}});
+        ++per_val[c.valence];
+        closed += c.closed;
+    }
+    j["summary"] = {{"nodes_per_signature", per_sig}, {"closed_curves", closed}};
+    nlohmann::json pv = nlohmann::json::object();
+    for (auto& [k, c] : per_val) pv[std::to_string(k)] = c;
+    j["summary"]["curves_per_valence"] = pv;
+    return j;
+}
+
+void write_scan_text(const nlohmann::json& report, std::ostream& out) {
+    out << report.at("file").get<std::string>() << ": " << report.at("hexes") << " hexes, " << report.at("vertices") << " vertices, " << report.at("singular_edges")
+              << " singular edges, " << report.at("nodes").size() << " nodes, " << report.at("curves").size() << " curves ("
+              << report.at("summary").at("closed_curves") << " closed)";
+    if (report.at("inverted_hexes").get<long>()) out << ", " << report.at("inverted_hexes") << " INVERTED hexes";
+    out << "\nnodes per signature:";
+    for (auto& [k, v] : report.at("summary").at("nodes_per_signature").items()) out << "  " << k << ": " << v;
+    out << "\ncurves per valence:";
+    for (auto& [k, v] : report.at("summary").at("curves_per_valence").items()) out << "  " << k << ": " << v;
+    out << "\n";
+    if (!report.at("nodes").empty()) out << "  vertex  position                      signature      splits  recipe (source)  key\n";
+    for (auto& n : report.at("nodes")) {
+        char pos[96];
+        std::snprintf(pos, sizeof pos, "(%.3f, %.3f, %.3f)", n.at("position").at(0).get<double>(), n.at("position").at(1).get<double>(),
+                      n.at("position").at(2).get<double>());
+        out << std::setw(8) << n.at("vertex").get<int>() << "  " << std::left << std::setw(28) << pos << std::right << "  ";
+        if (n.contains("error")) {
+            out << "non-manifold: " << n.at("error").get<std::string>() << "\n";
+            continue;
+        }
+        out << std::left << std::setw(14) << n.at("signature").get<std::string>() << std::right << std::setw(7)
+                  << n.at("splits").get<long>() << "  " << n.at("recipe").get<std::string>() << " (" << n.at("recipe_source").get<std::string>()
+                  << ")  " << n.at("key").get<std::string>() << "\n";
+    }
+}
+
+}  // namespace hexnode

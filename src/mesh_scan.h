@@ -1,0 +1,29 @@
+// mesh_scan.h - the scan report of a hex mesh: its singular structure, the
+// type of every node and the first split of its decomposition.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace hexnode {
+
+/// Scan the hex mesh at `path` (any format of mesh_format.h). Recipes come
+/// from the database at db_path when it exists, else they are found on the
+/// fly (and a warning says so; db_path "" means on the fly, silently).
+/// Returns the report (hexnode scan --json): {file, hexes, vertices,
+/// ignored_cells, warnings, inverted_hexes, singular_edges, nodes: [{vertex,
+/// position, signature, key, recipe, splits, recipe_source} or {vertex,
+/// position, signature: "", error}], curves: [{valence, closed, edges,
+/// ends}], summary: {nodes_per_signature, closed_curves,
+/// curves_per_valence}}. Vertex numbers are 0-based. Throws InputError for
+/// an unreadable mesh or a face shared by more than two hexes. Cost: the
+/// mesh's size, plus one canonical form and one recipe per node.
+nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
+
+/// The report as the text hexnode scan prints: a summary line, nodes per
+/// signature, curves per valence, and a table of the nodes.
+void write_scan_text(const nlohmann::json& report, std::ostream& out);
+
+}  // namespace hexnode
