@@ -121,6 +121,7 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         const std::string c1 = f.query1("SELECT child1 FROM splits " + where);
         CHECK(f.tamper("delete", "DELETE FROM types WHERE key = " + quote(c1), out) == 1);
         CHECK(out.find("split of " + p + ": child 1 " + c1 + " is missing from types") != std::string::npos);
+        CHECK(out.find("type " + p + ": its decomposition does not reach only leaves") != std::string::npos);
     }
     SECTION("a type duplicated under a different key") {
         CHECK(f.tamper("dup",
@@ -157,6 +158,106 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
     SECTION("an unparsable row") {
         CHECK(f.tamper("parse", "UPDATE splits SET map2 = '1,,2' " + where, out) == 1);
         CHECK(out.find("split of " + p + ": row cannot be parsed") != std::string::npos);
+    }
+    SECTION("a stored n changed") {
+        CHECK(f.tamper("n", "UPDATE types SET n = 9 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored n = 9 but the triangulation has 8 vertices") != std::string::npos);
+    }
+    SECTION("a stored max valence changed") {
+        CHECK(f.tamper("maxval", "UPDATE types SET max_valence = 6 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored max valence 6 but it is 5") != std::string::npos);
+    }
+    SECTION("a stored |Aut| changed") {
+        CHECK(f.tamper("aut", "UPDATE types SET aut = aut + 1 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored |Aut| = 9 but it is 8") != std::string::npos);
+    }
+    SECTION("a stored chirality flipped") {
+        CHECK(f.tamper("chiral", "UPDATE types SET chiral = 1 - chiral WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored chiral = 1 but the map is not chiral") != std::string::npos);
+    }
+    SECTION("a type's stored tree size changed") {
+        CHECK(f.tamper("tsize", "UPDATE types SET tree_size = 7 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored tree size 7 but the tree has 1 splits") != std::string::npos);
+    }
+    SECTION("a split's stored tree size changed") {
+        CHECK(f.tamper("ssize", "UPDATE splits SET tree_size = 7 " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": stored tree size 7 but the tree has 1 splits") != std::string::npos);
+    }
+    SECTION("a type's stored depth changed") {
+        CHECK(f.tamper("tdepth", "UPDATE types SET depth = 3 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored depth 3 but the tree has depth 1") != std::string::npos);
+    }
+    SECTION("a split's stored depth changed") {
+        CHECK(f.tamper("sdepth", "UPDATE splits SET depth = 3 " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": stored depth 3 but the tree has depth 1") != std::string::npos);
+    }
+    SECTION("an unknown status") {
+        CHECK(f.tamper("status", "UPDATE types SET status = 'maybe' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": unknown status \"maybe\"") != std::string::npos);
+        CHECK(out.find("split of " + p + ": the parent's status is maybe") != std::string::npos);
+    }
+    SECTION("an open type") {
+        CHECK(f.tamper("open", "UPDATE types SET status = 'open' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": open: no decomposition is certified") != std::string::npos);
+    }
+    SECTION("a node stored as a leaf") {
+        CHECK(f.tamper("leafnode", "UPDATE types SET status = 'leaf' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": status leaf but class node") != std::string::npos);
+        CHECK(out.find("type " + p + ": a leaf with tree size/depth != 0") != std::string::npos);
+    }
+    SECTION("a certified type without its split") {
+        CHECK(f.tamper("nosplit", "DELETE FROM splits " + where, out) == 1);
+        CHECK(out.find("type " + p + ": certified but has no split") != std::string::npos);
+    }
+    SECTION("a cycle length that is not k") {
+        CHECK(f.tamper("k", "UPDATE splits SET k = 5 " + where, out) == 1);
+        CHECK(out.find("split of " + p + ": the cycle has 4 vertices but k = 5") != std::string::npos);
+    }
+    SECTION("a split of a type that is not stored") {
+        CHECK(f.tamper("orphan", "INSERT INTO splits SELECT 'G~~~~~~', cycle, k, child1, child2, map1, map2, tree_size, depth FROM splits " + where, out) == 1);
+        CHECK(out.find("split of G~~~~~~: the parent type is missing") != std::string::npos);
+    }
+    SECTION("a stored triangulation that is not one") {
+        CHECK(f.tamper("code", "UPDATE types SET planar_code = x'0402030400' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": stored triangulation is invalid: ") != std::string::npos);
+    }
+    SECTION("a type row with a column of the wrong type") {
+        CHECK(f.tamper("typecol", "UPDATE types SET n = 'eight' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": row cannot be parsed (a column has the wrong type)") != std::string::npos);
+    }
+    SECTION("a type stored twice") {
+        CHECK(f.tamper("twice",
+                       "CREATE TABLE t2 AS SELECT * FROM types; DROP TABLE types; ALTER TABLE t2 RENAME TO types; "
+                       "INSERT INTO types SELECT * FROM types WHERE key = " + quote(p),
+                       out) == 1);
+        CHECK(out.find("type " + p + ": stored twice") != std::string::npos);
+    }
+    SECTION("a type deleted and the claim lowered to match") {
+        // A type with n = 8 that no split uses; its claim lowered by one: the
+        // counts agree, and only OEIS A000109 tells.
+        const std::string q = f.query1("SELECT key FROM types WHERE n = 8 AND key NOT IN (SELECT child1 FROM splits) AND key NOT IN "
+                                       "(SELECT child2 FROM splits) ORDER BY key LIMIT 1");
+        REQUIRE(!q.empty());
+        CHECK(f.tamper("lowered", "DELETE FROM types WHERE key = " + quote(q) + "; DELETE FROM splits WHERE parent = " + quote(q) +
+                                      "; UPDATE complete SET count = 13 WHERE n = 8",
+                       out) == 1);
+        CHECK(out == "NOT VERIFIED: 1 failure\n  claim n = 8: 13 types claimed, but there are 14 (OEIS A000109)\n");
+    }
+    SECTION("an unparsable claim") {
+        CHECK(f.tamper("claimcol", "UPDATE complete SET count = 'many' WHERE n = 8", out) == 1);
+        CHECK(out.find("complete: row cannot be parsed") != std::string::npos);
+    }
+    SECTION("another schema version") {
+        CHECK(f.tamper("version", "UPDATE meta SET value = '2' WHERE key = 'schema_version'", out) == 1);
+        CHECK(out == "NOT VERIFIED: 1 failure\n  schema_version is \"2\", expected 1\n");
+    }
+    SECTION("no meta table") {
+        CHECK(f.tamper("nometa", "DROP TABLE meta", out) == 1);
+        CHECK(out.find("no meta table: ") != std::string::npos);
+    }
+    SECTION("an empty database") {
+        CHECK(f.tamper("empty", "DELETE FROM splits; DELETE FROM types; DELETE FROM complete", out) == 1);
+        CHECK(out == "NOT VERIFIED: 1 failure\n  the database holds no types\n");
     }
     SECTION("the file truncated") {
         std::string t = f.dir + "/trunc.sqlite";

@@ -6,17 +6,29 @@
 // searches nothing. Exit 0 with "VERIFIED: ..." only when every check held;
 // otherwise exit 1 with "NOT VERIFIED" and the first failures; exit 2 for a
 // bad command line.
+//
+// The claims, one function each (run in this order; each says in one line
+// what it establishes, and tests/verify.cpp holds a tampered database that
+// only that check rejects):
+//
+//   check_file               the file is an intact SQLite database of schema version 1
+//   read_types               every `types` row parses and its triangulation is a sphere triangulation, min degree 3
+//   check_type_facts         n, signature, class, max valence, key (graph6), |Aut| and chirality are the triangulation's
+//   check_type_status        the status is leaf or certified; a leaf is a curve or regular, with tree size and depth 0
+//   read_and_check_splits    every split's cycle is a simple k-cycle of a certified parent, and the mapped children are the stored ones
+//   check_certified_split    every certified type has a split
+//   check_trees              the split graph is acyclic, reaches only leaves, and stored tree sizes and depths are right
+//   check_claims             each completeness claim: the count is stored, is OEIS A000109's, and the types are pairwise non-isomorphic
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <iostream>
-#include <map>
-#include <unordered_map>
 #include <set>
+#include <unordered_map>
 
 #include "sphere.h"
 
@@ -28,7 +40,6 @@ struct Type {
     std::string key, signature, cls, code, status, rule;
     long n = 0, max_valence = 0, aut = 0, chiral = 0, tree_size = 0, depth = 0;
     Rotation rot;
-    bool ok = false;  // parsed and valid
 };
 
 struct Split {
@@ -37,9 +48,20 @@ struct Split {
     long k = 0, tree_size = 0, depth = 0;
 };
 
-struct Report {
+struct Claim {
+    long n = 0, count = 0, max_valence = 0;
+};
+
+/// What the checks read and found.
+struct State {
+    sqlite3* db = nullptr;
+    std::unordered_map<std::string, Type> types;
+    std::unordered_map<std::string, Split> splits;
+    std::vector<Claim> claims;
     std::vector<std::string> failures;
+    double split_seconds = 0;
     void fail(const std::string& s) { failures.push_back(s); }
+    ~State() { sqlite3_close(db); }
 };
 
 // OEIS A000109, n = 4..16: every class a complete claim must reach.
@@ -68,12 +90,6 @@ bool parse_ints(const std::string& s, std::vector<int>& out) {
     out.push_back(static_cast<int>(cur));
     return true;
 }
-
-class Db {
-public:
-    sqlite3* db = nullptr;
-    ~Db() { sqlite3_close(db); }
-};
 
 /// Column readers that insist on the stored type.
 bool col_text(sqlite3_stmt* s, int i, std::string& out) {
@@ -113,20 +129,262 @@ std::string escape(const std::string& s) {
     return o;
 }
 
+/// The file is an intact SQLite database of schema version 1.
+bool check_file(State& st, const std::string& path) {
+    if (sqlite3_open_v2(path.c_str(), &st.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+        st.fail("cannot open " + path + ": " + sqlite3_errmsg(st.db));
+        return false;
+    }
+    std::string integrity;
+    std::string e = query(st.db, "PRAGMA integrity_check", [&](sqlite3_stmt* s) {
+        std::string r;
+        col_text(s, 0, r);
+        if (r != "ok") integrity += (integrity.empty() ? "" : "; ") + r;
+    });
+    if (!e.empty() || !integrity.empty()) {
+        st.fail("database file is damaged: " + (e.empty() ? integrity : e));
+        return false;
+    }
+    std::string version;
+    e = query(st.db, "SELECT value FROM meta WHERE key = 'schema_version'", [&](sqlite3_stmt* s) { col_text(s, 0, version); });
+    if (!e.empty()) {
+        st.fail("no meta table: " + e);
+        return false;
+    }
+    if (version != "1") {
+        st.fail("schema_version is \"" + version + "\", expected 1");
+        return false;
+    }
+    return true;
+}
+
+/// n, signature, class, max valence, key (graph6), |Aut| and chirality of a
+/// type are those of its stored triangulation.
+void check_type_facts(State& st, const Type& t) {
+    const std::string who = "type " + t.key + ": ";
+    if (static_cast<long>(t.rot.size()) != t.n)
+        st.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(t.rot.size()) + " vertices");
+    if (verify::signature(t.rot) != t.signature)
+        st.fail(who + "stored signature " + t.signature + " but the triangulation has " + verify::signature(t.rot));
+    if (verify::type_class(t.rot) != t.cls) st.fail(who + "stored class " + t.cls + " but the triangulation is " + verify::type_class(t.rot));
+    if (verify::max_degree(t.rot) != t.max_valence)
+        st.fail(who + "stored max valence " + std::to_string(t.max_valence) + " but it is " + std::to_string(verify::max_degree(t.rot)));
+    if (verify::graph6(t.rot) != t.key) st.fail(who + "the key is not the graph6 of the stored triangulation (" + verify::graph6(t.rot) + ")");
+    long aut = 0;
+    bool chiral = false;
+    verify::symmetry(t.rot, aut, chiral);
+    if (aut != t.aut) st.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
+    if (chiral != (t.chiral != 0))
+        st.fail(who + "stored chiral = " + std::to_string(t.chiral) + " but the map is " + (chiral ? "chiral" : "not chiral"));
+}
+
+/// The status is leaf or certified (an open type has no certificate); a
+/// leaf is a curve or regular, with tree size and depth 0. A certified type
+/// may be of any class: a curve is decomposed further when the run forbade
+/// high-valence leaves.
+void check_type_status(State& st, const Type& t) {
+    const std::string who = "type " + t.key + ": ";
+    if (t.status == "leaf") {
+        if (t.cls != "regular" && t.cls != "curve") st.fail(who + "status leaf but class " + verify::type_class(t.rot));
+        if (t.tree_size != 0 || t.depth != 0) st.fail(who + "a leaf with tree size/depth != 0");
+    } else if (t.status == "open") {
+        st.fail(who + "open: no decomposition is certified");
+    } else if (t.status != "certified") {
+        st.fail(who + "unknown status \"" + t.status + "\"");
+    }
+}
+
+/// Every `types` row parses and holds a sphere triangulation with minimum
+/// degree 3; each key is stored once. Runs the per-type checks.
+bool read_types(State& st) {
+    std::string e = query(st.db, "SELECT key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, tree_size, depth FROM types",
+                          [&](sqlite3_stmt* s) {
+                              Type t;
+                              bool ok = col_text(s, 0, t.key) && col_int(s, 1, t.n) && col_text(s, 2, t.signature) &&
+                                        col_int(s, 3, t.max_valence) && col_int(s, 4, t.aut) && col_int(s, 5, t.chiral) &&
+                                        col_text(s, 6, t.cls) && col_blob(s, 7, t.code) && col_text(s, 8, t.status) &&
+                                        col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth);
+                              if (!ok) return st.fail("type " + t.key + ": row cannot be parsed (a column has the wrong type)");
+                              std::string m = verify::decode_planar_code(t.code, t.rot);
+                              if (m.empty()) m = verify::check_sphere(t.rot);
+                              if (!m.empty()) return st.fail("type " + t.key + ": stored triangulation is invalid: " + m);
+                              check_type_facts(st, t);
+                              check_type_status(st, t);
+                              if (!st.types.emplace(t.key, t).second) st.fail("type " + t.key + ": stored twice");
+                          });
+    if (!e.empty()) st.fail("reading types: " + e);
+    return e.empty();
+}
+
+/// The split's cycle is a simple cycle of length k of its certified parent,
+/// and each child split() computes, relabelled by the stored vertex map, is
+/// the stored child (up to a global reversal of the rotation).
+void check_split(State& st, const Split& sp) {
+    const std::string who = "split of " + sp.parent + ": ";
+    auto p = st.types.find(sp.parent);
+    if (p == st.types.end()) return st.fail(who + "the parent type is missing");
+    if (p->second.status != "certified") st.fail(who + "the parent's status is " + p->second.status);
+    if (static_cast<long>(sp.cycle.size()) != sp.k)
+        st.fail(who + "the cycle has " + std::to_string(sp.cycle.size()) + " vertices but k = " + std::to_string(sp.k));
+    Rotation left, right;
+    std::string m = verify::split(p->second.rot, sp.cycle, left, right);
+    if (!m.empty()) return st.fail(who + "the cycle is not a simple cycle of the parent: " + m);
+    int side = 1;
+    for (auto [child, map, key] : {std::tuple{&left, &sp.map1, sp.child1}, std::tuple{&right, &sp.map2, sp.child2}}) {
+        const std::string w = who + "child " + std::to_string(side++) + " ";
+        auto c = st.types.find(key);
+        if (c == st.types.end()) {
+            st.fail(w + key + " is missing from types");
+            continue;
+        }
+        Rotation mapped;
+        m = verify::relabel(*child, *map, mapped);
+        if (!m.empty()) {
+            st.fail(w + "(" + key + "): " + m);
+            continue;
+        }
+        if (!verify::same_map_up_to_reversal(mapped, c->second.rot))
+            st.fail(w + "(" + key + "): the child computed from the cycle, mapped by the stored vertex map, is not the stored child");
+    }
+}
+
+/// Every `splits` row parses; runs check_split on each.
+bool read_and_check_splits(State& st) {
+    const auto ts = std::chrono::steady_clock::now();
+    std::string e = query(st.db, "SELECT parent, cycle, k, child1, child2, map1, map2, tree_size, depth FROM splits", [&](sqlite3_stmt* s) {
+        Split sp;
+        std::string cyc, m1, m2;
+        bool ok = col_text(s, 0, sp.parent) && col_text(s, 1, cyc) && col_int(s, 2, sp.k) && col_text(s, 3, sp.child1) &&
+                  col_text(s, 4, sp.child2) && col_text(s, 5, m1) && col_text(s, 6, m2) && col_int(s, 7, sp.tree_size) &&
+                  col_int(s, 8, sp.depth) && parse_ints(cyc, sp.cycle) && parse_ints(m1, sp.map1) && parse_ints(m2, sp.map2);
+        if (!ok) return st.fail("split of " + sp.parent + ": row cannot be parsed");
+        st.splits[sp.parent] = sp;
+        check_split(st, sp);
+    });
+    st.split_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    if (!e.empty()) st.fail("reading splits: " + e);
+    return e.empty();
+}
+
+/// Every certified type has a split.
+void check_certified_split(State& st) {
+    for (auto& [k, t] : st.types)
+        if (t.status == "certified" && !st.splits.count(k)) st.fail("type " + k + ": certified but has no split");
+}
+
+/// The split graph is acyclic, every certified type reaches only leaves, and
+/// the tree size (1 + the children's) and depth (1 + the deeper child's)
+/// stored with each type and its split are the recomputed ones.
+void check_trees(State& st) {
+    std::unordered_map<std::string, int> color;  // 0 new, 1 on stack, 2 done
+    std::unordered_map<std::string, std::pair<long, long>> size;
+    std::vector<std::string> stack;
+    std::function<bool(const std::string&)> visit = [&](const std::string& k) -> bool {
+        auto t = st.types.find(k);
+        if (t == st.types.end()) return false;
+        if (color[k] == 2) return true;
+        if (color[k] == 1) {
+            std::string cyc;
+            auto at = std::find(stack.begin(), stack.end(), k);
+            for (auto it = at; it != stack.end(); ++it) cyc += *it + " -> ";
+            st.fail("the split graph has a cycle: " + cyc + k);
+            return false;
+        }
+        if (t->second.status == "leaf") {
+            color[k] = 2;
+            size[k] = {0, 0};
+            return true;
+        }
+        auto s = st.splits.find(k);
+        if (s == st.splits.end()) return false;
+        color[k] = 1;
+        stack.push_back(k);
+        bool ok = visit(s->second.child1) && visit(s->second.child2);
+        stack.pop_back();
+        color[k] = 2;
+        if (!ok) return false;
+        auto a = size[s->second.child1], b = size[s->second.child2];
+        size[k] = {1 + a.first + b.first, 1 + std::max(a.second, b.second)};
+        if (size[k].first != t->second.tree_size)
+            st.fail("type " + k + ": stored tree size " + std::to_string(t->second.tree_size) + " but the tree has " +
+                    std::to_string(size[k].first) + " splits");
+        if (size[k].first != s->second.tree_size)
+            st.fail("split of " + k + ": stored tree size " + std::to_string(s->second.tree_size) + " but the tree has " +
+                    std::to_string(size[k].first) + " splits");
+        if (size[k].second != t->second.depth)
+            st.fail("type " + k + ": stored depth " + std::to_string(t->second.depth) + " but the tree has depth " +
+                    std::to_string(size[k].second));
+        if (size[k].second != s->second.depth)
+            st.fail("split of " + k + ": stored depth " + std::to_string(s->second.depth) + " but the tree has depth " +
+                    std::to_string(size[k].second));
+        return true;
+    };
+    for (auto& [k, t] : st.types)
+        if (t.status == "certified" && color[k] == 0 && !visit(k)) st.fail("type " + k + ": its decomposition does not reach only leaves");
+}
+
+/// Each completeness claim (n, count, max valence): that many types with n
+/// vertices (within the bound) are stored, they are pairwise non-isomorphic,
+/// and, unbounded, the count is OEIS A000109's.
+bool check_claims(State& st) {
+    std::string e = query(st.db, "SELECT n, count, max_valence FROM complete", [&](sqlite3_stmt* s) {
+        Claim c;
+        if (!col_int(s, 0, c.n) || !col_int(s, 1, c.count) || !col_int(s, 2, c.max_valence)) return st.fail("complete: row cannot be parsed");
+        st.claims.push_back(c);
+    });
+    if (!e.empty()) {
+        st.fail("reading complete: " + e);
+        return false;
+    }
+    for (const Claim& c : st.claims) {
+        std::set<std::string> codes;  // canonical codes, as bytes
+        long have = 0;
+        for (auto& [k, t] : st.types) {
+            if (t.n != c.n || (c.max_valence && t.max_valence > c.max_valence)) continue;
+            ++have;
+            const auto code = verify::canonical_code(t.rot);
+            if (!codes.insert(std::string(code.begin(), code.end())).second)
+                st.fail("n = " + std::to_string(c.n) + ": type " + k + " is isomorphic to another stored type");
+        }
+        const std::string claim = "claim n = " + std::to_string(c.n) + (c.max_valence ? ", valence <= " + std::to_string(c.max_valence) : "") + ": ";
+        if (have != c.count) st.fail(claim + std::to_string(c.count) + " types claimed, " + std::to_string(have) + " stored");
+        if (c.max_valence == 0 && a000109(c.n) >= 0 && c.count != a000109(c.n))
+            st.fail(claim + std::to_string(c.count) + " types claimed, but there are " + std::to_string(a000109(c.n)) + " (OEIS A000109)");
+    }
+    return true;
+}
+
+/// Every check, in order; a check whose input could not be read stops the rest.
+void verify_database(State& st, const std::string& path) {
+    if (!check_file(st, path) || !read_types(st) || !read_and_check_splits(st)) return;
+    check_certified_split(st);
+    check_trees(st);
+    check_claims(st);
+    if (st.types.empty()) st.fail("the database holds no types");
+}
+
+/// The largest N such that claims cover every n = 4..N.
+long complete_up_to(std::vector<Claim> claims) {
+    std::sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) { return a.n < b.n; });
+    long max_complete = 0;
+    for (size_t i = 0; i < claims.size() && claims[i].n == static_cast<long>(4 + i); ++i) max_complete = claims[i].n;
+    return max_complete;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     std::string path;
     bool json = false, stats = false;
     size_t max_failures = 20;
+    const char* usage = "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--json") json = true;
         else if (a == "--stats") stats = true;
         else if (a == "--max-failures" && i + 1 < argc) max_failures = std::strtoul(argv[++i], nullptr, 10);
         else if (a == "-h" || a == "--help") {
-            std::cout << "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n"
-                         "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n";
+            std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n";
             return 0;
         } else if (!a.empty() && a[0] == '-') {
             std::cerr << "hexnode-verify: unknown option " << a << "\n";
@@ -138,203 +396,30 @@ int main(int argc, char** argv) {
         }
     }
     if (path.empty()) {
-        std::cerr << "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n";
+        std::cerr << usage;
         return 2;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    Report rep;
-    std::unordered_map<std::string, Type> types;
-    std::unordered_map<std::string, Split> splits;
-    std::vector<std::tuple<long, long, long>> claims;  // n, count, max_valence
-    double split_seconds = 0;
-    Db db;
-    [&] {
-        if (sqlite3_open_v2(path.c_str(), &db.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK)
-            return rep.fail("cannot open " + path + ": " + sqlite3_errmsg(db.db));
-        std::string integrity;
-        std::string e = query(db.db, "PRAGMA integrity_check", [&](sqlite3_stmt* s) {
-            std::string r;
-            col_text(s, 0, r);
-            if (r != "ok") integrity += (integrity.empty() ? "" : "; ") + r;
-        });
-        if (!e.empty()) return rep.fail("database file is damaged: " + e);
-        if (!integrity.empty()) return rep.fail("database file is damaged: " + integrity);
-        std::string version;
-        e = query(db.db, "SELECT value FROM meta WHERE key = 'schema_version'", [&](sqlite3_stmt* s) { col_text(s, 0, version); });
-        if (!e.empty()) return rep.fail("no meta table: " + e);
-        if (version != "1") return rep.fail("schema_version is \"" + version + "\", expected 1");
-
-        // 1. Types.
-        e = query(db.db,
-                  "SELECT key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, tree_size, depth FROM types",
-                  [&](sqlite3_stmt* s) {
-                      Type t;
-                      bool ok = col_text(s, 0, t.key) && col_int(s, 1, t.n) && col_text(s, 2, t.signature) &&
-                                col_int(s, 3, t.max_valence) && col_int(s, 4, t.aut) && col_int(s, 5, t.chiral) &&
-                                col_text(s, 6, t.cls) && col_blob(s, 7, t.code) && col_text(s, 8, t.status) &&
-                                col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth);
-                      if (!ok) return rep.fail("type " + t.key + ": row cannot be parsed (a column has the wrong type)");
-                      const std::string who = "type " + t.key + ": ";
-                      std::string m = verify::decode_planar_code(t.code, t.rot);
-                      if (m.empty()) m = verify::check_sphere(t.rot);
-                      if (!m.empty()) return rep.fail(who + "stored triangulation is invalid: " + m);
-                      if (static_cast<long>(t.rot.size()) != t.n) rep.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(t.rot.size()) + " vertices");
-                      if (verify::signature(t.rot) != t.signature) rep.fail(who + "stored signature " + t.signature + " but the triangulation has " + verify::signature(t.rot));
-                      if (verify::type_class(t.rot) != t.cls) rep.fail(who + "stored class " + t.cls + " but the triangulation is " + verify::type_class(t.rot));
-                      if (verify::max_degree(t.rot) != t.max_valence) rep.fail(who + "stored max valence " + std::to_string(t.max_valence) + " but it is " + std::to_string(verify::max_degree(t.rot)));
-                      if (verify::graph6(t.rot) != t.key) rep.fail(who + "the key is not the graph6 of the stored triangulation (" + verify::graph6(t.rot) + ")");
-                      long aut = 0;
-                      bool chiral = false;
-                      verify::symmetry(t.rot, aut, chiral);
-                      if (aut != t.aut) rep.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
-                      if (chiral != (t.chiral != 0)) rep.fail(who + "stored chirality is wrong");
-                      const bool leafy = t.cls == "regular" || t.cls == "curve";
-                      if (t.status == "leaf") {
-                          if (!leafy) rep.fail(who + "status leaf but class " + verify::type_class(t.rot));
-                          if (t.tree_size != 0 || t.depth != 0) rep.fail(who + "a leaf with tree size/depth != 0");
-                      } else if (t.status == "certified") {
-                          // Any class: a curve may be decomposed further when
-                          // the run forbade high-valence leaves.
-                      } else if (t.status == "open") {
-                          rep.fail(who + "open: no decomposition is certified");
-                      } else {
-                          rep.fail(who + "unknown status \"" + t.status + "\"");
-                      }
-                      t.ok = true;
-                      if (!types.emplace(t.key, t).second) rep.fail(who + "stored twice");
-                  });
-        if (!e.empty()) return rep.fail("reading types: " + e);
-
-        // 2. Splits.
-        const auto ts = std::chrono::steady_clock::now();
-        e = query(db.db, "SELECT parent, cycle, k, child1, child2, map1, map2, tree_size, depth FROM splits", [&](sqlite3_stmt* s) {
-            Split sp;
-            std::string cyc, m1, m2;
-            bool ok = col_text(s, 0, sp.parent) && col_text(s, 1, cyc) && col_int(s, 2, sp.k) && col_text(s, 3, sp.child1) &&
-                      col_text(s, 4, sp.child2) && col_text(s, 5, m1) && col_text(s, 6, m2) && col_int(s, 7, sp.tree_size) &&
-                      col_int(s, 8, sp.depth) && parse_ints(cyc, sp.cycle) && parse_ints(m1, sp.map1) && parse_ints(m2, sp.map2);
-            const std::string who = "split of " + sp.parent + ": ";
-            if (!ok) return rep.fail(who + "row cannot be parsed");
-            splits[sp.parent] = sp;
-            auto p = types.find(sp.parent);
-            if (p == types.end()) return rep.fail(who + "the parent type is missing");
-            if (p->second.status != "certified") rep.fail(who + "the parent's status is " + p->second.status);
-            if (static_cast<long>(sp.cycle.size()) != sp.k)
-                rep.fail(who + "the cycle has " + std::to_string(sp.cycle.size()) + " vertices but k = " + std::to_string(sp.k));
-            Rotation left, right;
-            std::string m = verify::split(p->second.rot, sp.cycle, left, right);
-            if (!m.empty()) return rep.fail(who + "the cycle is not a simple cycle of the parent: " + m);
-            int side = 1;
-            for (auto [child, map, key] : {std::tuple{&left, &sp.map1, sp.child1}, std::tuple{&right, &sp.map2, sp.child2}}) {
-                const std::string w = who + "child " + std::to_string(side++) + " ";
-                auto c = types.find(key);
-                if (c == types.end()) {
-                    rep.fail(w + key + " is missing from types");
-                    continue;
-                }
-                Rotation mapped;
-                m = verify::relabel(*child, *map, mapped);
-                if (!m.empty()) {
-                    rep.fail(w + "(" + key + "): " + m);
-                    continue;
-                }
-                if (!verify::same_map_up_to_reversal(mapped, c->second.rot))
-                    rep.fail(w + "(" + key + "): the child computed from the cycle, mapped by the stored vertex map, is not the stored child");
-            }
-        });
-        split_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
-        if (!e.empty()) return rep.fail("reading splits: " + e);
-        for (auto& [k, t] : types)
-            if (t.status == "certified" && !splits.count(k)) rep.fail("type " + k + ": certified but has no split");
-
-        // 4. Well-founded, and tree sizes.
-        std::unordered_map<std::string, int> color;  // 0 new, 1 on stack, 2 done
-        std::unordered_map<std::string, std::pair<long, long>> size;
-        std::vector<std::string> stack;
-        std::function<bool(const std::string&)> visit = [&](const std::string& k) -> bool {
-            auto t = types.find(k);
-            if (t == types.end()) return false;
-            if (color[k] == 2) return true;
-            if (color[k] == 1) {
-                std::string cyc;
-                auto at = std::find(stack.begin(), stack.end(), k);
-                for (auto it = at; it != stack.end(); ++it) cyc += *it + " -> ";
-                rep.fail("the split graph has a cycle: " + cyc + k);
-                return false;
-            }
-            if (t->second.status == "leaf") {
-                color[k] = 2;
-                size[k] = {0, 0};
-                return true;
-            }
-            auto s = splits.find(k);
-            if (s == splits.end()) return false;
-            color[k] = 1;
-            stack.push_back(k);
-            bool ok = visit(s->second.child1) && visit(s->second.child2);
-            stack.pop_back();
-            color[k] = 2;
-            if (!ok) return false;
-            auto a = size[s->second.child1], b = size[s->second.child2];
-            size[k] = {1 + a.first + b.first, 1 + std::max(a.second, b.second)};
-            if (size[k].first != t->second.tree_size || size[k].first != s->second.tree_size)
-                rep.fail("type " + k + ": stored tree size " + std::to_string(t->second.tree_size) + " but the tree has " + std::to_string(size[k].first) + " splits");
-            if (size[k].second != t->second.depth || size[k].second != s->second.depth)
-                rep.fail("type " + k + ": stored depth " + std::to_string(t->second.depth) + " but the tree has depth " + std::to_string(size[k].second));
-            return true;
-        };
-        for (auto& [k, t] : types)
-            if (t.status == "certified" && color[k] == 0 && !visit(k)) rep.fail("type " + k + ": its decomposition does not reach only leaves");
-
-        // 5. Completeness claims.
-        e = query(db.db, "SELECT n, count, max_valence FROM complete", [&](sqlite3_stmt* s) {
-            long n, c, mv;
-            if (!col_int(s, 0, n) || !col_int(s, 1, c) || !col_int(s, 2, mv)) return rep.fail("complete: row cannot be parsed");
-            claims.emplace_back(n, c, mv);
-        });
-        if (!e.empty()) return rep.fail("reading complete: " + e);
-        for (auto [n, count, mv] : claims) {
-            std::set<std::string> codes;  // canonical codes, as bytes
-            long have = 0;
-            for (auto& [k, t] : types) {
-                if (t.n != n || (mv && t.max_valence > mv)) continue;
-                ++have;
-                const auto code = verify::canonical_code(t.rot);
-                if (!codes.insert(std::string(code.begin(), code.end())).second)
-                    rep.fail("n = " + std::to_string(n) + ": type " + k + " is isomorphic to another stored type");
-            }
-            const std::string claim = "claim n = " + std::to_string(n) + (mv ? ", valence <= " + std::to_string(mv) : "") + ": ";
-            if (have != count) rep.fail(claim + std::to_string(count) + " types claimed, " + std::to_string(have) + " stored");
-            if (mv == 0 && a000109(n) >= 0 && count != a000109(n))
-                rep.fail(claim + std::to_string(count) + " types claimed, but there are " + std::to_string(a000109(n)) + " (OEIS A000109)");
-        }
-    }();
+    State st;
+    verify_database(st, path);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    long max_complete = 0;
-    bool contiguous = true;
-    std::sort(claims.begin(), claims.end());
-    for (size_t i = 0; i < claims.size(); ++i) {
-        if (std::get<0>(claims[i]) != static_cast<long>(4 + i)) contiguous = false;
-        if (contiguous) max_complete = std::get<0>(claims[i]);
-    }
-    const bool ok = rep.failures.empty() && !types.empty();
-    if (types.empty() && rep.failures.empty()) rep.fail("the database holds no types");
-    const double rate = split_seconds > 0 ? splits.size() / split_seconds : 0;
+    const long max_complete = complete_up_to(st.claims);
+    const bool ok = st.failures.empty();
+    const double rate = st.split_seconds > 0 ? st.splits.size() / st.split_seconds : 0;
     if (json) {
-        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"types\": " << types.size() << ", \"splits\": " << splits.size()
+        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"types\": " << st.types.size() << ", \"splits\": " << st.splits.size()
                   << ", \"complete_up_to\": " << max_complete << ", \"seconds\": " << secs << ", \"splits_per_second\": " << rate
                   << ", \"failures\": [";
-        for (size_t i = 0; i < rep.failures.size() && i < max_failures; ++i)
-            std::cout << (i ? ", " : "") << "\"" << escape(rep.failures[i]) << "\"";
-        std::cout << "], \"failure_count\": " << rep.failures.size() << "}\n";
+        for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(st.failures[i]) << "\"";
+        std::cout << "], \"failure_count\": " << st.failures.size() << "}\n";
     } else if (ok) {
-        std::cout << "VERIFIED: " << types.size() << " types, " << splits.size() << " splits, n <= " << max_complete << " complete\n";
+        std::cout << "VERIFIED: " << st.types.size() << " types, " << st.splits.size() << " splits, n <= " << max_complete << " complete\n";
     } else {
-        std::cout << "NOT VERIFIED: " << rep.failures.size() << " failure" << (rep.failures.size() == 1 ? "" : "s") << "\n";
-        for (size_t i = 0; i < rep.failures.size() && i < max_failures; ++i) std::cout << "  " << rep.failures[i] << "\n";
+        std::cout << "NOT VERIFIED: " << st.failures.size() << " failure" << (st.failures.size() == 1 ? "" : "s") << "\n";
+        for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << "  " << st.failures[i] << "\n";
     }
     if (stats)
-        std::cerr << "hexnode-verify: " << types.size() << " types, " << splits.size() << " splits in " << secs << " s; splits checked at "
-                  << static_cast<long>(rate) << " /s\n";
+        std::cerr << "hexnode-verify: " << st.types.size() << " types, " << st.splits.size() << " splits in " << secs
+                  << " s; splits checked at " << static_cast<long>(rate) << " /s\n";
     return ok ? 0 : 1;
 }
