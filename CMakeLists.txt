@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# The test command builds with GCC and Clang, both with -Werror (README).
+option(HEXNODE_WERROR "treat compiler warnings as errors" OFF)
+if(HEXNODE_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Dependencies: Debian packages only (see README "Quick start").
 find_package(PkgConfig REQUIRED)
@@ -95,12 +100,14 @@ add_executable(hexnode_tests
   tests/atlas.cpp
   tests/canonical.cpp
   tests/certificate.cpp
+  tests/certification.cpp
   tests/certifier.cpp
   tests/cli.cpp
   tests/cycles.cpp
   tests/drawing.cpp
   tests/formats.cpp
   tests/generator.cpp
+  tests/layout.cpp
   tests/mesh_format.cpp
   tests/mesh_scan.cpp
   tests/paper_tables.cpp
@@ -123,7 +130,9 @@ target_compile_definitions(hexnode_tests PRIVATE
   HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>"
   HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(hexnode_tests hexnode hexnode-verify)
-catch_discover_tests(hexnode_tests)
+# A test case that cannot run here (a missing tool, ../shared/meshes absent)
+# prints "[skipped] <reason>" (tests/fixtures.h): ctest reports it skipped.
+catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skipped\\]")
 
 # Benchmarks (not tests): build/bench_enumerate.
 add_executable(bench_enumerate tests/bench_enumerate.cpp)

@@ -49,8 +49,8 @@ std::vector<std::vector<int>> adjacency_from_graph6(const std::string& input) {
     for (size_t i = 0; i < s.size(); ++i)
         if (s[i] < 63 || s[i] > 126) fail(i, "character code " + std::to_string(static_cast<int>(static_cast<unsigned char>(s[i]))) + " outside 63..126");
     if (s.empty()) fail(0, "empty string");
-    long n;
-    size_t pos;
+    long n = 0;  // set below, or fail() throws
+    size_t pos = 0;
     if (s[0] != 126) {
         n = s[0] - 63;
         pos = 1;

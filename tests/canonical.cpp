@@ -76,7 +76,7 @@ TEST_CASE("canonical: a chiral triangulation", "[canonical]") {
 TEST_CASE("canonical: keys equal nauty-labelg output", "[canonical][nauty]") {
     std::string out;
     if (fixtures::run("command -v nauty-labelg", out) != 0) {
-        WARN("SKIPPED: nauty-labelg is not installed (Debian package nauty)");
+        fixtures::skip("nauty-labelg is not installed (Debian package nauty)");
         return;
     }
     std::mt19937 rng(5);

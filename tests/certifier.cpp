@@ -246,19 +246,3 @@ TEST_CASE("certifier: the search alone, into memory (no SQLite)", "[certifier]")
         if (c.type.signature == "(0,4,4)") CHECK(c.type.rule == Rule::shrinking);
     }
 }
-
-TEST_CASE("certification: certify() leaves the database's meta alone; certify_database records the run", "[certifier]") {
-    auto dir = fixtures::temp_dir();
-    CertificateDb db(dir + "/c.sqlite", true);
-    CertifyOptions o;
-    o.max_n = 6;
-    certify(o, {}, [&](const CertificateBatch& b) { db.store(b); });
-    CHECK_FALSE(db.meta("class"));
-    CHECK(db.count_types() == 4);
-    o.max_n = 7;
-    o.minimal = true;
-    certify_database(db, o, true, "hexnode certify test");
-    CHECK(db.meta("class") == std::optional<std::string>("n<=7 slack=2 minimal"));
-    CHECK(db.count_types() == 9);
-    std::system(("rm -rf " + dir).c_str());
-}

@@ -74,7 +74,23 @@ TEST_CASE("cli: split prints both children", "[cli]") {
     std::system(("rm -rf " + dir).c_str());
 }
 
-TEST_CASE("cli: enumerate output round-trips through info and nauty-labelg", "[cli][generator][nauty]") {
+TEST_CASE("cli: enumerate keys equal nauty-labelg's", "[cli][generator][nauty]") {
+    std::string out;
+    if (fixtures::run("command -v nauty-labelg", out) != 0) {
+        fixtures::skip("nauty-labelg is not installed (Debian package nauty)");
+        return;
+    }
+    auto dir = fixtures::temp_dir();
+    REQUIRE(fixtures::run(bin + " enumerate -N 9 --format graph6 -o " + dir + "/t.g6", out) == 0);
+    REQUIRE(fixtures::run(bin + " info " + dir + "/t.g6 | sed 's/.*  key=\\([^ ]*\\)  aut=.*/\\1/'", out) == 0);
+    const std::string ours = out;
+    CHECK(std::count(ours.begin(), ours.end(), '\n') == 1 + 1 + 2 + 5 + 14 + 50);
+    REQUIRE(fixtures::run("nauty-labelg -q " + dir + "/t.g6", out) == 0);
+    CHECK(out == ours);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: enumerate output round-trips through info", "[cli][generator]") {
     auto dir = fixtures::temp_dir();
     std::string out;
     REQUIRE(fixtures::run(bin + " enumerate -N 9 -o " + dir + "/t.pc", out) == 0);
@@ -84,12 +100,6 @@ TEST_CASE("cli: enumerate output round-trips through info and nauty-labelg", "[c
     REQUIRE(fixtures::run("sed 's/.*  key=\\([^ ]*\\)  aut=.*/\\1/' " + dir + "/info.txt", out) == 0);
     std::string ours = out;
     CHECK(std::count(ours.begin(), ours.end(), '\n') == 1 + 1 + 2 + 5 + 14 + 50);
-    if (fixtures::run("command -v nauty-labelg", out) != 0) {
-        WARN("SKIPPED the nauty-labelg half: nauty-labelg is not installed (Debian package nauty)");
-    } else {
-        REQUIRE(fixtures::run("nauty-labelg -q " + dir + "/t.g6", out) == 0);
-        CHECK(out == ours);
-    }
     REQUIRE(fixtures::run(bin + " enumerate -N 10 -M 10 --format count --json", out) == 0);
     CHECK(out.find("\"count\": 233") != std::string::npos);
     CHECK(fixtures::run(bin + " enumerate -N 99 --format count 2>&1", out) == 2);
@@ -162,23 +172,27 @@ TEST_CASE("cli: scan and local-mesh", "[cli][scan]") {
     CHECK(out.find("2 types have signature (2,2,2,2); choose one with --key:") != std::string::npos);
     CHECK(fixtures::run(bin + " scan " + dir + "/missing.vtk 2>&1", out) == 2);
     CHECK(out.find("cannot open") != std::string::npos);
-    const std::string meshes = src + "/../shared/meshes";
-    if (!std::filesystem::exists(meshes)) {
-        WARN("SKIPPED the shared-mesh half: " << meshes << " is absent");
-    } else {
-        // Every node type met in the shared meshes has a recipe from the database.
-        for (std::string f : {"lever_arm.mesh", "knob.mesh", "cube_minus_sphere.mesh", "Cpadded.vtk"}) {
-            INFO(f);
-            REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " scan " + meshes + "/" + f + " --json --vtk " + dir + "/g.vtk", out) == 0);
-            auto s = nlohmann::json::parse(out);
-            CHECK(!s["nodes"].empty());
-            for (auto& n : s["nodes"]) {
-                CHECK(n["recipe_source"] == "database");
-                CHECK(n["recipe"].get<std::string>().find(" = ") != std::string::npos);
-                CHECK(n["splits"].get<long>() >= 1);
-            }
-            CHECK(std::filesystem::file_size(dir + "/g.vtk") > 100);
+    std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: scan of the shared meshes takes every recipe from the database", "[cli][scan][meshes]") {
+    const std::string meshes = fixtures::shared_meshes_or_skip();
+    if (meshes.empty()) return;
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    // Every node type met in the shared meshes has a recipe from the database.
+    for (std::string f : {"lever_arm.mesh", "knob.mesh", "cube_minus_sphere.mesh", "Cpadded.vtk"}) {
+        INFO(f);
+        REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " scan " + meshes + "/" + f + " --json --vtk " + dir + "/g.vtk", out) == 0);
+        auto s = nlohmann::json::parse(out);
+        CHECK(!s["nodes"].empty());
+        for (auto& n : s["nodes"]) {
+            CHECK(n["recipe_source"] == "database");
+            CHECK(n["recipe"].get<std::string>().find(" = ") != std::string::npos);
+            CHECK(n["splits"].get<long>() >= 1);
         }
+        CHECK(std::filesystem::file_size(dir + "/g.vtk") > 100);
     }
     std::system(("rm -rf " + dir).c_str());
 }

@@ -1,5 +1,8 @@
 #include "fixtures.h"
 
+#include <filesystem>
+#include <iostream>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -162,6 +165,17 @@ std::string temp_dir() {
     char* d = mkdtemp(tmpl);
     if (!d) throw std::runtime_error("mkdtemp failed");
     return d;
+}
+
+void skip(const std::string& reason) {
+    std::cout << "[skipped] " << reason << std::endl;
+}
+
+std::string shared_meshes_or_skip() {
+    const std::string dir = std::string(HEXNODE_SOURCE_DIR) + "/../shared/meshes";
+    if (std::filesystem::is_directory(dir)) return dir;
+    skip(dir + " is absent: the tests on the shared meshes did not run");
+    return "";
 }
 
 }  // namespace fixtures

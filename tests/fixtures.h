@@ -50,4 +50,14 @@ int run(const std::string& cmd, std::string& out);
 /// A fresh temporary directory for a test.
 std::string temp_dir();
 
+/// Say that the calling test case cannot run here, and why: prints
+/// "[skipped] <reason>" on standard output, which ctest's
+/// SKIP_REGULAR_EXPRESSION turns into a test reported as skipped (not
+/// passed). The caller returns right after. Use only for what the machine
+/// lacks (a tool, ../shared/meshes), never for a failing check.
+void skip(const std::string& reason);
+
+/// ../shared/meshes next to the source tree, or "" (and a skip) when absent.
+std::string shared_meshes_or_skip();
+
 }  // namespace fixtures

@@ -97,7 +97,8 @@ TEST_CASE("generator: the 11 types with all degrees <= 5", "[generator]") {
 }
 
 TEST_CASE("generator: --max-valence equals filtering the unbounded output", "[generator]") {
-    for (auto [n, d] : std::vector<std::pair<int, int>>{{8, 4}, {9, 5}, {10, 6}, {11, 5}, {11, 7}, {12, 6}}) {
+    for (auto [n, bound] : std::vector<std::pair<int, int>>{{8, 4}, {9, 5}, {10, 6}, {11, 5}, {11, 7}, {12, 6}}) {
+        const int d = bound;  // a lambda may not capture a structured binding (C++20, Clang 14)
         INFO("n = " << n << ", D = " << d);
         auto o = opts(n, n);
         std::vector<std::string> filtered, bounded;

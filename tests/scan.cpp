@@ -102,11 +102,8 @@ TEST_CASE("scan: a padded tetrahedron built in code", "[scan]") {
 }
 
 TEST_CASE("scan: the meshes of ../shared/meshes have the listed nodes", "[scan][meshes]") {
-    const std::string dir = std::string(HEXNODE_SOURCE_DIR) + "/../shared/meshes";
-    if (!std::filesystem::exists(dir)) {
-        WARN("SKIPPED: " << dir << " is absent; the shared meshes test did not run");
-        return;
-    }
+    const std::string dir = fixtures::shared_meshes_or_skip();
+    if (dir.empty()) return;
     using M = std::map<std::string, int>;
     const std::map<std::string, M> expected{
         {"unit.vtk", {}}, {"sing1.vtk", {{"(4,0,0)", 1}}}, {"sing2.vtk", {}}, {"sing3.vtk", {{"(2,2,2)", 1}}},
