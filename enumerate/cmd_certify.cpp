@@ -115,14 +115,17 @@ void add_certify(CLI::App& app) {
                           << r.prop1_no_path << ", " << r.prop1_not_shrinking << ")\n";
             std::cout << "exceptions (no shrinking split with decomposable children): " << rep.exceptions.size() << "\n";
             for (auto& e : rep.exceptions)
-                std::cout << "  " << e.signature << "  key=" << e.key << "  resolved by " << resolution_name(e)
-                          << (e.rule == Rule::none ? "" : " with " + std::to_string(e.tree_size) + " splits") << "\n";
+                std::cout << "  " << e.signature << "  key=" << e.key
+                          << (e.rule == Rule::none ? std::string("  stays open")
+                                                   : "  resolved by " + resolution_name(e) + " with " + std::to_string(e.tree_size) + " splits")
+                          << "\n";
             std::cout << "stored: " << db.count_types() << " types (" << rep.extra_types << " outside the class), "
                       << rep.splits_stored << " splits; open: " << rep.open << "; " << std::fixed << std::setprecision(2)
                       << rep.seconds << " s\n";
         }
         if (rep.open > 0) {
-            std::cerr << "hexnode: " << rep.open << " types stay open (not decomposable within the universe); see the report\n";
+            std::cerr << "hexnode: " << rep.open << (rep.open == 1 ? " type stays" : " types stay")
+                      << " open (not decomposable within the universe); see the report\n";
             throw ExitCode{kExitOpen};
         }
     });

@@ -9,6 +9,7 @@
 #include "generator.h"
 #include "proposition1.h"
 #include "recipe.h"
+#include "recipe_tree.h"
 #include "split_orbits.h"
 #include "error.h"
 #include "minimal_tree.h"
@@ -51,19 +52,10 @@ std::string db_recipe(CertificateDb& db, const TypeRow& r) {
     return r.signature + " = " + a->signature + " +" + std::to_string(s->k) + " " + b->signature;
 }
 
-/// Leaf curve valences of the stored tree below key.
-void db_leaves(CertificateDb& db, const std::string& key, std::vector<std::string>& out, int guard = 0) {
-    if (guard > 200) throw InputError("database: split graph deeper than 200 below " + key);
-    auto r = db.type(key);
-    if (!r) throw InputError("database: type " + key + " missing");
-    if (r->status == TypeStatus::leaf) {
-        out.push_back(leaf_name(r->signature));
-        return;
-    }
-    auto s = db.split_of(key);
-    if (!s) return;
-    db_leaves(db, s->child1, out, guard + 1);
-    db_leaves(db, s->child2, out, guard + 1);
+/// Leaf curve valences of the stored tree below key (recipe_tree.h reads it).
+void db_leaves(CertificateDb& db, const std::string& key, std::vector<std::string>& out) {
+    for (const auto& x : database_tree(db, key).nodes)
+        if (x.is_leaf()) out.push_back(leaf_name(x.signature));
 }
 
 std::string sorted_leaves(std::vector<std::string> v) {

@@ -127,6 +127,25 @@ TEST_CASE("cli: the paper's recipes are confirmed by check-recipe", "[cli][certi
     CHECK(out.find("has no triangulation") != std::string::npos);
 }
 
+TEST_CASE("cli: exit codes follow one rule", "[cli][errors]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    // 3: the search ended with open types. Without slack (2,2,2) has no
+    // split into types of at most 6 vertices that decompose.
+    CHECK(fixtures::run(bin + " certify -N 6 --slack 0 --db " + dir + "/o.sqlite 2>&1", out) == 3);
+    CHECK(out.find("  (2,2,2)  key=ER~w  stays open\n") != std::string::npos);
+    CHECK(out.find("hexnode: 1 type stays open (not decomposable within the universe); see the report") != std::string::npos);
+    CHECK(fixtures::run(bin + " minimal '(0,3,6)' --max-splits 1", out) == 3);
+    CHECK(out == "(0,3,6)  key=HEutZhj  no decomposition with <= 1 splits within n <= 11\n");
+    // 1: a check answered no; 0: yes.
+    CHECK(fixtures::run(bin + " check-recipe '(0,0,12)=(0,4,4)+n(0,2,8)'", out) == 1);
+    CHECK(fixtures::run(bin + " check-recipe '(0,3,6)=(0,4,4)+5(0,4,4)'", out) == 0);
+    // 2: bad input or usage.
+    CHECK(fixtures::run(bin + " certify -N 99 --db " + dir + "/x.sqlite 2>&1", out) == 2);
+    CHECK(fixtures::run(bin + " no-such-command 2>&1", out) == 2);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: certify and query", "[cli][certifier]") {
     auto dir = fixtures::temp_dir();
     std::string out;
