@@ -42,14 +42,17 @@ add_library(hexnode_core STATIC
   src/certification.cpp
   src/certifier.cpp
   src/cycles.cpp
+  src/decomposition.cpp
   src/drawing.cpp
   src/face_list.cpp
   src/generator.cpp
   src/graph6.cpp
   src/hex_mesh.cpp
+  src/hex_topology.cpp
   src/local_mesh.cpp
   src/markup.cpp
   src/mesh_format.cpp
+  src/mesh_quality.cpp
   src/mesh_scan.cpp
   src/minimal_tree.cpp
   src/paper_tables.cpp
@@ -60,6 +63,7 @@ add_library(hexnode_core STATIC
   src/recipe.cpp
   src/recipe_drawing.cpp
   src/recipe_tree.cpp
+  src/sheet.cpp
   src/signature.cpp
   src/singular_graph.cpp
   src/split.cpp
@@ -79,6 +83,7 @@ add_executable(hexnode
   enumerate/main.cpp
   enumerate/cmd_atlas.cpp
   enumerate/cmd_certify.cpp
+  enumerate/cmd_decompose.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_prove.cpp
@@ -104,9 +109,11 @@ add_executable(hexnode_tests
   tests/certifier.cpp
   tests/cli.cpp
   tests/cycles.cpp
+  tests/decomposition.cpp
   tests/drawing.cpp
   tests/formats.cpp
   tests/generator.cpp
+  tests/hex_topology.cpp
   tests/layout.cpp
   tests/mesh_format.cpp
   tests/mesh_scan.cpp
@@ -117,6 +124,7 @@ add_executable(hexnode_tests
   tests/recipe_drawing.cpp
   tests/recipe_tree.cpp
   tests/scan.cpp
+  tests/sheet.cpp
   tests/signature.cpp
   tests/split.cpp
   tests/split_orbits.cpp

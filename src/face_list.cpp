@@ -104,4 +104,43 @@ std::string to_face_list(const Triangulation& t) {
     return s;
 }
 
+void orient_faces(std::vector<std::array<int, 3>>& faces) {
+    std::map<std::pair<int, int>, std::vector<int>> by_edge;  // undirected edge -> faces
+    for (size_t i = 0; i < faces.size(); ++i)
+        for (int k = 0; k < 3; ++k) by_edge[std::minmax(faces[i][k], faces[i][(k + 1) % 3])].push_back(static_cast<int>(i));
+    for (auto& [e, fs] : by_edge)
+        if (fs.size() > 2)
+            throw InputError("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " is in " + std::to_string(fs.size()) + " triangles");
+    auto has_directed = [&](int f, int a, int b) {
+        for (int k = 0; k < 3; ++k)
+            if (faces[f][k] == a && faces[f][(k + 1) % 3] == b) return true;
+        return false;
+    };
+    std::vector<char> done(faces.size(), 0);
+    for (size_t s0 = 0; s0 < faces.size(); ++s0) {
+        if (done[s0]) continue;
+        done[s0] = 1;
+        std::vector<int> stack{static_cast<int>(s0)};
+        while (!stack.empty()) {
+            const int f = stack.back();
+            stack.pop_back();
+            for (int k = 0; k < 3; ++k) {
+                const int a = faces[f][k], b = faces[f][(k + 1) % 3];
+                for (int g : by_edge[std::minmax(a, b)]) {
+                    if (g == f) continue;
+                    const bool agrees = has_directed(g, b, a);  // g must run b -> a
+                    if (done[g]) {
+                        if (!agrees)
+                            throw InputError("the triangles around edge " + std::to_string(a) + "-" + std::to_string(b) + " cannot be oriented consistently");
+                        continue;
+                    }
+                    if (!agrees) std::swap(faces[g][1], faces[g][2]);
+                    done[g] = 1;
+                    stack.push_back(g);
+                }
+            }
+        }
+    }
+}
+
 }  // namespace hexnode

@@ -24,6 +24,14 @@ namespace hexnode {
 Triangulation from_faces(const std::vector<std::array<int, 3>>& faces,
                          const std::vector<int>& lines = {});
 
+/// Orient triangles consistently from their adjacency alone: each connected
+/// set keeps the orientation of its first triangle, and every triangle
+/// sharing an edge with an oriented one is turned to traverse that edge the
+/// other way. Throws InputError naming the edge when that is impossible: an
+/// edge in more than two triangles, or a non-orientable surface. Cost
+/// O(F log F).
+void orient_faces(std::vector<std::array<int, 3>>& faces);
+
 /// Parse the text form above. Throws InputError naming the line.
 Triangulation read_face_list(std::istream& in);
 Triangulation parse_face_list(const std::string& text);

@@ -44,13 +44,17 @@ Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
 
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path) {
     HexMesh m = read_hex_mesh(path, strict);
-    check_faces(m);
-    auto g = singular_graph(m);
     std::unique_ptr<CertificateDb> db;
     if (!db_path.empty() && std::filesystem::exists(db_path)) db = std::make_unique<CertificateDb>(db_path, false);
     else if (!db_path.empty()) m.warnings.push_back("database " + db_path + " not found: every recipe is certified on the fly");
+    return scan_hex_mesh(m, path, db.get());
+}
+
+nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, CertificateDb* db) {
+    check_faces(m);
+    auto g = singular_graph(m);
     nlohmann::json j;
-    j["file"] = path;
+    j["file"] = name;
     j["hexes"] = m.hexes.size();
     j["vertices"] = m.points.size();
     j["ignored_cells"] = m.ignored_cells;
@@ -67,7 +71,7 @@ nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string
         try {
             auto t = vertex_link(m, g, v);
             auto key = canonical_key(t);
-            auto r = recipe_of(db.get(), t);
+            auto r = recipe_of(db, t);
             n["signature"] = signature_of(t).str();
             n["key"] = key;
             n["recipe"] = r.recipe;

@@ -22,6 +22,12 @@ namespace hexnode {
 /// mesh's size, plus one canonical form and one recipe per node.
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 
+class CertificateDb;
+struct HexMesh;
+
+/// The same report for a mesh in memory; `name` fills "file", db may be null.
+nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, CertificateDb* db);
+
 /// The report as the text hexnode scan prints: a summary line, nodes per
 /// signature, curves per valence, and a table of the nodes.
 void write_scan_text(const nlohmann::json& report, std::ostream& out);

@@ -115,9 +115,10 @@ Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::
         for (int& x : t) x = static_cast<int>(std::lower_bound(others.begin(), others.end(), x) - others.begin());
     if (ends) *ends = others;
     try {
+        orient_faces(tri);  // from the triangles alone: a hex's corner order does not matter
         return from_faces(tri);
     } catch (const InputError& e) {
-        throw InputError("vertex " + std::to_string(v) + ": its hexes do not form a sphere around it: " + e.what());
+        throw InputError("vertex " + std::to_string(v) + ": its hexes do not form a sphere around it (a non-manifold vertex): " + e.what());
     }
 }
 

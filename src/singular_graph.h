@@ -41,9 +41,10 @@ SingularGraph singular_graph(const HexMesh& m);
 
 /// T(v): one triangle per hex at v, one vertex per edge at v (numbered
 /// in increasing order of the mesh vertex at its other end; `ends` receives
-/// those mesh vertices). Throws InputError naming v when the hexes around v
-/// do not close into a sphere (a boundary or non-manifold vertex, or
-/// inconsistently oriented hexes).
+/// those mesh vertices). The triangles are oriented from their adjacency
+/// alone, so hexes with mirrored corner order (inverted_hexes reports them)
+/// do not change T(v). Throws InputError naming v when the hexes around v
+/// do not close into a sphere (a boundary or non-manifold vertex).
 Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::vector<int>* ends = nullptr);
 
 /// The singular graph as legacy VTK POLYDATA for ParaView: all of m's points,

@@ -146,6 +146,31 @@ TEST_CASE("cli: exit codes follow one rule", "[cli][errors]") {
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposition]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/n.vtk", out) == 0);
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh", out) == 0);
+    CHECK(out.find("decompose " + dir + "/n.vtk: 1 nodes (potential 2 splits)\n"
+                   "  1. node 0 (1,3,3): (1,3,3) = (0,5,2) +4 (2,2,2) [recipe (database)]; sheet of 4 faces; through 1 node: 0 (1,3,3) -> (2,2,2) + curve(5); 1 nodes left\n") == 0);
+    CHECK(out.find("result: 18 hexes, 0 nodes, 3 curves (0 closed); curves per valence:  3: 1  5: 2\n") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " scan " + dir + "/d.mesh --json", out) == 0);
+    auto j = nlohmann::json::parse(out);
+    CHECK(j["nodes"].empty());
+    CHECK(j["inverted_hexes"] == 0);
+    // (0,2,8)'s local mesh stops at two (0,4,4) nodes whose sheets only add nodes.
+    REQUIRE(fixtures::run(bin + " local-mesh '(0,2,8)' -o " + dir + "/b.vtk", out) == 0);
+    CHECK(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/b.vtk -o " + dir + "/x.vtk 2>&1", out) == 3);
+    CHECK(out.find("hexnode: 2 nodes left (vertices 0 64): no split of any of the 2 remaining nodes") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
+    CHECK(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/b.vtk -o " + dir + "/x.vtk --partial 2>&1", out) == 3);
+    CHECK(std::filesystem::exists(dir + "/x.vtk"));
+    CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/x.stl 2>&1", out) == 2);
+    CHECK(out.find("x.stl: unknown mesh format (expected .vtk or .mesh)") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: certify and query", "[cli][certifier]") {
     auto dir = fixtures::temp_dir();
     std::string out;

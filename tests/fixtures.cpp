@@ -1,5 +1,7 @@
 #include "fixtures.h"
 
+#include <map>
+
 #include <filesystem>
 #include <iostream>
 
@@ -176,6 +178,47 @@ std::string shared_meshes_or_skip() {
     if (std::filesystem::is_directory(dir)) return dir;
     skip(dir + " is absent: the tests on the shared meshes did not run");
     return "";
+}
+
+hexnode::HexMesh pad(const hexnode::HexMesh& m) {
+    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
+    for (auto& h : m.hexes)
+        for (auto& f : F) {
+            std::array<int, 4> q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, s = q;
+            std::sort(s.begin(), s.end());
+            ++faces[s].first;
+            faces[s].second = q;
+        }
+    hexnode::HexMesh out = m;
+    std::map<int, int> lifted;
+    auto lift = [&](int v) {
+        auto it = lifted.find(v);
+        if (it != lifted.end()) return it->second;
+        auto p = m.points[v];
+        out.points.push_back({2 * p[0], 2 * p[1], 2 * p[2]});
+        return lifted[v] = static_cast<int>(out.points.size()) - 1;
+    };
+    for (auto& [s, f] : faces)
+        if (f.first == 1) {
+            auto& q = f.second;
+            out.hexes.push_back({q[0], q[1], q[2], q[3], lift(q[0]), lift(q[1]), lift(q[2]), lift(q[3])});
+        }
+    return out;
+}
+
+hexnode::HexMesh grid(int nx, int ny, int nz) {
+    hexnode::HexMesh m;
+    auto id = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+    for (int k = 0; k <= nz; ++k)
+        for (int j = 0; j <= ny; ++j)
+            for (int i = 0; i <= nx; ++i) m.points.push_back({double(i), double(j), double(k)});
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+                m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1),
+                                   id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)});
+    return m;
 }
 
 }  // namespace fixtures

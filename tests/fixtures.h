@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hex_mesh.h"
 #include "triangulation.h"
 
 namespace fixtures {
@@ -44,6 +45,13 @@ std::vector<Named> degree5_family();
 hexnode::Triangulation random_triangulation(int n, int flips, std::mt19937& rng);
 /// A random simple cycle (length >= 3) of t, by a self-avoiding walk.
 std::vector<int> random_cycle(const hexnode::Triangulation& t, std::mt19937& rng);
+
+/// One layer of padding: every boundary quad extruded outwards (points
+/// scaled by 2 from the origin; the meshes here are star-shaped around it).
+hexnode::HexMesh pad(const hexnode::HexMesh& m);
+
+/// The nx x ny x nz grid of unit cubes, corner (0,0,0), VTK corner order.
+hexnode::HexMesh grid(int nx, int ny, int nz);
 
 /// Run a shell command, capture stdout, return exit status.
 int run(const std::string& cmd, std::string& out);

@@ -17,34 +17,7 @@
 using namespace hexnode;
 
 namespace {
-/// One layer of padding: every boundary quad extruded outwards (points
-/// scaled by 2 from the origin; the meshes here are star-shaped around it).
-HexMesh pad(const HexMesh& m) {
-    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
-    for (auto& h : m.hexes)
-        for (auto& f : F) {
-            std::array<int, 4> q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, s = q;
-            std::sort(s.begin(), s.end());
-            ++faces[s].first;
-            faces[s].second = q;
-        }
-    HexMesh out = m;
-    std::map<int, int> lifted;
-    auto lift = [&](int v) {
-        auto it = lifted.find(v);
-        if (it != lifted.end()) return it->second;
-        auto p = m.points[v];
-        out.points.push_back({2 * p[0], 2 * p[1], 2 * p[2]});
-        return lifted[v] = static_cast<int>(out.points.size()) - 1;
-    };
-    for (auto& [s, f] : faces)
-        if (f.first == 1) {
-            auto& q = f.second;
-            out.hexes.push_back({q[0], q[1], q[2], q[3], lift(q[0]), lift(q[1]), lift(q[2]), lift(q[3])});
-        }
-    return out;
-}
+using fixtures::pad;
 
 std::map<std::string, int> node_signatures(const HexMesh& m) {
     auto g = singular_graph(m);

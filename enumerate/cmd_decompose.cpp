@@ -1,0 +1,112 @@
+// hexnode decompose: remove every singular node of a hex mesh by sheet
+// inflations (decomposition.h).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "atomic_file.h"
+#include "certificate_db.h"
+#include "commands.h"
+#include "decomposition.h"
+#include "error.h"
+#include "mesh_format.h"
+#include "mesh_scan.h"
+
+namespace hexnode::cli {
+
+namespace {
+
+nlohmann::json step_json(const DecomposeStep& s) {
+    nlohmann::json passed = nlohmann::json::array();
+    for (auto& p : s.passed) passed.push_back({{"vertex", p.vertex}, {"before", p.before}, {"after", {p.after_first, p.after_second}}});
+    return {{"node", s.node},           {"signature", s.signature}, {"key", s.key},
+            {"split", s.split},         {"split_source", s.split_source}, {"sheet_faces", s.sheet_faces},
+            {"closed_at", s.closed_at}, {"nodes_passed", passed},   {"nodes_after", s.nodes_after},
+            {"potential_after", s.potential_after}, {"offset", s.offset}, {"rejected", s.rejected}};
+}
+
+}  // namespace
+
+void add_decompose(CLI::App& app) {
+    auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
+    struct Opt {
+        std::string in, out, db = "results/certificates-n12.sqlite";
+        unsigned seed = 0;
+        int max_inflations = 200, max_candidates = 64;
+        bool json = false, partial = false, strict = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
+    cmd->add_option("-o,--output", o->out, "the decomposed mesh (.vtk or .mesh by extension), written atomically")->required();
+    cmd->add_option("--db", o->db, "certificate database for recipes and costs (else found on the fly)")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "0: nodes in vertex order; else a shuffled order")->capture_default_str();
+    cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str();
+    cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str();
+    cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
+    cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--json", o->json, "the log as JSON");
+    cmd->callback([o] {
+        if (!mesh_format_of(o->out)) throw InputError("-o " + o->out + ": unknown mesh format (" + mesh_extensions_text() + ")");
+        HexMesh m = read_hex_mesh(o->in, o->strict);
+        for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
+        std::unique_ptr<CertificateDb> db;
+        if (std::filesystem::exists(o->db)) db = std::make_unique<CertificateDb>(o->db, false);
+        else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly\n";
+        DecomposeOptions d;
+        d.seed = o->seed;
+        d.max_inflations = o->max_inflations;
+        d.max_candidates = o->max_candidates;
+        const bool tty = stderr_is_terminal();
+        if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+        auto r = decompose(m, db.get(), d);
+        if (tty) std::cerr << "\r\033[K";
+        const bool write = r.complete || o->partial;
+        if (write) {
+            AtomicFile f(o->out);
+            write_hex_mesh(r.mesh, o->out, f.stream(), "hexnode decompose of " + o->in + ": " + std::to_string(r.steps.size()) + " inflations");
+            f.commit();
+        }
+        auto result = scan_hex_mesh(r.mesh, write ? o->out : "(not written)", db.get());
+        if (o->json) {
+            nlohmann::json j{{"input", o->in},
+                             {"output", write ? nlohmann::json(o->out) : nlohmann::json(nullptr)},
+                             {"nodes_before", r.nodes_before},
+                             {"potential_before", r.potential_before},
+                             {"inflations", nlohmann::json::array()},
+                             {"complete", r.complete},
+                             {"nodes_left", r.nodes_left},
+                             {"stop_reason", r.stop_reason},
+                             {"rejected", r.rejected},
+                             {"candidates_tried", r.candidates_tried},
+                             {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
+                                         {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
+            for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
+            std::cout << j.dump(2) << "\n";
+        } else {
+            std::cout << "decompose " << o->in << ": " << r.nodes_before << " nodes (potential " << r.potential_before << " splits)\n";
+            int i = 0;
+            for (auto& s : r.steps) {
+                std::cout << "  " << ++i << ". node " << s.node << " " << s.signature << ": " << s.split << " [" << s.split_source << "]; sheet of "
+                          << s.sheet_faces << " faces";
+                if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
+                std::cout << "; through " << s.passed.size() << " node" << (s.passed.size() == 1 ? "" : "s") << ":";
+                for (auto& p : s.passed) std::cout << " " << p.vertex << " " << p.before << " -> " << p.after_first << " + " << p.after_second << ";";
+                std::cout << " " << s.nodes_after << " nodes left";
+                if (!s.rejected.empty()) std::cout << " (" << s.rejected.size() << " candidates rejected first)";
+                std::cout << "\n";
+            }
+            std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()
+                      << " curves (" << result["summary"]["closed_curves"] << " closed); curves per valence:";
+            for (auto& [k, v] : result["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;
+            std::cout << (write ? "\n  -> " + o->out : std::string("\n  (nothing written)")) << "\n";
+        }
+        if (!r.complete) {
+            std::string left;
+            for (int v : r.nodes_left) left += " " + std::to_string(v);
+            std::cerr << "hexnode: " << r.nodes_left.size() << " nodes left (vertices" << left << "): " << r.stop_reason << "\n";
+            throw ExitCode{kExitOpen};
+        }
+    });
+}
+
+}  // namespace hexnode::cli

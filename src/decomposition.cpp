@@ -1,0 +1,273 @@
+#include "decomposition.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <random>
+#include <tuple>
+
+#include "canonical.h"
+#include "certificate_db.h"
+#include "cycles.h"
+#include "error.h"
+#include "hex_topology.h"
+#include "minimal_tree.h"
+#include "recipe_tree.h"
+#include "sheet.h"
+#include "signature.h"
+#include "singular_graph.h"
+#include "split.h"
+
+namespace hexnode {
+
+namespace {
+
+constexpr long kUnknownCost = 1000;  // a type no decomposition was found for
+
+/// Splits a type's decomposition needs, by key: the database's stored tree,
+/// else quick_tree's; 0 for leaves.
+class Costs {
+public:
+    explicit Costs(CertificateDb* db) : db_(db) {}
+    long of(const Triangulation& t, const std::string& key) {
+        auto it = cache_.find(key);
+        if (it != cache_.end()) return it->second;
+        long c = -1;
+        if (db_)
+            if (auto row = db_->type(key); row && row->status != TypeStatus::open) c = row->tree_size;
+        if (c < 0) {
+            if (is_leaf(t)) {
+                c = 0;
+            } else {
+                auto q = quick_tree(t);
+                c = q.found ? q.cost : kUnknownCost;
+            }
+        }
+        return cache_[key] = c;
+    }
+
+private:
+    CertificateDb* db_;
+    std::map<std::string, long> cache_;
+};
+
+struct Node {
+    int v = -1;
+    Triangulation t;          // T(v), link labels
+    std::vector<int> ends;    // link vertex -> the mesh vertex at the other end of its edge
+    std::string key, signature;
+    long cost = 0;
+};
+
+struct Scan {
+    std::vector<Node> nodes;
+    long potential = 0;
+    std::string invalid;  // the first interior vertex whose link is not a sphere
+};
+
+/// Nodes, their types and costs; with check, every interior vertex's link
+/// must be a sphere (else `invalid` says where).
+Scan scan(const HexMesh& m, Costs& costs, bool check) {
+    Scan s;
+    auto g = singular_graph(m);
+    if (check)
+        for (int v = 0; v < static_cast<int>(m.points.size()); ++v) {
+            if (g.boundary_vertex[v] || g.vertex_hexes[v].empty()) continue;
+            try {
+                vertex_link(m, g, v);
+            } catch (const InputError& e) {
+                s.invalid = e.what();
+                return s;
+            }
+        }
+    for (int v : g.nodes) {
+        Node n;
+        n.v = v;
+        n.t = vertex_link(m, g, v, &n.ends);
+        n.key = canonical_key(n.t);
+        n.signature = signature_of(n.t).str();
+        n.cost = costs.of(n.t, n.key);
+        s.potential += n.cost;
+        s.nodes.push_back(std::move(n));
+    }
+    return s;
+}
+
+/// What vertex v of m is: a signature for a node, "curve(k)", "regular",
+/// or "boundary".
+std::string vertex_type(const HexMesh& m, const SingularGraph& g, int v) {
+    if (g.boundary_vertex[v]) return "boundary";
+    auto c = classify(vertex_link(m, g, v));
+    if (c.kind == TypeClass::node) return signature_of(vertex_link(m, g, v)).str();
+    return c.str();
+}
+
+struct Candidate {
+    std::vector<int> cycle;  // in T(v)'s labels
+    std::string split, source;
+};
+
+/// The recipe's first split of the node's type.
+std::vector<Candidate> recipe_candidate(const Node& n, CertificateDb* db) {
+    auto tree = recipe_tree(db, n.t);
+    if (!tree.found() || tree.nodes[0].is_leaf()) return {};
+    const auto cf = canonical_form(n.t);
+    std::vector<int> inv(n.t.n());
+    for (int x = 0; x < n.t.n(); ++x) inv[cf.canon[x]] = x;
+    Candidate c;
+    for (int x : tree.nodes[0].cycle) c.cycle.push_back(inv[x]);
+    c.split = tree.lines().front();
+    c.source = tree.source.rfind("database", 0) == 0 ? "recipe (database)" : "recipe (on the fly)";
+    return {c};
+}
+
+/// Every other simple cycle of the node's link (vertex links excluded), the
+/// cheapest children first (then shrinking ones, then shorter cycles), at
+/// most `limit`.
+std::vector<Candidate> other_candidates(const Node& n, Costs& costs, const std::vector<int>& skip, int limit) {
+    std::vector<std::tuple<long, int, int, Candidate>> ranked;
+    const auto skip_normal = skip.empty() ? std::vector<int>{} : normal_cycle(skip);
+    for_each_simple_cycle(n.t, 3, n.t.n(), [&](const std::vector<int>& cycle) {
+        if (is_vertex_link(n.t, cycle) || (!skip_normal.empty() && normal_cycle(cycle) == skip_normal)) return true;
+        auto r = split(n.t, cycle);
+        const std::string k1 = canonical_key(r.t1), k2 = canonical_key(r.t2);
+        const long cost = 1 + costs.of(r.t1, k1) + costs.of(r.t2, k2);
+        Candidate c;
+        c.cycle = cycle;
+        c.split = n.signature + " = " + signature_of(r.t1).str() + " +" + std::to_string(r.k) + " " + signature_of(r.t2).str();
+        c.source = "other split";
+        ranked.emplace_back(cost, is_shrinking(n.t, cycle) ? 0 : 1, r.k, std::move(c));
+        return ranked.size() < 20000;
+    });
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return std::tie(std::get<0>(a), std::get<1>(a), std::get<2>(a)) < std::tie(std::get<0>(b), std::get<1>(b), std::get<2>(b)); });
+    std::vector<Candidate> out;
+    for (auto& r : ranked) {
+        if (static_cast<int>(out.size()) >= limit) break;
+        out.push_back(std::move(std::get<3>(r)));
+    }
+    return out;
+}
+
+/// The partial sheet of a cycle of T(v): the faces at v between the mesh
+/// edges of consecutive cycle vertices.
+std::vector<int> seed_faces(const HexTopology& t, const Node& n, const std::vector<int>& cycle) {
+    std::vector<int> faces;
+    for (size_t i = 0; i < cycle.size(); ++i) {
+        const int f = t.face_at(n.v, n.ends[cycle[i]], n.ends[cycle[(i + 1) % cycle.size()]]);
+        if (f < 0) throw std::logic_error("decompose: a link edge of vertex " + std::to_string(n.v) + " has no face");
+        faces.push_back(f);
+    }
+    return faces;
+}
+
+}  // namespace
+
+NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
+    Costs costs(db);
+    auto s = scan(m, costs, false);
+    return {static_cast<long>(s.nodes.size()), s.potential};
+}
+
+DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o) {
+    if (o.max_inflations < 1 || o.max_inflations > 100000)
+        throw InputError("--max-inflations " + std::to_string(o.max_inflations) + " outside 1..100000");
+    if (o.max_candidates < 1 || o.max_candidates > 100000)
+        throw InputError("--max-candidates " + std::to_string(o.max_candidates) + " outside 1..100000");
+    check_faces(input);
+    Costs costs(db);
+    DecomposeResult res;
+    res.mesh = input;
+    Scan cur = scan(input, costs, true);
+    if (!cur.invalid.empty()) throw InputError("the input mesh is not valid: " + cur.invalid);
+    res.nodes_before = static_cast<long>(cur.nodes.size());
+    res.potential_before = cur.potential;
+    std::mt19937 rng(o.seed);
+    for (;;) {
+        if (cur.nodes.empty()) {
+            res.complete = true;
+            break;
+        }
+        if (static_cast<int>(res.steps.size()) >= o.max_inflations) {
+            res.stop_reason = "--max-inflations " + std::to_string(o.max_inflations) + " reached";
+            break;
+        }
+        std::vector<int> order(cur.nodes.size());
+        for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+        if (o.seed) std::shuffle(order.begin(), order.end(), rng);
+        const HexTopology topo = hex_topology(res.mesh);
+        std::vector<std::string> rejected;
+        bool done = false;
+        for (int ni : order) {
+            const Node& n = cur.nodes[ni];
+            auto cands = recipe_candidate(n, db);
+            bool others_added = cands.empty();
+            if (others_added) cands = other_candidates(n, costs, {}, o.max_candidates);
+            for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o.max_candidates); ++ci) {
+                const Candidate c = cands[ci];
+                ++res.candidates_tried;
+                const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + ")";
+                auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
+                auto grown = grow_sheet(topo, seed_faces(topo, n, c.cycle));
+                Inflated inf;
+                Scan next;
+                if (!grown.ok) {
+                    reject("sheet: " + grown.failure);
+                } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces)).ok) {
+                    reject("inflation: " + inf.failure);
+                } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
+                    reject("inflated mesh invalid: " + next.invalid);
+                } else if (!(next.potential < cur.potential ||
+                             (next.potential == cur.potential && next.nodes.size() < cur.nodes.size()))) {
+                    reject("no progress: potential " + std::to_string(cur.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
+                           std::to_string(cur.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
+                } else {
+                    DecomposeStep st;
+                    st.node = n.v;
+                    st.signature = n.signature;
+                    st.key = n.key;
+                    st.split = c.split;
+                    st.split_source = c.source;
+                    st.sheet_faces = static_cast<long>(grown.faces.size());
+                    st.closed_at = grown.closed_at;
+                    st.offset = inf.offset;
+                    const SingularGraph after = singular_graph(inf.mesh);
+                    std::map<int, int> copy(inf.copies.begin(), inf.copies.end());
+                    for (const Node& x : cur.nodes) {
+                        auto it = copy.find(x.v);
+                        if (it == copy.end()) continue;
+                        st.passed.push_back({x.v, x.signature, vertex_type(inf.mesh, after, x.v), vertex_type(inf.mesh, after, it->second)});
+                    }
+                    st.nodes_after = static_cast<long>(next.nodes.size());
+                    st.potential_after = next.potential;
+                    st.rejected = rejected;
+                    res.steps.push_back(std::move(st));
+                    res.mesh = std::move(inf.mesh);
+                    cur = std::move(next);
+                    done = true;
+                    break;
+                }
+                if (ci + 1 == cands.size() && !others_added) {
+                    others_added = true;
+                    const std::vector<int> skip = cands.empty() ? std::vector<int>{} : cands[0].cycle;
+                    for (auto& x : other_candidates(n, costs, skip, o.max_candidates - 1)) cands.push_back(std::move(x));
+                }
+            }
+            if (done) break;
+        }
+        if (o.progress)
+            o.progress("decompose: " + std::to_string(res.steps.size()) + " inflations, " + std::to_string(cur.nodes.size()) + " nodes left");
+        if (!done) {
+            res.stop_reason = "no split of any of the " + std::to_string(cur.nodes.size()) +
+                              " remaining nodes gives a manifold sheet that lowers the potential (" + std::to_string(rejected.size()) +
+                              " candidates tried)";
+            if (!rejected.empty()) res.stop_reason += "; first: " + rejected.front();
+            res.rejected = rejected;
+            break;
+        }
+    }
+    for (const Node& n : cur.nodes) res.nodes_left.push_back(n.v);
+    return res;
+}
+
+}  // namespace hexnode

@@ -1,0 +1,87 @@
+// decomposition.h - remove every singular node of a hex mesh by sheet
+// inflations (the paper's Algorithm 1, Decompose-Singular-Graph).
+//
+// Each step takes the nodes in order (vertex order, or shuffled by a seed)
+// and, for the first node that admits one, inflates a sheet through it:
+//
+//   1. the node's link T(v) and its splits: the recipe's first split
+//      (certificate database, else found on the fly), then every other
+//      simple cycle of T(v) (vertex links excluded; cycles that are
+//      equivalent under Aut(T) differ in the mesh, so all are tried),
+//      cheapest children first;
+//   2. the split's cycle, mapped to mesh edges at v, gives the partial sheet
+//      (the quad faces at v between consecutive cycle edges);
+//   3. grow_sheet (sheet.h, Algorithm 2) extends it to a manifold sheet
+//      ending on the boundary, and inflate_sheet pillows it;
+//   4. the result must be a valid hex mesh (no face in three hexes, every
+//      interior vertex's hexes close into a sphere, no inverted hex touched)
+//      and must lower the potential: first the sum over the nodes of the
+//      splits their types' decompositions need, then the node count. The
+//      potential is a pair of non-negative integers decreasing
+//      lexicographically, so the loop ends.
+//
+// What did not work (sheet not manifold, inverted hexes, no progress) is
+// logged per candidate.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hex_mesh.h"
+
+namespace hexnode {
+
+class CertificateDb;
+
+struct DecomposeOptions {
+    unsigned seed = 0;            ///< 0: nodes in vertex order; else shuffled with this seed
+    int max_inflations = 200;     ///< stop after this many (1..100000)
+    int max_candidates = 64;      ///< splits tried per node (1..100000)
+    std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
+};
+
+struct DecomposeStep {
+    struct Passed {
+        int vertex = -1;                  ///< a node the sheet passed through (before the step's numbering)
+        std::string before;               ///< its signature
+        std::string after_first, after_second;  ///< the types of its two copies: a signature, "curve(k)" or "regular"
+    };
+    int node = -1;                 ///< the node the sheet was made for
+    std::string signature, key;    ///< its type
+    std::string split;             ///< "T = T1 +k T2"
+    std::string split_source;      ///< "recipe (database)", "recipe (on the fly)" or "other split"
+    long sheet_faces = 0;
+    std::vector<int> closed_at;    ///< singular vertices where the sheet was closed by a link path
+    std::vector<Passed> passed;    ///< every node on the sheet
+    long nodes_after = 0, potential_after = 0;
+    double offset = 0;             ///< the copies' offset (sheet.h)
+    std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
+};
+
+struct DecomposeResult {
+    HexMesh mesh;                  ///< the last valid mesh
+    std::vector<DecomposeStep> steps;
+    long nodes_before = 0, potential_before = 0;
+    std::vector<int> nodes_left;   ///< empty when complete
+    bool complete = false;
+    std::string stop_reason;       ///< when not complete
+    std::vector<std::string> rejected;  ///< when not complete: every candidate of the last step, with the reason
+    long candidates_tried = 0;
+};
+
+/// Decompose m (a valid hex mesh: check_faces and every interior vertex's
+/// link a sphere). Recipes and costs come from db (may be null: on the fly).
+/// Throws InputError for an invalid input mesh (naming the vertex) and for
+/// bad options; an incomplete decomposition is not an error (complete false,
+/// stop_reason). Cost per step: per candidate one sheet growth, inflation
+/// and validation, O(mesh size) each, plus the types' recipes.
+DecomposeResult decompose(const HexMesh& m, CertificateDb* db, const DecomposeOptions& o);
+
+/// The node count and potential of a mesh, as decompose computes them.
+struct NodePotential {
+    long nodes = 0, potential = 0;
+};
+NodePotential node_potential(const HexMesh& m, CertificateDb* db);
+
+}  // namespace hexnode

@@ -1,0 +1,102 @@
+#include "hex_topology.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+#include "error.h"
+
+namespace hexnode {
+
+const int kHexFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+HexTopology hex_topology(const HexMesh& m) {
+    HexTopology t;
+    const int nv = static_cast<int>(m.points.size());
+    t.vertex_hexes.assign(nv, {});
+    t.vertex_edges.assign(nv, {});
+    t.boundary_vertex.assign(nv, 0);
+    t.hex_faces.assign(m.hexes.size(), {});
+    std::map<std::array<int, 4>, int> face_id;
+    std::map<std::pair<int, int>, int> edge_id;
+    for (size_t h = 0; h < m.hexes.size(); ++h) {
+        const auto& x = m.hexes[h];
+        for (int c = 0; c < 8; ++c) t.vertex_hexes[x[c]].push_back(static_cast<int>(h));
+        for (int lf = 0; lf < 6; ++lf) {
+            std::array<int, 4> q{x[kHexFace[lf][0]], x[kHexFace[lf][1]], x[kHexFace[lf][2]], x[kHexFace[lf][3]]};
+            std::array<int, 4> s = q;
+            std::sort(s.begin(), s.end());
+            auto [it, fresh] = face_id.emplace(s, static_cast<int>(t.faces.size()));
+            if (fresh) {
+                t.faces.push_back({q, {static_cast<int>(h), -1}});
+            } else {
+                auto& f = t.faces[it->second];
+                if (f.hexes[1] >= 0)
+                    throw InputError("the face of vertices " + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
+                                     ", " + std::to_string(q[3]) + " is shared by more than two hexes (" + std::to_string(f.hexes[0]) + ", " +
+                                     std::to_string(f.hexes[1]) + ", " + std::to_string(h) + ")");
+                f.hexes[1] = static_cast<int>(h);
+            }
+            t.hex_faces[h][lf] = it->second;
+        }
+    }
+    for (size_t f = 0; f < t.faces.size(); ++f) {
+        const auto& q = t.faces[f].v;
+        for (int i = 0; i < 4; ++i) {
+            auto key = std::minmax(q[i], q[(i + 1) % 4]);
+            auto [it, fresh] = edge_id.emplace(key, static_cast<int>(t.edges.size()));
+            if (fresh) {
+                t.edges.push_back({key.first, key.second, 0, false, {}});
+                t.vertex_edges[key.first].push_back(it->second);
+                t.vertex_edges[key.second].push_back(it->second);
+            }
+            auto& e = t.edges[it->second];
+            e.faces.push_back(static_cast<int>(f));
+            if (t.faces[f].boundary()) {
+                e.boundary = true;
+                t.boundary_vertex[q[i]] = 1;
+            }
+        }
+    }
+    // Valence: each hex has its 12 edges; count hexes per edge.
+    static const int kEdge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    for (const auto& x : m.hexes)
+        for (auto& e : kEdge) ++t.edges[edge_id.at(std::minmax(x[e[0]], x[e[1]]))].valence;
+    return t;
+}
+
+int HexTopology::edge_between(int a, int b) const {
+    for (int e : vertex_edges[a])
+        if (edges[e].a == b || edges[e].b == b) return e;
+    return -1;
+}
+
+int HexTopology::face_at(int v, int a, int b) const {
+    const int e = edge_between(v, a);
+    if (e < 0) return -1;
+    for (int f : edges[e].faces) {
+        const auto& q = faces[f].v;
+        for (int i = 0; i < 4; ++i)
+            if (q[i] == v) {
+                const int next = q[(i + 1) % 4], prev = q[(i + 3) % 4];
+                if ((next == a && prev == b) || (next == b && prev == a)) return f;
+            }
+    }
+    return -1;
+}
+
+int HexTopology::opposite_face(int f, int e) const {
+    const auto& hf = faces[f].hexes;
+    for (int g : edges[e].faces) {
+        if (g == f) continue;
+        const auto& hg = faces[g].hexes;
+        bool shared = false;
+        for (int x : hf)
+            for (int y : hg)
+                if (x >= 0 && x == y) shared = true;
+        if (!shared) return g;
+    }
+    return -1;
+}
+
+}  // namespace hexnode

@@ -1,0 +1,62 @@
+// hex_topology.h - the faces and edges of a hex mesh, as flat index arrays.
+//
+// Every quad face and every edge of the mesh gets an id; a face knows its
+// one or two hexes, an edge its faces and its valence (the number of hexes
+// around it). Face corners are stored in the outward order of the face's
+// first hex (hex_mesh.h's corner order; the right-hand normal of the corner
+// order points out of hexes[0], into hexes[1]):
+//
+//   local face  corners     local face  corners        7--------6
+//   0 (bottom)  0 3 2 1     3           1 2 6 5       /|       /|
+//   1 (top)     4 5 6 7     4           2 3 7 6      4--------5 |
+//   2           0 1 5 4     5           3 0 4 7      | 3------|-2
+//                                                     |/       |/
+//                                                     0--------1
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "hex_mesh.h"
+
+namespace hexnode {
+
+/// kHexFace[f] = the corners of local face f, outward (table above).
+extern const int kHexFace[6][4];
+
+struct HexTopology {
+    struct Face {
+        std::array<int, 4> v;      ///< mesh vertices, outward for hexes[0]
+        std::array<int, 2> hexes;  ///< hexes[1] = -1 on the boundary
+        bool boundary() const { return hexes[1] < 0; }
+    };
+    struct Edge {
+        int a, b;                 ///< a < b
+        int valence = 0;          ///< hexes around the edge
+        bool boundary = false;    ///< on a boundary face
+        std::vector<int> faces;   ///< every face containing the edge
+    };
+    std::vector<Face> faces;
+    std::vector<Edge> edges;
+    std::vector<std::array<int, 6>> hex_faces;    ///< face ids of each hex, by local face
+    std::vector<std::vector<int>> vertex_hexes;   ///< hexes at each vertex
+    std::vector<std::vector<int>> vertex_edges;   ///< edges at each vertex
+    std::vector<char> boundary_vertex;
+
+    /// The edge joining a and b, or -1. Cost O(degree of a).
+    int edge_between(int a, int b) const;
+    /// The face containing vertex v and its two neighbours a and b (mesh
+    /// edges v-a and v-b on it), or -1. Cost O(faces at edge v-a).
+    int face_at(int v, int a, int b) const;
+    /// Interior, not singular: valence 4 and not on the boundary.
+    bool regular(int e) const { return !edges[e].boundary && edges[e].valence == 4; }
+    /// For a face f at a regular edge e: the face at e that shares no hex
+    /// with f (the sheet's straight continuation), or -1. Cost O(faces at e).
+    int opposite_face(int f, int e) const;
+};
+
+/// Build the topology. Throws InputError naming the face shared by more than
+/// two hexes. Cost O(hexes log hexes).
+HexTopology hex_topology(const HexMesh& m);
+
+}  // namespace hexnode

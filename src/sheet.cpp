@@ -1,0 +1,450 @@
+#include "sheet.h"
+
+#include "mesh_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <array>
+#include <deque>
+#include <functional>
+#include <map>
+#include <numeric>
+
+namespace hexnode {
+
+namespace {
+
+std::string edge_name(const HexTopology& t, int e) { return std::to_string(t.edges[e].a) + "-" + std::to_string(t.edges[e].b); }
+
+/// The two edges at v of a face containing v.
+std::array<int, 2> edges_at(const HexTopology& t, int f, int v) {
+    const auto& q = t.faces[f].v;
+    for (int i = 0; i < 4; ++i)
+        if (q[i] == v) return {t.edge_between(v, q[(i + 3) % 4]), t.edge_between(v, q[(i + 1) % 4])};
+    return {-1, -1};
+}
+
+/// The faces containing v, sorted.
+std::vector<int> faces_at(const HexTopology& t, int v) {
+    std::vector<int> out;
+    for (int e : t.vertex_edges[v])
+        for (int f : t.edges[e].faces) out.push_back(f);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+class Grower {
+public:
+    explicit Grower(const HexTopology& t) : t_(t), in_(t.faces.size(), 0), count_(t.edges.size(), 0), dirty_(t.boundary_vertex.size(), 0) {}
+
+    GrownSheet run(const std::vector<int>& seed) {
+        for (int f : seed)
+            if (!add(f)) return result();
+        for (;;) {
+            if (!propagate()) return result();
+            std::vector<int> vs;
+            for (int v : dirty_list_) {
+                dirty_[v] = 0;
+                vs.push_back(v);
+            }
+            dirty_list_.clear();
+            std::sort(vs.begin(), vs.end());
+            bool changed = false;
+            for (int v : vs) {
+                int added = close_at(v);
+                if (added < 0) return result();
+                changed = changed || added > 0;
+            }
+            if (!changed && edges_.empty() && dirty_list_.empty()) break;
+        }
+        out_.ok = true;
+        return result();
+    }
+
+private:
+    const HexTopology& t_;
+    std::vector<char> in_;
+    std::vector<int> count_;  // sheet faces per edge
+    std::vector<char> dirty_;
+    std::vector<int> dirty_list_;
+    std::deque<int> edges_;   // edges whose count changed
+    GrownSheet out_;
+
+    GrownSheet result() {
+        std::sort(out_.faces.begin(), out_.faces.end());
+        std::sort(out_.closed_at.begin(), out_.closed_at.end());
+        return out_;
+    }
+
+    bool fail(const std::string& why, int v) {
+        out_.ok = false;
+        out_.failure = why;
+        out_.failure_vertex = v;
+        return false;
+    }
+
+    bool add(int f) {
+        if (in_[f]) return true;
+        const auto& q = t_.faces[f].v;
+        if (t_.faces[f].boundary()) return fail("the sheet would contain the boundary face at vertex " + std::to_string(q[0]), q[0]);
+        in_[f] = 1;
+        out_.faces.push_back(f);
+        for (int i = 0; i < 4; ++i) {
+            const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
+            ++count_[e];
+            if (count_[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
+            if (t_.edges[e].boundary && count_[e] > 1)
+                return fail("boundary edge " + edge_name(t_, e) + " has two sheet faces (the sheet pinches the boundary)", q[i]);
+            edges_.push_back(e);
+            if (!dirty_[q[i]]) {
+                dirty_[q[i]] = 1;
+                dirty_list_.push_back(q[i]);
+            }
+        }
+        return true;
+    }
+
+    /// Across every regular edge with one sheet face, add the parallel face.
+    bool propagate() {
+        while (!edges_.empty()) {
+            const int e = edges_.front();
+            edges_.pop_front();
+            if (count_[e] != 1 || !t_.regular(e)) continue;
+            int f = -1;
+            for (int g : t_.edges[e].faces)
+                if (in_[g]) f = g;
+            const int g = t_.opposite_face(f, e);
+            if (g < 0) return fail("no face opposite the sheet at regular edge " + edge_name(t_, e), t_.edges[e].a);
+            if (!add(g)) return false;
+        }
+        return true;
+    }
+
+    /// Check the sheet at v, closing it by a shortest link path where it ends
+    /// on singular edges. Returns the faces added, or -1 on failure.
+    int close_at(int v) {
+        const auto& ve = t_.vertex_edges[v];
+        std::map<int, int> local;  // edge id -> link vertex
+        for (size_t i = 0; i < ve.size(); ++i) local[ve[i]] = static_cast<int>(i);
+        const auto fs = faces_at(t_, v);
+        // Components of the sheet at v (union-find over link vertices).
+        std::vector<int> parent(ve.size());
+        std::iota(parent.begin(), parent.end(), 0);
+        std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+        for (int f : fs)
+            if (in_[f]) {
+                auto [a, b] = edges_at(t_, f, v);
+                parent[find(local[a])] = find(local[b]);
+            }
+        std::vector<int> ends, interior_ends;
+        int components = 0;
+        for (size_t i = 0; i < ve.size(); ++i) {
+            const int c = count_[ve[i]];
+            if (c == 0) continue;
+            if (find(static_cast<int>(i)) == static_cast<int>(i)) ++components;
+            if (c == 1) {
+                ends.push_back(ve[i]);
+                if (!t_.edges[ve[i]].boundary) interior_ends.push_back(ve[i]);
+            }
+        }
+        if (components == 0) return 0;
+        const bool boundary = t_.boundary_vertex[v];
+        const std::string at = "vertex " + std::to_string(v);
+        if (components > 1) return fail("the sheet meets " + at + " more than once", v), -1;
+        if (!boundary) {
+            if (ends.empty()) return 0;  // one cycle: manifold here
+            if (ends.size() != 2) return fail("the sheet meets " + at + " more than once", v), -1;
+            // A path between two singular edges: close it (Put-v-In-S).
+            return close_path(v, ve, local, fs, ends[0], {ends[1]});
+        }
+        if (interior_ends.empty()) {
+            if (ends.size() != 2) return fail("the sheet closes around boundary " + at + " instead of ending on the boundary", v), -1;
+            return 0;
+        }
+        // Extend the first interior end to a free boundary edge.
+        std::vector<int> targets;
+        for (int e : ve)
+            if (t_.edges[e].boundary && count_[e] == 0) targets.push_back(e);
+        for (int e : interior_ends)
+            if (e != interior_ends[0]) targets.push_back(e);
+        return close_path(v, ve, local, fs, interior_ends[0], targets);
+    }
+
+    /// Shortest path in v's link from edge `from` to one of `to`, through edges
+    /// without sheet faces and along interior faces not in the sheet; adds
+    /// its faces. Returns their number, or -1 when there is none.
+    int close_path(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs, int from,
+                   const std::vector<int>& to) {
+        const int n = static_cast<int>(ve.size());
+        std::vector<std::vector<std::pair<int, int>>> adj(n);  // link vertex -> (link vertex, face)
+        for (int f : fs) {
+            if (in_[f] || t_.faces[f].boundary()) continue;
+            auto [a, b] = edges_at(t_, f, v);
+            adj[local[a]].push_back({local[b], f});
+            adj[local[b]].push_back({local[a], f});
+        }
+        std::vector<char> goal(n, 0);
+        for (int e : to) goal[local[e]] = 1;
+        std::vector<int> prev(n, -2), via(n, -1);
+        std::deque<int> q{local[from]};
+        prev[local[from]] = -1;
+        int hit = -1;
+        while (!q.empty() && hit < 0) {
+            const int x = q.front();
+            q.pop_front();
+            for (auto [y, f] : adj[x]) {
+                if (prev[y] != -2) continue;
+                if (!goal[y] && count_[ve[y]] != 0) continue;  // through free edges only
+                prev[y] = x;
+                via[y] = f;
+                if (goal[y]) {
+                    hit = y;
+                    break;
+                }
+                q.push_back(y);
+            }
+        }
+        if (hit < 0) return fail("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v), -1;
+        out_.closed_at.push_back(v);
+        int added = 0;
+        for (int y = hit; prev[y] >= 0; y = prev[y]) {
+            if (!add(via[y])) return -1;
+            ++added;
+        }
+        return added;
+    }
+};
+
+double min_sj(const HexMesh& m, const std::vector<int>& hexes) { return min_scaled_jacobian(m, hexes); }
+
+/// Untangle: move each of `movable` (a pattern search over the six axis
+/// directions, the step halved on failure) to raise the smallest scaled
+/// Jacobian of its hexes, sweeping until every hex of `hexes` is valid or
+/// nothing improves. `vertex_hexes[i]` lists the hexes at movable[i].
+bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
+              const std::vector<int>& hexes, double scale) {
+    for (int sweep = 0; sweep < 40; ++sweep) {
+        if (min_sj(m, hexes) > 0) return true;
+        bool improved = false;
+        for (size_t i = 0; i < movable.size(); ++i) {
+            auto& p = m.points[movable[i]];
+            double best = min_sj(m, vertex_hexes[i]);
+            if (best > 0.2) continue;
+            for (double step = 0.25 * scale; step > 1e-4 * scale; step /= 2) {
+                bool moved = true;
+                while (moved) {
+                    moved = false;
+                    for (int axis = 0; axis < 3; ++axis)
+                        for (double sgn : {1.0, -1.0}) {
+                            const double old = p[axis];
+                            p[axis] += sgn * step;
+                            const double q = min_sj(m, vertex_hexes[i]);
+                            if (q > best + 1e-12) {
+                                best = q;
+                                moved = improved = true;
+                            } else {
+                                p[axis] = old;
+                            }
+                        }
+                }
+            }
+        }
+        if (!improved) break;
+    }
+    return min_sj(m, hexes) > 0;
+}
+
+std::array<double, 3> centroid(const HexMesh& m, int h) {
+    std::array<double, 3> c{0, 0, 0};
+    for (int v : m.hexes[h])
+        for (int j = 0; j < 3; ++j) c[j] += m.points[v][j] / 8;
+    return c;
+}
+
+}  // namespace
+
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed) {
+    Grower g(t);
+    return g.run(seed);
+}
+
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces) {
+    Inflated r;
+    auto fail = [&](const std::string& why) {
+        r.ok = false;
+        r.failure = why;
+        return r;
+    };
+    std::vector<char> in(t.faces.size(), 0);
+    for (int f : faces) in[f] = 1;
+    std::vector<int> count(t.edges.size(), 0);
+    std::vector<std::array<int, 4>> fedges(t.faces.size());
+    for (int f : faces)
+        for (int i = 0; i < 4; ++i) {
+            fedges[f][i] = t.edge_between(t.faces[f].v[i], t.faces[f].v[(i + 1) % 4]);
+            ++count[fedges[f][i]];
+        }
+    // 1. Orient: plus[f] = the hex on the sheet's second side.
+    std::vector<int> plus(t.faces.size(), -1);
+    for (int f0 : faces) {
+        if (plus[f0] >= 0) continue;
+        plus[f0] = t.faces[f0].hexes[1];
+        std::deque<int> q{f0};
+        while (!q.empty()) {
+            const int f = q.front();
+            q.pop_front();
+            for (int e : fedges[f]) {
+                if (count[e] != 2) continue;
+                int g = -1;
+                for (int x : t.edges[e].faces)
+                    if (in[x] && x != f) g = x;
+                // Walk around e from f's second side until g.
+                int hex = plus[f], came = f, gp = -1;
+                for (int guard = 0; guard < 64 && gp < 0; ++guard) {
+                    int next = -1;
+                    for (int x : t.hex_faces[hex])
+                        if (x != came && std::find(t.edges[e].faces.begin(), t.edges[e].faces.end(), x) != t.edges[e].faces.end()) next = x;
+                    if (next < 0) return fail("the hexes around edge " + edge_name(t, e) + " do not close");
+                    if (next == g) {
+                        gp = hex;
+                        break;
+                    }
+                    if (t.faces[next].boundary()) return fail("the sheet's sides at edge " + edge_name(t, e) + " are not separated");
+                    hex = t.faces[next].hexes[0] == hex ? t.faces[next].hexes[1] : t.faces[next].hexes[0];
+                    came = next;
+                }
+                if (gp < 0) return fail("the hexes around edge " + edge_name(t, e) + " do not close");
+                if (plus[g] < 0) {
+                    plus[g] = gp;
+                    q.push_back(g);
+                } else if (plus[g] != gp) {
+                    return fail("the sheet is one-sided (not orientable) at edge " + edge_name(t, e));
+                }
+            }
+        }
+    }
+    // 2. The two sides at every sheet vertex.
+    std::vector<int> sheet_vertices;
+    for (int f : faces)
+        for (int v : t.faces[f].v) sheet_vertices.push_back(v);
+    std::sort(sheet_vertices.begin(), sheet_vertices.end());
+    sheet_vertices.erase(std::unique(sheet_vertices.begin(), sheet_vertices.end()), sheet_vertices.end());
+    std::vector<std::map<int, int>> side(sheet_vertices.size());  // hex -> +1 / -1
+    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
+        const int v = sheet_vertices[i];
+        auto& s = side[i];
+        std::deque<int> q;
+        auto put = [&](int h, int sgn) {
+            auto it = s.find(h);
+            if (it == s.end()) {
+                s[h] = sgn;
+                q.push_back(h);
+                return true;
+            }
+            return it->second == sgn;
+        };
+        for (int f : faces_at(t, v))
+            if (in[f]) {
+                const int p = plus[f], mn = t.faces[f].hexes[0] == p ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
+                if (!put(p, 1) || !put(mn, -1)) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
+            }
+        while (!q.empty()) {
+            const int h = q.front();
+            q.pop_front();
+            for (int f : t.hex_faces[h]) {
+                if (in[f] || t.faces[f].boundary()) continue;
+                const auto& fv = t.faces[f].v;
+                if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
+                const int o = t.faces[f].hexes[0] == h ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
+                if (!put(o, s[h])) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
+            }
+        }
+        if (s.size() != t.vertex_hexes[v].size()) return fail("the hexes at vertex " + std::to_string(v) + " are not all reached from the sheet");
+    }
+    // 3. Copies, new hexes, and positions (tried with shrinking offsets).
+    const int nv = static_cast<int>(m.points.size());
+    std::map<int, int> copy;  // sheet vertex -> its second-side copy
+    for (size_t i = 0; i < sheet_vertices.size(); ++i) copy[sheet_vertices[i]] = nv + static_cast<int>(i);
+    HexMesh out = m;
+    out.points.resize(nv + sheet_vertices.size());
+    for (size_t i = 0; i < sheet_vertices.size(); ++i)
+        for (auto [h, sgn] : side[i])
+            if (sgn > 0)
+                for (int& x : out.hexes[h])
+                    if (x == sheet_vertices[i]) x = copy[x];
+    for (int f : faces) {
+        auto q = t.faces[f].v;  // outward for hexes[0]
+        if (t.faces[f].hexes[0] == plus[f]) std::swap(q[1], q[3]);  // outward for the first-side hex
+        out.hexes.push_back({q[0], q[1], q[2], q[3], copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]]});
+    }
+    std::vector<std::array<double, 3>> towards_minus(sheet_vertices.size()), towards_plus(sheet_vertices.size());
+    std::vector<int> touched;
+    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
+        std::array<double, 3> cm{0, 0, 0}, cp{0, 0, 0};
+        int nm = 0, np = 0;
+        for (auto [h, sgn] : side[i]) {
+            auto c = centroid(m, h);
+            for (int j = 0; j < 3; ++j) (sgn > 0 ? cp : cm)[j] += c[j];
+            (sgn > 0 ? np : nm)++;
+            touched.push_back(h);
+        }
+        for (int j = 0; j < 3; ++j) towards_minus[i][j] = cm[j] / nm, towards_plus[i][j] = cp[j] / np;
+    }
+    for (size_t h = m.hexes.size(); h < out.hexes.size(); ++h) touched.push_back(static_cast<int>(h));
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    // Place the copies a fraction of the way towards their side's hexes;
+    // where that inverts a hex, untangle the sheet's vertices and copies.
+    // The untangling may move every vertex of the touched hexes (the sheet's
+    // vertices, their copies and their neighbours); each is judged by all
+    // of its hexes.
+    std::vector<int> movable;
+    for (int h : touched)
+        for (int x : out.hexes[h]) movable.push_back(x);
+    std::sort(movable.begin(), movable.end());
+    movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
+    std::vector<std::vector<int>> at(movable.size());
+    for (size_t h = 0; h < out.hexes.size(); ++h)
+        for (int x : out.hexes[h])
+            if (auto it = std::lower_bound(movable.begin(), movable.end(), x); it != movable.end() && *it == x)
+                at[it - movable.begin()].push_back(static_cast<int>(h));
+    std::vector<int> judged;  // every hex at a movable vertex
+    for (auto& a : at) judged.insert(judged.end(), a.begin(), a.end());
+    std::sort(judged.begin(), judged.end());
+    judged.erase(std::unique(judged.begin(), judged.end()), judged.end());
+    double scale = 0;  // the mean edge length at the sheet, for the search's steps
+    for (int f : faces)
+        for (int k = 0; k < 4; ++k) {
+            const auto& a = m.points[t.faces[f].v[k]];
+            const auto& b = m.points[t.faces[f].v[(k + 1) % 4]];
+            scale += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        }
+    scale /= 4.0 * faces.size();
+    const double s = 0.3;
+    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
+        const auto& p = m.points[sheet_vertices[i]];
+        for (int j = 0; j < 3; ++j) {
+            out.points[sheet_vertices[i]][j] = p[j] + s * (towards_minus[i][j] - p[j]);
+            out.points[nv + i][j] = p[j] + s * (towards_plus[i][j] - p[j]);
+        }
+    }
+    if (min_sj(out, judged) > 0 || untangle(out, movable, at, judged, scale)) {
+        r.ok = true;
+        r.offset = s;
+        r.mesh = std::move(out);
+        for (auto [v, c] : copy) r.copies.push_back({v, c});
+        return r;
+    }
+    int worst = -1;
+    double q = 2;
+    for (int h : judged)
+        if (double x = min_sj(out, {h}); x < q) q = x, worst = h;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3f", q);
+    return fail("the copies cannot be placed without inverting a hex (after untangling, hex " + std::to_string(worst) +
+                (worst >= static_cast<int>(m.hexes.size()) ? " (new)" : "") + " has scaled Jacobian " + buf + ")");
+}
+
+}  // namespace hexnode

@@ -1,0 +1,120 @@
+#include <catch2/catch.hpp>
+
+#include <map>
+
+#include "certificate_db.h"
+#include "decomposition.h"
+#include "fixtures.h"
+#include "hex_mesh.h"
+#include "local_mesh.h"
+#include "mesh_format.h"
+#include "signature.h"
+#include "singular_graph.h"
+
+using namespace hexnode;
+
+namespace {
+const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+
+std::map<int, int> curves_per_valence(const HexMesh& m) {
+    std::map<int, int> c;
+    for (auto& x : singular_graph(m).curves) ++c[x.valence];
+    return c;
+}
+}  // namespace
+
+TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]") {
+    CertificateDb db(db_path, false);
+    struct Case {
+        fixtures::Faces t;
+        std::string signature;
+        size_t inflations;        // the paper: 1, 1, 1, 2, 3, 7
+        std::map<int, int> curves;
+    };
+    const std::vector<Case> cases{
+        {fixtures::tetrahedron(), "(4,0,0)", 1, {{3, 2}}},
+        {fixtures::insert_in_face(fixtures::bipyramid(3), 0), "(2,2,2)", 1, {{3, 1}, {5, 1}}},
+        {fixtures::snub_disphenoid(), "(0,4,4)", 1, {{5, 2}}},
+        {fixtures::insert_in_face(fixtures::bipyramid(4), 0), "(1,3,3)", 2, {{3, 1}, {5, 2}}},
+        {fixtures::triaugmented_prism(), "(0,3,6)", 3, {{5, 3}}},
+        {fixtures::gyroelongated_bipyramid(3), "(2,0,6)", 5, {{3, 2}, {5, 4}}},  // the paper: 7
+    };
+    for (auto& c : cases) {
+        INFO(c.signature);
+        const HexMesh m = local_mesh(fixtures::from(c.t));
+        auto r = decompose(m, &db, {});
+        REQUIRE(r.complete);
+        CHECK(r.nodes_before == 1);
+        CHECK(r.steps.size() == c.inflations);
+        CHECK(r.steps.front().signature == c.signature);
+        CHECK(r.nodes_left.empty());
+        CHECK(curves_per_valence(r.mesh) == c.curves);
+        CHECK(inverted_hexes(r.mesh).empty());
+        CHECK(singular_graph(r.mesh).nodes.empty());
+    }
+}
+
+TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
+    CertificateDb db(db_path, false);
+    const HexMesh m = fixtures::pad(local_mesh(fixtures::from(fixtures::tetrahedron())));
+    auto r = decompose(m, &db, {});
+    REQUIRE(r.complete);
+    CHECK(r.nodes_before == 5);
+    CHECK(r.steps.size() == 3);
+    CHECK(curves_per_valence(r.mesh) == std::map<int, int>{{3, 5}});  // as tetpadded.vtk: one of them closed
+    long closed = 0;
+    for (auto& x : singular_graph(r.mesh).curves) closed += x.closed;
+    CHECK(closed == 1);
+    CHECK(inverted_hexes(r.mesh).empty());
+}
+
+TEST_CASE("decomposition: bad options and invalid meshes are named", "[decomposition][errors]") {
+    const HexMesh m = local_mesh(fixtures::from(fixtures::tetrahedron()));
+    DecomposeOptions o;
+    o.max_inflations = 0;
+    CHECK_THROWS_WITH(decompose(m, nullptr, o), Catch::Contains("--max-inflations 0 outside 1..100000"));
+    HexMesh three = fixtures::grid(1, 1, 2);
+    three.hexes.push_back(three.hexes[0]);
+    CHECK_THROWS_WITH(decompose(three, nullptr, {}), Catch::Contains("shared by more than two hexes"));
+}
+
+TEST_CASE("decomposition: node types do not depend on the hexes' corner order", "[decomposition][scan]") {
+    HexMesh m = local_mesh(fixtures::from(fixtures::snub_disphenoid()));
+    auto& h = m.hexes[3];
+    h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};  // mirrored: inverted, same cell
+    auto g = singular_graph(m);
+    REQUIRE(g.nodes.size() == 1);
+    CHECK(signature_of(vertex_link(m, g, g.nodes[0])).str() == "(0,4,4)");
+    CHECK(inverted_hexes(m) == std::vector<int>{3});
+}
+
+TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomposition][meshes]") {
+    const std::string dir = fixtures::shared_meshes_or_skip();
+    if (dir.empty()) return;
+    CertificateDb db(db_path, false);
+    struct Case {
+        std::string file;
+        long nodes;
+        size_t inflations;
+        std::map<int, int> curves;
+        long closed;
+    };
+    const std::vector<Case> cases{
+        {"sing1.vtk", 1, 1, {{3, 2}}, 0},
+        {"sing3.vtk", 1, 1, {{3, 1}, {5, 1}}, 0},
+        {"tetpadded.vtk", 5, 3, {{3, 5}}, 1},
+        {"cube_minus_sphere.mesh", 1, 2, {{3, 1}, {5, 2}}, 0},
+    };
+    for (auto& c : cases) {
+        INFO(c.file);
+        auto r = decompose(read_hex_mesh(dir + "/" + c.file), &db, {});
+        REQUIRE(r.complete);
+        CHECK(r.nodes_before == c.nodes);
+        CHECK(r.steps.size() == c.inflations);
+        CHECK(curves_per_valence(r.mesh) == c.curves);
+        long closed = 0;
+        for (auto& x : singular_graph(r.mesh).curves) closed += x.closed;
+        CHECK(closed == c.closed);
+        CHECK(inverted_hexes(r.mesh).empty());
+    }
+}
