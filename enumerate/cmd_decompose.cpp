@@ -32,7 +32,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite";
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64;
+        int max_inflations = 200, max_candidates = 64, variants = 8;
         bool json = false, partial = false, strict = false;
     };
     auto o = std::make_shared<Opt>();
@@ -42,6 +42,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "0: nodes in vertex order; else a shuffled order")->capture_default_str();
     cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str();
     cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str();
+    cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -56,6 +57,7 @@ void add_decompose(CLI::App& app) {
         d.seed = o->seed;
         d.max_inflations = o->max_inflations;
         d.max_candidates = o->max_candidates;
+        d.variants = o->variants;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);

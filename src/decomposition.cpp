@@ -174,6 +174,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         throw InputError("--max-inflations " + std::to_string(o.max_inflations) + " outside 1..100000");
     if (o.max_candidates < 1 || o.max_candidates > 100000)
         throw InputError("--max-candidates " + std::to_string(o.max_candidates) + " outside 1..100000");
+    if (o.variants < 1 || o.variants > 1000) throw InputError("--variants " + std::to_string(o.variants) + " outside 1..1000");
     check_faces(input);
     Costs costs(db);
     DecomposeResult res;
@@ -196,6 +197,39 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
         if (o.seed) std::shuffle(order.begin(), order.end(), rng);
         const HexTopology topo = hex_topology(res.mesh);
+        // Where a sheet must be closed at a singular vertex, prefer the
+        // closure whose split of that vertex's type costs least.
+        const SingularGraph now = singular_graph(res.mesh);
+        std::map<int, std::pair<Triangulation, std::vector<int>>> links;
+        unsigned variant = 0;  // 0: the cheapest closure, the shortest among equals; else ties broken at random
+        const ClosureScore score = [&](int v, const std::vector<int>& around) -> double {
+            auto it = links.find(v);
+            if (it == links.end()) {
+                std::vector<int> ends;
+                Triangulation t = vertex_link(res.mesh, now, v, &ends);
+                it = links.emplace(v, std::make_pair(std::move(t), std::move(ends))).first;
+            }
+            const auto& [t, ends] = it->second;
+            std::vector<int> cycle;
+            for (int w : around) {
+                auto p = std::lower_bound(ends.begin(), ends.end(), w);
+                if (p == ends.end() || *p != w) return kUnknownCost;
+                cycle.push_back(static_cast<int>(p - ends.begin()));
+            }
+            double noise = 0;
+            if (variant) {
+                std::mt19937 r(variant * 1000003u + static_cast<unsigned>(v) * 7919u + static_cast<unsigned>(around.size()) * 31u +
+                               static_cast<unsigned>(around.back()));
+                noise = std::uniform_real_distribution<double>(0, 0.9)(r);
+            }
+            try {
+                auto r = split(t, cycle);
+                return noise + static_cast<double>(costs.of(r.t1, canonical_key(r.t1)) + costs.of(r.t2, canonical_key(r.t2)) -
+                                                   costs.of(t, canonical_key(t)));
+            } catch (const InputError&) {
+                return kUnknownCost;
+            }
+        };
         std::vector<std::string> rejected;
         bool done = false;
         for (int ni : order) {
@@ -208,7 +242,16 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                 ++res.candidates_tried;
                 const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + ")";
                 auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
-                auto grown = grow_sheet(topo, seed_faces(topo, n, c.cycle));
+                // Straight sheets first (every closure variant), then sheets
+                // that may turn where they would cross themselves.
+                GrownSheet grown;
+                for (bool turn : {false, true}) {
+                    for (variant = 0; variant < static_cast<unsigned>(o.variants); ++variant) {
+                        grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, turn);
+                        if (grown.ok || grown.closed_at.empty()) break;  // no closure to vary
+                    }
+                    if (grown.ok) break;
+                }
                 Inflated inf;
                 Scan next;
                 if (!grown.ok) {

@@ -12,7 +12,8 @@
 //   2. the split's cycle, mapped to mesh edges at v, gives the partial sheet
 //      (the quad faces at v between consecutive cycle edges);
 //   3. grow_sheet (sheet.h, Algorithm 2) extends it to a manifold sheet
-//      ending on the boundary, and inflate_sheet pillows it;
+//      ending on the boundary (straight sheets first, then sheets that turn
+//      where they would cross themselves), and inflate_sheet pillows it;
 //   4. the result must be a valid hex mesh (no face in three hexes, every
 //      interior vertex's hexes close into a sphere, no inverted hex touched)
 //      and must lower the potential: first the sum over the nodes of the
@@ -38,6 +39,11 @@ struct DecomposeOptions {
     unsigned seed = 0;            ///< 0: nodes in vertex order; else shuffled with this seed
     int max_inflations = 200;     ///< stop after this many (1..100000)
     int max_candidates = 64;      ///< splits tried per node (1..100000)
+    /// Sheet growths tried per split (1..1000): the first closes the sheet
+    /// at each singular vertex by the cheapest, then shortest, link path;
+    /// the others break ties between equally cheap paths at random (seeded
+    /// by the try), for a sheet that does not cross itself.
+    int variants = 8;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
 };
 

@@ -37,7 +37,9 @@ std::vector<int> faces_at(const HexTopology& t, int v) {
 
 class Grower {
 public:
-    explicit Grower(const HexTopology& t) : t_(t), in_(t.faces.size(), 0), count_(t.edges.size(), 0), dirty_(t.boundary_vertex.size(), 0) {}
+    Grower(const HexTopology& t, const ClosureScore& score, bool turn)
+        : t_(t), score_(score), turn_(turn), in_(t.faces.size(), 0), count_(t.edges.size(), 0), blocked_(t.edges.size(), 0),
+          dirty_(t.boundary_vertex.size(), 0) {}
 
     GrownSheet run(const std::vector<int>& seed) {
         for (int f : seed)
@@ -65,8 +67,11 @@ public:
 
 private:
     const HexTopology& t_;
+    const ClosureScore& score_;
+    bool turn_;
     std::vector<char> in_;
     std::vector<int> count_;  // sheet faces per edge
+    std::vector<char> blocked_;  // regular edges where the straight continuation would hit the sheet
     std::vector<char> dirty_;
     std::vector<int> dirty_list_;
     std::deque<int> edges_;   // edges whose count changed
@@ -75,6 +80,7 @@ private:
     GrownSheet result() {
         std::sort(out_.faces.begin(), out_.faces.end());
         std::sort(out_.closed_at.begin(), out_.closed_at.end());
+        std::sort(out_.turned_at.begin(), out_.turned_at.end());
         return out_;
     }
 
@@ -106,17 +112,47 @@ private:
         return true;
     }
 
+    /// Whether face f can join the sheet without an edge getting three
+    /// sheet faces (or a boundary edge two).
+    bool fits(int f) const {
+        if (in_[f] || t_.faces[f].boundary()) return false;
+        const auto& q = t_.faces[f].v;
+        for (int i = 0; i < 4; ++i) {
+            const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
+            if (count_[e] >= 2 || (t_.edges[e].boundary && count_[e] >= 1)) return false;
+        }
+        return true;
+    }
+
+    void mark_dirty(int v) {
+        if (!dirty_[v]) {
+            dirty_[v] = 1;
+            dirty_list_.push_back(v);
+        }
+    }
+
     /// Across every regular edge with one sheet face, add the parallel face.
+    /// Where that face would make the sheet cross itself, the edge is
+    /// blocked instead: the sheet then turns there, closed at the edge's
+    /// ends like at a singular edge.
     bool propagate() {
         while (!edges_.empty()) {
             const int e = edges_.front();
             edges_.pop_front();
-            if (count_[e] != 1 || !t_.regular(e)) continue;
+            if (count_[e] != 1 || !t_.regular(e) || blocked_[e]) continue;
             int f = -1;
             for (int g : t_.edges[e].faces)
                 if (in_[g]) f = g;
             const int g = t_.opposite_face(f, e);
             if (g < 0) return fail("no face opposite the sheet at regular edge " + edge_name(t_, e), t_.edges[e].a);
+            if (!fits(g) && !turn_) return add(g);  // names the edge with three sheet faces
+            if (!fits(g)) {
+                blocked_[e] = 1;
+                out_.turned_at.push_back(e);
+                mark_dirty(t_.edges[e].a);
+                mark_dirty(t_.edges[e].b);
+                continue;
+            }
             if (!add(g)) return false;
         }
         return true;
@@ -180,7 +216,7 @@ private:
         const int n = static_cast<int>(ve.size());
         std::vector<std::vector<std::pair<int, int>>> adj(n);  // link vertex -> (link vertex, face)
         for (int f : fs) {
-            if (in_[f] || t_.faces[f].boundary()) continue;
+            if (!fits(f)) continue;
             auto [a, b] = edges_at(t_, f, v);
             adj[local[a]].push_back({local[b], f});
             adj[local[b]].push_back({local[a], f});
@@ -207,13 +243,83 @@ private:
             }
         }
         if (hit < 0) return fail("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v), -1;
+        std::vector<int> chosen;  // faces of the closing path
+        for (int y = hit; prev[y] >= 0; y = prev[y]) chosen.push_back(via[y]);
+        if (score_ && !t_.boundary_vertex[v] && to.size() == 1) chosen = best_closure(v, ve, local, fs, adj, local[from], local[to[0]], chosen);
         out_.closed_at.push_back(v);
-        int added = 0;
-        for (int y = hit; prev[y] >= 0; y = prev[y]) {
-            if (!add(via[y])) return -1;
-            ++added;
+        for (int f : chosen)
+            if (!add(f)) return -1;
+        return static_cast<int>(chosen.size());
+    }
+
+    /// Among the simple link paths from a to b through free edges (at most
+    /// 64, at most 3 longer than the shortest), the one whose closed cycle
+    /// the scorer ranks best (ties: the shorter, then the first found).
+    std::vector<int> best_closure(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs,
+                                  const std::vector<std::vector<std::pair<int, int>>>& adj, int a, int b, const std::vector<int>& shortest) {
+        const int n = static_cast<int>(ve.size());
+        auto other = [&](int x) { return t_.edges[ve[x]].a == v ? t_.edges[ve[x]].b : t_.edges[ve[x]].a; };
+        // The sheet's path at v from a to b (link vertices).
+        std::vector<std::vector<int>> sheet_adj(n);
+        for (int f : fs)
+            if (in_[f]) {
+                auto [x, y] = edges_at(t_, f, v);
+                sheet_adj[local[x]].push_back(local[y]);
+                sheet_adj[local[y]].push_back(local[x]);
+            }
+        std::vector<int> existing{a};
+        for (int prev = -1, cur = a; cur != b;) {
+            int next = -1;
+            for (int y : sheet_adj[cur])
+                if (y != prev) next = y;
+            if (next < 0 || existing.size() > static_cast<size_t>(n)) return shortest;
+            prev = cur;
+            cur = next;
+            existing.push_back(cur);
         }
-        return added;
+        const size_t limit = shortest.size() + 3;
+        std::vector<std::vector<int>> paths;  // link vertices after a, ending at b
+        std::vector<std::vector<int>> path_faces;
+        std::vector<int> stack_v, stack_f;
+        std::vector<char> on(n, 0);
+        on[a] = 1;
+        std::function<void(int)> dfs = [&](int x) {
+            if (paths.size() >= 64) return;
+            for (auto [y, f] : adj[x]) {
+                if (on[y]) continue;
+                if (y != b && count_[ve[y]] != 0) continue;
+                stack_v.push_back(y);
+                stack_f.push_back(f);
+                if (y == b) {
+                    paths.push_back(stack_v);
+                    path_faces.push_back(stack_f);
+                } else if (stack_v.size() < limit) {
+                    on[y] = 1;
+                    dfs(y);
+                    on[y] = 0;
+                }
+                stack_v.pop_back();
+                stack_f.pop_back();
+                if (paths.size() >= 64) return;
+            }
+        };
+        dfs(a);
+        double best = 0;
+        size_t best_len = 0;
+        int pick = -1;
+        for (size_t i = 0; i < paths.size(); ++i) {
+            // The cycle: the sheet's path a..b, then back from b to a along the new path.
+            std::vector<int> cycle;
+            for (int x : existing) cycle.push_back(other(x));
+            for (size_t k = paths[i].size() - 1; k-- > 0;) cycle.push_back(other(paths[i][k]));
+            const double sc = score_(v, cycle);
+            if (pick < 0 || sc < best || (sc == best && paths[i].size() < best_len)) {
+                best = sc;
+                best_len = paths[i].size();
+                pick = static_cast<int>(i);
+            }
+        }
+        return pick < 0 ? shortest : path_faces[pick];
     }
 };
 
@@ -265,8 +371,8 @@ std::array<double, 3> centroid(const HexMesh& m, int h) {
 
 }  // namespace
 
-GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed) {
-    Grower g(t);
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score, bool turn) {
+    Grower g(t, score, turn);
     return g.run(seed);
 }
 

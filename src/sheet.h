@@ -12,6 +12,7 @@
 // split of T(v) along C.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,20 +24,30 @@ namespace hexnode {
 struct GrownSheet {
     bool ok = false;
     std::vector<int> faces;      ///< face ids (hex_topology.h), sorted
-    std::vector<int> closed_at;  ///< vertices where a shortest link path closed the sheet (Put-v-In-S)
+    std::vector<int> closed_at;  ///< vertices where a link path closed the sheet (Put-v-In-S)
+    std::vector<int> turned_at;  ///< regular edges where the sheet turned instead of crossing itself
     std::string failure;         ///< why not, naming the vertex or edge, when !ok
     int failure_vertex = -1;
 };
 
+/// Ranks a way of closing the sheet at interior vertex v: `cycle` lists the
+/// mesh vertices at the other ends of the edges the closed sheet would cross
+/// at v, in order around v. Lower is better.
+using ClosureScore = std::function<double(int v, const std::vector<int>& cycle)>;
+
 /// Grow the partial sheet `seed` (face ids): add the parallel face across
-/// every regular edge on the sheet's boundary, and at every vertex where the
-/// sheet ends on singular edges close it by a shortest path in the vertex's
-/// link avoiding the sheet; repeat until nothing changes. Fails (ok false,
+/// every regular edge on the sheet's boundary (unless that face would make
+/// the sheet cross itself: with `turn` the sheet then turns at the edge,
+/// else the growth fails), and at every vertex where the
+/// sheet ends on singular edges close it by a path in the vertex's link
+/// avoiding the sheet (the paper's Put-v-In-S): the shortest, or with
+/// `score` the best ranked of the simple paths at most 3 longer (at most 64
+/// tried); repeat until nothing changes. Fails (ok false,
 /// with the reason) when the sheet becomes non-manifold: an edge with more
 /// than two sheet faces, a boundary edge with two, a vertex the sheet meets
 /// more than once, a vertex where no closing path exists. Never throws for
 /// a valid topology. Cost: O(sheet faces x link size).
-GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed);
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score = {}, bool turn = true);
 
 struct Inflated {
     bool ok = false;

@@ -104,6 +104,8 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"sing3.vtk", 1, 1, {{3, 1}, {5, 1}}, 0},
         {"tetpadded.vtk", 5, 3, {{3, 5}}, 1},
         {"cube_minus_sphere.mesh", 1, 2, {{3, 1}, {5, 2}}, 0},
+        {"hex_ellipsoid_coarse.vtk", 8, 1, {{3, 6}}, 2},     // one sheet through all eight nodes
+        {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2},         // G2; the paper ends with 12 curves, 2 closed
     };
     for (auto& c : cases) {
         INFO(c.file);
@@ -117,4 +119,27 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         CHECK(closed == c.closed);
         CHECK(inverted_hexes(r.mesh).empty());
     }
+}
+
+TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "[decomposition][meshes]") {
+    const std::string dir = fixtures::shared_meshes_or_skip();
+    if (dir.empty()) return;
+    const HexMesh m = read_hex_mesh(dir + "/Lpadded.vtk");
+    auto g = singular_graph(m);
+    CHECK(g.nodes.size() == 12);
+    REQUIRE(g.curves.size() == 30);
+    // 18 curves join two nodes and 12 join a node to the boundary: 2 x 18 + 12
+    // = 48 curve ends, the singular edges at the 10 (4,0,0) and 2 (2,2,2)
+    // nodes (4 each). No boundary edge is singular, so no count of curves
+    // reaches 36 (G2's 40, counted the same way, is the paper's).
+    std::vector<char> node(m.points.size(), 0);
+    for (int v : g.nodes) node[v] = 1;
+    int both = 0, one = 0;
+    for (auto& c : g.curves) {
+        const int k = node[c.vertices.front()] + node[c.vertices.back()];
+        both += k == 2;
+        one += k == 1;
+    }
+    CHECK(both == 18);
+    CHECK(one == 12);
 }
