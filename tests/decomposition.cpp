@@ -76,6 +76,18 @@ TEST_CASE("decomposition: bad options and invalid meshes are named", "[decomposi
     HexMesh three = fixtures::grid(1, 1, 2);
     three.hexes.push_back(three.hexes[0]);
     CHECK_THROWS_WITH(decompose(three, nullptr, {}), Catch::Contains("shared by more than two hexes"));
+    // Two 2 x 2 x 2 grids glued at their centres: vertex 13's hexes form two
+    // spheres (a non-manifold vertex).
+    HexMesh two = fixtures::grid(2, 2, 2);
+    const HexMesh other = fixtures::grid(2, 2, 2);
+    const int base = static_cast<int>(two.points.size());
+    for (auto p : other.points) two.points.push_back({p[0] + 10, p[1], p[2]});
+    for (auto h : other.hexes) {
+        for (int& x : h) x = x == 13 ? 13 : x + base;
+        two.hexes.push_back(h);
+    }
+    CHECK_THROWS_WITH(decompose(two, nullptr, {}),
+                      Catch::Contains("the input mesh is not valid: vertex 13: its hexes do not form a sphere around it (a non-manifold vertex)"));
 }
 
 TEST_CASE("decomposition: node types do not depend on the hexes' corner order", "[decomposition][scan]") {
