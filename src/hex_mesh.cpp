@@ -9,6 +9,7 @@
 
 namespace hexnode {
 
+const int kHexFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 const int kCornerFrame[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7},
                                 {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
 
@@ -271,7 +272,7 @@ std::vector<int> inverted_hexes(const HexMesh& m) {
 }
 
 void check_faces(const HexMesh& m) {
-    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    const auto& F = kHexFace;
     std::map<std::array<int, 4>, std::vector<int>> faces;
     for (size_t i = 0; i < m.hexes.size(); ++i)
         for (auto& f : F) {

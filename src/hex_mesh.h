@@ -12,6 +12,9 @@
 //        0--------1            3      | 0 2 7      7 | 6 4 3
 //
 // Bottom face 0 1 2 3 is counter-clockwise seen from above (from 4 5 6 7).
+// The six faces, each listed outward (its right-hand normal points out of
+// the hex): 0: 0 3 2 1 (bottom), 1: 4 5 6 7 (top), 2: 0 1 5 4, 3: 1 2 6 5,
+// 4: 2 3 7 6, 5: 3 0 4 7.
 // Around a mesh vertex v, the corner of each hex at v contributes the triangle
 // (a, b, c) of its frame to v's link T(v), counter-clockwise seen from outside
 // the small sphere around v.
@@ -33,6 +36,8 @@ struct HexMesh {
 
 /// The frame table above: kCornerFrame[i] = the corners joined to corner i.
 extern const int kCornerFrame[8][3];
+/// The face table above: kHexFace[f] = the corners of face f, outward.
+extern const int kHexFace[6][4];
 
 /// Legacy VTK ASCII unstructured grid (hexahedra = cell type 12). Other cell
 /// types are counted in ignored_cells with a warning, or rejected when strict.

@@ -8,8 +8,6 @@
 
 namespace hexnode {
 
-const int kHexFace[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-
 HexTopology hex_topology(const HexMesh& m) {
     HexTopology t;
     const int nv = static_cast<int>(m.points.size());

@@ -3,15 +3,8 @@
 // Every quad face and every edge of the mesh gets an id; a face knows its
 // one or two hexes, an edge its faces and its valence (the number of hexes
 // around it). Face corners are stored in the outward order of the face's
-// first hex (hex_mesh.h's corner order; the right-hand normal of the corner
-// order points out of hexes[0], into hexes[1]):
-//
-//   local face  corners     local face  corners        7--------6
-//   0 (bottom)  0 3 2 1     3           1 2 6 5       /|       /|
-//   1 (top)     4 5 6 7     4           2 3 7 6      4--------5 |
-//   2           0 1 5 4     5           3 0 4 7      | 3------|-2
-//                                                     |/       |/
-//                                                     0--------1
+// first hex: the right-hand normal of the corner order points out of
+// hexes[0], into hexes[1] (hex_mesh.h's face table kHexFace).
 #pragma once
 
 #include <array>
@@ -20,9 +13,6 @@
 #include "hex_mesh.h"
 
 namespace hexnode {
-
-/// kHexFace[f] = the corners of local face f, outward (table above).
-extern const int kHexFace[6][4];
 
 struct HexTopology {
     struct Face {

@@ -30,7 +30,7 @@ SingularGraph singular_graph(const HexMesh& m) {
         }
     }
     // Boundary: quad faces with one hex.
-    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    const auto& F = kHexFace;
     std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
     for (const auto& h : m.hexes)
         for (auto& f : F) {

@@ -181,7 +181,7 @@ std::string shared_meshes_or_skip() {
 }
 
 hexnode::HexMesh pad(const hexnode::HexMesh& m) {
-    static const int F[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    const auto& F = hexnode::kHexFace;
     std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
     for (auto& h : m.hexes)
         for (auto& f : F) {
