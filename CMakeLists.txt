@@ -87,6 +87,7 @@ add_executable(hexnode
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_prove.cpp
+  enumerate/cmd_quality.cpp
   enumerate/cmd_split.cpp
   enumerate/cmd_tables.cpp
   enumerate/cmd_run.cpp
@@ -116,6 +117,7 @@ add_executable(hexnode_tests
   tests/hex_topology.cpp
   tests/layout.cpp
   tests/mesh_format.cpp
+  tests/mesh_quality.cpp
   tests/mesh_scan.cpp
   tests/paper_tables.cpp
   tests/proposition1.cpp

@@ -5,9 +5,15 @@
 // (kCornerFrame, hex_mesh.h) are e1, e2, e3; the corner's scaled Jacobian is
 // det(e1, e2, e3) / (|e1| |e2| |e3|), in [-1, 1]: 1 for a cube's corner, 0
 // for a flat corner, negative for an inverted one. A hex's scaled Jacobian
-// is the smallest over its 8 corners.
+// is the smallest over its 8 corners. Verdict's variant (`verdict`) adds a
+// ninth Jacobian at the centre, from the three principal axes
+//   X1 = (p1 - p0) + (p2 - p3) + (p5 - p4) + (p6 - p7)
+//   X2 = (p3 - p0) + (p2 - p1) + (p7 - p4) + (p6 - p5)
+//   X3 = (p4 - p0) + (p5 - p1) + (p6 - p2) + (p7 - p3).
 #pragma once
 
+#include <array>
+#include <string>
 #include <vector>
 
 #include "hex_mesh.h"
@@ -23,5 +29,35 @@ double hex_scaled_jacobian(const HexMesh& m, int h);
 
 /// The smallest over the listed hexes (1 for an empty list). Cost O(list).
 double min_scaled_jacobian(const HexMesh& m, const std::vector<int>& hexes);
+
+enum class QualityMetric {
+    corners,  ///< the 8 corners (the paper's and HexaLab's scaled Jacobian)
+    verdict,  ///< the 8 corners and the centre (Verdict's hex scaled Jacobian)
+};
+
+/// Hex h's scaled Jacobian by the metric. Cost O(1).
+double hex_quality(const HexMesh& m, int h, QualityMetric metric);
+
+struct QualityReport {
+    long hexes = 0;
+    double min = 1, mean = 0;
+    long inverted = 0;                ///< hexes with quality <= 0
+    std::array<long, 10> histogram{}; ///< hexes with quality in (i/10, (i+1)/10]; inverted ones not counted
+    struct Worst {
+        int hex = -1;
+        double quality = 0;
+        std::array<double, 3> centroid{};
+    };
+    std::vector<Worst> worst;         ///< the lowest, in increasing quality
+    std::vector<double> per_hex;      ///< quality of every hex
+    bool flipped = false;             ///< every hex was inverted: all were flipped first
+};
+
+/// The quality of every hex of m. When every hex is inverted (a mesh whose
+/// corner order is mirrored as a whole), each hex's corner order is flipped
+/// (bottom and top swapped) in m first, and `flipped` says so. Keeps the
+/// `worst` lowest hexes. Throws InputError for a mesh without hexes. Cost
+/// O(hexes log hexes).
+QualityReport quality_report(HexMesh& m, QualityMetric metric, int worst = 10);
 
 }  // namespace hexnode

@@ -171,6 +171,24 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    std::ofstream(dir + "/cube.vtk") << "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/cube.vtk --per-hex " + dir + "/q.vtk", out) == 0);
+    CHECK(out == dir + "/cube.vtk: 1 hexes, scaled Jacobian (corners) min 1.0000, mean 1.0000, 0 inverted\n"
+                       "histogram (hexes per tenth of (0, 1]): 0 0 0 0 0 0 0 0 0 1\n"
+                       "  worst hexes: hex  scaled Jacobian  centroid\n"
+                       "           0           1.0000  (0.500, 0.500, 0.500)\n");
+    REQUIRE(fixtures::run("tail -3 " + dir + "/q.vtk", out) == 0);
+    CHECK(out == "SCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n1\n");
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/cube.vtk --metric verdict --json", out) == 0);
+    CHECK(nlohmann::json::parse(out)["min"] == 1.0);
+    CHECK(fixtures::run(bin + " quality " + dir + "/cube.vtk --metric best 2>&1", out) == 2);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: certify and query", "[cli][certifier]") {
     auto dir = fixtures::temp_dir();
     std::string out;

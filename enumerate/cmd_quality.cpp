@@ -1,0 +1,64 @@
+// hexnode quality: the scaled Jacobian of every hex of a mesh.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "atomic_file.h"
+#include "commands.h"
+#include "error.h"
+#include "mesh_format.h"
+#include "mesh_quality.h"
+
+namespace hexnode::cli {
+
+void add_quality(CLI::App& app) {
+    auto* cmd = app.add_subcommand("quality", "The scaled Jacobian of every hex of a mesh: min, mean, histogram, the worst hexes");
+    struct Opt {
+        std::string mesh, per_hex, metric = "corners";
+        int worst = 10;
+        bool json = false, strict = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("mesh", o->mesh, "a hex mesh (.vtk or .mesh)")->required();
+    cmd->add_option("--metric", o->metric, "corners (8 corners: the paper's and HexaLab's) or verdict (corners and centre)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"corners", "verdict"}));
+    cmd->add_option("--worst", o->worst, "how many of the worst hexes to list")->capture_default_str()->check(CLI::Range(0, 100000));
+    cmd->add_option("--per-hex", o->per_hex, "write the mesh as VTK with each hex's scaled Jacobian as cell data (for ParaView)");
+    cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--json", o->json, "JSON output");
+    cmd->callback([o] {
+        HexMesh m = read_hex_mesh(o->mesh, o->strict);
+        for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
+        const QualityMetric metric = o->metric == "verdict" ? QualityMetric::verdict : QualityMetric::corners;
+        auto r = quality_report(m, metric, o->worst);
+        if (r.flipped) std::cerr << "hexnode: warning: every hex of " << o->mesh << " is inverted: the mesh was flipped as a whole (bottom and top swapped)\n";
+        if (!o->per_hex.empty()) {
+            AtomicFile f(o->per_hex);
+            write_vtk(m, f.stream(), "hexnode quality of " + o->mesh + " (" + o->metric + ")");
+            f.stream() << "CELL_DATA " << m.hexes.size() << "\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
+            for (double q : r.per_hex) f.stream() << q << "\n";
+            f.commit();
+        }
+        if (o->json) {
+            nlohmann::json j{{"mesh", o->mesh}, {"metric", o->metric}, {"hexes", r.hexes}, {"min", r.min}, {"mean", r.mean},
+                             {"inverted", r.inverted}, {"flipped", r.flipped}, {"histogram", r.histogram}, {"worst", nlohmann::json::array()}};
+            for (auto& w : r.worst) j["worst"].push_back({{"hex", w.hex}, {"scaled_jacobian", w.quality}, {"centroid", w.centroid}});
+            std::cout << j.dump(2) << "\n";
+            return;
+        }
+        char line[160];
+        std::snprintf(line, sizeof line, "%s: %ld hexes, scaled Jacobian (%s) min %.4f, mean %.4f, %ld inverted\n", o->mesh.c_str(), r.hexes,
+                      o->metric.c_str(), r.min, r.mean, r.inverted);
+        std::cout << line << "histogram (hexes per tenth of (0, 1]):";
+        for (long c : r.histogram) std::cout << " " << c;
+        std::cout << "\n";
+        if (!r.worst.empty()) std::cout << "  worst hexes: hex  scaled Jacobian  centroid\n";
+        for (auto& w : r.worst) {
+            std::snprintf(line, sizeof line, "  %10d  %15.4f  (%.3f, %.3f, %.3f)\n", w.hex, w.quality, w.centroid[0], w.centroid[1], w.centroid[2]);
+            std::cout << line;
+        }
+    });
+}
+
+}  // namespace hexnode::cli
