@@ -18,6 +18,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Boost 1.74 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -52,6 +53,7 @@ add_library(hexnode_core STATIC
   src/local_mesh.cpp
   src/markup.cpp
   src/mesh_format.cpp
+  src/mesh_optimizer.cpp
   src/mesh_quality.cpp
   src/mesh_scan.cpp
   src/minimal_tree.cpp
@@ -74,7 +76,7 @@ add_library(hexnode_core STATIC
 )
 target_include_directories(hexnode_core PUBLIC src)
 target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
-target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC)
+target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC PkgConfig::NLOPT)
 target_compile_definitions(hexnode_core PUBLIC
   HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
 
@@ -86,6 +88,7 @@ add_executable(hexnode
   enumerate/cmd_decompose.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
+  enumerate/cmd_optimize.cpp
   enumerate/cmd_prove.cpp
   enumerate/cmd_quality.cpp
   enumerate/cmd_split.cpp
@@ -117,6 +120,7 @@ add_executable(hexnode_tests
   tests/hex_topology.cpp
   tests/layout.cpp
   tests/mesh_format.cpp
+  tests/mesh_optimizer.cpp
   tests/mesh_quality.cpp
   tests/mesh_scan.cpp
   tests/paper_tables.cpp

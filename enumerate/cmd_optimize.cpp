@@ -1,0 +1,57 @@
+// hexnode optimize: maximise a hex mesh's minimum scaled Jacobian
+// (mesh_optimizer.h).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "atomic_file.h"
+#include "commands.h"
+#include "error.h"
+#include "mesh_format.h"
+#include "mesh_optimizer.h"
+
+namespace hexnode::cli {
+
+void add_optimize(CLI::App& app) {
+    auto* cmd = app.add_subcommand("optimize", "Maximise the minimum scaled Jacobian over the vertex positions (free boundary by default)");
+    struct Opt {
+        std::string in, out;
+        bool fixed = false, json = false, strict = false;
+        int max_iterations = 2000;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
+    cmd->add_option("-o,--output", o->out, "the optimised mesh (.vtk or .mesh by extension), written atomically")->required();
+    cmd->add_flag("--fixed-boundary", o->fixed, "keep the boundary vertices in place");
+    cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str();
+    cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--json", o->json, "JSON output");
+    cmd->callback([o] {
+        if (!mesh_format_of(o->out)) throw InputError("-o " + o->out + ": unknown mesh format (" + mesh_extensions_text() + ")");
+        HexMesh m = read_hex_mesh(o->in, o->strict);
+        OptimizeOptions p;
+        p.fixed_boundary = o->fixed;
+        p.max_iterations = o->max_iterations;
+        const bool tty = stderr_is_terminal();
+        if (tty) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+        auto r = optimize_mesh(m, p);
+        if (tty) std::cerr << "\r\033[K";
+        AtomicFile f(o->out);
+        write_hex_mesh(m, o->out, f.stream(), "hexnode optimize of " + o->in);
+        f.commit();
+        if (o->json) {
+            std::cout << nlohmann::json{{"input", o->in}, {"output", o->out}, {"hexes", m.hexes.size()}, {"fixed_boundary", o->fixed},
+                                        {"min_sj_before", r.before}, {"min_sj_after", r.after}, {"evaluations", r.evaluations},
+                                        {"steps", r.steps}, {"seconds", r.seconds}}
+                             .dump(2)
+                      << "\n";
+            return;
+        }
+        char line[200];
+        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s) -> %s\n", o->in.c_str(),
+                      m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, o->out.c_str());
+        std::cout << line;
+    });
+}
+
+}  // namespace hexnode::cli

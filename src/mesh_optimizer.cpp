@@ -1,0 +1,218 @@
+#include "mesh_optimizer.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "error.h"
+#include "hex_topology.h"
+#include "mesh_quality.h"
+
+namespace hexnode {
+
+namespace {
+
+using V3 = std::array<double, 3>;
+
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+class Problem {
+public:
+    Problem(HexMesh& m, const OptimizeOptions& o) : m_(m) {
+        const int nv = static_cast<int>(m.points.size());
+        var_.assign(nv, -1);
+        std::vector<char> used(nv, 0);
+        for (auto& h : m.hexes)
+            for (int v : h) used[v] = 1;
+        std::vector<char> fixed(nv, 0);
+        if (o.fixed_boundary) {
+            auto t = hex_topology(m);
+            fixed.assign(t.boundary_vertex.begin(), t.boundary_vertex.end());
+        }
+        for (int v = 0; v < nv; ++v)
+            if (used[v] && !fixed[v]) {
+                var_[v] = static_cast<int>(vars_.size());
+                vars_.push_back(v);
+            }
+        // The normalisation: centroid and RMS radius of the used vertices.
+        long k = 0;
+        for (int v = 0; v < nv; ++v)
+            if (used[v]) {
+                for (int j = 0; j < 3; ++j) c0_[j] += m.points[v][j];
+                ++k;
+            }
+        for (int j = 0; j < 3; ++j) c0_[j] /= k;
+        for (int v = 0; v < nv; ++v)
+            if (used[v]) r0_ += dot(sub(m.points[v], c0_), sub(m.points[v], c0_));
+        r0_ = std::sqrt(r0_ / k);
+        used_ = used;
+        count_ = k;
+    }
+
+    int size() const { return static_cast<int>(vars_.size()) * 3; }
+    std::vector<double> x() const {
+        std::vector<double> x(size());
+        for (size_t i = 0; i < vars_.size(); ++i)
+            for (int j = 0; j < 3; ++j) x[3 * i + j] = m_.points[vars_[i]][j];
+        return x;
+    }
+    void set(const std::vector<double>& x) {
+        for (size_t i = 0; i < vars_.size(); ++i)
+            for (int j = 0; j < 3; ++j) m_.points[vars_[i]][j] = x[3 * i + j];
+    }
+
+    /// The soft-min of every corner's scaled Jacobian minus the
+    /// normalisation penalty, and its gradient.
+    double value(const std::vector<double>& x, std::vector<double>& grad, double p) {
+        set(x);
+        ++evaluations;
+        const size_t nh = m_.hexes.size();
+        sj_.resize(8 * nh);
+        double lo = 2;
+        for (size_t h = 0; h < nh; ++h)
+            for (int c = 0; c < 8; ++c) lo = std::min(lo, sj_[8 * h + c] = corner_scaled_jacobian(m_, static_cast<int>(h), c));
+        double sum = 0;
+        for (double s : sj_) sum += std::exp(-p * (s - lo));
+        double f = lo - std::log(sum) / p;
+        const bool want = !grad.empty();
+        if (want) std::fill(grad.begin(), grad.end(), 0.0);
+        if (want)
+            for (size_t h = 0; h < nh; ++h)
+                for (int c = 0; c < 8; ++c) {
+                    const double w = std::exp(-p * (sj_[8 * h + c] - lo)) / sum;  // d S_p / d SJ_c
+                    if (w < 1e-300) continue;
+                    corner_gradient(static_cast<int>(h), c, w, grad);
+                }
+        // Penalty: keep the centroid and the RMS radius.
+        V3 cen{0, 0, 0};
+        for (size_t v = 0; v < m_.points.size(); ++v)
+            if (used_[v])
+                for (int j = 0; j < 3; ++j) cen[j] += m_.points[v][j] / count_;
+        double r2 = 0;
+        for (size_t v = 0; v < m_.points.size(); ++v)
+            if (used_[v]) r2 += dot(sub(m_.points[v], cen), sub(m_.points[v], cen));
+        const double r = std::sqrt(r2 / count_);
+        const V3 dc = sub(cen, c0_);
+        const double dr = r - r0_;
+        constexpr double mu = 1.0;
+        f -= mu * (dot(dc, dc) + dr * dr) / (r0_ * r0_);
+        if (want)
+            for (size_t i = 0; i < vars_.size(); ++i) {
+                const V3& q = m_.points[vars_[i]];
+                for (int j = 0; j < 3; ++j) {
+                    const double dcen = 2 * dc[j] / count_;                         // d |dc|^2 / d q_j
+                    const double drr = 2 * dr * (q[j] - cen[j]) / (count_ * r);     // d dr^2 / d q_j
+                    grad[3 * i + j] -= mu * (dcen + drr) / (r0_ * r0_);
+                }
+            }
+        return f;
+    }
+
+    long evaluations = 0;
+
+private:
+    HexMesh& m_;
+    std::vector<int> var_, vars_;
+    std::vector<char> used_;
+    long count_ = 0;
+    V3 c0_{0, 0, 0};
+    double r0_ = 0;
+    std::vector<double> sj_;
+
+    /// Adds w * d SJ(h, c) / d x to grad.
+    void corner_gradient(int h, int c, double w, std::vector<double>& grad) const {
+        const auto& x = m_.hexes[h];
+        const V3& o = m_.points[x[c]];
+        std::array<V3, 3> e;
+        std::array<double, 3> len2;
+        double len = 1;
+        for (int k = 0; k < 3; ++k) {
+            e[k] = sub(m_.points[x[kCornerFrame[c][k]]], o);
+            len2[k] = dot(e[k], e[k]);
+            len *= std::sqrt(len2[k]);
+        }
+        if (len <= 0) return;
+        const double det = dot(e[0], cross(e[1], e[2]));
+        const double sj = det / len;
+        const std::array<V3, 3> ddet{cross(e[1], e[2]), cross(e[2], e[0]), cross(e[0], e[1])};
+        V3 at_o{0, 0, 0};
+        for (int k = 0; k < 3; ++k) {
+            V3 g;
+            for (int j = 0; j < 3; ++j) g[j] = ddet[k][j] / len - sj * e[k][j] / len2[k];
+            const int vi = var_[x[kCornerFrame[c][k]]];
+            for (int j = 0; j < 3; ++j) {
+                if (vi >= 0) grad[3 * vi + j] += w * g[j];
+                at_o[j] -= g[j];
+            }
+        }
+        const int vo = var_[x[c]];
+        if (vo >= 0)
+            for (int j = 0; j < 3; ++j) grad[3 * vo + j] += w * at_o[j];
+    }
+};
+
+struct Call {
+    Problem* problem;
+    double p;
+};
+
+double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+    auto* c = static_cast<Call*>(data);
+    return c->problem->value(x, grad, c->p);
+}
+
+double true_min(const HexMesh& m) {
+    std::vector<int> all(m.hexes.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    return min_scaled_jacobian(m, all);
+}
+
+}  // namespace
+
+OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
+    if (m.hexes.empty()) throw InputError("the mesh has no hexes");
+    if (o.max_iterations < 1 || o.max_iterations > 1000000)
+        throw InputError("--max-iterations " + std::to_string(o.max_iterations) + " outside 1..1000000");
+    if (!(o.tolerance > 0 && o.tolerance < 1)) throw InputError("--tolerance must lie in (0, 1)");
+    const auto t0 = std::chrono::steady_clock::now();
+    OptimizeResult r;
+    r.before = r.after = true_min(m);
+    Problem pr(m, o);
+    if (pr.size() == 0) return r;
+    std::vector<double> best = pr.x(), x = best;
+    for (double p : {20.0, 60.0, 200.0, 600.0, 2000.0}) {
+        nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(pr.size()));
+        Call call{&pr, p};
+        opt.set_max_objective(objective, &call);
+        opt.set_ftol_rel(o.tolerance);
+        opt.set_maxeval(o.max_iterations);
+        double f = 0;
+        try {
+            opt.optimize(x, f);
+        } catch (const nlopt::roundoff_limited&) {
+            // converged as far as floating point allows: keep x
+        } catch (const std::runtime_error&) {
+            // NLopt's generic failure (e.g. a non-finite gradient): keep the best so far
+        }
+        ++r.steps;
+        pr.set(x);
+        const double q = true_min(m);
+        if (q > r.after) {
+            r.after = q;
+            best = x;
+        }
+        if (o.progress) o.progress("optimize: p = " + std::to_string(static_cast<int>(p)) + ", min scaled Jacobian " + std::to_string(q));
+    }
+    pr.set(best);
+    r.evaluations = pr.evaluations;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace hexnode

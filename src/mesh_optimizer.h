@@ -1,0 +1,45 @@
+// mesh_optimizer.h - maximise the minimum scaled Jacobian of a hex mesh over
+// its vertex positions, the connectivity kept.
+//
+// The minimum over corners is not smooth, so the optimiser maximises its
+// smooth lower bound, the soft-min
+//   S_p(x) = -(1/p) log sum_c exp(-p SJ_c(x)),   min_c SJ_c - log(C)/p <= S_p <= min_c SJ_c,
+// with L-BFGS (NLopt's LD_LBFGS, analytic gradients), for p = 20, 60, 200,
+// 600, 2000 in turn (continuation: each run starts where the last ended).
+// The scaled Jacobian does not change under translation and scaling, so a
+// penalty keeps the centroid and the RMS distance from it where they were:
+// the problem is well posed. The positions with the best true minimum seen
+// are kept, so the result is never worse than the input.
+//
+// Why NLopt's L-BFGS on a soft-min, not the epigraph form (maximise t with
+// SJ_c >= t): the epigraph's constraint Jacobian has (8 corners x hexes) x
+// (3 x vertices) entries, dense in NLopt's interface; for the paper's meshes
+// (4,000 hexes) that is gigabytes. The soft-min needs one gradient vector.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "hex_mesh.h"
+
+namespace hexnode {
+
+struct OptimizeOptions {
+    bool fixed_boundary = false;  ///< keep boundary vertices where they are (default: free, as the paper)
+    int max_iterations = 2000;    ///< L-BFGS evaluations per continuation step (1..1000000)
+    double tolerance = 1e-9;      ///< relative change of the objective that ends a step
+    std::function<void(const std::string&)> progress;  ///< one line per step (may be null)
+};
+
+struct OptimizeResult {
+    double before = 0, after = 0;  ///< minimum scaled Jacobian (8 corners)
+    long evaluations = 0;          ///< objective and gradient evaluations, all steps
+    int steps = 0;                 ///< continuation steps run
+    double seconds = 0;
+};
+
+/// Optimise m's vertex positions in place. Throws InputError for a mesh
+/// without hexes or bad options. Cost: per evaluation O(hexes).
+OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o);
+
+}  // namespace hexnode

@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "error.h"
+#include "fixtures.h"
+#include "hex_topology.h"
+#include "local_mesh.h"
+#include "mesh_optimizer.h"
+#include "mesh_quality.h"
+
+using namespace hexnode;
+
+namespace {
+double min_sj(const HexMesh& m) {
+    std::vector<int> all(m.hexes.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    return min_scaled_jacobian(m, all);
+}
+}  // namespace
+
+TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[mesh_optimizer]") {
+    // Any mesh with a (4,0,0) node has min SJ <= 4 / (3 sqrt 3) = 0.7698;
+    // with a (0,0,12) node <= 0.7608 (the paper's Table 1).
+    const double b400 = 4 / (3 * std::sqrt(3.0));
+    HexMesh tet = local_mesh(fixtures::from(fixtures::tetrahedron()));
+    auto r = optimize_mesh(tet, {});
+    CHECK(r.after == Approx(b400).margin(0.001));
+    CHECK(r.after <= b400 + 1e-9);
+    CHECK(min_sj(tet) == Approx(r.after));
+    HexMesh ico = local_mesh(fixtures::from(fixtures::gyroelongated_bipyramid(5)));
+    auto q = optimize_mesh(ico, {});
+    CHECK(q.after == Approx(0.7608).margin(0.001));
+    CHECK(q.after <= 0.7609);
+}
+
+TEST_CASE("mesh_optimizer: regular meshes go back to cubes", "[mesh_optimizer]") {
+    // The octahedron's eight cubes, as local_mesh places them (min SJ 0.29).
+    HexMesh oct = local_mesh(fixtures::from(fixtures::bipyramid(4)));
+    const double before = min_sj(oct);
+    CHECK(before < 0.5);
+    auto r = optimize_mesh(oct, {});
+    CHECK(r.before == Approx(before));
+    CHECK(r.after >= 0.999);
+    // A perturbed 3 x 3 x 3 grid.
+    HexMesh g = fixtures::grid(3, 3, 3);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> d(-0.2, 0.2);
+    for (auto& p : g.points)
+        for (double& x : p) x += d(rng);
+    auto s = optimize_mesh(g, {});
+    CHECK(s.before < 0.9);
+    CHECK(s.after >= 0.999);
+}
+
+TEST_CASE("mesh_optimizer: a fixed boundary stays, and nothing gets worse", "[mesh_optimizer]") {
+    HexMesh g = fixtures::grid(3, 3, 3);
+    const auto t = hex_topology(g);
+    g.points[21][0] += 0.3;  // the interior vertex (1, 1, 1)
+    g.points[0][1] += 0.3;   // a boundary corner
+    const HexMesh before = g;
+    OptimizeOptions o;
+    o.fixed_boundary = true;
+    auto r = optimize_mesh(g, o);
+    CHECK(r.after >= r.before);
+    for (size_t v = 0; v < g.points.size(); ++v)
+        if (t.boundary_vertex[v]) CHECK(g.points[v] == before.points[v]);
+    CHECK(g.points[21] != before.points[21]);
+    HexMesh empty;
+    CHECK_THROWS_AS(optimize_mesh(empty, {}), InputError);
+    o.max_iterations = 0;
+    CHECK_THROWS_WITH(optimize_mesh(g, o), Catch::Contains("--max-iterations 0 outside 1..1000000"));
+}
