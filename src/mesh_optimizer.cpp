@@ -56,6 +56,7 @@ public:
     }
 
     int size() const { return static_cast<int>(vars_.size()) * 3; }
+    const std::vector<int>& variables() const { return vars_; }
     std::vector<double> x() const {
         std::vector<double> x(size());
         for (size_t i = 0; i < vars_.size(); ++i)
@@ -174,6 +175,18 @@ double true_min(const HexMesh& m) {
 }
 
 }  // namespace
+
+double optimizer_objective(const HexMesh& mesh, double p, std::vector<double>& gradient) {
+    HexMesh m = mesh;
+    Problem pr(m, {});
+    auto x = pr.x();
+    std::vector<double> g(x.size());
+    const double f = pr.value(x, g, p);
+    gradient.assign(3 * m.points.size(), 0.0);
+    for (size_t i = 0; i < pr.variables().size(); ++i)
+        for (int j = 0; j < 3; ++j) gradient[3 * pr.variables()[i] + j] = g[3 * i + j];
+    return f;
+}
 
 OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     if (m.hexes.empty()) throw InputError("the mesh has no hexes");

@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hex_mesh.h"
 
@@ -37,6 +38,13 @@ struct OptimizeResult {
     int steps = 0;                 ///< continuation steps run
     double seconds = 0;
 };
+
+/// The objective optimize_mesh maximises at soft-min parameter p, for m as
+/// it is: S_p minus the normalisation penalty (zero at m itself), and in
+/// `gradient` (resized to 3 x vertices, zero for unused vertices) its
+/// analytic gradient by vertex coordinate. For tests and diagnostics.
+/// Cost O(hexes).
+double optimizer_objective(const HexMesh& m, double p, std::vector<double>& gradient);
 
 /// Optimise m's vertex positions in place. Throws InputError for a mesh
 /// without hexes or bad options. Cost: per evaluation O(hexes).

@@ -72,3 +72,30 @@ TEST_CASE("mesh_optimizer: a fixed boundary stays, and nothing gets worse", "[me
     o.max_iterations = 0;
     CHECK_THROWS_WITH(optimize_mesh(g, o), Catch::Contains("--max-iterations 0 outside 1..1000000"));
 }
+
+TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "[mesh_optimizer]") {
+    HexMesh m = local_mesh(fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)));  // (2,2,2)
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> d(-0.05, 0.05);
+    for (auto& p : m.points)
+        for (double& x : p) x += d(rng);
+    for (double p : {5.0, 50.0}) {
+        std::vector<double> g, unused;
+        const double f = optimizer_objective(m, p, g);
+        CHECK(std::isfinite(f));
+        const double h = 1e-6;
+        double worst = 0;
+        for (size_t v = 0; v < m.points.size(); ++v)
+            for (int j = 0; j < 3; ++j) {
+                HexMesh a = m, b = m;
+                a.points[v][j] += h;
+                b.points[v][j] -= h;
+                // The penalty is measured from the perturbed mesh itself, so
+                // it vanishes in both: the difference is that of S_p alone.
+                const double fd = (optimizer_objective(a, p, unused) - optimizer_objective(b, p, unused)) / (2 * h);
+                worst = std::max(worst, std::abs(fd - g[3 * v + j]));
+            }
+        INFO("p = " << p);
+        CHECK(worst < 1e-5);
+    }
+}
