@@ -15,7 +15,7 @@ std::string now_utc() {
 
 }  // namespace
 
-std::string resolution_name(const CertifyReport::Exception& e) { return e.rule == Rule::none ? "open" : name(e.rule); }
+std::string resolution_name(const CertifyReport::Exception& e) { return e.rule == Rule::none ? name(TypeStatus::open) : name(e.rule); }
 
 nlohmann::json certify_report_json(const CertifyReport& rep, const CertifyOptions& o, const std::string& db_path) {
     nlohmann::json j;

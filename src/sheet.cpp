@@ -91,6 +91,12 @@ private:
         return false;
     }
 
+    /// fail() for the closures, which count faces: -1.
+    int stuck(const std::string& why, int v) {
+        fail(why, v);
+        return -1;
+    }
+
     bool add(int f) {
         if (in_[f]) return true;
         const auto& q = t_.faces[f].v;
@@ -188,15 +194,15 @@ private:
         if (components == 0) return 0;
         const bool boundary = t_.boundary_vertex[v];
         const std::string at = "vertex " + std::to_string(v);
-        if (components > 1) return fail("the sheet meets " + at + " more than once", v), -1;
+        if (components > 1) return stuck("the sheet meets " + at + " more than once", v);
         if (!boundary) {
             if (ends.empty()) return 0;  // one cycle: manifold here
-            if (ends.size() != 2) return fail("the sheet meets " + at + " more than once", v), -1;
+            if (ends.size() != 2) return stuck("the sheet meets " + at + " more than once", v);
             // A path between two singular edges: close it (Put-v-In-S).
             return close_path(v, ve, local, fs, ends[0], {ends[1]});
         }
         if (interior_ends.empty()) {
-            if (ends.size() != 2) return fail("the sheet closes around boundary " + at + " instead of ending on the boundary", v), -1;
+            if (ends.size() != 2) return stuck("the sheet closes around boundary " + at + " instead of ending on the boundary", v);
             return 0;
         }
         // Extend the first interior end to a free boundary edge.
@@ -242,7 +248,7 @@ private:
                 q.push_back(y);
             }
         }
-        if (hit < 0) return fail("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v), -1;
+        if (hit < 0) return stuck("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v);
         std::vector<int> chosen;  // faces of the closing path
         for (int y = hit; prev[y] >= 0; y = prev[y]) chosen.push_back(via[y]);
         if (score_ && !t_.boundary_vertex[v] && to.size() == 1) chosen = best_closure(v, ve, local, fs, adj, local[from], local[to[0]], chosen);
