@@ -1,10 +1,7 @@
 // hexnode scan / local-mesh: node types of real hex meshes, and the local
 // mesh of a node type.
-#include <cstdio>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
-#include <map>
 
 #include "atomic_file.h"
 #include "canonical.h"

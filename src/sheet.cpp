@@ -329,8 +329,6 @@ private:
     }
 };
 
-double min_sj(const HexMesh& m, const std::vector<int>& hexes) { return min_scaled_jacobian(m, hexes); }
-
 /// Untangle: move each of `movable` (a pattern search over the six axis
 /// directions, the step halved on failure) to raise the smallest scaled
 /// Jacobian of its hexes, sweeping until every hex of `hexes` is valid or
@@ -338,11 +336,11 @@ double min_sj(const HexMesh& m, const std::vector<int>& hexes) { return min_scal
 bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
               const std::vector<int>& hexes, double scale) {
     for (int sweep = 0; sweep < 40; ++sweep) {
-        if (min_sj(m, hexes) > 0) return true;
+        if (min_scaled_jacobian(m, hexes) > 0) return true;
         bool improved = false;
         for (size_t i = 0; i < movable.size(); ++i) {
             auto& p = m.points[movable[i]];
-            double best = min_sj(m, vertex_hexes[i]);
+            double best = min_scaled_jacobian(m, vertex_hexes[i]);
             if (best > 0.2) continue;
             for (double step = 0.25 * scale; step > 1e-4 * scale; step /= 2) {
                 bool moved = true;
@@ -352,7 +350,7 @@ bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std
                         for (double sgn : {1.0, -1.0}) {
                             const double old = p[axis];
                             p[axis] += sgn * step;
-                            const double q = min_sj(m, vertex_hexes[i]);
+                            const double q = min_scaled_jacobian(m, vertex_hexes[i]);
                             if (q > best + 1e-12) {
                                 best = q;
                                 moved = improved = true;
@@ -365,7 +363,7 @@ bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std
         }
         if (!improved) break;
     }
-    return min_sj(m, hexes) > 0;
+    return min_scaled_jacobian(m, hexes) > 0;
 }
 
 std::array<double, 3> centroid(const HexMesh& m, int h) {
@@ -542,7 +540,7 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
             out.points[nv + i][j] = p[j] + s * (towards_plus[i][j] - p[j]);
         }
     }
-    if (min_sj(out, judged) > 0 || untangle(out, movable, at, judged, scale)) {
+    if (min_scaled_jacobian(out, judged) > 0 || untangle(out, movable, at, judged, scale)) {
         r.ok = true;
         r.offset = s;
         r.mesh = std::move(out);
@@ -552,7 +550,7 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
     int worst = -1;
     double q = 2;
     for (int h : judged)
-        if (double x = min_sj(out, {h}); x < q) q = x, worst = h;
+        if (double x = min_scaled_jacobian(out, {h}); x < q) q = x, worst = h;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f", q);
     return fail("the copies cannot be placed without inverting a hex (after untangling, hex " + std::to_string(worst) +
