@@ -42,14 +42,15 @@ void add_optimize(CLI::App& app) {
         if (o->json) {
             std::cout << nlohmann::json{{"input", o->in}, {"output", o->out}, {"hexes", m.hexes.size()}, {"fixed_boundary", o->fixed},
                                         {"min_sj_before", r.before}, {"min_sj_after", r.after}, {"evaluations", r.evaluations},
-                                        {"steps", r.steps}, {"seconds", r.seconds}}
+                                        {"steps", r.steps}, {"shortest_edge_ratio", r.shortest_edge_ratio},
+                                        {"seconds", r.seconds}}
                              .dump(2)
                       << "\n";
             return;
         }
-        char line[200];
-        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s) -> %s\n", o->in.c_str(),
-                      m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, o->out.c_str());
+        char line[400];
+        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length) -> %s\n",
+                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, o->out.c_str());
         std::cout << line;
     });
 }

@@ -21,6 +21,12 @@ using V3 = std::array<double, 3>;
 V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double length2(const V3& a, const V3& b) { return dot(sub(a, b), sub(a, b)); }
+
+// The collapse guard (see the header): edges may shrink to kShrink of their
+// reference length for free; below, each costs kGuard (log(l / t))^2.
+constexpr double kShrink = 0.25;
+constexpr double kGuard = 1.0;
 
 class Problem {
 public:
@@ -30,10 +36,17 @@ public:
         std::vector<char> used(nv, 0);
         for (auto& h : m.hexes)
             for (int v : h) used[v] = 1;
+        const HexTopology topo = hex_topology(m);
         std::vector<char> fixed(nv, 0);
-        if (o.fixed_boundary) {
-            auto t = hex_topology(m);
-            fixed.assign(t.boundary_vertex.begin(), t.boundary_vertex.end());
+        if (o.fixed_boundary) fixed.assign(topo.boundary_vertex.begin(), topo.boundary_vertex.end());
+        // The collapse guard's thresholds: a quarter of the input length, or
+        // of the mean input length when that is shorter.
+        double mean = 0;
+        for (auto& e : topo.edges) mean += std::sqrt(length2(m.points[e.a], m.points[e.b]));
+        mean /= std::max<size_t>(1, topo.edges.size());
+        for (auto& e : topo.edges) {
+            const double l = std::sqrt(length2(m.points[e.a], m.points[e.b]));
+            guard_.push_back({e.a, e.b, kShrink * std::min(l, mean), l});
         }
         for (int v = 0; v < nv; ++v)
             if (used[v] && !fixed[v]) {
@@ -103,6 +116,22 @@ public:
         const double dr = r - r0_;
         constexpr double mu = 1.0;
         f -= mu * (dot(dc, dc) + dr * dr) / (r0_ * r0_);
+        // Collapse guard: C^1 in x (the penalty and its slope vanish at l = t).
+        for (auto& g : guard_) {
+            const V3 d = sub(m_.points[g.a], m_.points[g.b]);
+            const double l = std::sqrt(dot(d, d));
+            if (l >= g.threshold) continue;
+            if (l <= 0) return -HUGE_VAL;  // a collapsed edge: the worst value
+            const double lg = std::log(l / g.threshold);
+            f -= kGuard * lg * lg;
+            if (!want) continue;
+            const double dl = -kGuard * 2 * lg / l;  // d f / d l
+            const int va = var_[g.a], vb = var_[g.b];
+            for (int j = 0; j < 3; ++j) {
+                if (va >= 0) grad[3 * va + j] += dl * d[j] / l;
+                if (vb >= 0) grad[3 * vb + j] -= dl * d[j] / l;
+            }
+        }
         if (want)
             for (size_t i = 0; i < vars_.size(); ++i) {
                 const V3& q = m_.points[vars_[i]];
@@ -115,6 +144,14 @@ public:
         return f;
     }
 
+    /// The shortest edge relative to its input length (1 = none shorter).
+    double shortest_edge_ratio() const {
+        double r = 1;
+        for (auto& g : guard_)
+            if (g.input > 0) r = std::min(r, std::sqrt(length2(m_.points[g.a], m_.points[g.b])) / g.input);
+        return r;
+    }
+
     long evaluations = 0;
 
 private:
@@ -125,6 +162,11 @@ private:
     V3 c0_{0, 0, 0};
     double r0_ = 0;
     std::vector<double> sj_;
+    struct Guard {
+        int a, b;
+        double threshold, input;  ///< free above threshold; the input length
+    };
+    std::vector<Guard> guard_;
 
     /// Adds w * d SJ(h, c) / d x to grad.
     void corner_gradient(int h, int c, double w, std::vector<double>& grad) const {
@@ -176,10 +218,14 @@ double true_min(const HexMesh& m) {
 
 }  // namespace
 
-double optimizer_objective(const HexMesh& mesh, double p, std::vector<double>& gradient) {
-    HexMesh m = mesh;
+double optimizer_objective(const HexMesh& reference, const HexMesh& at, double p, std::vector<double>& gradient) {
+    if (at.points.size() != reference.points.size() || at.hexes != reference.hexes)
+        throw InputError("optimizer_objective: the two meshes differ in connectivity");
+    HexMesh m = reference;
     Problem pr(m, {});
-    auto x = pr.x();
+    std::vector<double> x(pr.size());
+    for (size_t i = 0; i < pr.variables().size(); ++i)
+        for (int j = 0; j < 3; ++j) x[3 * i + j] = at.points[pr.variables()[i]][j];
     std::vector<double> g(x.size());
     const double f = pr.value(x, g, p);
     gradient.assign(3 * m.points.size(), 0.0);
@@ -187,6 +233,8 @@ double optimizer_objective(const HexMesh& mesh, double p, std::vector<double>& g
         for (int j = 0; j < 3; ++j) gradient[3 * pr.variables()[i] + j] = g[3 * i + j];
     return f;
 }
+
+double optimizer_objective(const HexMesh& m, double p, std::vector<double>& gradient) { return optimizer_objective(m, m, p, gradient); }
 
 OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     if (m.hexes.empty()) throw InputError("the mesh has no hexes");
@@ -200,18 +248,32 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     if (pr.size() == 0) return r;
     std::vector<double> best = pr.x(), x = best;
     for (double p : {20.0, 60.0, 200.0, 600.0, 2000.0}) {
-        nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(pr.size()));
+        // NLopt's L-BFGS stops with a generic failure when its line search
+        // fails (the soft-min is stiff at large p); a restart from where it
+        // stopped, with fresh curvature memory, usually goes on. Restarts
+        // end when one gains less than the tolerance or the budget is spent.
         Call call{&pr, p};
-        opt.set_max_objective(objective, &call);
-        opt.set_ftol_rel(o.tolerance);
-        opt.set_maxeval(o.max_iterations);
-        double f = 0;
-        try {
-            opt.optimize(x, f);
-        } catch (const nlopt::roundoff_limited&) {
-            // converged as far as floating point allows: keep x
-        } catch (const std::runtime_error&) {
-            // NLopt's generic failure (e.g. a non-finite gradient): keep the best so far
+        const long budget_end = pr.evaluations + o.max_iterations;
+        double f_last = -HUGE_VAL;
+        while (pr.evaluations < budget_end) {
+            nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(pr.size()));
+            opt.set_max_objective(objective, &call);
+            opt.set_ftol_rel(o.tolerance);
+            opt.set_maxeval(static_cast<int>(budget_end - pr.evaluations));
+            double f = -HUGE_VAL;
+            bool stalled = false;
+            try {
+                const auto status = opt.optimize(x, f);
+                stalled = status != nlopt::MAXEVAL_REACHED;  // converged by its own test
+            } catch (const nlopt::roundoff_limited&) {
+                // converged as far as floating point allows: keep x
+                f = opt.last_optimum_value();
+            } catch (const std::runtime_error&) {
+                // line search failure (or a non-finite value): restart from x
+                f = opt.last_optimum_value();
+            }
+            if (stalled || !(f > f_last + o.tolerance * std::abs(f))) break;
+            f_last = f;
         }
         ++r.steps;
         pr.set(x);
@@ -223,6 +285,7 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
         if (o.progress) o.progress("optimize: p = " + std::to_string(static_cast<int>(p)) + ", min scaled Jacobian " + std::to_string(q));
     }
     pr.set(best);
+    r.shortest_edge_ratio = pr.shortest_edge_ratio();
     r.evaluations = pr.evaluations;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

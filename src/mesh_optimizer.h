@@ -11,6 +11,15 @@
 // the problem is well posed. The positions with the best true minimum seen
 // are kept, so the result is never worse than the input.
 //
+// The collapse guard. The scaled Jacobian of a corner does not change when
+// its hex shrinks, so without a guard the optimiser shrinks hexes that are in
+// the way towards points: measured on the decomposed local meshes, edges
+// fell to 1e-8 of their length while the minimum rose, a degenerate "optimum"
+// with a gradient of thousands. Every edge therefore has a threshold t, a
+// quarter of the shorter of its input length and the mean input edge length;
+// above t the edge is free, below it the objective loses (log(l / t))^2. The
+// penalty and its slope vanish at t, so the objective stays C^1.
+//
 // Why NLopt's L-BFGS on a soft-min, not the epigraph form (maximise t with
 // SJ_c >= t): the epigraph's constraint Jacobian has (8 corners x hexes) x
 // (3 x vertices) entries, dense in NLopt's interface; for the paper's meshes
@@ -36,14 +45,19 @@ struct OptimizeResult {
     double before = 0, after = 0;  ///< minimum scaled Jacobian (8 corners)
     long evaluations = 0;          ///< objective and gradient evaluations, all steps
     int steps = 0;                 ///< continuation steps run
+    double shortest_edge_ratio = 1;  ///< min over edges of output length / input length
     double seconds = 0;
 };
 
-/// The objective optimize_mesh maximises at soft-min parameter p, for m as
-/// it is: S_p minus the normalisation penalty (zero at m itself), and in
-/// `gradient` (resized to 3 x vertices, zero for unused vertices) its
-/// analytic gradient by vertex coordinate. For tests and diagnostics.
-/// Cost O(hexes).
+/// The objective optimize_mesh maximises at soft-min parameter p, at the
+/// positions of `at`, when the optimisation started from `reference` (which
+/// sets the normalisation and the collapse guard's thresholds; both meshes
+/// have the same hexes): S_p minus the penalties, and in `gradient`
+/// (resized to 3 x vertices, zero for unused vertices) its analytic
+/// gradient by vertex coordinate. For tests and diagnostics. Throws
+/// InputError when the connectivity differs. Cost O(hexes).
+double optimizer_objective(const HexMesh& reference, const HexMesh& at, double p, std::vector<double>& gradient);
+/// The same from m itself: the penalties vanish there.
 double optimizer_objective(const HexMesh& m, double p, std::vector<double>& gradient);
 
 /// Optimise m's vertex positions in place. Throws InputError for a mesh

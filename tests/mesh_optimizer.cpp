@@ -98,4 +98,38 @@ TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "
         INFO("p = " << p);
         CHECK(worst < 1e-5);
     }
+    // Away from the start: the centroid moved, the radius changed and one
+    // edge shrank to a tenth, below the collapse guard's threshold.
+    HexMesh at = m;
+    for (auto& q : at.points) q[0] = 1.1 * q[0] + 0.05;
+    at.points[m.hexes[0][1]] = at.points[m.hexes[0][0]];
+    for (int j = 0; j < 3; ++j) at.points[m.hexes[0][1]][j] += 0.1 * (m.points[m.hexes[0][1]][j] - m.points[m.hexes[0][0]][j]);
+    std::vector<double> g, unused, none;
+    const double f_here = optimizer_objective(at, 50.0, none);
+    const double f = optimizer_objective(m, at, 50.0, g);
+    CHECK(f < f_here - 0.5);  // the guard costs (log 0.4)^2 = 0.84 at a tenth of the length
+    const double h = 1e-6;
+    double worst = 0;
+    for (size_t v = 0; v < m.points.size(); ++v)
+        for (int j = 0; j < 3; ++j) {
+            HexMesh a = at, b = at;
+            a.points[v][j] += h;
+            b.points[v][j] -= h;
+            const double fd = (optimizer_objective(m, a, 50.0, unused) - optimizer_objective(m, b, 50.0, unused)) / (2 * h);
+            worst = std::max(worst, std::abs(fd - g[3 * v + j]));
+        }
+    CHECK(worst < 1e-5);
+    HexMesh other = m;
+    other.hexes.pop_back();
+    CHECK_THROWS_WITH(optimizer_objective(m, other, 50.0, unused), Catch::Contains("differ in connectivity"));
+}
+
+TEST_CASE("mesh_optimizer: hexes do not collapse to raise the minimum", "[mesh_optimizer]") {
+    // Without the collapse guard the local (0,4,4) mesh "reached" 0.8994 with
+    // an edge at 7e-10 of its length; with it, edges keep a tenth or more.
+    HexMesh m = local_mesh(fixtures::from(fixtures::snub_disphenoid()));  // (0,4,4)
+    auto r = optimize_mesh(m, {});
+    CHECK(r.after >= 0.90);
+    CHECK(r.after <= 0.9511);  // the bound of the valence-5 curves at the node
+    CHECK(r.shortest_edge_ratio >= 0.1);
 }
