@@ -50,6 +50,7 @@ add_library(hexnode_core STATIC
   src/graph6.cpp
   src/hex_mesh.cpp
   src/hex_topology.cpp
+  src/hex_refinement.cpp
   src/local_mesh.cpp
   src/markup.cpp
   src/mesh_format.cpp
@@ -89,6 +90,7 @@ add_executable(hexnode
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_optimize.cpp
+  enumerate/cmd_refine.cpp
   enumerate/cmd_prove.cpp
   enumerate/cmd_quality.cpp
   enumerate/cmd_split.cpp
@@ -118,6 +120,7 @@ add_executable(hexnode_tests
   tests/formats.cpp
   tests/generator.cpp
   tests/hex_topology.cpp
+  tests/hex_refinement.cpp
   tests/layout.cpp
   tests/mesh_format.cpp
   tests/mesh_optimizer.cpp

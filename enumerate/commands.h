@@ -30,6 +30,7 @@ void add_atlas(CLI::App& app);
 void add_decompose(CLI::App& app);
 void add_quality(CLI::App& app);
 void add_optimize(CLI::App& app);
+void add_refine(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
 /// Write every table (.md, .tex, .csv) into out_dir; returns the files.

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     hexnode::cli::add_decompose(app);
     hexnode::cli::add_quality(app);
     hexnode::cli::add_optimize(app);
+    hexnode::cli::add_refine(app);
     hexnode::cli::add_draw(app);
     hexnode::cli::add_draw_recipe(app);
     hexnode::cli::add_atlas(app);

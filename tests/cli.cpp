@@ -189,6 +189,21 @@ TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    std::ofstream(dir + "/cube.vtk") << "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+    REQUIRE(fixtures::run(bin + " refine " + dir + "/cube.vtk --levels 2 -o " + dir + "/r.mesh", out) == 0);
+    CHECK(out == dir + "/cube.vtk: 1 hexes -> 64 hexes, 125 points -> " + dir + "/r.mesh\n");
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/r.mesh --json", out) == 0);
+    CHECK(nlohmann::json::parse(out)["min"] == 1.0);
+    CHECK(fixtures::run(bin + " refine " + dir + "/cube.vtk --levels 5 -o " + dir + "/x.vtk 2>&1", out) == 2);
+    CHECK(out.find("levels must be 0..4, not 5") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/x.vtk"));
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: certify and query", "[cli][certifier]") {
     auto dir = fixtures::temp_dir();
     std::string out;
