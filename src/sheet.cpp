@@ -44,22 +44,32 @@ public:
     GrownSheet run(const std::vector<int>& seed) {
         for (int f : seed)
             if (!add(f)) return result();
+        // One closure at a time, the straight growth propagated after each:
+        // a closure sees every face the closures before it added. Vertices
+        // along the singular edges of one just closed come first, so that a
+        // curve is closed vertex after vertex from one end, each closure
+        // continuing the one before (closed independently, neighbours on a
+        // curve chose different sides and the sheet crossed itself).
+        std::vector<char> next_to_closed(dirty_.size(), 0);
         for (;;) {
             if (!propagate()) return result();
+            if (dirty_list_.empty()) break;
             std::vector<int> vs;
             for (int v : dirty_list_) {
                 dirty_[v] = 0;
                 vs.push_back(v);
             }
             dirty_list_.clear();
-            std::sort(vs.begin(), vs.end());
-            bool changed = false;
-            for (int v : vs) {
-                int added = close_at(v);
+            std::sort(vs.begin(), vs.end(), [&](int a, int b) { return std::pair(!next_to_closed[a], a) < std::pair(!next_to_closed[b], b); });
+            for (size_t i = 0; i < vs.size(); ++i) {
+                const int added = close_at(vs[i]);
                 if (added < 0) return result();
-                changed = changed || added > 0;
+                if (added == 0) continue;
+                for (size_t j = i + 1; j < vs.size(); ++j) mark_dirty(vs[j]);
+                for (int e : t_.vertex_edges[vs[i]])
+                    if (!t_.regular(e)) next_to_closed[t_.edges[e].a == vs[i] ? t_.edges[e].b : t_.edges[e].a] = 1;
+                break;
             }
-            if (!changed && edges_.empty() && dirty_list_.empty()) break;
         }
         out_.ok = true;
         return result();

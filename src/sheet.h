@@ -42,7 +42,10 @@ using ClosureScore = std::function<double(int v, const std::vector<int>& cycle)>
 /// sheet ends on singular edges close it by a path in the vertex's link
 /// avoiding the sheet (the paper's Put-v-In-S): the shortest, or with
 /// `score` the best ranked of the simple paths at most 3 longer (at most 64
-/// tried); repeat until nothing changes. Fails (ok false,
+/// tried), one vertex at a time with the straight growth propagated after
+/// each closure, the neighbours of a closed vertex along singular edges
+/// first (so that closures along a curve continue each other); repeat
+/// until nothing changes. Fails (ok false,
 /// with the reason) when the sheet becomes non-manifold: an edge with more
 /// than two sheet faces, a boundary edge with two, a vertex the sheet meets
 /// more than once, a vertex where no closing path exists. Never throws for

@@ -159,12 +159,14 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     auto j = nlohmann::json::parse(out);
     CHECK(j["nodes"].empty());
     CHECK(j["inverted_hexes"] == 0);
-    // (0,2,8)'s local mesh stops at two (0,4,4) nodes whose sheets only add nodes.
+    // (0,2,8)'s local mesh stopped after one of its five inflations: two
+    // nodes left, nothing written unless --partial.
     REQUIRE(fixtures::run(bin + " local-mesh '(0,2,8)' -o " + dir + "/b.vtk", out) == 0);
-    CHECK(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/b.vtk -o " + dir + "/x.vtk 2>&1", out) == 3);
-    CHECK(out.find("hexnode: 2 nodes left (vertices 0 64): no split of any of the 2 remaining nodes") != std::string::npos);
+    const std::string once = " decompose " + dir + "/b.vtk -o " + dir + "/x.vtk --max-inflations 1";
+    CHECK(fixtures::run("cd '" + src + "' && " + bin + once + " 2>&1", out) == 3);
+    CHECK(out.find("hexnode: 2 nodes left (vertices 0 51): --max-inflations 1 reached") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
-    CHECK(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/b.vtk -o " + dir + "/x.vtk --partial 2>&1", out) == 3);
+    CHECK(fixtures::run("cd '" + src + "' && " + bin + once + " --partial 2>&1", out) == 3);
     CHECK(std::filesystem::exists(dir + "/x.vtk"));
     CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/x.stl 2>&1", out) == 2);
     CHECK(out.find("x.stl: unknown mesh format (expected .vtk or .mesh)") != std::string::npos);

@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
+#include <numeric>
+#include <random>
 
 #include "certificate_db.h"
 #include "decomposition.h"
@@ -28,7 +31,7 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
     struct Case {
         fixtures::Faces t;
         std::string signature;
-        size_t inflations;        // the paper: 1, 1, 1, 2, 3, 7
+        size_t inflations;        // the paper: 1, 1, 1, 2, 3, 5, 7
         std::map<int, int> curves;
     };
     const std::vector<Case> cases{
@@ -37,6 +40,7 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
         {fixtures::snub_disphenoid(), "(0,4,4)", 1, {{5, 2}}},
         {fixtures::insert_in_face(fixtures::bipyramid(4), 0), "(1,3,3)", 2, {{3, 1}, {5, 2}}},
         {fixtures::triaugmented_prism(), "(0,3,6)", 3, {{5, 3}}},
+        {fixtures::gyroelongated_bipyramid(4), "(0,2,8)", 5, {{5, 4}}},
         {fixtures::gyroelongated_bipyramid(3), "(2,0,6)", 5, {{3, 2}, {5, 4}}},  // the paper: 7
     };
     for (auto& c : cases) {
@@ -66,6 +70,49 @@ TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]"
     for (auto& x : singular_graph(r.mesh).curves) closed += x.closed;
     CHECK(closed == 1);
     CHECK(inverted_hexes(r.mesh).empty());
+}
+
+TEST_CASE("decomposition: a padded grid (the sphere's structure) with one sheet", "[decomposition]") {
+    // A 4 x 4 x 4 grid centred at the origin, padded once: eight (4,0,0)
+    // nodes at the core's corners, joined by the twelve valence-3 curves of
+    // the core's edges (4 edges each) and each with a valence-3 curve to the
+    // boundary, as hex_sphere.vtk. One sheet can pass through all eight nodes
+    // (it bounds the core and two opposite pads). The sheet's closures along
+    // a curve must agree: closed independently, neighbouring curve vertices
+    // chose different sides and every sheet crossed itself.
+    CertificateDb db(db_path, false);
+    HexMesh core = fixtures::grid(4, 4, 4);
+    for (auto& p : core.points)
+        for (double& x : p) x -= 2;
+    const HexMesh padded = fixtures::pad(core);
+    // Seed 0: the grid's own numbering, where the closures agreed by luck;
+    // seeds 1..5 shuffle the vertex numbers (before the fix, four of these
+    // five orders failed).
+    for (unsigned seed = 0; seed <= 5; ++seed) {
+        INFO("shuffle seed " << seed);
+        std::vector<int> perm(padded.points.size());
+        std::iota(perm.begin(), perm.end(), 0);
+        if (seed) std::shuffle(perm.begin(), perm.end(), std::mt19937(seed));
+        HexMesh m = padded;
+        for (size_t v = 0; v < perm.size(); ++v) m.points[perm[v]] = padded.points[v];
+        for (auto& h : m.hexes)
+            for (int& v : h) v = perm[v];
+        REQUIRE(singular_graph(m).nodes.size() == 8);
+        REQUIRE(curves_per_valence(m) == std::map<int, int>{{3, 20}});
+        auto r = decompose(m, &db, {});
+        REQUIRE(r.complete);
+        // Which sheet comes first depends on the numbering (ties between
+        // closures): one through all eight nodes, or up to four sheets.
+        CHECK(r.steps.size() <= 4);
+        CHECK(r.steps[0].passed.size() >= 2);
+        for (auto& [k, count] : curves_per_valence(r.mesh)) CHECK(k == 3);
+        CHECK(inverted_hexes(r.mesh).empty());
+        if (seed == 0) {  // this numbering finds the one sheet
+            CHECK(r.steps.size() == 1);
+            CHECK(r.steps[0].passed.size() == 8);
+            CHECK(curves_per_valence(r.mesh) == std::map<int, int>{{3, 6}});
+        }
+    }
 }
 
 TEST_CASE("decomposition: bad options and invalid meshes are named", "[decomposition][errors]") {
@@ -118,6 +165,10 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"cube_minus_sphere.mesh", 1, 2, {{3, 1}, {5, 2}}, 0},
         {"hex_ellipsoid_coarse.vtk", 8, 1, {{3, 6}}, 2},     // one sheet through all eight nodes
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2},         // G2; the paper ends with 12 curves, 2 closed
+        {"hex_sphere.vtk", 8, 1, {{3, 6}}, 2},               // the same one sheet as the ellipsoid
+        {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2},         // G1; the paper ends with 7 curves, 1 closed
+        {"bone.mesh", 18, 7, {{3, 10}, {5, 4}}, 2},
+        {"cactus.mesh", 24, 5, {{3, 12}, {5, 4}}, 4},        // the paper ends with valence-6 curves
     };
     for (auto& c : cases) {
         INFO(c.file);
