@@ -51,6 +51,7 @@ add_library(hexnode_core STATIC
   src/hex_mesh.cpp
   src/hex_topology.cpp
   src/hex_refinement.cpp
+  src/quality_table.cpp
   src/local_mesh.cpp
   src/markup.cpp
   src/mesh_format.cpp
@@ -121,6 +122,7 @@ add_executable(hexnode_tests
   tests/generator.cpp
   tests/hex_topology.cpp
   tests/hex_refinement.cpp
+  tests/quality_table.cpp
   tests/layout.cpp
   tests/mesh_format.cpp
   tests/mesh_optimizer.cpp
@@ -165,6 +167,10 @@ add_executable(bench_decompose tests/bench_decompose.cpp)
 target_link_libraries(bench_decompose PRIVATE hexnode_core)
 target_compile_definitions(bench_decompose PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(bench_decompose PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(bench_quality tests/bench_quality.cpp)
+target_link_libraries(bench_quality PRIVATE hexnode_core)
+target_compile_definitions(bench_quality PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_prove tests/bench_prove.cpp)
 target_link_libraries(bench_prove PRIVATE hexnode_core)
 set_target_properties(bench_prove PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

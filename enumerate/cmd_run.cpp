@@ -23,7 +23,7 @@ void add_run(CLI::App& app) {
     auto o = std::make_shared<Opt>();
     cmd->add_option("--max-vertices,-N", o->max_n, "the vertex bound of the run")->capture_default_str();
     cmd->add_option("--results", o->results, "the results folder")->capture_default_str();
-    cmd->add_option("--meshes", o->meshes, "hex meshes whose node types join the atlas (skipped when absent)")->capture_default_str();
+    cmd->add_option("--meshes", o->meshes, "hex meshes whose node types join the atlas and whose quality Table 1 measures (skipped when absent)")->capture_default_str();
     cmd->add_flag("--json", o->json, "summary as JSON");
     cmd->callback([o] {
         nlohmann::json summary;
@@ -94,9 +94,14 @@ void add_run(CLI::App& app) {
         std::string tables_msg;
         const std::string tdb = o->results + "/certificates-n12.sqlite", tprove = o->results + "/prove-n16.json";
         if (std::filesystem::exists(tdb)) {
-            auto files = write_tables(tdb, std::filesystem::exists(tprove) ? tprove : "", "paper_tables");
-            tables_msg = std::to_string(files.size()) + " files -> paper_tables/ (from " + tdb + ")";
-            summary["stages"]["tables"] = {{"files", files.size()}, {"from", tdb}};
+            // Table 1 needs the whole meshes: without them its committed
+            // files stay as they are (they were measured with them).
+            const bool have_meshes = std::filesystem::is_directory(o->meshes);
+            auto w = write_tables(tdb, std::filesystem::exists(tprove) ? tprove : "", "paper_tables",
+                                  have_meshes ? std::optional<std::string>(o->meshes) : std::nullopt);
+            tables_msg = std::to_string(w.files.size()) + " files -> paper_tables/ (from " + tdb + ")" +
+                         (have_meshes ? "" : "; table1_scaled_jacobian kept: " + o->meshes + " is absent");
+            summary["stages"]["tables"] = {{"files", w.files.size()}, {"from", tdb}, {"table1_scaled_jacobian", w.table1}};
         } else {
             tables_msg = "skipped: " + tdb + " is missing (hexnode certify -N 12 --db " + tdb + ")";
             summary["stages"]["tables"] = {{"skipped", tables_msg}};

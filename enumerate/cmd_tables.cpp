@@ -1,4 +1,5 @@
 // hexnode tables: regenerate paper_tables/ from the database and the theorem run.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -9,10 +10,12 @@
 #include "commands.h"
 #include "error.h"
 #include "paper_tables.h"
+#include "quality_table.h"
 
 namespace hexnode::cli {
 
-std::vector<std::string> write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir) {
+TablesWritten write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir,
+                           const std::optional<std::string>& meshes) {
     if (!std::filesystem::exists(db_path)) throw InputError("database " + db_path + " does not exist");
     CertificateDb db(db_path, false);
     nlohmann::json prove;
@@ -31,8 +34,22 @@ std::vector<std::string> write_tables(const std::string& db_path, const std::str
     }
     auto tables = paper_tables(db, db_path, have_prove ? &prove : nullptr, prove_path,
                                std::max(1u, std::thread::hardware_concurrency()));
+    TablesWritten w;
+    if (meshes) {
+        const bool tty = stderr_is_terminal();
+        auto rows = measure_table1(&db, *meshes,
+                                   tty ? [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; }
+                                       : std::function<void(const std::string&)>(),
+                                   static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u)));
+        if (tty) std::cerr << "\r\033[K";
+        Table t = table1_scaled_jacobian(rows, *meshes);
+        t.notes.push_back("source: database " + db_path + ", meshes " + *meshes + "; regenerate with: hexnode tables --db " + db_path +
+                          " --meshes " + *meshes + " --out paper_tables");
+        tables.insert(tables.begin(), t);
+        w.table1 = to_json(rows);
+    }
     std::filesystem::create_directories(out_dir);
-    std::vector<std::string> files;
+    std::vector<std::string>& files = w.files;
     for (auto& t : tables)
         for (auto [ext, text] : {std::pair{".md", to_markdown(t)}, std::pair{".tex", to_latex(t)}, std::pair{".csv", to_csv(t)}}) {
             std::string p = out_dir + "/" + t.id + ext;
@@ -41,27 +58,32 @@ std::vector<std::string> write_tables(const std::string& db_path, const std::str
             f.commit();
             files.push_back(p);
         }
-    return files;
+    return w;
 }
 
 void add_tables(CLI::App& app) {
     auto* cmd = app.add_subcommand("tables", "Regenerate the paper's tables (Markdown, LaTeX, CSV) from the database and the theorem run");
     struct Opt {
         std::string db = "results/certificates-n12.sqlite", prove = "results/prove-n16.json", out = "paper_tables";
-        bool json = false;
+        std::string meshes = "../shared/meshes";
+        bool json = false, no_table1 = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--db", o->db, "certificate database")->capture_default_str();
     cmd->add_option("--prove", o->prove, "theorem run report (\"\" for none)")->capture_default_str();
     cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+    cmd->add_option("--meshes", o->meshes, "folder of Table 1's whole meshes (hex_sphere.vtk, tetpadded.vtk, Lpadded.vtk, Cpadded.vtk, "
+                                           "hex_ellipsoid_coarse.vtk; rows of absent files say so)")
+        ->capture_default_str();
+    cmd->add_flag("--no-table1", o->no_table1, "skip table1_scaled_jacobian (about a minute of optimisation)");
     cmd->add_flag("--json", o->json, "list the files written as JSON");
     cmd->callback([o] {
-        auto files = write_tables(o->db, o->prove, o->out);
+        auto w = write_tables(o->db, o->prove, o->out, o->no_table1 ? std::nullopt : std::optional<std::string>(o->meshes));
         if (o->json) {
-            std::cout << nlohmann::json{{"files", files}}.dump(2) << "\n";
+            std::cout << nlohmann::json{{"files", w.files}, {"table1_scaled_jacobian", w.table1}}.dump(2) << "\n";
             return;
         }
-        std::cout << "tables: " << files.size() << " files in " << o->out << "\n";
+        std::cout << "tables: " << w.files.size() << " files in " << o->out << "\n";
     });
 }
 

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "triangulation.h"
@@ -33,8 +34,17 @@ void add_optimize(CLI::App& app);
 void add_refine(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
-/// Write every table (.md, .tex, .csv) into out_dir; returns the files.
-std::vector<std::string> write_tables(const std::string& db, const std::string& prove, const std::string& out_dir);
+/// What write_tables wrote: the files, and Table 1's measurements (seconds
+/// included; null when it was not regenerated).
+struct TablesWritten {
+    std::vector<std::string> files;
+    nlohmann::json table1;
+};
+/// Write every table (.md, .tex, .csv) into out_dir. Table 1
+/// (quality_table.h) takes its whole meshes from `meshes`; without a value
+/// it is not regenerated (the committed files stay).
+TablesWritten write_tables(const std::string& db, const std::string& prove, const std::string& out_dir,
+                           const std::optional<std::string>& meshes);
 
 /// The exit codes of build/hexnode (README "Exit codes"); main() alone
 /// returns them.

@@ -244,6 +244,7 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     OptimizeResult r;
     r.before = r.after = true_min(m);
+    r.baseline_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Problem pr(m, o);
     if (pr.size() == 0) return r;
     std::vector<double> best = pr.x(), x = best;
