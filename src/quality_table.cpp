@@ -84,6 +84,7 @@ void decompose_row(QualityRow& r, Pending& p, CertificateDb* db, const std::func
     p.inflated = !d.steps.empty();
     p.decomposed = std::move(d.mesh);
 }
+
 /// Why a measured row falls short of the paper's decomposed figure.
 std::string shortfall(const QualityRow& r) {
     const double paper_bound = std::stod(r.paper_bound);
