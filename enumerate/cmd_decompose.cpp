@@ -32,7 +32,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite";
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8;
+        int max_inflations = 200, max_candidates = 64, variants = 8, restarts = 2;
         bool json = false, partial = false, strict = false;
     };
     auto o = std::make_shared<Opt>();
@@ -43,6 +43,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str();
     cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str();
     cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
+    cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -58,6 +59,7 @@ void add_decompose(CLI::App& app) {
         d.max_inflations = o->max_inflations;
         d.max_candidates = o->max_candidates;
         d.variants = o->variants;
+        d.restarts = o->restarts;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -80,6 +82,7 @@ void add_decompose(CLI::App& app) {
                              {"stop_reason", r.stop_reason},
                              {"rejected", r.rejected},
                              {"candidates_tried", r.candidates_tried},
+                             {"restarts", r.restarts},
                              {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
@@ -97,6 +100,7 @@ void add_decompose(CLI::App& app) {
                 if (!s.rejected.empty()) std::cout << " (" << s.rejected.size() << " candidates rejected first)";
                 std::cout << "\n";
             }
+            if (r.restarts) std::cout << "  (" << r.restarts << " restarts at dead ends; " << r.candidates_tried << " candidates tried in all)\n";
             std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()
                       << " curves (" << result["summary"]["closed_curves"] << " closed); curves per valence:";
             for (auto& [k, v] : result["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;

@@ -123,22 +123,37 @@ std::vector<Candidate> recipe_candidate(const Node& n, CertificateDb* db) {
 
 /// Every other simple cycle of the node's link (vertex links excluded), the
 /// cheapest children first (then shrinking ones, then shorter cycles), at
-/// most `limit`.
+/// most `limit`. Costs are exact only for the 4 x limit most promising
+/// cycles by a cheap order (shrinking first, then shorter: smaller
+/// children, as |T1| + |T2| = n + k + 2): a child beyond the database costs
+/// a search, and the icosahedron has thousands of cycles (ranking all of
+/// them took minutes).
 std::vector<Candidate> other_candidates(const Node& n, Costs& costs, const std::vector<int>& skip, int limit) {
-    std::vector<std::tuple<long, int, int, Candidate>> ranked;
+    struct Cycle {
+        int shrinking;  // 0 when both children are smaller
+        int k;
+        std::vector<int> cycle;
+    };
+    std::vector<Cycle> all;
     const auto skip_normal = skip.empty() ? std::vector<int>{} : normal_cycle(skip);
     for_each_simple_cycle(n.t, 3, n.t.n(), [&](const std::vector<int>& cycle) {
         if (is_vertex_link(n.t, cycle) || (!skip_normal.empty() && normal_cycle(cycle) == skip_normal)) return true;
-        auto r = split(n.t, cycle);
+        all.push_back({is_shrinking(n.t, cycle) ? 0 : 1, static_cast<int>(cycle.size()), cycle});
+        return all.size() < 20000;
+    });
+    std::stable_sort(all.begin(), all.end(), [](const Cycle& a, const Cycle& b) { return std::tie(a.shrinking, a.k) < std::tie(b.shrinking, b.k); });
+    if (all.size() > static_cast<size_t>(4) * limit) all.resize(static_cast<size_t>(4) * limit);
+    std::vector<std::tuple<long, int, int, Candidate>> ranked;
+    for (auto& x : all) {
+        auto r = split(n.t, x.cycle);
         const std::string k1 = canonical_key(r.t1), k2 = canonical_key(r.t2);
         const long cost = 1 + costs.of(r.t1, k1) + costs.of(r.t2, k2);
         Candidate c;
-        c.cycle = cycle;
+        c.cycle = x.cycle;
         c.split = n.signature + " = " + signature_of(r.t1).str() + " +" + std::to_string(r.k) + " " + signature_of(r.t2).str();
         c.source = "other split";
-        ranked.emplace_back(cost, is_shrinking(n.t, cycle) ? 0 : 1, r.k, std::move(c));
-        return ranked.size() < 20000;
-    });
+        ranked.emplace_back(cost, x.shrinking, r.k, std::move(c));
+    }
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return std::tie(std::get<0>(a), std::get<1>(a), std::get<2>(a)) < std::tie(std::get<0>(b), std::get<1>(b), std::get<2>(b)); });
     std::vector<Candidate> out;
@@ -175,6 +190,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.max_candidates < 1 || o.max_candidates > 100000)
         throw InputError("--max-candidates " + std::to_string(o.max_candidates) + " outside 1..100000");
     if (o.variants < 1 || o.variants > 1000) throw InputError("--variants " + std::to_string(o.variants) + " outside 1..1000");
+    if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
     check_faces(input);
     Costs costs(db);
     DecomposeResult res;
@@ -184,7 +200,39 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     res.nodes_before = static_cast<long>(cur.nodes.size());
     res.potential_before = cur.potential;
     std::mt19937 rng(o.seed);
+    // The path so far: the state before each of res.steps, with the node
+    // order of that step and how many candidates it had used (the one taken
+    // included); a dead end resumes the step before it at the next one.
+    struct Saved {
+        HexMesh mesh;
+        Scan scan;
+        std::vector<int> order;
+        long resume = 0;
+    };
+    std::vector<Saved> path;
+    std::vector<int> order;
+    long resume = 0;  // candidates of this step already used
+    int restarts_left = o.restarts;
+    // The state with the lowest potential seen (then the fewest nodes),
+    // returned when the search ends with nodes left.
+    struct Best {
+        long nodes = -1, potential = 0;
+        HexMesh mesh;
+        std::vector<DecomposeStep> steps;
+        std::vector<int> left;
+    } best;
+    auto remember = [&] {
+        const long nn = static_cast<long>(cur.nodes.size());
+        if (best.nodes >= 0 && std::pair(cur.potential, nn) >= std::pair(best.potential, best.nodes)) return;
+        best.nodes = nn;
+        best.potential = cur.potential;
+        best.mesh = res.mesh;
+        best.steps = res.steps;
+        best.left.clear();
+        for (const Node& n : cur.nodes) best.left.push_back(n.v);
+    };
     for (;;) {
+        remember();
         if (cur.nodes.empty()) {
             res.complete = true;
             break;
@@ -193,9 +241,12 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             res.stop_reason = "--max-inflations " + std::to_string(o.max_inflations) + " reached";
             break;
         }
-        std::vector<int> order(cur.nodes.size());
-        for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-        if (o.seed) std::shuffle(order.begin(), order.end(), rng);
+        if (resume == 0) {
+            order.resize(cur.nodes.size());
+            for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+            if (o.seed) std::shuffle(order.begin(), order.end(), rng);
+        }
+        long position = 0;  // candidates of this step, in order
         const HexTopology topo = hex_topology(res.mesh);
         // Where a sheet must be closed at a singular vertex, prefer the
         // closure whose split of that vertex's type costs least.
@@ -239,6 +290,13 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             if (others_added) cands = other_candidates(n, costs, {}, o.max_candidates);
             for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o.max_candidates); ++ci) {
                 const Candidate c = cands[ci];
+                if (position++ < resume) {  // used before the search restarted here
+                    if (ci + 1 == cands.size() && !others_added) {
+                        others_added = true;
+                        for (auto& x : other_candidates(n, costs, cands[0].cycle, o.max_candidates - 1)) cands.push_back(std::move(x));
+                    }
+                    continue;
+                }
                 ++res.candidates_tried;
                 const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + ")";
                 auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
@@ -284,9 +342,11 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     st.nodes_after = static_cast<long>(next.nodes.size());
                     st.potential_after = next.potential;
                     st.rejected = rejected;
+                    path.push_back({std::move(res.mesh), std::move(cur), order, position});
                     res.steps.push_back(std::move(st));
                     res.mesh = std::move(inf.mesh);
                     cur = std::move(next);
+                    resume = 0;
                     done = true;
                     break;
                 }
@@ -300,6 +360,20 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         }
         if (o.progress)
             o.progress("decompose: " + std::to_string(res.steps.size()) + " inflations, " + std::to_string(cur.nodes.size()) + " nodes left");
+        if (!done && restarts_left > 0 && !path.empty()) {
+            // A dead end: start again from the input mesh with the first
+            // step's next candidate (the first split decides most; undoing
+            // only the last step cost minutes on the (0,0,12) local mesh).
+            --restarts_left;
+            ++res.restarts;
+            res.mesh = std::move(path.front().mesh);
+            cur = std::move(path.front().scan);
+            order = std::move(path.front().order);
+            resume = path.front().resume;
+            path.clear();
+            res.steps.clear();
+            continue;
+        }
         if (!done) {
             res.stop_reason = "no split of any of the " + std::to_string(cur.nodes.size()) +
                               " remaining nodes gives a manifold sheet that lowers the potential (" + std::to_string(rejected.size()) +
@@ -308,6 +382,14 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             res.rejected = rejected;
             break;
         }
+    }
+    if (!res.complete && best.nodes >= 0 &&
+        std::pair(best.potential, best.nodes) < std::pair(cur.potential, static_cast<long>(cur.nodes.size()))) {
+        // The restarts ended worse than a state seen: return that one.
+        res.mesh = std::move(best.mesh);
+        res.steps = std::move(best.steps);
+        res.nodes_left = std::move(best.left);
+        return res;
     }
     for (const Node& n : cur.nodes) res.nodes_left.push_back(n.v);
     return res;

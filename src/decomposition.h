@@ -44,6 +44,11 @@ struct DecomposeOptions {
     /// the others break ties between equally cheap paths at random (seeded
     /// by the try), for a sheet that does not cross itself.
     int variants = 8;
+    /// Restarts at dead ends (0..100000): when no candidate of a step works,
+    /// the search starts again from the input with the first step's next
+    /// candidate (the (0,0,12) local mesh needs one). The state with the
+    /// lowest potential seen is returned when nodes are left.
+    int restarts = 2;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
 };
 
@@ -74,6 +79,7 @@ struct DecomposeResult {
     std::string stop_reason;       ///< when not complete
     std::vector<std::string> rejected;  ///< when not complete: every candidate of the last step, with the reason
     long candidates_tried = 0;
+    long restarts = 0;             ///< restarts at dead ends
 };
 
 /// Decompose m (a valid hex mesh: check_faces and every interior vertex's

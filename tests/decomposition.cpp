@@ -8,6 +8,7 @@
 #include "certificate_db.h"
 #include "decomposition.h"
 #include "fixtures.h"
+#include "generator.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
 #include "mesh_format.h"
@@ -18,6 +19,14 @@ using namespace hexnode;
 
 namespace {
 const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+
+/// The local mesh of the one type with this signature, labelled as the
+/// generator (and `hexnode local-mesh`) labels it.
+HexMesh generated_local_mesh(const std::string& signature) {
+    const auto types = types_with_signature(parse_signature(signature), 1);
+    REQUIRE(types.size() == 1);
+    return local_mesh(types[0]);
+}
 
 std::map<int, int> curves_per_valence(const HexMesh& m) {
     std::map<int, int> c;
@@ -31,7 +40,7 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
     struct Case {
         fixtures::Faces t;
         std::string signature;
-        size_t inflations;        // the paper: 1, 1, 1, 2, 3, 5, 7
+        size_t inflations;        // the paper: 1, 1, 1, 2, 3, 5, 7, 7
         std::map<int, int> curves;
     };
     const std::vector<Case> cases{
@@ -42,20 +51,39 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
         {fixtures::triaugmented_prism(), "(0,3,6)", 3, {{5, 3}}},
         {fixtures::gyroelongated_bipyramid(4), "(0,2,8)", 5, {{5, 4}}},
         {fixtures::gyroelongated_bipyramid(3), "(2,0,6)", 5, {{3, 2}, {5, 4}}},  // the paper: 7
+        // The paper: 7, ending in six valence-5 curves too. The database's
+        // first split leads to a dead end: one restart. (The labelling
+        // matters: this is the generator's, as `local-mesh` uses.)
+        {{}, "(0,0,12)", 9, {{5, 6}}},
     };
     for (auto& c : cases) {
         INFO(c.signature);
-        const HexMesh m = local_mesh(fixtures::from(c.t));
+        const HexMesh m = c.t.empty() ? generated_local_mesh(c.signature) : local_mesh(fixtures::from(c.t));
         auto r = decompose(m, &db, {});
         REQUIRE(r.complete);
         CHECK(r.nodes_before == 1);
         CHECK(r.steps.size() == c.inflations);
         CHECK(r.steps.front().signature == c.signature);
+        CHECK(r.restarts == (c.signature == "(0,0,12)" ? 1 : 0));
         CHECK(r.nodes_left.empty());
         CHECK(curves_per_valence(r.mesh) == c.curves);
         CHECK(inverted_hexes(r.mesh).empty());
         CHECK(singular_graph(r.mesh).nodes.empty());
     }
+}
+
+TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its best state", "[decomposition]") {
+    CertificateDb db(db_path, false);
+    DecomposeOptions o;
+    o.restarts = 0;
+    auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
+    CHECK_FALSE(r.complete);
+    CHECK(r.restarts == 0);
+    CHECK(r.steps.size() == 3);  // the database's 17-split recipe first; then every sheet adds nodes
+    CHECK(r.nodes_left.size() == 6);
+    CHECK(r.stop_reason.find("no split of any of the 6 remaining nodes") == 0);
+    o.restarts = -1;
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--restarts -1 outside 0..100000"));
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {

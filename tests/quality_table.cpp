@@ -62,12 +62,28 @@ TEST_CASE("quality_table: the local rows of Table 1 reach the bounds, never abov
     REQUIRE(t.rows.size() == 13);
     CHECK(t.rows[0] == std::vector<std::string>{"(4,0,0)", "4", "1", "1", "8", "0", "0.7698", "0.8660", "0.8660", "0.769", "0.86", "0.866"});
     CHECK(t.rows[8] == std::vector<std::string>{"Sphere", "-", "-", "-", "-", "-", "not measured", "not measured", "-", "0.768", "0.849", "0.866"});
-    bool sphere_note = false, ico_note = false;
+    // Every local row decomposes completely and matches or beats the paper's
+    // decomposed figure (at its printed precision): no row gets a note.
+    for (size_t i = 0; i < 8; ++i) {
+        INFO(rows[i].name);
+        CHECK(rows[i].nodes_left == 0);
+        CHECK(std::round(rows[i].decomposed.after * 1000) >= std::round(std::stod(rows[i].paper_decomposed) * 1000));
+    }
+    bool sphere_note = false, local_note = false;
     for (auto& n : t.notes) {
         sphere_note |= n == "Sphere: not measured, " + none + "/hex_sphere.vtk is absent.";
-        ico_note |= n.rfind("(0,0,12): decomposed ", 0) == 0 && n.find("the decomposition is incomplete") != std::string::npos;
+        local_note |= n.rfind("(", 0) == 0;
     }
     CHECK(sphere_note);
+    CHECK_FALSE(local_note);
+    // A shortfall is explained: an incomplete row says so.
+    auto short_rows = rows;
+    short_rows[7].nodes_left = 6;
+    short_rows[7].decomposed.after = 0.7737;
+    bool ico_note = false;
+    for (auto& n : table1_scaled_jacobian(short_rows, none).notes)
+        ico_note |= n == "(0,0,12): decomposed 0.774 < the paper's 0.926: the decomposition is incomplete, 6 nodes are left (1 at the start; "
+                         "decompose's log says why).";
     CHECK(ico_note);
     const auto j = to_json(rows);
     CHECK(j[0]["original"]["evaluations"].get<long>() > 0);
