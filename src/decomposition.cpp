@@ -386,6 +386,8 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (!res.complete && best.nodes >= 0 &&
         std::pair(best.potential, best.nodes) < std::pair(cur.potential, static_cast<long>(cur.nodes.size()))) {
         // The restarts ended worse than a state seen: return that one.
+        res.stop_reason = "after " + std::to_string(res.restarts) + " restarts the best state seen is returned (" +
+                          std::to_string(best.steps.size()) + " inflations); the last dead end: " + res.stop_reason;
         res.mesh = std::move(best.mesh);
         res.steps = std::move(best.steps);
         res.nodes_left = std::move(best.left);
