@@ -11,6 +11,10 @@
 
 namespace {
 const std::string bin = HEXNODE_BINARY;
+/// One unit cube, legacy VTK.
+const char* const kUnitCubeVtk =
+    "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
+    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
 
 std::string write(const std::string& dir, const std::string& name, const std::string& data) {
     std::string p = dir + "/" + name;
@@ -176,8 +180,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
 TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
     auto dir = fixtures::temp_dir();
     std::string out;
-    std::ofstream(dir + "/cube.vtk") << "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
-                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+    std::ofstream(dir + "/cube.vtk") << kUnitCubeVtk;
     REQUIRE(fixtures::run(bin + " quality " + dir + "/cube.vtk --per-hex " + dir + "/q.vtk", out) == 0);
     CHECK(out == dir + "/cube.vtk: 1 hexes, scaled Jacobian (corners) min 1.0000, mean 1.0000, 0 inverted\n"
                        "histogram (hexes per tenth of (0, 1]): 0 0 0 0 0 0 0 0 0 1\n"
@@ -194,8 +197,7 @@ TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
 TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
     auto dir = fixtures::temp_dir();
     std::string out;
-    std::ofstream(dir + "/cube.vtk") << "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"
-                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n";
+    std::ofstream(dir + "/cube.vtk") << kUnitCubeVtk;
     REQUIRE(fixtures::run(bin + " refine " + dir + "/cube.vtk --levels 2 -o " + dir + "/r.mesh", out) == 0);
     CHECK(out == dir + "/cube.vtk: 1 hexes -> 64 hexes, 125 points -> " + dir + "/r.mesh\n");
     REQUIRE(fixtures::run(bin + " quality " + dir + "/r.mesh --json", out) == 0);

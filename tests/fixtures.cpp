@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include "face_list.h"
+#include "mesh_quality.h"
 
 namespace fixtures {
 
@@ -205,6 +206,12 @@ hexnode::HexMesh pad(const hexnode::HexMesh& m) {
             out.hexes.push_back({q[0], q[1], q[2], q[3], lift(q[0]), lift(q[1]), lift(q[2]), lift(q[3])});
         }
     return out;
+}
+
+double min_sj(const hexnode::HexMesh& m) {
+    std::vector<int> all(m.hexes.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    return hexnode::min_scaled_jacobian(m, all);
 }
 
 hexnode::HexMesh grid(int nx, int ny, int nz) {

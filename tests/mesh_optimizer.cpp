@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "error.h"
@@ -8,15 +9,23 @@
 #include "hex_topology.h"
 #include "local_mesh.h"
 #include "mesh_optimizer.h"
-#include "mesh_quality.h"
 
 using namespace hexnode;
 
 namespace {
-double min_sj(const HexMesh& m) {
-    std::vector<int> all(m.hexes.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-    return min_scaled_jacobian(m, all);
+/// The largest gap between `gradient` and central differences (h = 1e-6)
+/// of f around the positions of `at`, over every vertex coordinate.
+double worst_difference(const HexMesh& at, const std::vector<double>& gradient, const std::function<double(const HexMesh&)>& f) {
+    const double h = 1e-6;
+    double worst = 0;
+    for (size_t v = 0; v < at.points.size(); ++v)
+        for (int j = 0; j < 3; ++j) {
+            HexMesh a = at, b = at;
+            a.points[v][j] += h;
+            b.points[v][j] -= h;
+            worst = std::max(worst, std::abs((f(a) - f(b)) / (2 * h) - gradient[3 * v + j]));
+        }
+    return worst;
 }
 }  // namespace
 
@@ -28,7 +37,7 @@ TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[me
     auto r = optimize_mesh(tet, {});
     CHECK(r.after == Approx(b400).margin(0.001));
     CHECK(r.after <= b400 + 1e-9);
-    CHECK(min_sj(tet) == Approx(r.after));
+    CHECK(fixtures::min_sj(tet) == Approx(r.after));
     HexMesh ico = local_mesh(fixtures::from(fixtures::gyroelongated_bipyramid(5)));
     auto q = optimize_mesh(ico, {});
     CHECK(q.after == Approx(0.7608).margin(0.001));
@@ -38,7 +47,7 @@ TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[me
 TEST_CASE("mesh_optimizer: regular meshes go back to cubes", "[mesh_optimizer]") {
     // The octahedron's eight cubes, as local_mesh places them (min SJ 0.29).
     HexMesh oct = local_mesh(fixtures::from(fixtures::bipyramid(4)));
-    const double before = min_sj(oct);
+    const double before = fixtures::min_sj(oct);
     CHECK(before < 0.5);
     auto r = optimize_mesh(oct, {});
     CHECK(r.before == Approx(before));
@@ -83,20 +92,10 @@ TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "
         std::vector<double> g, unused;
         const double f = optimizer_objective(m, p, g);
         CHECK(std::isfinite(f));
-        const double h = 1e-6;
-        double worst = 0;
-        for (size_t v = 0; v < m.points.size(); ++v)
-            for (int j = 0; j < 3; ++j) {
-                HexMesh a = m, b = m;
-                a.points[v][j] += h;
-                b.points[v][j] -= h;
-                // The penalty is measured from the perturbed mesh itself, so
-                // it vanishes in both: the difference is that of S_p alone.
-                const double fd = (optimizer_objective(a, p, unused) - optimizer_objective(b, p, unused)) / (2 * h);
-                worst = std::max(worst, std::abs(fd - g[3 * v + j]));
-            }
+        // The penalty is measured from the perturbed mesh itself, so it
+        // vanishes in both: the difference is that of S_p alone.
         INFO("p = " << p);
-        CHECK(worst < 1e-5);
+        CHECK(worst_difference(m, g, [&](const HexMesh& x) { return optimizer_objective(x, p, unused); }) < 1e-5);
     }
     // Away from the start: the centroid moved, the radius changed and one
     // edge shrank to a tenth, below the collapse guard's threshold.
@@ -108,17 +107,7 @@ TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "
     const double f_here = optimizer_objective(at, 50.0, none);
     const double f = optimizer_objective(m, at, 50.0, g);
     CHECK(f < f_here - 0.5);  // the guard costs (log 0.4)^2 = 0.84 at a tenth of the length
-    const double h = 1e-6;
-    double worst = 0;
-    for (size_t v = 0; v < m.points.size(); ++v)
-        for (int j = 0; j < 3; ++j) {
-            HexMesh a = at, b = at;
-            a.points[v][j] += h;
-            b.points[v][j] -= h;
-            const double fd = (optimizer_objective(m, a, 50.0, unused) - optimizer_objective(m, b, 50.0, unused)) / (2 * h);
-            worst = std::max(worst, std::abs(fd - g[3 * v + j]));
-        }
-    CHECK(worst < 1e-5);
+    CHECK(worst_difference(at, g, [&](const HexMesh& x) { return optimizer_objective(m, x, 50.0, unused); }) < 1e-5);
     HexMesh other = m;
     other.hexes.pop_back();
     CHECK_THROWS_WITH(optimizer_objective(m, other, 50.0, unused), Catch::Contains("differ in connectivity"));
