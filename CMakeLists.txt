@@ -42,6 +42,7 @@ add_library(hexnode_core STATIC
   src/certificate_db.cpp
   src/certification.cpp
   src/certifier.cpp
+  src/tree_order.cpp
   src/cycles.cpp
   src/decomposition.cpp
   src/drawing.cpp
@@ -114,6 +115,7 @@ add_executable(hexnode_tests
   tests/certificate.cpp
   tests/certification.cpp
   tests/certifier.cpp
+  tests/tree_order.cpp
   tests/cli.cpp
   tests/cycles.cpp
   tests/decomposition.cpp
@@ -171,6 +173,9 @@ add_executable(bench_quality tests/bench_quality.cpp)
 target_link_libraries(bench_quality PRIVATE hexnode_core)
 target_compile_definitions(bench_quality PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_executable(bench_certify tests/bench_certify.cpp)
+target_compile_definitions(bench_certify PRIVATE HEXNODE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set_target_properties(bench_certify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_prove tests/bench_prove.cpp)
 target_link_libraries(bench_prove PRIVATE hexnode_core)
 set_target_properties(bench_prove PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

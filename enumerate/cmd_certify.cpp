@@ -3,7 +3,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "canonical.h"
 #include "certificate_db.h"
@@ -17,14 +20,47 @@
 #include "recipe_tree.h"
 #include "signature.h"
 #include "split_orbits.h"
+#include "tree_order.h"
 
 namespace hexnode::cli {
 
 namespace {
 
+/// "(0,0,12)", or "0,0,12" when no file has that name: a signature.
 bool looks_like_signature(const std::string& s) {
     auto p = s.find_first_not_of(" \t");
-    return p != std::string::npos && s[p] == '(';
+    if (p != std::string::npos && s[p] == '(') return true;
+    return s.find(',') != std::string::npos && s.find_first_not_of("0123456789, \t") == std::string::npos &&
+           !std::filesystem::exists(s);
+}
+
+/// parse_signature, also without the parentheses.
+Signature signature_arg(const std::string& s) {
+    auto p = s.find_first_not_of(" \t");
+    return parse_signature(p != std::string::npos && s[p] == '(' ? s : "(" + s + ")");
+}
+
+/// Why a signature has no stored type: Euler's formula, or the database's
+/// class holds every type of that size and none has it, or it is outside
+/// the class (and how to get its recipe anyway).
+std::string no_type_message(const Signature& sig, const std::string& db_path, const std::string& cls) {
+    if (!sig.euler_consistent()) {
+        long sum = 0;
+        for (size_t i = 0; i < sig.counts.size(); ++i) sum += (6 - static_cast<long>(i + 3)) * sig.counts[i];
+        return "no triangulation has signature " + sig.str() + ": the sum over the degrees d of (6 - d) x count must be 12 "
+               "(Euler's formula), and here it is " + std::to_string(sum);
+    }
+    int max_n = 0;
+    if (cls.rfind("n<=", 0) == 0) try {
+            max_n = std::stoi(cls.substr(3));
+        } catch (const std::exception&) {
+        }
+    if (sig.n() <= max_n)
+        return "no triangulation has signature " + sig.str() + ": " + db_path + " holds every type with n <= " +
+               std::to_string(max_n) + " (class " + cls + ") and none has it";
+    return "signature " + sig.str() + " has n = " + std::to_string(sig.n()) + ", outside " + db_path + " (class " + cls +
+           "); decompose it on the fly: hexnode minimal \"" + sig.str() + "\" --order best, or hexnode draw-recipe \"" +
+           sig.str() + "\" -o tree.svg";
 }
 
 std::vector<Triangulation> read_types(const std::string& file) {
@@ -74,15 +110,22 @@ nlohmann::json uncertified_json(const TypeRow& r) {
 void add_certify(CLI::App& app) {
     auto* cmd = app.add_subcommand("certify", "Find a decomposition of every node type with n <= N and store the certificates in an SQLite database");
     struct Opt {
-        int max_n = 0, max_valence = 0, slack = 2, threads = 0, max_leaf_valence = 0;
+        int max_n = 0, max_valence = 0, slack = 2, explore_slack = 0, threads = 0, max_leaf_valence = 0;
         bool minimal = false, resume = false, json = false;
-        std::string db;
+        std::string db, order = "best";
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--max-vertices,-N", o->max_n, "the class: all types with n <= N (4..16)")->required();
     cmd->add_option("--max-valence,-D", o->max_valence, "... and maximum degree <= D (children may exceed it)");
     cmd->add_option("--slack", o->slack, "fallback universe: children with <= N + slack vertices")->capture_default_str();
-    cmd->add_flag("--minimal", o->minimal, "explore every split of every type: exact minimal split counts (slow)");
+    cmd->add_option("--order", o->order,
+                    "which tree each type keeps: best (quality bound, then splits, then largest valence), "
+                    "splits (fewest splits), first (the first shrinking split found)")
+        ->capture_default_str();
+    cmd->add_flag("--minimal", o->minimal, "the same as --order splits");
+    cmd->add_option("--explore-slack", o->explore_slack,
+                    "best/splits: every split with children <= N + this is explored (0..slack)")
+        ->capture_default_str();
     cmd->add_option("--max-leaf-valence", o->max_leaf_valence, "accept only curves of valence <= V as leaves (5: only valence 3 and 5 curves)");
     cmd->add_option("--db", o->db, "the database file")->required();
     cmd->add_flag("--resume", o->resume, "continue an interrupted run in the same database");
@@ -96,7 +139,8 @@ void add_certify(CLI::App& app) {
         c.max_n = o->max_n;
         c.max_valence = o->max_valence;
         c.slack = o->slack;
-        c.minimal = o->minimal;
+        c.explore_slack = o->explore_slack;
+        c.order = o->minimal ? TreeOrder::splits : parse_tree_order(o->order);
         c.max_leaf_valence = o->max_leaf_valence;
         c.threads = o->threads > 0 ? o->threads : default_threads();
         const bool tty = stderr_is_terminal();
@@ -113,7 +157,23 @@ void add_certify(CLI::App& app) {
                 std::cout << std::setw(4) << r.n << std::setw(9) << r.total << std::setw(7) << r.leaf << std::setw(7) << r.prop1
                           << std::setw(11) << r.shrinking << std::setw(10) << r.fixpoint << std::setw(6) << r.open << "   ("
                           << r.prop1_no_path << ", " << r.prop1_not_shrinking << ")\n";
-            std::cout << "exceptions (no shrinking split with decomposable children): " << rep.exceptions.size() << "\n";
+            if (c.order == TreeOrder::first) {
+                std::cout << "exceptions (no shrinking split with decomposable children): " << rep.exceptions.size() << "\n";
+            } else {
+                const auto& st = rep.order_stats;
+                std::cout << "order: " << describe(c.order) << "\n";
+                std::cout << "nodes of the class whose stored tree is the optimum at its quality bound: " << st.exact << " of "
+                          << st.exact + st.not_exact << "\n";
+                auto hist = [](const char* what, const auto& m) {
+                    std::cout << "  " << what << ":";
+                    for (auto& [k, v] : m) std::cout << "  " << k << ": " << v;
+                    std::cout << "\n";
+                };
+                hist("splits", st.splits);
+                hist("gap (stored - optimum)", st.gap);
+                hist("quality bound", st.quality);
+                std::cout << "types whose stored split has a child not smaller than the type: " << rep.exceptions.size() << "\n";
+            }
             for (auto& e : rep.exceptions)
                 std::cout << "  " << e.signature << "  key=" << e.key
                           << (e.rule == Rule::none ? std::string("  stays open")
@@ -131,15 +191,83 @@ void add_certify(CLI::App& app) {
     });
 }
 
+namespace {
+
+/// N of a class text "n<=12 ..." (0 when absent).
+int class_max_n(const std::string& cls) {
+    if (cls.rfind("n<=", 0) != 0) return 0;
+    try {
+        return std::stoi(cls.substr(3));
+    } catch (const std::exception&) {
+        return 0;
+    }
+}
+
+/// "among trees whose types have at most 12 vertices (14 where needed)"
+/// from a class text "n<=12 slack=2 order=best [explore_slack=1]".
+std::string universe_text(const std::string& cls) {
+    auto num = [&](const std::string& word, int dflt) {
+        auto p = cls.find(word);
+        if (p == std::string::npos) return dflt;
+        try {
+            return std::stoi(cls.substr(p + word.size()));
+        } catch (const std::exception&) {
+            return dflt;
+        }
+    };
+    const int n = class_max_n(cls), slack = num(" slack=", 0), explore = num("explore_slack=", 0);
+    std::string s = "among trees whose types have at most " + std::to_string(n + explore) + " vertices";
+    if (slack > explore) s += " (" + std::to_string(n + slack) + " for types with no tree there)";
+    return s;
+}
+
+/// What the stored tree is, in words, and the same facts into j.
+std::string tree_claim(CertificateDb& db, const TypeRow& r, const RecipeTree& tree, const std::string& cls, nlohmann::json& j) {
+    const double q = tree.quality_bound();
+    const auto ann = db.annotation(r.key);
+    const bool ordered = cls.find("order=best") != std::string::npos || cls.find("order=splits") != std::string::npos ||
+                         cls.find(" minimal") != std::string::npos;
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "quality bound " << q << " (leaves:";
+    for (int v : tree.leaf_valences()) s << " " << v;
+    s << "); ";
+    j["quality_bound"] = q;
+    j["class"] = cls;
+    if (!ordered || !ann) {
+        s << "the first decomposition found (database class " << cls << "), not optimised";
+        j["order"] = "first";
+        j["exact"] = false;
+        return s.str();
+    }
+    const bool best = cls.find("order=best") != std::string::npos;
+    const long gap = r.tree_size - ann->optimum;
+    j["order"] = best ? "best" : "splits";
+    j["optimum"] = ann->optimum;
+    j["gap"] = gap;
+    j["exact"] = gap == 0;
+    s << (best ? "best by quality bound, then splits, then largest valence" : "fewest splits") << " " << universe_text(cls) << "; ";
+    if (gap == 0)
+        s << "exact: no tree" << (best ? " with this quality bound" : "") << " has fewer splits";
+    else
+        s << "best found in the stored trees: the optimum" << (best ? " at this bound" : "") << " has " << ann->optimum
+          << " splits (gap " << gap << ")";
+    return s.str();
+}
+
+}  // namespace
+
 void add_query(CLI::App& app) {
     auto* cmd = app.add_subcommand("query", "The decomposition recipe of a signature or of the triangulations in a file");
     struct Opt {
         std::string what, db;
-        bool json = false;
+        bool json = false, all = false;
+        double time_limit = 60;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature such as \"(0,0,12)\", or a file (graph6, planar code, face list)")->required();
     cmd->add_option("--db", o->db, "the certificate database (default: results/certificates-n12.sqlite)");
+    cmd->add_flag("--all", o->all, "also the Pareto-optimal trees (quality bound against splits), searched on the fly");
+    cmd->add_option("--time-limit", o->time_limit, "seconds per --all search")->capture_default_str();
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         const std::string path = o->db.empty() ? default_db() : o->db;
@@ -147,9 +275,9 @@ void add_query(CLI::App& app) {
         CertificateDb db(path, false);
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {
-            auto sig = parse_signature(o->what);
+            auto sig = signature_arg(o->what);
             rows = db.types_with_signature(sig.str());
-            if (rows.empty()) throw InputError("no type with signature " + sig.str() + " in " + path);
+            if (rows.empty()) throw InputError(no_type_message(sig, path, db.meta("class").value_or("?")));
         } else {
             for (auto& t : read_types(o->what)) {
                 auto key = canonical_key(t);
@@ -159,9 +287,24 @@ void add_query(CLI::App& app) {
             }
         }
         nlohmann::json all = nlohmann::json::array();
+        const std::string cls = db.meta("class").value_or("?");
         for (auto& r : rows) {
             const RecipeTree tree = database_tree(db, r.key);
-            all.push_back(tree.found() ? tree_json(tree, 0) : uncertified_json(r));
+            nlohmann::json j = tree.found() ? tree_json(tree, 0) : uncertified_json(r);
+            const std::string claim = tree.found() ? tree_claim(db, r, tree, cls, j) : "";
+            std::vector<ParetoPoint> pareto;
+            if (o->all && r.status != TypeStatus::leaf) {
+                MinimalOptions mo;
+                mo.max_vertices = std::max(r.n, class_max_n(cls));
+                mo.time_limit = o->time_limit;
+                pareto = pareto_trees(CertificateDb::decode(r), mo);
+                j["pareto"] = nlohmann::json::array();
+                for (auto& p : pareto)
+                    j["pareto"].push_back({{"quality_bound", p.quality}, {"splits", p.tree.cost}, {"exact", true},
+                                           {"universe_max_vertices", mo.max_vertices}, {"recipe", p.tree.recipe_lines()},
+                                           {"limit", p.tree.limit}});
+            }
+            all.push_back(j);
             if (o->json) continue;
             std::cout << r.signature << "  key=" << r.key << "  n=" << r.n << "  aut=" << r.aut << "  class=" << name(r.cls);
             if (r.status == TypeStatus::leaf) {
@@ -170,7 +313,20 @@ void add_query(CLI::App& app) {
             }
             std::cout << "  splits=" << r.tree_size << "  depth=" << r.depth << "  rule=" << name(r.rule) << "\n";
             if (!tree.found()) std::cout << "  " << r.signature << " has no certificate (status " << name(r.status) << ")\n";
+            if (!claim.empty()) std::cout << "  " << claim << "\n";
             for (auto& l : tree.lines()) std::cout << "  " << l << "\n";
+            if (o->all) {
+                std::cout << "  Pareto-optimal trees within n <= " << std::max(r.n, class_max_n(cls))
+                          << " (exact fewest splits per quality bound, searched now):\n";
+                for (auto& p : pareto) {
+                    std::cout << "    quality bound " << std::fixed << std::setprecision(3) << p.quality << std::defaultfloat
+                              << ": " << p.tree.cost << " splits\n";
+                    for (auto& l : p.tree.recipe_lines()) std::cout << "      " << l << "\n";
+                }
+                if (pareto.empty() || !pareto.back().tree.limit.empty())
+                    std::cout << "    (search stopped: " << (pareto.empty() ? std::string("nothing found") : pareto.back().tree.limit)
+                              << ")\n";
+            }
         }
         if (o->json) std::cout << all.dump(2) << "\n";
     });
@@ -188,7 +344,7 @@ void add_splits(CLI::App& app) {
     cmd->add_option("--max-length", o->max_length, "longest cycle considered (default: all)");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        auto types = looks_like_signature(o->what) ? types_with_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
+        auto types = looks_like_signature(o->what) ? types_with_signature(signature_arg(o->what), default_threads()) : read_types(o->what);
         if (types.empty()) throw InputError("no type with signature " + o->what);
         nlohmann::json all = nlohmann::json::array();
         for (auto& t : types) {
@@ -257,44 +413,114 @@ void add_check_recipe(CLI::App& app) {
 
 namespace hexnode::cli {
 
+namespace {
+
+long machine_memory_mb() {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? pages / 1024 * size / 1024 : 4096;
+}
+
+nlohmann::json minimal_json(const Triangulation& t, const MinimalTree& m, const MinimalOptions& mo) {
+    return {{"key", canonical_key(t)}, {"signature", signature_of(t).str()}, {"found", m.found},
+            {"exact", m.found}, {"splits", m.cost}, {"lower_bound", m.lower_bound},
+            {"quality_bound", m.found ? nlohmann::json(m.quality) : nlohmann::json(nullptr)},
+            {"min_quality", mo.min_quality}, {"universe_max_vertices", mo.max_vertices}, {"max_splits", mo.max_splits},
+            {"limit", m.limit}, {"types_explored", m.types_explored}, {"splits_examined", m.splits_examined},
+            {"expansions", m.expansions}, {"peak_rss_kb", m.peak_rss_kb}, {"recipe", m.recipe_lines()}};
+}
+
+}  // namespace
+
 void add_minimal(CLI::App& app) {
-    auto* cmd = app.add_subcommand("minimal", "The decomposition with the fewest splits of a type (exact within a universe; no database)");
+    auto* cmd = app.add_subcommand("minimal",
+                                   "The decomposition with the fewest splits of a type (exact within a universe; no database)");
     struct Opt {
-        std::string what;
-        int slack = 2, max_splits = 12;
-        bool json = false;
+        std::string what, order = "splits";
+        int slack = 2, universe = 0, max_splits = 12;
+        double time_limit = 0, min_quality = 0;
+        long max_memory = 0;
+        bool json = false, all = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature or a file")->required();
     cmd->add_option("--slack", o->slack, "universe: types with at most n + slack vertices")->capture_default_str();
-    cmd->add_option("--max-splits", o->max_splits, "give up beyond this many splits")->capture_default_str();
+    cmd->add_option("--universe", o->universe, "universe: types with at most this many vertices (overrides --slack)");
+    cmd->add_option("--max-splits", o->max_splits, "give up beyond this many splits (0..64)")->capture_default_str();
+    cmd->add_option("--order", o->order, "splits: fewest splits; best: the highest quality bound first, then fewest splits")
+        ->capture_default_str();
+    cmd->add_option("--min-quality", o->min_quality, "leaves must have a quality bound >= this (0.951: only valence-5 curves)");
+    cmd->add_flag("--all", o->all, "every Pareto-optimal tree: quality bound against splits");
+    cmd->add_option("--time-limit", o->time_limit, "seconds per search (0: none)");
+    cmd->add_option("--max-memory", o->max_memory, "MB of resident memory (default: half of the machine)");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        auto types = looks_like_signature(o->what) ? types_with_signature(parse_signature(o->what), default_threads()) : read_types(o->what);
+        const TreeOrder order = parse_tree_order(o->order);
+        if (order == TreeOrder::first) throw InputError("minimal: --order first is not an order (use splits or best)");
+        auto types = looks_like_signature(o->what) ? types_with_signature(signature_arg(o->what), default_threads()) : read_types(o->what);
         if (types.empty()) throw InputError("no type with signature " + o->what);
         nlohmann::json all = nlohmann::json::array();
-        bool all_found = true;
+        bool all_found = true, any_limit = false;
+        const bool tty = stderr_is_terminal();
         for (auto& t : types) {
-            auto m = minimal_tree(t, t.n() + o->slack, o->max_splits);
-            nlohmann::json j{{"key", canonical_key(t)}, {"signature", signature_of(t).str()}, {"found", m.found},
-                             {"splits", m.cost}, {"universe_max_vertices", t.n() + o->slack},
-                             {"types_explored", m.types_explored}, {"splits_examined", m.splits_examined}};
-            const auto lines = m.recipe_lines();
-            j["recipe"] = lines;
+            MinimalOptions mo;
+            mo.max_vertices = o->universe > 0 ? o->universe : t.n() + o->slack;
+            mo.max_splits = o->max_splits;
+            mo.min_quality = o->min_quality;
+            mo.time_limit = o->time_limit;
+            mo.max_memory_mb = o->max_memory > 0 ? o->max_memory : machine_memory_mb() / 2;
+            if (tty) mo.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+            std::vector<ParetoPoint> points;
+            MinimalTree m;
+            if (o->all || order == TreeOrder::best) {
+                points = pareto_trees(t, mo);
+                if (!points.empty()) m = points.front().tree;
+                else m = minimal_tree(t, mo);  // none at any threshold: the plain search says why
+            } else {
+                m = minimal_tree(t, mo);
+            }
+            if (tty) std::cerr << "\r\033[K";
+            nlohmann::json j = minimal_json(t, m, mo);
+            j["order"] = name(order);
+            if (o->all) {
+                j["pareto"] = nlohmann::json::array();
+                for (auto& p : points) j["pareto"].push_back(minimal_json(t, p.tree, mo));
+            }
             all.push_back(j);
             all_found = all_found && m.found;
+            any_limit = any_limit || !m.limit.empty();
             if (o->json) continue;
             std::cout << j["signature"].get<std::string>() << "  key=" << j["key"].get<std::string>() << "  ";
+            const std::string universe = "universe n <= " + std::to_string(mo.max_vertices);
             if (!m.found) {
-                std::cout << "no decomposition with <= " << o->max_splits << " splits within n <= " << t.n() + o->slack << "\n";
+                if (!m.limit.empty())
+                    std::cout << "stopped by the " << m.limit << ": at least " << m.lower_bound << " splits proven (" << universe
+                              << ", " << m.expansions << " expansions)\n";
+                else
+                    std::cout << "no decomposition with <= " << o->max_splits << " splits within n <= " << mo.max_vertices << "\n";
                 continue;
             }
-            std::cout << "fewest splits: " << m.cost << "  (universe n <= " << t.n() + o->slack << ", " << m.types_explored
-                      << " types explored)\n";
-            for (auto& l : lines) std::cout << "  " << l << "\n";
+            auto show = [&](const MinimalTree& x) {
+                std::cout << "fewest splits: " << x.cost << " (exact: every tree with fewer was refuted), quality bound "
+                          << std::fixed << std::setprecision(3) << x.quality << std::defaultfloat << "  (" << universe << ", "
+                          << x.types_explored << " types listed, " << x.expansions << " expansions, peak "
+                          << x.peak_rss_kb / 1024 << " MB)\n";
+                for (auto& l : x.recipe_lines()) std::cout << "  " << l << "\n";
+            };
+            if (order == TreeOrder::best && !o->all) std::cout << "best (quality bound first): ";
+            if (!o->all) {
+                show(m);
+                continue;
+            }
+            std::cout << points.size() << " Pareto-optimal trees (quality bound against splits)\n";
+            for (auto& p : points) {
+                std::cout << "  quality >= " << std::fixed << std::setprecision(3) << p.quality << std::defaultfloat << ": ";
+                show(p.tree);
+            }
+            if (!points.empty() && !points.back().tree.limit.empty())
+                std::cout << "  (lower qualities not searched: " << points.back().tree.limit << ")\n";
         }
         if (o->json) std::cout << all.dump(2) << "\n";
-        if (!all_found) throw ExitCode{kExitOpen};
+        if (!all_found || any_limit) throw ExitCode{kExitOpen};
     });
 }
 

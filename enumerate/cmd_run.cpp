@@ -107,10 +107,10 @@ void add_run(CLI::App& app) {
             summary["stages"]["tables"] = {{"skipped", tables_msg}};
         }
         // Stage 5: the atlas (types n <= 9, the paper's, the shared meshes'
-        // when that folder is present), with the fewest-split trees of the
-        // committed minimal database.
+        // when that folder is present), with the best trees of the committed
+        // n <= 12 database (the same trees query prints).
         std::string atlas_msg;
-        const std::string adb = o->results + "/certificates-n9-minimal.sqlite";
+        const std::string adb = tdb;
         if (std::filesystem::exists(adb)) {
             std::vector<std::string> meshes;
             if (std::filesystem::is_directory(o->meshes)) meshes.push_back(o->meshes);
@@ -119,7 +119,7 @@ void add_run(CLI::App& app) {
                         (meshes.empty() ? " (" + o->meshes + " is absent)" : "") + " -> " + o->results + "/atlas/index.html";
             summary["stages"]["atlas"] = a;
         } else {
-            atlas_msg = "skipped: " + adb + " is missing (hexnode certify -N 9 --minimal --db " + adb + ")";
+            atlas_msg = "skipped: " + adb + " is missing (hexnode certify -N 12 --db " + adb + ")";
             summary["stages"]["atlas"] = {{"skipped", atlas_msg}};
         }
         if (o->json) {
@@ -133,7 +133,7 @@ void add_run(CLI::App& app) {
         for (int n = 4; n <= g.max_n; ++n) std::cout << (n > 4 ? ", " : "") << counts.by_n[n];
         std::cout << ") in " << std::fixed << std::setprecision(2) << secs << " s -> " << path << "\n";
         std::cout << "  certify    " << certified << " certified, " << leaves << " leaves, " << rep.open << " open; "
-                  << rep.exceptions.size() << " exceptions resolved by the fixpoint; " << rep.seconds << " s -> " << db_path << "\n";
+                  << rep.exceptions.size() << " with a stored split whose child is not smaller; " << rep.seconds << " s -> " << db_path << "\n";
         std::cout << "  verify     " << verdict << "\n";
         std::cout << "  tables     " << tables_msg << "\n";
         std::cout << "  atlas      " << atlas_msg << "\n";

@@ -410,8 +410,12 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
         std::string how;
         if (e.tree.source == "on the fly")
             how = "found on the fly (the exact search up to 9 vertices, Proposition 1's split first above), not necessarily the fewest";
-        else if (db_class_.find("minimal") != std::string::npos)
-            how = "from the " + h(e.tree.source) + ", built by <code>certify --minimal</code> (" + h(db_class_) +
+        else if (db_class_.find("order=best") != std::string::npos)
+            how = "from the " + h(e.tree.source) + ", built by <code>certify --order best</code> (" + h(db_class_) +
+                  "): the best tree in the order quality bound, then fewest splits, then smallest largest valence, through "
+                  "types within its bounds";
+        else if (db_class_.find("order=splits") != std::string::npos || db_class_.find("minimal") != std::string::npos)
+            how = "from the " + h(e.tree.source) + ", built by <code>certify --order splits</code> (" + h(db_class_) +
                   "): the fewest splits through types within its bounds";
         else
             how = "from the " + h(e.tree.source) + " (" + h(db_class_) + "; the first decomposition found, not necessarily the fewest)";

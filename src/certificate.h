@@ -55,10 +55,22 @@ struct SplitRow {
     int depth = 0;
 };
 
+/// What an exhaustive search (certify --order best or splits) says about a
+/// type's stored tree (a row of `annotations`): claims of the search that
+/// the checker does not re-derive, since that would need the search.
+struct TreeAnnotation {
+    double quality_bound = 0;  ///< min leaf_quality over the stored tree's leaves
+    /// The fewest splits of any tree with that quality bound within the
+    /// run's universe; the stored tree has tree_size - optimum more (0: the
+    /// stored tree is optimal in the order).
+    long optimum = 0;
+};
+
 /// One certificate: the type's facts, and its split when it is certified.
 struct Certificate {
     TypeRow type;
     std::optional<SplitRow> split;
+    std::optional<TreeAnnotation> annotation;
 };
 
 /// "The store holds all `count` types with n vertices (and maximum valence

@@ -44,6 +44,10 @@ CREATE TABLE IF NOT EXISTS complete(
   n INTEGER PRIMARY KEY,
   count INTEGER NOT NULL,
   max_valence INTEGER NOT NULL);
+CREATE TABLE IF NOT EXISTS annotations(
+  key TEXT PRIMARY KEY REFERENCES types(key),
+  quality_bound REAL NOT NULL,
+  optimum INTEGER NOT NULL);
 CREATE TABLE IF NOT EXISTS runs(
   id INTEGER PRIMARY KEY AUTOINCREMENT,
   tool_version TEXT NOT NULL,
@@ -74,6 +78,10 @@ struct Stmt {
         sqlite3_bind_int64(s, i, v);
         return *this;
     }
+    Stmt& real(int i, double v) {
+        sqlite3_bind_double(s, i, v);
+        return *this;
+    }
     bool step() {
         int rc = sqlite3_step(s);
         if (rc == SQLITE_ROW) return true;
@@ -89,6 +97,7 @@ struct Stmt {
         return p ? std::string(p, sqlite3_column_bytes(s, i)) : std::string();
     }
     long col_int(int i) { return sqlite3_column_int64(s, i); }
+    double col_real(int i) { return sqlite3_column_double(s, i); }
 };
 
 /// The enum whose stored word is `text`; throws naming the column.
@@ -193,7 +202,7 @@ CertificateDb::CertificateDb(const std::string& path, bool create) : path_(path)
             auto v = meta("schema_version");
             if (!v) fail("no schema_version in meta");
             if (*v != kSchemaVersion) fail("schema version " + *v + ", this hexnode reads version " + kSchemaVersion);
-            exec(kSchema);  // IF NOT EXISTS: checks the tables are creatable; no-op on a good file
+            if (create) exec(kSchema);  // IF NOT EXISTS: adds tables a file of an older hexnode lacks
         }
     } catch (const InputError& e) {
         sqlite3_close(db_);
@@ -228,6 +237,23 @@ void CertificateDb::put_split(const SplitRow& s) {
     q.text(1, s.parent).text(2, join_ints(s.cycle)).integer(3, s.k).text(4, s.child1).text(5, s.child2);
     q.text(6, join_ints(s.map1)).text(7, join_ints(s.map2)).integer(8, s.tree_size).integer(9, s.depth);
     q.step();
+}
+
+void CertificateDb::put_annotation(const std::string& key, const TreeAnnotation& a) {
+    Stmt q(db_, "INSERT OR REPLACE INTO annotations(key, quality_bound, optimum) VALUES(?,?,?)");
+    q.text(1, key).real(2, a.quality_bound).integer(3, a.optimum);
+    q.step();
+}
+
+std::optional<TreeAnnotation> CertificateDb::annotation(const std::string& key) {
+    {
+        Stmt t(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='annotations'");
+        if (!t.step() || t.col_int(0) == 0) return std::nullopt;
+    }
+    Stmt q(db_, "SELECT quality_bound, optimum FROM annotations WHERE key = ?");
+    q.text(1, key);
+    if (!q.step()) return std::nullopt;
+    return TreeAnnotation{q.col_real(0), q.col_int(1)};
 }
 
 std::optional<TypeRow> CertificateDb::type(const std::string& key) {
@@ -304,6 +330,7 @@ void CertificateDb::store(const CertificateBatch& batch) {
         for (const auto& c : batch.certificates) {
             put_type(c.type);
             if (c.split) put_split(*c.split);
+            if (c.annotation) put_annotation(c.type.key, *c.annotation);
         }
         for (const auto& c : batch.claims) claim_complete(c);
         commit();
@@ -317,7 +344,7 @@ std::vector<Certificate> CertificateDb::settled_certificates() {
     std::vector<Certificate> out;
     for (auto& row : all_types()) {
         if (row.status == TypeStatus::open) continue;
-        Certificate c{row, std::nullopt};
+        Certificate c{row, std::nullopt, std::nullopt};
         if (row.status == TypeStatus::certified) {
             c.split = split_of(row.key);
             if (!c.split) continue;

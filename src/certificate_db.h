@@ -36,6 +36,10 @@ public:
 
     void put_type(const TypeRow& t);          ///< insert or replace
     void put_split(const SplitRow& s);        ///< insert or replace (one per parent)
+    void put_annotation(const std::string& key, const TreeAnnotation& a);  ///< insert or replace
+    /// The search's annotation of a type's tree, or nullopt (none stored, or
+    /// a database from before annotations).
+    std::optional<TreeAnnotation> annotation(const std::string& key);
     /// The batch's certificates and claims, in one transaction (rolled back
     /// and rethrown on failure).
     void store(const CertificateBatch& batch);

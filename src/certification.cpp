@@ -1,6 +1,7 @@
 #include "certification.h"
 
 #include <ctime>
+#include <sstream>
 
 namespace hexnode {
 
@@ -23,7 +24,23 @@ nlohmann::json certify_report_json(const CertifyReport& rep, const CertifyOption
     j["max_vertices"] = o.max_n;
     j["max_valence"] = o.max_valence;
     j["slack"] = o.slack;
-    j["minimal"] = o.minimal;
+    j["order"] = name(o.order);
+    j["explore_slack"] = o.explore_slack;
+    j["order_description"] = describe(o.order);
+    if (o.order != TreeOrder::first) {
+        auto& st = rep.order_stats;
+        auto hist = [](const auto& m) {
+            nlohmann::json h = nlohmann::json::object();
+            for (auto& [k, v] : m) {
+                std::ostringstream s;
+                s << k;
+                h[s.str()] = v;
+            }
+            return h;
+        };
+        j["order_stats"] = {{"exact", st.exact}, {"not_exact", st.not_exact}, {"splits", hist(st.splits)},
+                            {"gap", hist(st.gap)}, {"quality", hist(st.quality)}};
+    }
     j["rows"] = nlohmann::json::array();
     for (auto& r : rep.rows)
         j["rows"].push_back({{"n", r.n}, {"total", r.total}, {"leaf", r.leaf}, {"prop1", r.prop1},

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <mutex>
 #include <queue>
+#include <thread>
+#include <atomic>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "canonical.h"
 #include "cycles.h"
@@ -14,6 +17,7 @@
 #include "planar_code.h"
 #include "signature.h"
 #include "split.h"
+#include "tree_order.h"
 
 namespace hexnode {
 
@@ -35,6 +39,28 @@ struct Node {
     SplitRow split;
     bool explored = false;  // pass 2: all splits listed
     bool dirty = false;     // to be written
+    // Exhaustive orders:
+    int explored_u = 0;     // children bound of the exploration (0: not explored)
+    double quality = 0;     // quality bound of the stored tree
+    long optimum = -1;      // fewest splits at that quality within the universe
+};
+
+/// A split in the exhaustive orders: 20 bytes, the cycle in a shared pool.
+struct CompactEdge {
+    int parent, c1, c2;
+    uint32_t cycle;  // offset into cycle_pool_ (length k)
+    int k;
+};
+
+/// What exploring one type finds: each distinct pair of children once (the
+/// first cycle that gives it), by key.
+struct Explored {
+    struct Found {
+        std::string key1, key2;
+        std::vector<int> cycle;
+    };
+    std::vector<Found> found;
+    Prop1Status prop1 = Prop1Status::not_applicable;
 };
 
 struct Edge {
@@ -51,11 +77,13 @@ public:
         if (o_.max_n < 4 || o_.max_n > 16)
             throw InputError("--max-vertices " + std::to_string(o_.max_n) + " outside 4..16 (certification enumerates every cycle)");
         if (o_.slack < 0 || o_.slack > 6) throw InputError("--slack " + std::to_string(o_.slack) + " outside 0..6");
+        if (o_.explore_slack < 0 || o_.explore_slack > o_.slack)
+            throw InputError("--explore-slack " + std::to_string(o_.explore_slack) + " outside 0..slack (" + std::to_string(o_.slack) + ")");
         if (o_.max_leaf_valence != 0 && (o_.max_leaf_valence < 3 || o_.max_leaf_valence > 63))
             throw InputError("--max-leaf-valence " + std::to_string(o_.max_leaf_valence) + " outside 3..63");
         if (o_.max_valence != 0 && (o_.max_valence < 3 || o_.max_valence > 63))
             throw InputError("--max-valence " + std::to_string(o_.max_valence) + " outside 3..63");
-        load_settled(settled);
+        if (o_.order == TreeOrder::first) load_settled(settled);  // the exhaustive orders start afresh
 
         // The class, grouped by n.
         GeneratorOptions g;
@@ -78,11 +106,14 @@ public:
             std::sort(ids.begin(), ids.end(), [&](int a, int b) { return nodes_[a].key < nodes_[b].key; });
             class_ids_.push_back(ids);
         }
+        if (o_.order != TreeOrder::first) {
+            run_exhaustive();
+        } else
         // Pass 1, level by level; each level's exceptions are resolved by
         // pass 2 before the next level uses them.
         for (size_t level = 0; level < class_ids_.size(); ++level) {
             const auto tl = std::chrono::steady_clock::now();
-            for (int id : class_ids_[level]) o_.minimal ? settle_minimal(id) : settle(id);
+            for (int id : class_ids_[level]) settle(id);
             fixpoint();
             flush();
             level_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count());
@@ -107,6 +138,7 @@ public:
             rep.rows.push_back(r);
         }
         for (size_t i = 0; i < rep.rows.size() && i < level_seconds_.size(); ++i) rep.rows[i].seconds = level_seconds_[i];
+        if (o_.order != TreeOrder::first) rep.order_stats = order_stats();
         // Exceptions: class types no shrinking split settled (they needed the
         // fixpoint, or stay open).
         for (auto& ids : class_ids_)
@@ -300,7 +332,7 @@ private:
             bool more = false;
             for (int id : fresh) {
                 if (nodes_[id].state != Node::fresh) continue;
-                o_.minimal ? settle_minimal(id) : settle(id);
+                settle(id);
                 more = true;
             }
             fresh.clear();
@@ -354,14 +386,288 @@ private:
         }
     }
 
-    /// --minimal: a node met in pass 2 is explored like an exception.
-    void settle_minimal(int id) {
-        Node& x = nodes_[id];
-        if (x.state != Node::fresh) return;
-        x.prop1 = proposition1(x.t).status;
-        mark_pending(id);
+    CertifyReport::OrderStats order_stats() const {
+        CertifyReport::OrderStats st;
+        for (auto& ids : class_ids_)
+            for (int id : ids) {
+                const Node& x = nodes_[id];
+                if (x.state != Node::settled || x.rule == Rule::leaf) continue;
+                const long gap = x.cost - x.optimum;
+                (gap == 0 ? st.exact : st.not_exact) += 1;
+                ++st.splits[x.cost];
+                ++st.gap[gap];
+                char q[16];
+                std::snprintf(q, sizeof q, "%.3f", x.quality);
+                ++st.quality[q];
+            }
+        return st;
     }
 
+    // ---- Exhaustive orders (best, splits) -------------------------------
+    //
+    // Every type met explores all its splits with children of at most
+    // max_n vertices (the class's size); types that still have no tree are
+    // explored again with children of at most max_n + slack, and so are the
+    // types first met there. Then one Knuth run per quality threshold, from
+    // the highest down (tree_order.h says why the order needs thresholds):
+    // at threshold q, curves below q are not leaves, types settled at a
+    // higher threshold keep their trees, and every other type that has a
+    // tree with all leaves >= q gets the cheapest one by (splits, largest
+    // valence, depth). A second, unconstrained Knuth run per threshold gives
+    // the true optimum at that quality, so each stored tree is known to be
+    // exact, or how far from it (a child's own best tree may cost more
+    // splits than the parent's optimum needs from it).
+
+    std::vector<CompactEdge> xedges_;
+    std::vector<uint8_t> cycle_pool_;
+
+    Explored explore_one(const Triangulation& t, int u, bool want_prop1) const {
+        Explored out;
+        if (is_leaf(t) && leaf_allowed(t)) return out;  // curves are leaves, never split
+        if (want_prop1) out.prop1 = proposition1(t).status;
+        std::unordered_set<std::string> seen;
+        for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
+            if (is_vertex_link(t, c)) return true;
+            auto [l, r] = cycle_sides(t, c);
+            const int k = static_cast<int>(c.size());
+            if (l + k + 1 > u || r + k + 1 > u) return true;
+            auto s = split(t, c);
+            auto f1 = canonical_form(s.t1), f2 = canonical_form(s.t2);
+            const std::string pair = f1.key < f2.key ? f1.key + ' ' + f2.key : f2.key + ' ' + f1.key;
+            if (!seen.insert(pair).second) return true;
+            out.found.push_back({f1.key, f2.key, c});
+            return true;
+        });
+        return out;
+    }
+
+    /// Explores `ids` (each with children <= u) on all threads, in chunks
+    /// whose edges are added in id order, so that the result does not depend
+    /// on the thread count and only one chunk's findings are held at once.
+    /// Returns the ids of types created on the way.
+    std::vector<int> explore(const std::vector<int>& ids, int u) {
+        std::vector<int> created;
+        const size_t chunk = 64 * static_cast<size_t>(std::max(1, o_.threads));
+        for (size_t lo = 0; lo < ids.size(); lo += chunk) {
+            const size_t hi = std::min(ids.size(), lo + chunk);
+            std::vector<Explored> res(hi - lo);
+            std::vector<char> want(hi - lo);
+            for (size_t i = lo; i < hi; ++i) want[i - lo] = nodes_[ids[i]].explored_u == 0 && !is_leaf(nodes_[ids[i]].t);
+            std::atomic<size_t> next{lo};
+            auto work = [&] {
+                for (size_t i; (i = next++) < hi;) res[i - lo] = explore_one(nodes_[ids[i]].t, u, want[i - lo]);
+            };
+            std::vector<std::thread> pool;
+            for (int i = 1; i < std::max(1, o_.threads); ++i) pool.emplace_back(work);
+            work();
+            for (auto& th : pool) th.join();
+            for (size_t i = lo; i < hi; ++i) {
+                const int p = ids[i];
+                if (want[i - lo]) nodes_[p].prop1 = res[i - lo].prop1;
+                nodes_[p].explored_u = u;
+                for (auto& f : res[i - lo].found) {
+                    const int a = intern_child(p, f.key1, f.cycle, 1, created);
+                    const int b = intern_child(p, f.key2, f.cycle, 2, created);
+                    if (a == p || b == p) continue;
+                    if (cycle_pool_.size() > 0xFFFFFFF0u) throw std::length_error("certify: more than 4 GB of cycles");
+                    xedges_.push_back({p, a, b, static_cast<uint32_t>(cycle_pool_.size()), static_cast<int>(f.cycle.size())});
+                    for (int v : f.cycle) cycle_pool_.push_back(static_cast<uint8_t>(v));
+                }
+            }
+            if (o_.progress)
+                o_.progress("certify: explored " + std::to_string(hi) + " of " + std::to_string(ids.size()) +
+                            " types (every split with children <= " + std::to_string(u) + " vertices; " +
+                            std::to_string(xedges_.size()) + " distinct splits, " + std::to_string(nodes_.size()) + " types)");
+        }
+        return created;
+    }
+
+    /// The node of child `side` (1 or 2) of p's split along cycle, whose key
+    /// the exploration found; a new node gets its triangulation by splitting
+    /// again (new types are few: each is met once).
+    int intern_child(int p, const std::string& key, const std::vector<int>& cycle, int side, std::vector<int>& created) {
+        auto it = index_.find(key);
+        if (it != index_.end() && nodes_[it->second].t.n() > 0) return it->second;
+        auto r = split(nodes_[p].t, cycle);
+        const Triangulation& c = side == 1 ? r.t1 : r.t2;
+        const size_t before = nodes_.size();
+        const int id = intern_canonical(key, c.relabelled(canonical_form(c).canon));
+        if (nodes_.size() > before) created.push_back(id);
+        return id;
+    }
+
+    /// intern() for a child already in canonical labels.
+    int intern_canonical(const std::string& key, Triangulation&& t) {
+        auto it = index_.find(key);
+        if (it != index_.end()) {
+            Node& x = nodes_[it->second];
+            if (x.t.n() == 0) x.t = std::move(t);
+            return it->second;
+        }
+        Node x;
+        x.key = key;
+        x.n = t.n();
+        x.max_deg = t.max_degree();
+        x.t = std::move(t);
+        const int id = static_cast<int>(nodes_.size());
+        index_[x.key] = id;
+        nodes_.push_back(std::move(x));
+        return id;
+    }
+
+    /// A leaf at quality threshold q.
+    bool leaf_at(const Node& x, double q) const {
+        return is_leaf(x.t) && leaf_allowed(x.t) && leaf_quality(x.t) >= q - 1e-9;
+    }
+
+    struct Val {
+        long s = kInfinity;
+        int m = 0, d = 0, edge = -1;
+        bool final = false;
+    };
+
+    /// Knuth's algorithm at threshold q over xedges_: val holds the fixed
+    /// nodes (final) on entry and every node's cheapest tree on return.
+    void knuth_stage(double q, std::vector<Val>& val) const {
+        const size_t nn = nodes_.size(), ne = xedges_.size();
+        const bool by_valence = o_.order == TreeOrder::best;
+        for (size_t v = 0; v < nn; ++v)
+            if (!val[v].final && leaf_at(nodes_[v], q)) val[v] = {0, by_valence ? nodes_[v].max_deg : 0, 0, -1, true};
+        // Edges waiting on each child (CSR), and how many children each misses.
+        std::vector<uint32_t> start(nn + 1, 0), missing(ne, 0);
+        auto for_children = [&](const CompactEdge& e, auto&& f) {
+            f(e.c1);
+            if (e.c2 != e.c1) f(e.c2);
+        };
+        for (size_t i = 0; i < ne; ++i)
+            if (!val[xedges_[i].parent].final)
+                for_children(xedges_[i], [&](int c) { if (!val[c].final) ++start[c + 1]; });
+        for (size_t v = 0; v < nn; ++v) start[v + 1] += start[v];
+        std::vector<uint32_t> waiting(start[nn]), fill(start.begin(), start.end() - 1);
+        using Item = std::tuple<long, int, int, int>;  // splits, largest valence, depth, edge
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+        auto push = [&](size_t i) {
+            const CompactEdge& e = xedges_[i];
+            const Val &a = val[e.c1], &b = val[e.c2];
+            pq.emplace(1 + a.s + b.s, by_valence ? std::max({nodes_[e.parent].max_deg, a.m, b.m}) : 0, 1 + std::max(a.d, b.d),
+                       static_cast<int>(i));
+        };
+        for (size_t i = 0; i < ne; ++i) {
+            if (val[xedges_[i].parent].final) continue;
+            for_children(xedges_[i], [&](int c) {
+                if (!val[c].final) ++missing[i], waiting[fill[c]++] = static_cast<uint32_t>(i);
+            });
+            if (missing[i] == 0) push(i);
+        }
+        while (!pq.empty()) {
+            auto [s, m, d, i] = pq.top();
+            pq.pop();
+            const int p = xedges_[i].parent;
+            if (val[p].final) continue;
+            val[p] = {s, m, d, i, true};
+            for (uint32_t w = start[p]; w < start[p + 1]; ++w)
+                if (--missing[waiting[w]] == 0) push(waiting[w]);
+        }
+    }
+
+    /// The distinct leaf quality bounds of the graph, highest first (one
+    /// threshold, 0, for the splits order).
+    std::vector<double> thresholds() const {
+        if (o_.order != TreeOrder::best) return {0.0};
+        std::vector<double> q;
+        for (auto& x : nodes_)
+            if (x.t.n() > 0 && is_leaf(x.t) && leaf_allowed(x.t)) q.push_back(leaf_quality(x.t));
+        std::sort(q.begin(), q.end(), std::greater<double>());
+        std::vector<double> out;
+        for (double v : q)
+            if (out.empty() || out.back() - v > 1e-9) out.push_back(v);
+        return out;
+    }
+
+    /// The staged Knuth runs: each node's value (final = has a tree), and
+    /// its optimum at the threshold where it got its tree.
+    std::vector<Val> staged() {
+        std::vector<Val> val(nodes_.size());
+        const auto qs = thresholds();
+        for (double q : qs) {
+            std::vector<Val> v = val;  // the fixed nodes
+            knuth_stage(q, v);
+            std::vector<Val> opt;
+            if (qs.size() > 1) {
+                opt.resize(nodes_.size());
+                knuth_stage(q, opt);  // unconstrained: the optimum at q
+            }
+            for (size_t i = 0; i < val.size(); ++i)
+                if (!val[i].final && v[i].final) {
+                    val[i] = v[i];
+                    nodes_[i].optimum = opt.empty() ? v[i].s : opt[i].s;
+                }
+        }
+        return val;
+    }
+
+    /// The quality bound of v's stored tree, from its leaves (memoised in
+    /// Node::quality; 0 = not yet computed).
+    double tree_quality(const std::vector<Val>& val, int v) {
+        Node& x = nodes_[v];
+        if (x.quality > 0) return x.quality;
+        if (val[v].edge < 0) return x.quality = leaf_quality(x.t);
+        const CompactEdge& e = xedges_[val[v].edge];
+        return x.quality = std::min(tree_quality(val, e.c1), tree_quality(val, e.c2));
+    }
+
+    void run_exhaustive() {
+        std::vector<int> todo;
+        for (auto& ids : class_ids_) todo.insert(todo.end(), ids.begin(), ids.end());
+        // Tier 1: children within the class's size; everything met is explored.
+        while (!todo.empty()) todo = explore(todo, o_.max_n + o_.explore_slack);
+        std::vector<Val> val = staged();
+        // Tier 2: types without a tree, with children up to max_n + slack.
+        for (;;) {
+            std::vector<int> again;
+            for (size_t v = 0; v < nodes_.size(); ++v)
+                if (!val[v].final && nodes_[v].explored_u < universe_max()) again.push_back(static_cast<int>(v));
+            if (again.empty()) break;
+            while (!again.empty()) {
+                std::vector<int> created = explore(again, universe_max());
+                again = created;
+            }
+            val = staged();
+        }
+        for (size_t v = 0; v < nodes_.size(); ++v)
+            if (val[v].final) tree_quality(val, static_cast<int>(v));
+        for (size_t v = 0; v < nodes_.size(); ++v) {
+            Node& x = nodes_[v];
+            x.dirty = true;
+            if (!val[v].final) {
+                x.state = Node::open;
+                continue;
+            }
+            x.state = Node::settled;
+            x.cost = val[v].s;
+            x.depth = val[v].d;
+            if (val[v].edge < 0) {
+                x.rule = Rule::leaf;
+                continue;
+            }
+            const CompactEdge& e = xedges_[val[v].edge];
+            std::vector<int> cycle(cycle_pool_.begin() + e.cycle, cycle_pool_.begin() + e.cycle + e.k);
+            auto r = split(x.t, cycle);
+            SplitRow row;
+            row.parent = x.key;
+            row.cycle = cycle;
+            row.k = r.k;
+            row.map1 = canonical_form(r.t1).canon;
+            row.map2 = canonical_form(r.t2).canon;
+            row.child1 = nodes_[e.c1].key;
+            row.child2 = nodes_[e.c2].key;
+            row.tree_size = x.cost;
+            row.depth = x.depth;
+            x.split = std::move(row);
+            x.rule = nodes_[e.c1].n < x.n && nodes_[e.c2].n < x.n ? Rule::shrinking : Rule::fixpoint;
+        }
+        flush();
+    }
     /// Hands every new or changed node to the store, as one batch.
     void flush() {
         CertificateBatch batch;
@@ -385,6 +691,7 @@ private:
             r.tree_size = settled ? x.cost : -1;
             r.depth = settled ? x.depth : -1;
             if (settled && x.rule != Rule::leaf) c.split = x.split;
+            if (settled && o_.order != TreeOrder::first) c.annotation = TreeAnnotation{x.quality, x.optimum};
             batch.certificates.push_back(std::move(c));
             x.dirty = false;
         }
@@ -401,7 +708,8 @@ CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& s
 
 std::string class_bounds(const CertifyOptions& o) {
     return "n<=" + std::to_string(o.max_n) + (o.max_valence ? " valence<=" + std::to_string(o.max_valence) : "") +
-           " slack=" + std::to_string(o.slack) + (o.minimal ? " minimal" : "") +
+           " slack=" + std::to_string(o.slack) + " order=" + name(o.order) +
+           (o.order != TreeOrder::first && o.explore_slack ? " explore_slack=" + std::to_string(o.explore_slack) : "") +
            (o.max_leaf_valence ? " leaves<=" + std::to_string(o.max_leaf_valence) : "");
 }
 

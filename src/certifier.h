@@ -12,8 +12,16 @@
 // cheapest tree (fewest splits) over that split graph. What is still
 // unsettled after pass 2 is reported open.
 //
-// With `minimal`, every type explores all its splits (pass 2 for
-// everything): tree sizes are then exact minima within the universe.
+// That is the `first` order. The exhaustive orders (tree_order.h: `best`,
+// the default, and `splits`) explore every split of every type instead,
+// children within n <= N + explore_slack (default 0: the class's size;
+// types with no tree there are explored again with children up to
+// N + slack, and so are the types met there), and keep for each type the
+// best tree in the order: Knuth's algorithm once per quality threshold,
+// highest first, types settled at a higher threshold keeping their trees.
+// Each stored tree is compared with the true optimum at its quality (a
+// second, unconstrained Knuth run): the report counts the exact ones and the
+// gaps of the others. Curves stay leaves (max_leaf_valence aside).
 #pragma once
 
 #include <functional>
@@ -22,6 +30,7 @@
 #include <vector>
 
 #include "certificate.h"
+#include "tree_order.h"
 #include "triangulation.h"
 
 namespace hexnode {
@@ -30,7 +39,11 @@ struct CertifyOptions {
     int max_n = 10;        ///< the class: all types with n <= max_n ...
     int max_valence = 0;   ///< ... and maximum degree <= max_valence (0 = any)
     int slack = 2;         ///< pass 2 universe: children with <= max_n + slack vertices
-    bool minimal = false;  ///< explore all splits of every type (exact minimal trees)
+    /// The exhaustive orders' first universe: children with <= max_n +
+    /// explore_slack vertices (0 <= explore_slack <= slack); slack is the
+    /// fallback for the types that have no tree there.
+    int explore_slack = 0;
+    TreeOrder order = TreeOrder::best;  ///< which tree each type keeps (tree_order.h)
     /// Curves of higher valence are not accepted as leaves (0 = any): with 5,
     /// every tree ends in valence-3 and valence-5 curves (and octahedra), as
     /// the paper prefers. Such curves are then decomposed like nodes.
@@ -59,6 +72,15 @@ struct CertifyReport {
     std::vector<Exception> exceptions;  ///< class types pass 1 did not settle
     double seconds = 0;
     long open = 0;
+    /// The exhaustive orders: the class's nodes with a stored tree.
+    struct OrderStats {
+        long exact = 0;      ///< stored tree = the optimum at its quality bound (within the universe)
+        long not_exact = 0;  ///< a child's own best tree costs more than this parent needed
+        std::map<long, long> splits;          ///< nodes per stored tree size
+        std::map<long, long> gap;             ///< nodes per (stored - optimum) splits
+        std::map<std::string, long> quality;  ///< nodes per quality bound ("0.951")
+    };
+    OrderStats order_stats;
 };
 
 /// Receives the search's results: one batch per completed n (the types
@@ -75,7 +97,7 @@ using CertificateSink = std::function<void(const CertificateBatch&)>;
 CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& settled, const CertificateSink& save);
 
 /// The text of a class's bounds, as stored in meta and runs:
-/// "n<=12 slack=2", "n<=9 valence<=6 slack=2 minimal leaves<=5".
+/// "n<=12 slack=2 order=best", "n<=9 valence<=6 slack=2 order=splits leaves<=5".
 std::string class_bounds(const CertifyOptions& o);
 
 }  // namespace hexnode

@@ -1,9 +1,14 @@
 #include "minimal_tree.h"
 
-#include <functional>
-
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <set>
 #include <unordered_map>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "canonical.h"
 #include "cycles.h"
@@ -11,6 +16,7 @@
 #include "error.h"
 #include "signature.h"
 #include "split.h"
+#include "tree_order.h"
 
 namespace hexnode {
 
@@ -28,11 +34,60 @@ std::vector<std::string> MinimalTree::recipe_lines() const {
     return lines;
 }
 
+// Why split_lower_bound is admissible. Let D(T) count the vertices of T
+// whose degree is not 4 (the defects). Splitting T along a cycle C:
+//   - a vertex off C keeps its degree and goes to exactly one child;
+//   - a vertex on C of degree d becomes d1 + d2 = d + 4 in the children,
+//     so if d != 4 the two cannot both be 4: at least one defect remains;
+//   - the two new vertices (degree k) add defects when k != 4.
+// Hence D(T1) + D(T2) >= D(T), and by induction the leaves of any tree of T
+// hold at least D(T) defects in all. A tree with s splits has s + 1
+// leaves, each a curve (2 defects) or the octahedron (0), so
+// D(T) <= 2 (s + 1), i.e. s >= ceil(D/2) - 1, and s >= 1 for a node.
+// Thresholds: a degree-3 vertex on C becomes 3 + 4 (both at least 3), so
+// degree-3 vertices never disappear and every tree of a type that has one
+// has a leaf with a degree-3 vertex, a valence-3 curve (quality 0.866).
+// And since defects never disappear, only D = 0 (the octahedron) reaches
+// quality 1.
+int split_lower_bound(const Triangulation& t, double min_quality) {
+    int defects = 0;
+    bool has3 = false;
+    for (int v = 0; v < t.n(); ++v) {
+        defects += t.degree(v) != 4;
+        has3 = has3 || t.degree(v) == 3;
+    }
+    const double eps = 1e-9;
+    if (is_leaf(t) && leaf_quality(t) >= min_quality - eps) return 0;
+    if (min_quality > leaf_quality(5) + eps && defects > 0) return -1;
+    if (min_quality > leaf_quality(3) + eps && has3) return -1;
+    return std::max(1, (defects + 1) / 2 - 1);
+}
+
 namespace {
+
+constexpr int kNever = 1 << 28;  // lower bound of a type with no tree
+
+long rss_kb(bool peak) {
+    if (peak) {
+        rusage u{};
+        getrusage(RUSAGE_SELF, &u);
+        return u.ru_maxrss;
+    }
+    long pages = 0, resident = 0;
+    if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+        if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+        std::fclose(f);
+    }
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+struct LimitReached {
+    std::string what;
+};
 
 class Search {
 public:
-    Search(int max_vertices) : max_v_(max_vertices) {}
+    Search(const MinimalOptions& o) : o_(o), t0_(std::chrono::steady_clock::now()) {}
 
     struct Split {
         int c1, c2, k;
@@ -45,7 +100,7 @@ public:
         bool listed = false;
         std::vector<Split> splits;
         int exact = -1;  // known minimal cost
-        int lb = 0;      // cost > lb - 1 proven
+        int lb = 0;      // cost >= lb proven
         int best_split = -1;
     };
 
@@ -56,9 +111,10 @@ public:
         Info x;
         x.key = cf.key;
         x.t = t.relabelled(cf.canon);
-        x.leaf = is_leaf(x.t);
+        const int h = split_lower_bound(x.t, o_.min_quality);
+        x.leaf = h == 0;
         if (x.leaf) x.exact = 0;
-        else x.lb = 1;
+        x.lb = h < 0 ? kNever : h;
         index_[x.key] = static_cast<int>(info_.size());
         info_.push_back(std::move(x));
         return static_cast<int>(info_.size()) - 1;
@@ -69,16 +125,19 @@ public:
         info_[id].listed = true;
         const Triangulation t = info_[id].t;
         std::vector<Split> out;
+        std::set<std::pair<int, int>> seen;  // one split per pair of children
         for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
             if (is_vertex_link(t, c)) return true;
             auto [l, r] = cycle_sides(t, c);
             const int k = static_cast<int>(c.size());
-            if (l + k + 1 > max_v_ || r + k + 1 > max_v_) return true;
+            if (l + k + 1 > o_.max_vertices || r + k + 1 > o_.max_vertices) return true;
             auto s = split(t, c);
+            ++splits_examined;
             int a = intern(s.t1), b = intern(s.t2);
             if (a == id || b == id) return true;
+            if (!seen.insert({std::min(a, b), std::max(a, b)}).second) return true;
+            if (info_[a].lb >= kNever || info_[b].lb >= kNever) return true;
             out.push_back({a, b, k, c});
-            ++splits_examined;
             return true;
         });
         // Cheapest-looking first: leaves, then small children.
@@ -89,10 +148,25 @@ public:
         ++types_explored;
     }
 
+    void check_limits() {
+        if (++expansions % 64 != 0) return;
+        const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+        if (o_.time_limit > 0 && sec > o_.time_limit)
+            throw LimitReached{"time limit of " + std::to_string(static_cast<long>(o_.time_limit)) + " s"};
+        if (o_.max_memory_mb > 0 && rss_kb(false) / 1024 > o_.max_memory_mb)
+            throw LimitReached{"memory limit of " + std::to_string(o_.max_memory_mb) + " MB"};
+        if (o_.progress && sec >= next_report_) {
+            next_report_ = sec + 1;
+            o_.progress("minimal: budget " + std::to_string(budget) + ", " + std::to_string(types_explored) + " types listed, " +
+                        std::to_string(expansions) + " expansions, " + std::to_string(rss_kb(false) / 1024) + " MB");
+        }
+    }
+
     /// cost(id) if <= budget, else -1 (recording cost > budget).
     int solve(int id, int budget) {
         if (info_[id].exact >= 0) return info_[id].exact <= budget ? info_[id].exact : -1;
         if (info_[id].lb > budget) return -1;
+        check_limits();
         list(id);
         int best = -1, best_i = -1;
         const size_t ns = info_[id].splits.size();
@@ -124,7 +198,10 @@ public:
         n.cost = x.exact;
         const int me = static_cast<int>(out.nodes.size());
         out.nodes.push_back(n);
-        if (x.leaf) return me;
+        if (x.leaf) {
+            out.quality = std::min(out.quality, leaf_quality(x.t));
+            return me;
+        }
         const Split& s = x.splits[x.best_split];
         out.nodes[me].k = s.k;
         out.nodes[me].cycle = s.cycle;
@@ -135,34 +212,83 @@ public:
         return me;
     }
 
-    long types_explored = 0, splits_examined = 0;
+    int lb(int id) const { return info_[id].lb; }
+
+    long types_explored = 0, splits_examined = 0, expansions = 0;
+    int budget = 0;
 
 private:
-    int max_v_;
+    const MinimalOptions& o_;
+    std::chrono::steady_clock::time_point t0_;
+    double next_report_ = 1;
     std::vector<Info> info_;
     std::unordered_map<std::string, int> index_;
 };
 
 }  // namespace
 
-MinimalTree minimal_tree(const Triangulation& t, int max_vertices, int max_splits) {
-    if (max_vertices < t.n() || max_vertices > 20)
-        throw InputError("minimal tree: universe bound " + std::to_string(max_vertices) + " outside n.." + "20");
-    if (max_splits < 0 || max_splits > 64) throw InputError("minimal tree: split budget " + std::to_string(max_splits) + " outside 0..64");
-    Search s(max_vertices);
-    int root = s.intern(t);
+MinimalTree minimal_tree(const Triangulation& t, const MinimalOptions& o) {
+    if (o.max_vertices < 5 || o.max_vertices > 20)
+        throw InputError("minimal tree: universe bound " + std::to_string(o.max_vertices) +
+                         " outside 5..20 (children of at most that many vertices)");
+    if (o.max_splits < 0 || o.max_splits > 64)
+        throw InputError("minimal tree: split budget " + std::to_string(o.max_splits) + " outside 0..64");
+    if (o.time_limit < 0 || o.max_memory_mb < 0) throw InputError("minimal tree: negative time or memory limit");
+    Search s(o);
     MinimalTree out;
-    for (int b = 0; b <= max_splits; ++b) {
-        int c = s.solve(root, b);
-        if (c >= 0) {
-            out.found = true;
-            out.cost = c;
-            s.build(root, out);
-            break;
+    try {
+        int root = s.intern(t);
+        out.lower_bound = std::min(s.lb(root), o.max_splits + 1);
+        for (int b = out.lower_bound; b <= o.max_splits; ++b) {
+            s.budget = b;
+            int c = s.solve(root, b);
+            if (c >= 0) {
+                out.found = true;
+                out.cost = c;
+                out.lower_bound = c;
+                out.quality = 1;
+                s.build(root, out);
+                break;
+            }
+            out.lower_bound = b + 1;  // budget b refuted
         }
+    } catch (const LimitReached& l) {
+        out.limit = l.what;
     }
     out.types_explored = s.types_explored;
     out.splits_examined = s.splits_examined;
+    out.expansions = s.expansions;
+    out.peak_rss_kb = rss_kb(true);
+    return out;
+}
+
+MinimalTree minimal_tree(const Triangulation& t, int max_vertices, int max_splits) {
+    MinimalOptions o;
+    o.max_vertices = max_vertices;
+    o.max_splits = max_splits;
+    return minimal_tree(t, o);
+}
+
+std::vector<ParetoPoint> pareto_trees(const Triangulation& t, const MinimalOptions& o) {
+    // Thresholds: every leaf quality a curve of the universe can have, highest first.
+    std::vector<double> qs{leaf_quality(5)};
+    for (int k = 6; k + 2 <= o.max_vertices; ++k) qs.push_back(leaf_quality(k));
+    std::vector<ParetoPoint> out;
+    for (double q : qs) {
+        if (q < o.min_quality - 1e-9) break;
+        MinimalOptions oq = o;
+        oq.min_quality = q;
+        if (!out.empty()) oq.max_splits = std::min(o.max_splits, out.back().tree.cost - 1);
+        if (oq.max_splits < 0) break;
+        MinimalTree m = minimal_tree(t, oq);
+        if (!m.limit.empty()) {
+            if (!out.empty()) out.back().tree.limit = m.limit;
+            break;
+        }
+        if (!m.found) continue;
+        if (!out.empty() && m.quality > out.back().quality - 1e-9) continue;  // same point
+        out.push_back({m.quality, std::move(m)});
+    }
     return out;
 }
 

@@ -11,6 +11,7 @@
 #include "recipe.h"
 #include "recipe_tree.h"
 #include "split_orbits.h"
+#include "tree_order.h"
 #include "error.h"
 #include "minimal_tree.h"
 #include "signature.h"
@@ -18,6 +19,12 @@
 namespace hexnode {
 
 namespace {
+
+std::string fmt3(double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", x);
+    return b;
+}
 
 std::string fmt4(double x) {
     char b[32];
@@ -68,19 +75,20 @@ std::string sorted_leaves(std::vector<std::string> v) {
 struct PaperNode {
     std::string signature, recipe, recipe_source;
     int inflations;
+    std::string bound;  ///< its Table 1 upper bound after decomposition
 };
 
 // The paper's recipes and inflation counts (sections 3-4 and figure captions).
 const std::vector<PaperNode>& paper_nodes() {
     static const std::vector<PaperNode> v{
-        {"(4,0,0)", "(4,0,0)=(2,3,0)+4(2,3,0)", "Fig. 4 (two valence-3 curves)", 1},
-        {"(2,2,2)", "(2,2,2)=(2,3,0)+4(0,5,2)", "Fig. 4 (valence-3 and valence-5 curves; k forced by the sizes)", 1},
-        {"(0,4,4)", "(0,4,4)=(0,5,2)+4(0,5,2)", "Fig. 4 (two valence-5 curves; k forced by the sizes)", 1},
-        {"(1,3,3)", "", "Fig. 5 (two inflations; curves 3, 5, 5; no recipe given)", 2},
-        {"(0,3,6)", "(0,3,6)=(0,4,4)+5(0,4,4)", "Sec. 3", 3},
-        {"(0,2,8)", "(0,2,8)=(0,3,6)+5(0,4,4)", "Sec. 3", 5},
-        {"(2,0,6)", "(2,0,6)=(1,3,3)+4(1,3,3)", "Sec. 3", 7},
-        {"(0,0,12)", "(0,0,12)=(0,2,8,1)+6(0,4,4,1)", "Sec. 3", 7},
+        {"(4,0,0)", "(4,0,0)=(2,3,0)+4(2,3,0)", "Fig. 4 (two valence-3 curves)", 1, "0.866"},
+        {"(2,2,2)", "(2,2,2)=(2,3,0)+4(0,5,2)", "Fig. 4 (valence-3 and valence-5 curves; k forced by the sizes)", 1, "0.866"},
+        {"(0,4,4)", "(0,4,4)=(0,5,2)+4(0,5,2)", "Fig. 4 (two valence-5 curves; k forced by the sizes)", 1, "0.951"},
+        {"(1,3,3)", "", "Fig. 5 (two inflations; curves 3, 5, 5; no recipe given)", 2, "0.866"},
+        {"(0,3,6)", "(0,3,6)=(0,4,4)+5(0,4,4)", "Sec. 3", 3, "0.951"},
+        {"(0,2,8)", "(0,2,8)=(0,3,6)+5(0,4,4)", "Sec. 3", 5, "0.951"},
+        {"(2,0,6)", "(2,0,6)=(1,3,3)+4(1,3,3)", "Sec. 3", 7, "0.866"},
+        {"(0,0,12)", "(0,0,12)=(0,2,8,1)+6(0,4,4,1)", "Sec. 3", 7, "0.951"},
     };
     return v;
 }
@@ -110,8 +118,9 @@ Table table1(CertificateDb& db, int threads) {
     Table t;
     t.id = "table1_valence5";
     t.title = "The 11 types with all valences <= 5";
-    t.columns = {"signature", "n", "|Aut|", "class", "paper's recipe", "confirmed", "hexnode's recipe (database)",
-                 "fewest splits (hexnode)", "paper's inflations", "curves at the leaves"};
+    t.columns = {"signature", "n", "|Aut|", "class", "paper's recipe", "confirmed", "paper's inflations", "paper's bound",
+                 "hexnode's recipe (database)", "splits", "curves at the leaves", "quality bound", "exact",
+                 "fewest splits (any bound)", "best bound reachable"};
     std::vector<TypeRow> rows;
     for (auto& r : db.all_types())
         if (r.max_valence <= 5) rows.push_back(r);
@@ -125,7 +134,8 @@ Table table1(CertificateDb& db, int threads) {
         std::vector<std::string> row{r.signature, std::to_string(r.n), std::to_string(r.aut), name(r.cls)};
         auto p = paper.find(r.signature);
         if (r.status == TypeStatus::leaf) {
-            row.insert(row.end(), {"leaf", "", "leaf", "0", "0", leaf_name(r.signature)});
+            const std::string q = fmt3(leaf_quality(CertificateDb::decode(r)));
+            row.insert(row.end(), {"leaf", "", "0", "", "leaf", "0", leaf_name(r.signature), q, "yes", "0", q});
             t.rows.push_back(row);
             continue;
         }
@@ -140,38 +150,39 @@ Table table1(CertificateDb& db, int threads) {
             row.push_back(rec.str());
             row.push_back(c.exists ? "yes" : "no");
         }
-        row.push_back(db_recipe(db, r));
-        auto tri = CertificateDb::decode(r);
-        std::vector<std::string> leaves;
-        if (r.n <= 10) {
-            auto m = minimal_tree(tri, r.n + 2, 12);
-            if (!m.found) throw InputError("no decomposition of " + r.signature + " within 12 splits");
-            row.push_back(std::to_string(m.cost));
-            for (auto& x : m.nodes)
-                if (x.left < 0) leaves.push_back(leaf_name(x.signature));
-        } else {
-            // Too large for the exact search: the best one-split lookahead over
-            // the database's certified trees is an upper bound.
-            long best = r.tree_size;
-            std::string best_key = r.key;
-            for (auto& s : all_splits(tri)) {
-                auto a = db.type(s.key1), b = db.type(s.key2);
-                if (!a || !b || a->tree_size < 0 || b->tree_size < 0) continue;
-                best = std::min(best, 1 + a->tree_size + b->tree_size);
-            }
-            row.push_back("<= " + std::to_string(best));
-            db_leaves(db, r.key, leaves);
-        }
         row.push_back(std::to_string(p->second.inflations));
+        row.push_back(p->second.bound);
+        // The database's tree, and what the search says of it.
+        const RecipeTree tree = database_tree(db, r.key);
+        std::vector<std::string> leaves;
+        db_leaves(db, r.key, leaves);
+        row.push_back(db_recipe(db, r));
+        row.push_back(std::to_string(r.tree_size));
         row.push_back(sorted_leaves(leaves));
+        row.push_back(fmt3(tree.quality_bound()));
+        const auto ann = db.annotation(r.key);
+        row.push_back(!ann ? "not claimed" : r.tree_size == ann->optimum ? "yes" : "gap " + std::to_string(r.tree_size - ann->optimum));
+        // The exact trade-off, searched now within the database's universe.
+        MinimalOptions mo;
+        mo.max_vertices = std::max(12, r.n);
+        const auto pareto = pareto_trees(CertificateDb::decode(r), mo);
+        if (pareto.empty()) throw InputError("no decomposition of " + r.signature + " within 12 splits");
+        row.push_back(std::to_string(pareto.back().tree.cost) + " (bound " + fmt3(pareto.back().quality) + ")");
+        const int c = pareto.front().tree.cost;
+        row.push_back(fmt3(pareto.front().quality) + " (" + std::to_string(c) + (c == 1 ? " split)" : " splits)"));
         t.rows.push_back(row);
     }
     t.notes = {"paper's recipe: as printed, or read off the figure captions (source per node: "
                "(4,0,0), (2,2,2), (0,4,4): Fig. 4; (1,3,3): Fig. 5, no recipe given; the others: Sec. 3); "
-               "confirmed: hexnode check-recipe finds such a split (exhaustive search).",
-               "fewest splits: exact minimum within the universe of types with at most n + 2 vertices "
-               "(hexnode minimal); for n > 10 an upper bound (the best first split over the database's certified trees).",
-               "curves at the leaves: valences of the curve leaves of that fewest-split tree (for n > 10, of the database's tree)."};
+               "confirmed: hexnode check-recipe finds such a split (exhaustive search); paper's bound: its Table 1 upper bound "
+               "after decomposition.",
+               "hexnode's recipe: the stored tree of the database, best in the order of certify --order best (quality bound, "
+               "then fewest splits, then smallest largest valence); splits, curves at the leaves and quality bound (the smallest "
+               "sin(2 pi/k) over the leaf curves) are that tree's; exact: yes when no tree with the same bound within the "
+               "database's universe has fewer splits (the annotation of certify's second Knuth run), else the gap.",
+               "fewest splits (any bound) and best bound reachable: the two ends of the exact trade-off (hexnode minimal --all, "
+               "iterative deepening A* with the defect lower bound) within the universe of types with at most max(12, n) "
+               "vertices."};
     return t;
 }
 
@@ -290,9 +301,8 @@ Table table6(CertificateDb& db) {
     t.rows.push_back({"valence-3 curve", "sin(2 pi/3)", fmt4(std::sin(2 * pi / 3)), ".866"});
     t.rows.push_back({"valence-5 curve", "sin(2 pi/5)", fmt4(std::sin(2 * pi / 5)), ".951 (printed as sin(2 pi/3))"});
     // The bound after decomposition: the smallest bound among the leaf curves.
-    const std::map<std::string, std::string> paper_after{{"(4,0,0)", "0.866"}, {"(2,2,2)", "0.866"}, {"(0,4,4)", "0.951"},
-                                                         {"(1,3,3)", "0.866"}, {"(0,3,6)", "0.951"}, {"(0,2,8)", "0.951"},
-                                                         {"(2,0,6)", "0.866"}, {"(0,0,12)", "0.951"}};
+    std::map<std::string, std::string> paper_after;
+    for (auto& p : paper_nodes()) paper_after[p.signature] = p.bound;
     for (auto& [sig, paper] : paper_after) {
         auto rows = db.types_with_signature(sig);
         if (rows.size() != 1) throw InputError("database: expected one type " + sig);

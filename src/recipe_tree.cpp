@@ -10,6 +10,7 @@
 #include "minimal_tree.h"
 #include "signature.h"
 #include "split.h"
+#include "tree_order.h"
 
 namespace hexnode {
 
@@ -62,6 +63,25 @@ int from_db(CertificateDb& db, const std::string& key, RecipeTree& out, int dept
 
 int RecipeTree::splits() const {
     return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const Node& n) { return !n.is_leaf(); }));
+}
+
+double RecipeTree::quality_bound() const {
+    if (nodes.empty()) return 0;
+    double q = 1;
+    for (auto& x : nodes)
+        if (x.is_leaf()) q = std::min(q, leaf_quality(x.t));
+    return q;
+}
+
+std::vector<int> RecipeTree::leaf_valences() const {
+    std::vector<int> v;
+    for (auto& x : nodes)
+        if (x.is_leaf()) {
+            auto c = classify(x.t);
+            if (c.kind == TypeClass::curve) v.push_back(c.valences.at(0));
+        }
+    std::sort(v.begin(), v.end());
+    return v;
 }
 
 int RecipeTree::depth() const {

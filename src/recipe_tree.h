@@ -40,6 +40,11 @@ struct RecipeTree {
     int splits() const;
     /// Height: 0 for a leaf.
     int depth() const;
+    /// The quality bound (tree_order.h): min leaf_quality over the leaves;
+    /// 0 when not found. Cost O(nodes * n).
+    double quality_bound() const;
+    /// The valences of the curve leaves, ascending ("regular" leaves left out).
+    std::vector<int> leaf_valences() const;
     /// One line per split, indented by depth: "(0,3,6) = (0,4,4) +5 (0,4,4)",
     /// and one per leaf: "(2,3,0) curve, valence 3".
     std::vector<std::string> lines() const;

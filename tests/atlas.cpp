@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kDb = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n9-minimal.sqlite";  // as results/atlas
+const std::string kDb = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";  // as results/atlas
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -72,14 +72,14 @@ TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
     AtlasOptions o;
     o.paper = false;
     auto r = write_atlas(db, fixtures::temp_dir() + "/a", o);
-    CHECK(r.types == 74);  // n <= 9 and one type with n = 10 in their fewest-split trees
+    CHECK(r.types == 75);  // n <= 9 and two types with n = 10 in their best trees
     CHECK(r.enumerated == 73);
-    CHECK(r.from_recipes == 22);
+    CHECK(r.from_recipes == 18);
     CHECK(r.on_the_fly == 0);
-    CHECK(r.local_meshes == 74);
+    CHECK(r.local_meshes == 75);
 
     auto j = nlohmann::json::parse(slurp(atlas_dir() + "/atlas.json"));
-    REQUIRE(j["types"].size() == 81);
+    REQUIRE(j["types"].size() == 78);
     std::map<int, long> per_n;
     std::set<std::string> ids, keys;
     std::map<std::string, std::set<std::string>> tags_of;
@@ -91,16 +91,17 @@ TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
         for (const char* f : {"page", "drawing", "local_mesh"})
             if (!t[f].is_null()) CHECK(fs::exists(atlas_dir() + "/" + t[f].get<std::string>()));
     }
-    CHECK(ids.size() == 81);
-    CHECK(keys.size() == 81);
+    CHECK(ids.size() == 78);
+    CHECK(keys.size() == 78);
     for (int n = 4; n <= 9; ++n) CHECK(per_n[n] == static_cast<long>(a000109(n)));
-    CHECK(per_n == std::map<int, long>{{4, 1}, {5, 1}, {6, 2}, {7, 5}, {8, 14}, {9, 50}, {10, 5}, {11, 2}, {12, 1}});
+    CHECK(per_n == std::map<int, long>{{4, 1}, {5, 1}, {6, 2}, {7, 5}, {8, 14}, {9, 50}, {10, 3}, {11, 1}, {12, 1}});
     CHECK(tags_of["(0,0,12)"] == std::set<std::string>{"paper", "mesh"});
     CHECK(tags_of["(4,0,0)"] == std::set<std::string>{"enumeration", "paper"});
     CHECK(tags_of["(0,2,8,1)"].count("paper") == 1);
     for (auto& t : j["types"]) {
-        // the minimal database's fewest-split trees; (0,0,12) (n = 12) is not in it
-        if (t["signature"] == "(0,0,12)") CHECK(t["tree_source"] == "on the fly");
+        // the database's best trees (the icosahedron's is the paper's recipe: 9 splits, valence-5 curves)
+        if (t["signature"] == "(0,0,12)") CHECK(t["tree_source"] == "database " + kDb);
+        if (t["signature"] == "(0,0,12)") CHECK(t["splits"] == 9);
         if (t["signature"] == "(0,2,8)") CHECK(t["splits"] == 5);  // the paper's five inflations
         if (t["signature"] == "(2,0,6)") CHECK(t["splits"] == 4);  // the paper needs seven
     }
@@ -110,8 +111,8 @@ TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
 
 TEST_CASE("atlas: the index lists every type once, pages show drawing and tree", "[atlas]") {
     const auto index = slurp(atlas_dir() + "/index.html");
-    CHECK(count(index, "<tr class=\"type\"") == 81);
-    CHECK(files_with(atlas_dir() + "/types", ".html").size() == 81);
+    CHECK(count(index, "<tr class=\"type\"") == 78);
+    CHECK(files_with(atlas_dir() + "/types", ".html").size() == 78);
     const auto page = slurp(atlas_dir() + "/types/n09-0.3.6-1.html");
     CHECK(count(page, "<svg ") == 2);  // the drawing and the tree
     CHECK(page.find("<li><a href=\"n09-0.3.6-1.html\">(0,3,6)</a> = <a href=\"n08-0.4.4-1.html\">(0,4,4)</a> +5 <a href=\"n08-0.4.4-1.html\">(0,4,4)</a>") !=
@@ -127,7 +128,7 @@ TEST_CASE("atlas: every page is valid HTML (HTML Tidy, no warnings)", "[atlas]")
     std::string out;
     if (fixtures::run("tidy -v", out) != 0) FAIL("HTML Tidy is missing: apt-get install tidy (README, Quick start)");
     auto pages = files_with(atlas_dir(), ".html");
-    REQUIRE(pages.size() == 82);
+    REQUIRE(pages.size() == 79);
     for (auto& p : pages) {
         INFO(p.string());
         CHECK(slurp(p).rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0) == 0);
@@ -231,7 +232,7 @@ window.addEventListener('load', function () {
     auto r = nlohmann::json::parse(m[1].str());
     INFO(r.dump());
     CHECK(!r.contains("error"));
-    CHECK(r["rows"] == 81);
+    CHECK(r["rows"] == 78);
     CHECK(r["sorted"] == "-signature");  // the script ran: sorted by signature, descending
     CHECK(r["first"] == "(4,1,0,2,2)");
     CHECK(r["last"] == "(0,0,12)");

@@ -14,15 +14,16 @@ TEST_CASE("certification: certify() leaves the database's meta alone; certify_da
     CertificateDb db(dir + "/c.sqlite", true);
     CertifyOptions o;
     o.max_n = 6;
+    o.order = TreeOrder::first;
     auto rep = certify(o, {}, [&](const CertificateBatch& b) { db.store(b); });
     CHECK_FALSE(db.meta("class"));
     CHECK(db.claims().size() == 3);
     CHECK(rep.extra_types == 18);  // met by the fixpoint, n <= 6 + slack
     CHECK(db.count_types() == 4 + 18);
     o.max_n = 7;
-    o.minimal = true;
+    o.order = TreeOrder::splits;
     rep = certify_database(db, o, true, "hexnode certify test");
-    CHECK(db.meta("class") == std::optional<std::string>("n<=7 slack=2 minimal"));
+    CHECK(db.meta("class") == std::optional<std::string>("n<=7 slack=2 order=splits"));
     CHECK(db.claims().size() == 4);
     CHECK(rep.rows.size() == 4);
     CHECK(rep.rows.back().total == 5);
@@ -42,8 +43,12 @@ TEST_CASE("certification: the report's JSON and the exception words", "[certific
     CHECK(j.at("rows").at(0).at("fixpoint") == 1);
     CHECK(j.at("exceptions").at(0).at("resolved_by") == "fixpoint");
     CHECK(j.at("exceptions").at(1).at("resolved_by") == "open");
-    CHECK(class_bounds(o) == "n<=4 slack=2");
+    CHECK(class_bounds(o) == "n<=4 slack=2 order=best");
     o.max_valence = 6;
     o.max_leaf_valence = 5;
-    CHECK(class_bounds(o) == "n<=4 valence<=6 slack=2 leaves<=5");
+    o.order = TreeOrder::first;
+    CHECK(class_bounds(o) == "n<=4 valence<=6 slack=2 order=first leaves<=5");
+    o.order = TreeOrder::splits;
+    o.explore_slack = 1;
+    CHECK(class_bounds(o) == "n<=4 valence<=6 slack=2 order=splits explore_slack=1 leaves<=5");
 }

@@ -11,6 +11,7 @@
 #include "error.h"
 #include "fixtures.h"
 #include "minimal_tree.h"
+#include "tree_order.h"
 #include "signature.h"
 #include "split.h"
 
@@ -56,6 +57,7 @@ TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
     CertificateDb db(dir + "/c.sqlite", true);
     CertifyOptions o;
     o.max_n = 10;
+    o.order = TreeOrder::first;  // pass 1 and the fixpoint: the theorem's method
     auto rep = certify_database(db, o, false, "test");
     const std::vector<long> totals{1, 1, 2, 5, 14, 50, 233};
     REQUIRE(rep.rows.size() == 7);
@@ -94,7 +96,7 @@ TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certif
     CertificateDb db(dir + "/m.sqlite", true);
     CertifyOptions o;
     o.max_n = 8;
-    o.minimal = true;
+    o.order = TreeOrder::splits;
     auto rep = certify_database(db, o, false, "test");
     CHECK(rep.open == 0);
     auto m = tree_sizes(db);
@@ -113,11 +115,13 @@ TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
         CertificateDb db(dir + "/r.sqlite", true);
         CertifyOptions o;
         o.max_n = 8;
+        o.order = TreeOrder::first;  // resumes keep what is settled (the exhaustive orders start afresh)
         certify_database(db, o, false, "test");
     }
     CertificateDb db(dir + "/r.sqlite", false);
     CertifyOptions o;
     o.max_n = 10;
+    o.order = TreeOrder::first;
     auto rep = certify_database(db, o, true, "test --resume");
     CHECK(rep.open == 0);
     CHECK(db.count_types() == 306);
@@ -170,11 +174,69 @@ TEST_CASE("minimal_tree: fewest splits of the paper's nodes", "[certifier]") {
     CHECK_THROWS_WITH(minimal_tree(fam[0].t, 30, 3), Catch::Contains("universe bound 30"));
 }
 
-TEST_CASE("minimal_tree: (0,2,8) needs five splits", "[certifier][.slow]") {
-    auto t = fixtures::from(fixtures::gyroelongated_bipyramid(4));
-    auto m = minimal_tree(t, 12, 8);
-    REQUIRE(m.found);
-    CHECK(m.cost == 5);
+TEST_CASE("minimal_tree: proven minima and best bounds of the paper's eight nodes", "[certifier]") {
+    // Within the universe of types with at most 12 vertices (the committed
+    // database's). splits: fewest splits at any bound; best: the highest
+    // quality bound reachable and the fewest splits at it.
+    struct Want {
+        int splits;
+        double best;
+        int best_splits;
+    };
+    const std::map<std::string, Want> want{{"(4,0,0)", {1, 0.866, 1}}, {"(2,2,2)", {1, 0.866, 1}}, {"(0,4,4)", {1, 0.951, 1}},
+                                           {"(1,3,3)", {2, 0.866, 2}}, {"(0,3,6)", {3, 0.951, 3}}, {"(2,0,6)", {4, 0.866, 4}},
+                                           {"(0,2,8)", {5, 0.951, 5}}, {"(0,0,12)", {8, 0.951, 9}}};
+    std::map<std::string, int> checked;
+    for (auto& f : fixtures::degree5_family()) {
+        auto it = want.find(f.signature);
+        if (it == want.end()) continue;
+        MinimalOptions o;
+        o.max_vertices = 12;
+        auto pareto = pareto_trees(f.t, o);
+        REQUIRE(!pareto.empty());
+        INFO(f.signature);
+        CHECK(pareto.front().quality == Approx(it->second.best).margin(5e-4));
+        CHECK(pareto.front().tree.cost == it->second.best_splits);
+        CHECK(pareto.back().tree.cost == it->second.splits);
+        CHECK(pareto.back().tree.lower_bound == it->second.splits);  // every smaller budget refuted
+        for (auto& p : pareto) CHECK(p.tree.limit.empty());
+        ++checked[f.signature];
+    }
+    CHECK(checked.size() == 8);
+}
+
+TEST_CASE("minimal_tree: the defect lower bound and the thresholds", "[certifier]") {
+    auto ico = fixtures::from(fixtures::gyroelongated_bipyramid(5));
+    CHECK(split_lower_bound(ico, 0) == 5);                 // 12 defects: ceil(12/2) - 1
+    CHECK(split_lower_bound(ico, 1.0) == -1);              // defects never vanish: no tree of octahedra
+    CHECK(split_lower_bound(ico, leaf_quality(5)) == 5);   // valence-5 curves are fine
+    auto tet = fixtures::from(fixtures::tetrahedron());
+    CHECK(split_lower_bound(tet, 0) == 1);
+    CHECK(split_lower_bound(tet, leaf_quality(5)) == -1);  // degree-3 vertices never vanish
+    auto oct = fixtures::from(fixtures::bipyramid(4));
+    CHECK(split_lower_bound(oct, 1.0) == 0);
+    // A search with a quality threshold above what the type can reach ends
+    // at once, with every budget refuted.
+    MinimalOptions o;
+    o.max_vertices = 8;
+    o.max_splits = 6;
+    o.min_quality = leaf_quality(5);
+    auto m = minimal_tree(tet, o);
+    CHECK_FALSE(m.found);
+    CHECK(m.lower_bound == 7);
+    CHECK(m.types_explored == 0);
+}
+
+TEST_CASE("minimal_tree: a time limit stops the search with the bound proven", "[certifier]") {
+    auto ico = fixtures::from(fixtures::gyroelongated_bipyramid(5));
+    MinimalOptions o;
+    o.max_vertices = 14;
+    o.max_splits = 12;
+    o.time_limit = 1e-9;
+    auto m = minimal_tree(ico, o);
+    CHECK_FALSE(m.found);
+    CHECK(m.limit.find("time limit") != std::string::npos);
+    CHECK(m.lower_bound >= 5);
 }
 
 TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[certifier]") {
@@ -210,6 +272,7 @@ TEST_CASE("certifier: the search alone, into memory (no SQLite)", "[certifier]")
     long batches = 0;
     CertifyOptions o;
     o.max_n = 8;
+    o.order = TreeOrder::first;
     auto rep = certify(o, {}, [&](const CertificateBatch& b) {
         ++batches;
         store.add(b);
@@ -245,4 +308,57 @@ TEST_CASE("certifier: the search alone, into memory (no SQLite)", "[certifier]")
         if (c.type.signature == "(4,0,0)") CHECK(c.type.rule == Rule::fixpoint);
         if (c.type.signature == "(0,4,4)") CHECK(c.type.rule == Rule::shrinking);
     }
+}
+
+TEST_CASE("certifier: order best, every stored tree checked against the independent search", "[certifier]") {
+    // Knuth per quality threshold (certifier) against iterative deepening A*
+    // (minimal_tree), over all 68 nodes with n <= 9: the annotation's
+    // optimum is the fewest splits at the stored tree's quality bound, and
+    // no tree has a better bound.
+    CertificateSet set;
+    CertifyOptions o;
+    o.max_n = 9;
+    auto rep = certify(o, {}, [&](const CertificateBatch& b) { set.add(b); });
+    CHECK(rep.open == 0);
+    CHECK(rep.order_stats.exact + rep.order_stats.not_exact == 68);
+    CHECK(rep.order_stats.quality == std::map<std::string, long>{{"0.866", 64}, {"0.951", 4}});
+    int checked = 0;
+    for (auto& c : set.all()) {
+        if (c.type.n > 9 || c.type.status == TypeStatus::leaf) continue;
+        REQUIRE(c.annotation);
+        INFO(c.type.signature << " " << c.type.key);
+        const auto t = CertificateDb::decode(c.type);
+        MinimalOptions mo;
+        mo.max_vertices = 9;
+        mo.min_quality = c.annotation->quality_bound;
+        auto at = minimal_tree(t, mo);
+        REQUIRE(at.found);
+        CHECK(at.cost == c.annotation->optimum);
+        CHECK(c.type.tree_size >= c.annotation->optimum);
+        mo.min_quality = c.annotation->quality_bound + 1e-3;  // nothing better
+        mo.max_splits = 10;
+        CHECK_FALSE(minimal_tree(t, mo).found);
+        ++checked;
+    }
+    CHECK(checked == 68);
+}
+
+TEST_CASE("certifier: order splits is exact where the old fixpoint was not", "[certifier]") {
+    // (2,3,2,1,0,1), key HCQrP~~: the n <= 9 minimal database of the last
+    // release stored a 5-split tree; the fewest is 4 (minimal_tree agrees).
+    CertificateSet set;
+    CertifyOptions o;
+    o.max_n = 9;
+    o.order = TreeOrder::splits;
+    o.explore_slack = 2;
+    certify(o, {}, [&](const CertificateBatch& b) { set.add(b); });
+    const Certificate* c = set.find("HCQrP~~");
+    REQUIRE(c);
+    CHECK(c->type.signature == "(2,3,2,1,0,1)");
+    CHECK(c->type.tree_size == 4);
+    CHECK(minimal_tree(CertificateDb::decode(c->type), 11, 8).cost == 4);
+    long total = 0;
+    for (auto& x : set.all())
+        if (x.type.n <= 9) total += x.type.tree_size;
+    CHECK(total == 222);
 }
