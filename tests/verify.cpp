@@ -68,7 +68,10 @@ TEST_CASE("verify: the unmodified database verifies", "[verify]") {
     Fixture f;
     std::string out;
     CHECK(f.tamper("same", "", out) == 0);
-    CHECK(out == "VERIFIED: 23 types, 19 splits, n <= 8 complete\n");
+    CHECK(out == "VERIFIED: 23 types, 19 splits, n <= 8 complete; 23 annotations: quality bounds checked, optimality claims not "
+                 "checked; 14 Proposition 1 outcomes of types split otherwise not checked\n");
+    CHECK(f.tamper("noann", "DROP TABLE annotations", out) == 0);  // a first-order database has none to report
+    CHECK(out == "VERIFIED: 23 types, 19 splits, n <= 8 complete; 14 Proposition 1 outcomes of types split otherwise not checked\n");
 }
 
 TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]") {
@@ -183,6 +186,61 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         CHECK(f.tamper("ssize", "UPDATE splits SET tree_size = 7 " + where, out) == 1);
         CHECK(out.find("split of " + p + ": stored tree size 7 but the tree has 1 splits") != std::string::npos);
     }
+    SECTION("a leaf's rule changed") {
+        const std::string leaf = f.query1("SELECT key FROM types WHERE signature = '(0,5,2)'");
+        CHECK(f.tamper("leafrule", "UPDATE types SET rule = 'prop1' WHERE key = " + quote(leaf), out) == 1);
+        CHECK(out.find("type " + leaf + ": status leaf but rule \"prop1\"") != std::string::npos);
+    }
+    SECTION("an unknown rule") {
+        CHECK(f.tamper("rule", "UPDATE types SET rule = 'magic' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": certified with rule \"magic\" (not prop1, shrinking or fixpoint)") != std::string::npos);
+    }
+    SECTION("a split with a larger child claimed shrinking") {
+        // (4,0,0) = (2,3,0) +4 (2,3,0): its children have five vertices.
+        const std::string tet = f.query1("SELECT key FROM types WHERE signature = '(4,0,0)'");
+        CHECK(f.tamper("shrink", "UPDATE types SET rule = 'shrinking' WHERE key = " + quote(tet), out) == 1);
+        CHECK(out.find("split of " + tet + ": rule shrinking but a child has 5 vertices, not fewer than 4") != std::string::npos);
+    }
+    SECTION("a split claimed to be Proposition 1's") {
+        const std::string t = f.query1("SELECT key FROM types WHERE max_valence >= 6 AND status = 'certified' ORDER BY key LIMIT 1");
+        CHECK(f.tamper("p1rule", "UPDATE types SET rule = 'prop1', prop1 = 'found' WHERE key = " + quote(t), out) == 1);
+        CHECK(out.find("split of " + t + ": ") != std::string::npos);
+    }
+    SECTION("Proposition 1's outcome on a type without a degree >= 6") {
+        CHECK(f.tamper("p1", "UPDATE types SET prop1 = 'found' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": prop1 found but the largest degree is 5") != std::string::npos);
+        CHECK(f.tamper("p1word", "UPDATE types SET prop1 = 'perhaps' WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("type " + p + ": unknown prop1 \"perhaps\"") != std::string::npos);
+    }
+    SECTION("a deleted type hidden under a vacuous valence bound") {
+        // D >= n - 1 bounds nothing: the claim is checked against OEIS A000109.
+        const std::string q = f.query1("SELECT key FROM types WHERE n = 8 AND key NOT IN (SELECT child1 FROM splits) AND key NOT IN "
+                                       "(SELECT child2 FROM splits) ORDER BY key LIMIT 1");
+        CHECK(f.tamper("vacuous", "DELETE FROM types WHERE key = " + quote(q) + "; DELETE FROM splits WHERE parent = " + quote(q) +
+                                      "; DELETE FROM annotations WHERE key = " + quote(q) +
+                                      "; UPDATE complete SET count = 13, max_valence = 100 WHERE n = 8",
+                       out) == 1);
+        CHECK(out.find("claim n = 8, valence <= 100: 13 types claimed, but there are 14 (OEIS A000109)") != std::string::npos);
+    }
+    SECTION("a real valence bound weakens the verdict") {
+        CHECK(f.tamper("bounded", "UPDATE complete SET max_valence = 5, count = (SELECT count(*) FROM types WHERE n = 8 AND "
+                                  "max_valence <= 5) WHERE n = 8",
+                       out) == 0);
+        CHECK(out.find("n <= 8 complete (1 of the counts under a valence bound: stored, not independently known)") !=
+              std::string::npos);
+    }
+    SECTION("an annotation's quality bound changed") {
+        CHECK(f.tamper("annq", "UPDATE annotations SET quality_bound = 0.5 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("annotation of " + p + ": quality bound 0.500000 but the stored tree's leaves give") != std::string::npos);
+    }
+    SECTION("an annotation's optimum above the stored tree size") {
+        CHECK(f.tamper("anno", "UPDATE annotations SET optimum = 5 WHERE key = " + quote(p), out) == 1);
+        CHECK(out.find("annotation of " + p + ": optimum 5 outside 0..tree_size (1)") != std::string::npos);
+    }
+    SECTION("an annotation of a type that is not stored") {
+        CHECK(f.tamper("annk", "INSERT INTO annotations VALUES('G~~~~~~', 1.0, 0)", out) == 1);
+        CHECK(out.find("annotation of G~~~~~~: no such type") != std::string::npos);
+    }
     SECTION("a type's stored depth changed") {
         CHECK(f.tamper("tdepth", "UPDATE types SET depth = 3 WHERE key = " + quote(p), out) == 1);
         CHECK(out.find("type " + p + ": stored depth 3 but the tree has depth 1") != std::string::npos);
@@ -239,7 +297,7 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
                                        "(SELECT child2 FROM splits) ORDER BY key LIMIT 1");
         REQUIRE(!q.empty());
         CHECK(f.tamper("lowered", "DELETE FROM types WHERE key = " + quote(q) + "; DELETE FROM splits WHERE parent = " + quote(q) +
-                                      "; UPDATE complete SET count = 13 WHERE n = 8",
+                                      "; DELETE FROM annotations WHERE key = " + quote(q) + "; UPDATE complete SET count = 13 WHERE n = 8",
                        out) == 1);
         CHECK(out == "NOT VERIFIED: 1 failure\n  claim n = 8: 13 types claimed, but there are 14 (OEIS A000109)\n");
     }
@@ -256,7 +314,7 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         CHECK(out.find("no meta table: ") != std::string::npos);
     }
     SECTION("an empty database") {
-        CHECK(f.tamper("empty", "DELETE FROM splits; DELETE FROM types; DELETE FROM complete", out) == 1);
+        CHECK(f.tamper("empty", "DELETE FROM splits; DELETE FROM types; DELETE FROM complete; DELETE FROM annotations", out) == 1);
         CHECK(out == "NOT VERIFIED: 1 failure\n  the database holds no types\n");
     }
     SECTION("the file truncated") {
@@ -271,8 +329,12 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
 
 TEST_CASE("verify: the committed certificate databases verify", "[verify]") {
     const std::pair<const char*, const char*> dbs[] = {
-        {"certificates-n12.sqlite", "VERIFIED: 9150 types, 9142 splits, n <= 12 complete\n"},
-        {"certificates-n9-minimal.sqlite", "VERIFIED: 1555 types, 1548 splits, n <= 9 complete\n"},  // the atlas's trees
+        {"certificates-n12.sqlite",
+         "VERIFIED: 9150 types, 9142 splits, n <= 12 complete; 9150 annotations: quality bounds checked, optimality claims "
+         "not checked; 9134 Proposition 1 outcomes of types split otherwise not checked\n"},
+        {"certificates-n10.sqlite",
+         "VERIFIED: 306 types, 300 splits, n <= 10 complete; 306 annotations: quality bounds checked, optimality claims "
+         "not checked; 293 Proposition 1 outcomes of types split otherwise not checked\n"},
     };
     for (auto [file, verdict] : dbs) {
         const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/" + file;

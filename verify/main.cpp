@@ -14,15 +14,21 @@
 //   check_file               the file is an intact SQLite database of schema version 1
 //   read_types               every `types` row parses and its triangulation is a sphere triangulation, min degree 3
 //   check_type_facts         n, signature, class, max valence, key (graph6), |Aut| and chirality are the triangulation's
-//   check_type_status        the status is leaf or certified; a leaf is a curve or regular, with tree size and depth 0
-//   read_and_check_splits    every split's cycle is a simple k-cycle of a certified parent, and the mapped children are the stored ones
+//   check_type_status        the status is leaf or certified; a leaf is a curve or regular, with tree size and depth 0;
+//                            the rule is leaf exactly for leaves; prop1 is not_applicable exactly without a degree >= 6
+//   read_and_check_splits    every split's cycle is a simple k-cycle of a certified parent, and the mapped children are the stored ones;
+//                            prop1 and shrinking splits have smaller children, a prop1 split has Proposition 1's shape
 //   check_certified_split    every certified type has a split
 //   check_trees              the split graph is acyclic, reaches only leaves, and stored tree sizes and depths are right
-//   check_claims             each completeness claim: the count is stored, is OEIS A000109's, and the types are pairwise non-isomorphic
+//   check_annotations        each annotation's type exists, its quality bound is its stored tree's, 0 <= optimum <= tree size
+//                            (that the optimum is the fewest splits is the search's claim: counted, reported unchecked)
+//   check_claims             each completeness claim: the count is stored, is OEIS A000109's (bound D >= n - 1 = none), and the types
+//                            are pairwise non-isomorphic
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -37,7 +43,7 @@ using verify::Rotation;
 namespace {
 
 struct Type {
-    std::string key, signature, cls, code, status, rule;
+    std::string key, signature, cls, code, status, rule, prop1;
     long n = 0, max_valence = 0, aut = 0, chiral = 0, tree_size = 0, depth = 0;
     Rotation rot;
 };
@@ -59,6 +65,10 @@ struct State {
     std::unordered_map<std::string, Split> splits;
     std::vector<Claim> claims;
     std::vector<std::string> failures;
+    std::unordered_map<std::string, double> quality;  // of each stored tree (check_trees)
+    long annotations = 0;
+    long prop1_unchecked = 0;  // Proposition 1 outcomes that only a search could confirm
+    long bounded_claims = 0;   // completeness claims with a real valence bound (no independent count)
     double split_seconds = 0;
     void fail(const std::string& s) { failures.push_back(s); }
     ~State() { sqlite3_close(db); }
@@ -184,6 +194,26 @@ void check_type_facts(State& st, const Type& t) {
 /// high-valence leaves.
 void check_type_status(State& st, const Type& t) {
     const std::string who = "type " + t.key + ": ";
+    // The rule: leaf exactly for leaves; a certified type names how its
+    // split was found (prop1 and shrinking: both children smaller, checked
+    // with the split).
+    if (t.status == "leaf" && t.rule != "leaf") st.fail(who + "status leaf but rule \"" + t.rule + "\"");
+    if (t.status == "certified" && t.rule != "prop1" && t.rule != "shrinking" && t.rule != "fixpoint")
+        st.fail(who + "certified with rule \"" + t.rule + "\" (not prop1, shrinking or fixpoint)");
+    // Proposition 1's outcome: not_applicable exactly when no degree is >= 6
+    // (leaves: never run); found when the rule is prop1 (its cycle is checked
+    // with the split); the other outcomes are the construction's claims.
+    const bool big = verify::max_degree(t.rot) >= 6;
+    if (t.prop1 != "not_applicable" && t.prop1 != "no_path" && t.prop1 != "found" && t.prop1 != "found_not_shrinking")
+        st.fail(who + "unknown prop1 \"" + t.prop1 + "\"");
+    else if (t.status == "leaf" && t.prop1 != "not_applicable")
+        st.fail(who + "a leaf with prop1 " + t.prop1 + " (the construction is not run on leaves)");
+    else if (t.status == "certified" && (t.prop1 == "not_applicable") == big)
+        st.fail(who + "prop1 " + t.prop1 + " but the largest degree is " + std::to_string(verify::max_degree(t.rot)));
+    else if (t.rule == "prop1" && t.prop1 != "found")
+        st.fail(who + "rule prop1 but prop1 " + t.prop1);
+    else if (t.status == "certified" && big && t.rule != "prop1")
+        ++st.prop1_unchecked;
     if (t.status == "leaf") {
         if (t.cls != "regular" && t.cls != "curve") st.fail(who + "status leaf but class " + verify::type_class(t.rot));
         if (t.tree_size != 0 || t.depth != 0) st.fail(who + "a leaf with tree size/depth != 0");
@@ -197,13 +227,14 @@ void check_type_status(State& st, const Type& t) {
 /// Every `types` row parses and holds a sphere triangulation with minimum
 /// degree 3; each key is stored once. Runs the per-type checks.
 bool read_types(State& st) {
-    std::string e = query(st.db, "SELECT key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, tree_size, depth FROM types",
+    std::string e = query(st.db, "SELECT key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, tree_size, depth, prop1 FROM types",
                           [&](sqlite3_stmt* s) {
                               Type t;
                               bool ok = col_text(s, 0, t.key) && col_int(s, 1, t.n) && col_text(s, 2, t.signature) &&
                                         col_int(s, 3, t.max_valence) && col_int(s, 4, t.aut) && col_int(s, 5, t.chiral) &&
                                         col_text(s, 6, t.cls) && col_blob(s, 7, t.code) && col_text(s, 8, t.status) &&
-                                        col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth);
+                                        col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth) &&
+                                        col_text(s, 12, t.prop1);
                               if (!ok) return st.fail("type " + t.key + ": row cannot be parsed (a column has the wrong type)");
                               std::string m = verify::decode_planar_code(t.code, t.rot);
                               if (m.empty()) m = verify::check_sphere(t.rot);
@@ -214,6 +245,29 @@ bool read_types(State& st) {
                           });
     if (!e.empty()) st.fail("reading types: " + e);
     return e.empty();
+}
+
+/// Proposition 1's shape: some cycle vertex u of degree >= 6 whose two cycle
+/// neighbours a, b are at least 3 apart in u's rotation (both ways round),
+/// and no other cycle vertex is u's neighbour.
+bool is_prop1_cycle(const Rotation& rot, const std::vector<int>& cycle) {
+    const size_t k = cycle.size();
+    for (size_t i = 0; i < k; ++i) {
+        const auto& nb = rot[cycle[i]];
+        const long d = static_cast<long>(nb.size());
+        if (d < 6) continue;
+        const int a = cycle[(i + k - 1) % k], b = cycle[(i + 1) % k];
+        const long pa = std::find(nb.begin(), nb.end(), a) - nb.begin(), pb = std::find(nb.begin(), nb.end(), b) - nb.begin();
+        if (pa == d || pb == d) continue;
+        const long gap = std::abs(pa - pb);
+        if (std::min(gap, d - gap) < 3) continue;
+        bool off = true;
+        for (size_t j = 0; j < k && off; ++j)
+            if (j != i && j != (i + k - 1) % k && j != (i + 1) % k)
+                off = std::find(nb.begin(), nb.end(), cycle[j]) == nb.end();
+        if (off) return true;
+    }
+    return false;
 }
 
 /// The split's cycle is a simple cycle of length k of its certified parent,
@@ -229,6 +283,15 @@ void check_split(State& st, const Split& sp) {
     Rotation left, right;
     std::string m = verify::split(p->second.rot, sp.cycle, left, right);
     if (!m.empty()) return st.fail(who + "the cycle is not a simple cycle of the parent: " + m);
+    const Type& parent = p->second;
+    if (parent.rule == "prop1" || parent.rule == "shrinking")
+        for (auto* c : {&left, &right})
+            if (static_cast<long>(c->size()) >= parent.n)
+                st.fail(who + "rule " + parent.rule + " but a child has " + std::to_string(c->size()) + " vertices, not fewer than " +
+                        std::to_string(parent.n));
+    if (parent.rule == "prop1" && !is_prop1_cycle(parent.rot, sp.cycle))
+        st.fail(who + "rule prop1 but the cycle is not Proposition 1's: no vertex u of degree >= 6 on it whose cycle "
+                      "neighbours are 3 apart around u with the rest of the cycle off u's link");
     int side = 1;
     for (auto [child, map, key] : {std::tuple{&left, &sp.map1, sp.child1}, std::tuple{&right, &sp.map2, sp.child2}}) {
         const std::string w = who + "child " + std::to_string(side++) + " ";
@@ -275,6 +338,17 @@ void check_certified_split(State& st) {
 /// The split graph is acyclic, every certified type reaches only leaves, and
 /// the tree size (1 + the children's) and depth (1 + the deeper child's)
 /// stored with each type and its split are the recomputed ones.
+/// The bound a leaf puts on the minimum scaled Jacobian: 1 for the
+/// octahedron, sin(2 pi/k) for a valence-k curve (k = 3 as sin(2 pi/6), the
+/// same number). Precondition: a checked leaf (at most one degree != 4).
+double leaf_quality(const Rotation& rot) {
+    int k = 4;
+    for (auto& r : rot)
+        if (r.size() != 4) k = static_cast<int>(r.size());
+    if (k == 4) return 1;
+    return std::sin(2 * 3.14159265358979323846 / (k == 3 ? 6 : k));
+}
+
 void check_trees(State& st) {
     std::unordered_map<std::string, int> color;  // 0 new, 1 on stack, 2 done
     std::unordered_map<std::string, std::pair<long, long>> size;
@@ -293,6 +367,7 @@ void check_trees(State& st) {
         if (t->second.status == "leaf") {
             color[k] = 2;
             size[k] = {0, 0};
+            st.quality[k] = leaf_quality(t->second.rot);
             return true;
         }
         auto s = st.splits.find(k);
@@ -305,6 +380,7 @@ void check_trees(State& st) {
         if (!ok) return false;
         auto a = size[s->second.child1], b = size[s->second.child2];
         size[k] = {1 + a.first + b.first, 1 + std::max(a.second, b.second)};
+        st.quality[k] = std::min(st.quality[s->second.child1], st.quality[s->second.child2]);
         if (size[k].first != t->second.tree_size)
             st.fail("type " + k + ": stored tree size " + std::to_string(t->second.tree_size) + " but the tree has " +
                     std::to_string(size[k].first) + " splits");
@@ -321,6 +397,39 @@ void check_trees(State& st) {
     };
     for (auto& [k, t] : st.types)
         if (t.status == "certified" && color[k] == 0 && !visit(k)) st.fail("type " + k + ": its decomposition does not reach only leaves");
+}
+
+/// The search's annotations (a table of claims hexnode-verify does not
+/// re-derive, SCHEMA.md): each names a stored type, its quality bound is the
+/// stored tree's (checked), and 0 <= optimum <= tree_size (checked); that
+/// no tree at that bound has fewer splits is the search's claim, counted
+/// and reported as not checked.
+void check_annotations(State& st) {
+    long tables = 0;
+    query(st.db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'annotations'",
+          [&](sqlite3_stmt* s) { col_int(s, 0, tables); });
+    if (tables == 0) return;
+    std::string e = query(st.db, "SELECT key, quality_bound, optimum FROM annotations", [&](sqlite3_stmt* s) {
+        std::string key;
+        long optimum = 0;
+        const bool ok = col_text(s, 0, key) && sqlite3_column_type(s, 1) == SQLITE_FLOAT && col_int(s, 2, optimum);
+        if (!ok) return st.fail("annotation of " + key + ": row cannot be parsed");
+        const double q = sqlite3_column_double(s, 1);
+        ++st.annotations;
+        auto t = st.types.find(key);
+        if (t == st.types.end()) return st.fail("annotation of " + key + ": no such type");
+        auto have = st.quality.find(key);
+        const bool leaf = t->second.status == "leaf";
+        if (!leaf && have == st.quality.end()) return st.fail("annotation of " + key + ": the type has no stored tree");
+        const double real = leaf ? leaf_quality(t->second.rot) : have->second;
+        if (std::abs(real - q) > 1e-9)
+            st.fail("annotation of " + key + ": quality bound " + std::to_string(q) + " but the stored tree's leaves give " +
+                    std::to_string(real));
+        if (optimum < 0 || optimum > t->second.tree_size)
+            st.fail("annotation of " + key + ": optimum " + std::to_string(optimum) + " outside 0..tree_size (" +
+                    std::to_string(t->second.tree_size) + ")");
+    });
+    if (!e.empty()) st.fail("reading annotations: " + e);
 }
 
 /// Each completeness claim (n, count, max valence): that many types with n
@@ -348,7 +457,10 @@ bool check_claims(State& st) {
         }
         const std::string claim = "claim n = " + std::to_string(c.n) + (c.max_valence ? ", valence <= " + std::to_string(c.max_valence) : "") + ": ";
         if (have != c.count) st.fail(claim + std::to_string(c.count) + " types claimed, " + std::to_string(have) + " stored");
-        if (c.max_valence == 0 && a000109(c.n) >= 0 && c.count != a000109(c.n))
+        // A bound D >= n - 1 bounds nothing (no degree exceeds n - 1).
+        const bool unbounded = c.max_valence == 0 || c.max_valence >= c.n - 1;
+        if (!unbounded) ++st.bounded_claims;
+        if (unbounded && a000109(c.n) >= 0 && c.count != a000109(c.n))
             st.fail(claim + std::to_string(c.count) + " types claimed, but there are " + std::to_string(a000109(c.n)) + " (OEIS A000109)");
     }
     return true;
@@ -359,6 +471,7 @@ void verify_database(State& st, const std::string& path) {
     if (!check_file(st, path) || !read_types(st) || !read_and_check_splits(st)) return;
     check_certified_split(st);
     check_trees(st);
+    check_annotations(st);
     check_claims(st);
     if (st.types.empty()) st.fail("the database holds no types");
 }
@@ -408,12 +521,21 @@ int main(int argc, char** argv) {
     const double rate = st.split_seconds > 0 ? st.splits.size() / st.split_seconds : 0;
     if (json) {
         std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"types\": " << st.types.size() << ", \"splits\": " << st.splits.size()
-                  << ", \"complete_up_to\": " << max_complete << ", \"seconds\": " << secs << ", \"splits_per_second\": " << rate
+                  << ", \"complete_up_to\": " << max_complete << ", \"annotations_optimality_unchecked\": " << st.annotations
+                  << ", \"prop1_outcomes_unchecked\": " << st.prop1_unchecked << ", \"bounded_claims_not_independent\": " << st.bounded_claims
+                  << ", \"seconds\": " << secs << ", \"splits_per_second\": " << rate
                   << ", \"failures\": [";
         for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(st.failures[i]) << "\"";
         std::cout << "], \"failure_count\": " << st.failures.size() << "}\n";
     } else if (ok) {
-        std::cout << "VERIFIED: " << st.types.size() << " types, " << st.splits.size() << " splits, n <= " << max_complete << " complete\n";
+        std::cout << "VERIFIED: " << st.types.size() << " types, " << st.splits.size() << " splits, n <= " << max_complete << " complete";
+        if (st.bounded_claims > 0)
+            std::cout << " (" << st.bounded_claims << " of the counts under a valence bound: stored, not independently known)";
+        if (st.annotations > 0)
+            std::cout << "; " << st.annotations << " annotations: quality bounds checked, optimality claims not checked";
+        if (st.prop1_unchecked > 0)
+            std::cout << "; " << st.prop1_unchecked << " Proposition 1 outcomes of types split otherwise not checked";
+        std::cout << "\n";
     } else {
         std::cout << "NOT VERIFIED: " << st.failures.size() << " failure" << (st.failures.size() == 1 ? "" : "s") << "\n";
         for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << "  " << st.failures[i] << "\n";
