@@ -62,6 +62,16 @@ struct Node {
 struct Scan {
     std::vector<Node> nodes;
     long potential = 0;
+    /// The potential's second component: the nodes' (splits, link size)
+    /// pairs, largest first, compared as multisets (Dershowitz-Manna; for a
+    /// total order that is the lexicographic order of the sorted sequences).
+    std::vector<std::pair<long, int>> multiset;
+    /// Lower than b: the sum of splits, then the multiset. Well-founded (a
+    /// lexicographic product of well-founded orders), so the loop ends.
+    bool lower_than(const Scan& b) const {
+        if (potential != b.potential) return potential < b.potential;
+        return std::lexicographical_compare(multiset.begin(), multiset.end(), b.multiset.begin(), b.multiset.end());
+    }
     std::string invalid;  // the first interior vertex whose link is not a sphere
 };
 
@@ -88,8 +98,10 @@ Scan scan(const HexMesh& m, Costs& costs, bool check) {
         n.signature = signature_of(n.t).str();
         n.cost = costs.of(n.t, n.key);
         s.potential += n.cost;
+        s.multiset.emplace_back(n.cost, n.t.n());
         s.nodes.push_back(std::move(n));
     }
+    std::sort(s.multiset.rbegin(), s.multiset.rend());
     return s;
 }
 
@@ -318,8 +330,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     reject("inflation: " + inf.failure);
                 } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
                     reject("inflated mesh invalid: " + next.invalid);
-                } else if (!(next.potential < cur.potential ||
-                             (next.potential == cur.potential && next.nodes.size() < cur.nodes.size()))) {
+                } else if (!next.lower_than(cur)) {
                     reject("no progress: potential " + std::to_string(cur.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
                            std::to_string(cur.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
                 } else {

@@ -17,9 +17,11 @@
 //   4. the result must be a valid hex mesh (no face in three hexes, every
 //      interior vertex's hexes close into a sphere, no inverted hex touched)
 //      and must lower the potential: first the sum over the nodes of the
-//      splits their types' decompositions need, then the node count. The
-//      potential is a pair of non-negative integers decreasing
-//      lexicographically, so the loop ends.
+//      splits their types' decompositions need, then the multiset of the
+//      nodes' (splits, link size) pairs (Dershowitz-Manna: one node may be
+//      replaced by any number of smaller ones, as (2,0,6) by two (1,3,3) of
+//      two splits each when its own tree has four). Both orders are
+//      well-founded and so is their lexicographic product: the loop ends.
 //
 // What did not work (sheet not manifold, inverted hexes, no progress) is
 // logged per candidate.

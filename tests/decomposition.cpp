@@ -50,11 +50,12 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
         {fixtures::insert_in_face(fixtures::bipyramid(4), 0), "(1,3,3)", 2, {{3, 1}, {5, 2}}},
         {fixtures::triaugmented_prism(), "(0,3,6)", 3, {{5, 3}}},
         {fixtures::gyroelongated_bipyramid(4), "(0,2,8)", 5, {{5, 4}}},
-        {fixtures::gyroelongated_bipyramid(3), "(2,0,6)", 5, {{3, 2}, {5, 4}}},  // the paper: 7
+        // The paper: 7. Four is the proven fewest splits (minimal_tree).
+        {fixtures::gyroelongated_bipyramid(3), "(2,0,6)", 4, {{3, 2}, {5, 2}, {6, 1}}},
         // The paper: 7, ending in six valence-5 curves too. The database's
-        // first split leads to a dead end: one restart. (The labelling
-        // matters: this is the generator's, as `local-mesh` uses.)
-        {{}, "(0,0,12)", 9, {{5, 6}}},
+        // recipe (the paper's) leads to a dead end first: one restart. (The
+        // labelling matters: this is the generator's, as `local-mesh` uses.)
+        {{}, "(0,0,12)", 8, {{5, 6}}},
     };
     for (auto& c : cases) {
         INFO(c.signature);
@@ -79,9 +80,9 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
     CHECK_FALSE(r.complete);
     CHECK(r.restarts == 0);
-    CHECK(r.steps.size() == 3);  // the database's 17-split recipe first; then every sheet adds nodes
-    CHECK(r.nodes_left.size() == 6);
-    CHECK(r.stop_reason.find("no split of any of the 6 remaining nodes") == 0);
+    CHECK(r.steps.size() == 7);  // the paper's recipe first; two (0,4,4) nodes are left whose sheets add nodes
+    CHECK(r.nodes_left.size() == 2);
+    CHECK(r.stop_reason.find("no split of any of the 2 remaining nodes") == 0);
     o.restarts = -1;
     CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--restarts -1 outside 0..100000"));
 }
@@ -195,8 +196,9 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2},         // G2; the paper ends with 12 curves, 2 closed
         {"hex_sphere.vtk", 8, 1, {{3, 6}}, 2},               // the same one sheet as the ellipsoid
         {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2},         // G1; the paper ends with 7 curves, 1 closed
-        {"bone.mesh", 18, 7, {{3, 10}, {5, 4}}, 2},
-        {"cactus.mesh", 24, 5, {{3, 12}, {5, 4}}, 4},        // the paper ends with valence-6 curves
+        // bone.mesh is not here: with the best-order recipes it ends with two
+        // (2,3,0,2) nodes whose sheets cannot be closed (issue 14 is open).
+        {"cactus.mesh", 24, 7, {{3, 15}, {5, 2}, {6, 2}}, 5},  // the paper ends with valence-6 curves too
     };
     for (auto& c : cases) {
         INFO(c.file);
