@@ -15,21 +15,6 @@ namespace hexnode::cli {
 
 namespace {
 
-std::pair<int, int> parse_part(const std::string& s) {
-    auto slash = s.find('/');
-    int i = 0, m = 0;
-    try {
-        if (slash == std::string::npos) throw 0;
-        size_t u1 = 0, u2 = 0;
-        i = std::stoi(s.substr(0, slash), &u1);
-        m = std::stoi(s.substr(slash + 1), &u2);
-        if (u1 != slash || u2 != s.size() - slash - 1) throw 0;
-    } catch (...) {
-        throw InputError("--part \"" + s + "\": expected i/m with 1 <= i <= m, e.g. 2/7");
-    }
-    if (m < 1 || i < 1 || i > m) throw InputError("--part \"" + s + "\": expected 1 <= i <= m");
-    return {i - 1, m};
-}
 
 nlohmann::json counts_json(const GeneratorCounts& c, const GeneratorOptions& o) {
     nlohmann::json rows = nlohmann::json::array();

@@ -23,6 +23,22 @@ std::unique_ptr<std::istream> open_input(const std::string& path) {
     return f;
 }
 
+std::pair<int, int> parse_part(const std::string& s) {
+    auto slash = s.find('/');
+    int i = 0, m = 0;
+    try {
+        if (slash == std::string::npos) throw 0;
+        size_t u1 = 0, u2 = 0;
+        i = std::stoi(s.substr(0, slash), &u1);
+        m = std::stoi(s.substr(slash + 1), &u2);
+        if (u1 != slash || u2 != s.size() - slash - 1) throw 0;
+    } catch (...) {
+        throw InputError("--part \"" + s + "\": expected i/m with 1 <= i <= m, e.g. 2/7");
+    }
+    if (m < 1 || i < 1 || i > m) throw InputError("--part \"" + s + "\": expected 1 <= i <= m");
+    return {i - 1, m};
+}
+
 bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
 nlohmann::json describe(const Triangulation& t) {
@@ -58,7 +74,13 @@ void add_info(CLI::App& app) {
     cmd->add_flag("--json", o->json, "one JSON array of objects");
     cmd->callback([o] {
         auto in = open_input(o->file);
-        TriangulationReader r(*in, parse_format(o->format));
+        auto r = [&] {
+            try {
+                return TriangulationReader(*in, parse_format(o->format));
+            } catch (const InputError& e) {
+                throw InputError(o->file + ": " + e.what());  // which file is a mesh, or unreadable
+            }
+        }();
         nlohmann::json all = nlohmann::json::array();
         long count = 0;
         while (auto t = r.next()) {

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <thread>
+#include <tuple>
 
 #include "atomic_file.h"
 #include "commands.h"
@@ -78,13 +79,7 @@ void add_prove(CLI::App& app) {
             p.chunks = o->chunks;
             p.slack = o->slack;
             p.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
-            auto slash = o->part.find('/');
-            try {
-                p.part = std::stoi(o->part.substr(0, slash)) - 1;
-                p.parts = std::stoi(o->part.substr(slash + 1));
-            } catch (...) {
-                throw InputError("--part \"" + o->part + "\": expected i/m");
-            }
+            std::tie(p.part, p.parts) = parse_part(o->part);
             p.checkpoint = o->checkpoint;
             if (stderr_is_terminal()) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
             const auto t0 = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "triangulation.h"
 
@@ -71,5 +72,9 @@ nlohmann::json describe(const Triangulation& t);
 
 /// True when standard error is a terminal (progress lines go there then).
 bool stderr_is_terminal();
+
+/// "--part i/m" as (i - 1, m), 1 <= i <= m; anything else ("3", "1/2/3",
+/// "0/4", "2/x") throws InputError with the accepted form.
+std::pair<int, int> parse_part(const std::string& s);
 
 }  // namespace hexnode::cli

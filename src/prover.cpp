@@ -1,5 +1,7 @@
 #include "prover.h"
 
+#include <cstdio>
+
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -33,6 +35,22 @@ bool recheck(const Triangulation& t, const std::vector<int>& cycle) {
 }
 
 }  // namespace
+
+/// FNV-1a (64 bits) of the chunk's JSON without its checksum, salted with
+/// the run's parameters: a chunk copied from another run, edited by hand or
+/// damaged on disk no longer matches. (Not a defence against a forger, who
+/// could recompute it; the counts are also held against OEIS A000109.)
+std::string prove_chunk_checksum(const nlohmann::json& c, const ProveOptions& o) {
+    nlohmann::json x = c;
+    x.erase("checksum");
+    const std::string text = std::to_string(o.max_n) + " " + std::to_string(o.min_n) + " " + std::to_string(o.chunks) + " " +
+                             std::to_string(o.slack) + " " + std::to_string(o.max_splits) + "|" + x.dump();
+    uint64_t h = 1469598103934665603ull;
+    for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
 
 ProveVerdict prove_one(const Triangulation& t) {
     ProveVerdict v;
@@ -90,6 +108,48 @@ Row row_of(const nlohmann::json& j) {
     return r;
 }
 
+/// A chunk record read from a checkpoint or a part file: every field there
+/// with the right type and range, rows for exactly n = M..N whose rules add
+/// up, one exception entry per counted exception, and a matching checksum.
+/// Throws InputError naming `where`, the chunk and the field.
+void validate_chunk(const nlohmann::json& c, const ProveOptions& o, const std::string& where) {
+    auto bad = [&](const std::string& what) { throw InputError(where + ": " + what); };
+    if (!c.is_object()) bad("a chunk record is not an object");
+    if (!c.contains("chunk") || !c["chunk"].is_number_integer()) bad("a chunk record has no integer \"chunk\"");
+    const long k = c["chunk"].get<long>();
+    const std::string ck = "chunk " + std::to_string(k) + ": ";
+    if (k < 0 || k >= o.chunks) bad(ck + "outside 0.." + std::to_string(o.chunks - 1) + " (--chunks " + std::to_string(o.chunks) + ")");
+    if (!c.contains("checksum") || !c["checksum"].is_string()) bad(ck + "no checksum (written by an older hexnode, or edited)");
+    if (c["checksum"].get<std::string>() != prove_chunk_checksum(c, o))
+        bad(ck + "checksum mismatch: the record was changed after it was written, or belongs to another run");
+    if (!c.contains("rows") || !c["rows"].is_array() || c["rows"].size() != static_cast<size_t>(o.max_n - o.min_n + 1))
+        bad(ck + "\"rows\" must hold one row per n = " + std::to_string(o.min_n) + ".." + std::to_string(o.max_n));
+    std::map<int, long> exceptions;
+    for (size_t i = 0; i < c["rows"].size(); ++i) {
+        const auto& r = c["rows"][i];
+        const int n = o.min_n + static_cast<int>(i);
+        const std::string rw = ck + "row " + std::to_string(i) + ": ";
+        if (!r.is_object() || !r.contains("n") || r["n"] != n) bad(rw + "expected n = " + std::to_string(n));
+        for (const char* f : {"total", "leaf", "base", "prop1", "shrinking", "exceptions", "prop1_no_path", "prop1_not_shrinking"})
+            if (!r.contains(f) || !r[f].is_number_integer() || r[f].get<long>() < 0) bad(rw + "\"" + f + "\" is not a count");
+        if (!r.contains("seconds") || !r["seconds"].is_number() || r["seconds"].get<double>() < 0) bad(rw + "\"seconds\" is not a time");
+        const long sum = r["leaf"].get<long>() + r["base"].get<long>() + r["prop1"].get<long>() + r["shrinking"].get<long>() +
+                         r["exceptions"].get<long>();
+        if (sum != r["total"].get<long>()) bad(rw + "leaf + base + prop1 + shrinking + exceptions != total");
+        exceptions[n] = r["exceptions"].get<long>();
+    }
+    if (!c.contains("exceptions") || !c["exceptions"].is_array()) bad(ck + "no \"exceptions\" list");
+    for (const auto& e : c["exceptions"]) {
+        if (!e.is_object() || !e.contains("n") || !e["n"].is_number_integer() || !e.contains("key") || !e["key"].is_string() ||
+            !e.contains("signature") || !e["signature"].is_string() || !e.contains("resolved") || !e["resolved"].is_boolean() ||
+            !e.contains("splits") || !e["splits"].is_number_integer() || !e.contains("recipe") || !e["recipe"].is_array())
+            bad(ck + "an exception entry lacks n, key, signature, resolved, splits or recipe");
+        --exceptions[e["n"].get<int>()];
+    }
+    for (auto& [n, left] : exceptions)
+        if (left != 0) bad(ck + "n = " + std::to_string(n) + ": the exception list does not match the row's count");
+}
+
 /// The exception list entry of a type, with its resolution.
 nlohmann::json resolve(const Triangulation& t, int slack, int max_splits) {
     auto cf = canonical_form(t);
@@ -119,6 +179,8 @@ nlohmann::json summarise(const ProveOptions& o, const std::map<int, nlohmann::js
     j["max_vertices"] = o.max_n;
     j["min_vertices"] = o.min_n;
     j["chunks"] = o.chunks;
+    j["slack"] = o.slack;
+    j["max_splits"] = o.max_splits;
     j["part"] = std::to_string(o.part + 1) + "/" + std::to_string(o.parts);
     j["chunks_done"] = ks;
     j["rows"] = nlohmann::json::array();
@@ -138,6 +200,18 @@ nlohmann::json summarise(const ProveOptions& o, const std::map<int, nlohmann::js
     return j;
 }
 
+/// A whole run's totals against OEIS A000109 (where known): a chunk lost,
+/// doubled or altered shows here even with a forged checksum.
+void check_counts(const nlohmann::json& j, const std::string& what) {
+    for (auto& r : j["rows"]) {
+        const int n = r["n"];
+        const uint64_t want = a000109(n);
+        if (want > 0 && r["total"].get<uint64_t>() != want)
+            throw InputError(what + ": the chunks count " + std::to_string(r["total"].get<uint64_t>()) + " types with n = " +
+                             std::to_string(n) + ", but there are " + std::to_string(want) + " (OEIS A000109)");
+    }
+}
+
 }  // namespace
 
 nlohmann::json prove(const ProveOptions& o) {
@@ -155,10 +229,21 @@ nlohmann::json prove(const ProveOptions& o) {
             } catch (const std::exception& e) {
                 throw InputError("checkpoint " + o.checkpoint + " is not valid JSON: " + e.what());
             }
-            if (cp.value("max_vertices", -1) != o.max_n || cp.value("min_vertices", -1) != o.min_n ||
-                cp.value("chunks", -1) != o.chunks)
-                throw InputError("checkpoint " + o.checkpoint + " belongs to another run (different N, M or chunks)");
-            for (auto& c : cp.at("completed")) done[c.at("chunk").get<int>()] = c;
+            if (!cp.is_object() || cp.value("max_vertices", -1) != o.max_n || cp.value("min_vertices", -1) != o.min_n ||
+                cp.value("chunks", -1) != o.chunks || cp.value("slack", -1) != o.slack || cp.value("max_splits", -1) != o.max_splits)
+                throw InputError("checkpoint " + o.checkpoint +
+                                 " belongs to another run (different N, M, chunks, slack or split budget)");
+            if (!cp.contains("completed") || !cp["completed"].is_array())
+                throw InputError("checkpoint " + o.checkpoint + ": no \"completed\" list");
+            for (auto& c : cp["completed"]) {
+                validate_chunk(c, o, "checkpoint " + o.checkpoint);
+                const int k = c["chunk"].get<int>();
+                if (k % o.parts != o.part)
+                    throw InputError("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " is not in part " +
+                                     std::to_string(o.part + 1) + "/" + std::to_string(o.parts));
+                if (!done.emplace(k, c).second)
+                    throw InputError("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " appears twice");
+            }
         }
     }
     std::vector<int> todo;
@@ -169,7 +254,8 @@ nlohmann::json prove(const ProveOptions& o) {
     std::exception_ptr failure;
     auto save = [&] {
         if (o.checkpoint.empty()) return;
-        nlohmann::json cp{{"max_vertices", o.max_n}, {"min_vertices", o.min_n}, {"chunks", o.chunks}, {"completed", nlohmann::json::array()}};
+        nlohmann::json cp{{"max_vertices", o.max_n}, {"min_vertices", o.min_n}, {"chunks", o.chunks}, {"slack", o.slack},
+                          {"max_splits", o.max_splits}, {"completed", nlohmann::json::array()}};
         for (auto& [k, c] : done) cp["completed"].push_back(c);
         AtomicFile f(o.checkpoint);
         f.stream() << cp.dump() << "\n";
@@ -212,6 +298,7 @@ nlohmann::json prove(const ProveOptions& o) {
                 });
                 nlohmann::json c{{"chunk", k}, {"rows", nlohmann::json::array()}, {"exceptions", exc}};
                 for (int n = o.min_n; n <= o.max_n; ++n) c["rows"].push_back(row_json(n, rows[n]));
+                c["checksum"] = prove_chunk_checksum(c, o);
                 std::lock_guard<std::mutex> lock(mu);
                 done[k] = c;
                 save();
@@ -228,28 +315,37 @@ nlohmann::json prove(const ProveOptions& o) {
     for (int t = 0; t < std::max(1, o.threads); ++t) th.emplace_back(worker);
     for (auto& x : th) x.join();
     if (failure) std::rethrow_exception(failure);
-    return summarise(o, done);
+    auto j = summarise(o, done);
+    if (o.parts == 1) check_counts(j, "the run (with its checkpoint)");
+    return j;
 }
 
 nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
     if (parts.empty()) throw InputError("--merge: no part files");
     ProveOptions o;
-    try {
-        o.max_n = parts[0].at("max_vertices");
-        o.min_n = parts[0].at("min_vertices");
-        o.chunks = parts[0].at("chunks");
-    } catch (const std::exception& e) {
-        throw InputError(std::string("--merge: part 1 is not a prove report: ") + e.what());
-    }
+    const auto& p0 = parts[0];
+    for (const char* f : {"max_vertices", "min_vertices", "chunks", "slack", "max_splits"})
+        if (!p0.is_object() || !p0.contains(f) || !p0[f].is_number_integer())
+            throw InputError(std::string("--merge: part 1 is not a prove report of this hexnode: no integer \"") + f + "\"");
+    o.max_n = p0["max_vertices"];
+    o.min_n = p0["min_vertices"];
+    o.chunks = p0["chunks"];
+    o.slack = p0["slack"];
+    o.max_splits = p0["max_splits"];
+    if (o.max_n < 4 || o.max_n > 20 || o.min_n < 4 || o.min_n > o.max_n || o.chunks < 1 || o.chunks > 100000)
+        throw InputError("--merge: part 1 has bounds out of range");
     std::map<int, nlohmann::json> done;
     for (size_t i = 0; i < parts.size(); ++i) {
         const auto& p = parts[i];
-        if (p.value("max_vertices", -1) != o.max_n || p.value("min_vertices", -1) != o.min_n || p.value("chunks", -1) != o.chunks)
-            throw InputError("--merge: part " + std::to_string(i + 1) + " has other bounds (N, M or chunks) than part 1");
-        if (!p.contains("chunk_reports"))
+        if (!p.is_object() || p.value("max_vertices", -1) != o.max_n || p.value("min_vertices", -1) != o.min_n ||
+            p.value("chunks", -1) != o.chunks || p.value("slack", -1) != o.slack || p.value("max_splits", -1) != o.max_splits)
+            throw InputError("--merge: part " + std::to_string(i + 1) +
+                             " has other parameters (N, M, chunks, slack or split budget) than part 1");
+        if (!p.contains("chunk_reports") || !p["chunk_reports"].is_array())
             throw InputError("--merge: part " + std::to_string(i + 1) + " has no chunk_reports (write parts with --part)");
-        for (auto& c : p.at("chunk_reports")) {
-            int k = c.at("chunk");
+        for (auto& c : p["chunk_reports"]) {
+            validate_chunk(c, o, "--merge: part " + std::to_string(i + 1));
+            int k = c["chunk"];
             if (done.count(k)) throw InputError("--merge: chunk " + std::to_string(k) + " appears in more than one part");
             done[k] = c;
         }
@@ -257,7 +353,9 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
     for (int k = 0; k < o.chunks; ++k)
         if (!done.count(k)) throw InputError("--merge: chunk " + std::to_string(k) + " of " + std::to_string(o.chunks) + " is missing");
     o.parts = 1;
-    return summarise(o, done);
+    auto j = summarise(o, done);
+    check_counts(j, "the merged parts");
+    return j;
 }
 
 void check_base_types(const std::string& db_path) {

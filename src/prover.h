@@ -68,4 +68,10 @@ void check_base_types(const std::string& db_path);
 /// and cover every chunk exactly once.
 nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts);
 
+/// The checksum stored in each chunk record ("checksum": 16 hex digits,
+/// FNV-1a over the record without it and the run's N, M, chunks, slack and
+/// split budget). Checkpoints and parts whose records do not match are
+/// refused; a forged checksum still meets the A000109 check of the totals.
+std::string prove_chunk_checksum(const nlohmann::json& chunk, const ProveOptions& o);
+
 }  // namespace hexnode

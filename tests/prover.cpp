@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "canonical.h"
@@ -103,5 +104,78 @@ TEST_CASE("prover: checkpoints resume and parts merge", "[prover]") {
     auto other = opts(9);
     other.checkpoint = dir + "/ck.json";
     CHECK_THROWS_WITH(prove(other), Catch::Contains("belongs to another run"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("prover: altered checkpoints and parts are refused, not trusted", "[prover][errors]") {
+    auto dir = fixtures::temp_dir();
+    const std::string ck = dir + "/ck.json";
+    auto o = opts(8, 4);
+    o.checkpoint = ck;
+    prove(o);
+    auto read = [&] { return nlohmann::json::parse(std::ifstream(ck)); };
+    auto write = [&](const nlohmann::json& j) { std::ofstream(ck) << j.dump(); };
+    const nlohmann::json good = read();
+    REQUIRE(good["completed"].size() == 4);
+    // A chunk's counts zeroed: n = 7 would total 4 of its 5 types.
+    auto j = good;
+    for (auto& r : j["completed"][0]["rows"])
+        for (const char* f : {"total", "leaf", "base", "prop1", "shrinking", "exceptions"}) r[f] = 0;
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("checkpoint " + ck + ": chunk 0: checksum mismatch"));
+    // ... and with the checksum forged too: the totals against OEIS A000109.
+    j = good;
+    int forged = -1;
+    for (size_t i = 0; i < j["completed"].size() && forged < 0; ++i)
+        for (auto& r : j["completed"][i]["rows"])
+            if (r["n"] == 7 && r["leaf"].get<long>() + r["base"].get<long>() > 0) {
+                const char* f = r["leaf"].get<long>() > 0 ? "leaf" : "base";
+                r[f] = r[f].get<long>() - 1;
+                r["total"] = r["total"].get<long>() - 1;
+                forged = static_cast<int>(i);
+                break;
+            }
+    REQUIRE(forged >= 0);
+    j["completed"][forged]["checksum"] = prove_chunk_checksum(j["completed"][forged], o);
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("the chunks count 4 types with n = 7, but there are 5 (OEIS A000109)"));
+    // A chunk outside --chunks 4, and a chunk twice.
+    j = good;
+    auto extra = j["completed"][0];
+    extra["chunk"] = 99;
+    j["completed"].push_back(extra);
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("chunk 99: outside 0..3 (--chunks 4)"));
+    j = good;
+    j["completed"].push_back(j["completed"][1]);
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("appears twice"));
+    // A record without a key it needs: a message, not an internal error.
+    j = good;
+    j["completed"][2].erase("rows");
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("checksum mismatch"));
+    j = good;
+    j.erase("completed");
+    write(j);
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("no \"completed\" list"));
+    // Merging: the same checks on part files.
+    std::vector<nlohmann::json> parts;
+    for (int i = 0; i < 2; ++i) {
+        auto p = opts(8, 4);
+        p.part = i;
+        p.parts = 2;
+        parts.push_back(prove(p));
+    }
+    CHECK(merge_prove_reports(parts)["rows"].back()["total"] == 14);
+    auto bad = parts;
+    bad[1]["chunk_reports"][0]["rows"][4]["total"] = bad[1]["chunk_reports"][0]["rows"][4]["total"].get<long>() + 1;
+    CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("--merge: part 2: chunk"));
+    bad = parts;
+    bad[1]["slack"] = 3;
+    CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("other parameters"));
+    bad = parts;
+    bad[0].erase("chunks");
+    CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("no integer \"chunks\""));
     std::filesystem::remove_all(dir);
 }
