@@ -51,14 +51,20 @@ TriangulationReader::TriangulationReader(std::istream& in, Format f) : in_(in), 
         } else {
             // Peek a line without consuming: read it, then decide; keep it.
             std::streampos p = in_.tellg();
-            std::string line;
+            std::string line, first;
             while (std::getline(in_, line)) {
+                if (first.empty()) first = line;
                 size_t q = line.find_first_not_of(" \t\r");
                 if (q != std::string::npos && line[q] != '#') break;
             }
             in_.clear();
             in_.seekg(p);
             if (!in_) throw InputError("cannot detect the input format of a non-seekable stream (use --format)");
+            // A hex mesh is not a triangulation: say what it is.
+            if (first.rfind("# vtk DataFile", 0) == 0)
+                throw InputError("this is a hex mesh (legacy VTK), not a triangulation: use hexnode scan");
+            if (line.find("MeshVersionFormatted") != std::string::npos)
+                throw InputError("this is a hex mesh (MEDIT .mesh), not a triangulation: use hexnode scan");
             static const std::regex ascii_re(R"(^\s*\d+ [a-z,]+\s*$)");
             static const std::regex faces_re(R"(^\s*-?\d+\s+-?\d+\s+-?\d+.*$)");
             if (std::regex_match(line, ascii_re)) format_ = Format::ascii;

@@ -8,6 +8,7 @@
 #include "face_list.h"
 #include "fixtures.h"
 #include "planar_code.h"
+#include "tree_order.h"
 
 namespace {
 const std::string bin = HEXNODE_BINARY;
@@ -43,6 +44,13 @@ TEST_CASE("cli: info describes each triangulation", "[cli]") {
     auto q = write(dir, "tet.pc", pc);
     REQUIRE(fixtures::run(bin + " info - < " + q, out) == 0);
     CHECK(out.find("signature=(4,0,0)") != std::string::npos);
+    // A hex mesh is named as one, not misread as graph6.
+    const auto cube = write(dir, "cube.vtk", kUnitCubeVtk);
+    CHECK(fixtures::run(bin + " info " + cube + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: " + cube + ": this is a hex mesh (legacy VTK), not a triangulation: use hexnode scan\n");
+    const auto medit = write(dir, "m.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n0\nEnd\n");
+    CHECK(fixtures::run(bin + " info " + medit + " 2>&1", out) == 2);
+    CHECK(out.find("this is a hex mesh (MEDIT .mesh), not a triangulation: use hexnode scan") != std::string::npos);
     std::system(("rm -rf " + dir).c_str());
 }
 
@@ -157,7 +165,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/n.vtk", out) == 0);
     REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh", out) == 0);
     CHECK(out.find("decompose " + dir + "/n.vtk: 1 nodes (potential 2 splits)\n"
-                   "  1. node 0 (1,3,3): (1,3,3) = (0,5,2) +4 (2,2,2) [recipe (database)]; sheet of 4 faces; through 1 node: 0 (1,3,3) -> (2,2,2) + curve(5); 1 nodes left\n") == 0);
+                   "  1. node 0 (1,3,3): (1,3,3) = (0,4,4) +4 (2,3,0) [recipe (database)]; sheet of 4 faces; through 1 node: 0 (1,3,3) -> (0,4,4) + curve(3); 1 nodes left\n") == 0);
     CHECK(out.find("result: 18 hexes, 0 nodes, 3 curves (0 closed); curves per valence:  3: 1  5: 2\n") != std::string::npos);
     REQUIRE(fixtures::run(bin + " scan " + dir + "/d.mesh --json", out) == 0);
     auto j = nlohmann::json::parse(out);
@@ -211,23 +219,49 @@ TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
 TEST_CASE("cli: certify and query", "[cli][certifier]") {
     auto dir = fixtures::temp_dir();
     std::string out;
-    REQUIRE(fixtures::run(bin + " certify -N 9 --db " + dir + "/c.sqlite", out) == 0);
+    REQUIRE(fixtures::run(bin + " certify -N 9 --order first --db " + dir + "/f.sqlite", out) == 0);
     CHECK(out.find("   9       50      1     48          1         0     0   (0, 0)\n") != std::string::npos);
     CHECK(out.find("exceptions (no shrinking split with decomposable children): 4\n") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " certify -N 9 --db " + dir + "/c.sqlite", out) == 0);
+    CHECK(out.find("   9       50      1      0         40         9     0   (0, 0)\n") != std::string::npos);
+    CHECK(out.find("nodes of the class whose stored tree is the optimum at its quality bound: 68 of 68\n") != std::string::npos);
+    CHECK(out.find("  quality bound:  0.866: 64  0.951: 4\n") != std::string::npos);
+    CHECK(out.find("types whose stored split has a child not smaller than the type: 20\n") != std::string::npos);
     CHECK(fixtures::run(bin + " certify -N 9 --db " + dir + "/c.sqlite 2>&1", out) == 2);
     CHECK(out.find("exists: pass --resume") != std::string::npos);
     REQUIRE(fixtures::run(bin + " query '(1,3,3)' --db " + dir + "/c.sqlite", out) == 0);
     CHECK(out ==
           "(1,3,3)  key=FJz\\w  n=7  aut=6  class=node  splits=2  depth=2  rule=fixpoint\n"
-          "  (1,3,3) = (0,5,2) +4 (2,2,2)\n"
-          "    (0,5,2) curve, valence 5\n"
-          "    (2,2,2) = (2,3,0) +4 (0,5,2)\n"
-          "      (2,3,0) curve, valence 3\n"
-          "      (0,5,2) curve, valence 5\n");
+          "  quality bound 0.866 (leaves: 3 5 5); best by quality bound, then splits, then largest valence among trees whose "
+          "types have at most 9 vertices (11 for types with no tree there); exact: no tree with this quality bound has fewer "
+          "splits\n"
+          "  (1,3,3) = (0,4,4) +4 (2,3,0)\n"
+          "    (0,4,4) = (0,5,2) +4 (0,5,2)\n"
+          "      (0,5,2) curve, valence 5\n"
+          "      (0,5,2) curve, valence 5\n"
+          "    (2,3,0) curve, valence 3\n");
+    REQUIRE(fixtures::run(bin + " query '(1,3,3)' --db " + dir + "/f.sqlite", out) == 0);
+    CHECK(out.find("the first decomposition found (database class n<=9 slack=2 order=first), not optimised\n") !=
+          std::string::npos);
+    REQUIRE(fixtures::run(bin + " query '(2,0,6)' --all --json --db " + dir + "/c.sqlite", out) == 0);
+    auto j = nlohmann::json::parse(out);
+    CHECK(j.at(0).at("quality_bound") == Approx(hexnode::leaf_quality(3)));
+    CHECK(j.at(0).at("exact") == true);
+    CHECK(j.at(0).at("gap") == 0);
+    REQUIRE(j.at(0).at("pareto").size() == 1);
+    CHECK(j.at(0).at("pareto").at(0).at("splits") == 4);
     REQUIRE(fixtures::run(bin + " query '(0,4,4)' --json --db " + dir + "/c.sqlite", out) == 0);
     CHECK(out.find("\"leaf\": \"(0,5,2) curve, valence 5\"") != std::string::npos);
     CHECK(fixtures::run(bin + " query '(0,0,12)' --db " + dir + "/c.sqlite 2>&1", out) == 2);
-    CHECK(out.find("no type with signature (0,0,12) in") != std::string::npos);
+    CHECK(out.find("signature (0,0,12) has n = 12, outside " + dir + "/c.sqlite (class n<=9 slack=2 order=best); decompose it "
+                   "on the fly: hexnode minimal \"(0,0,12)\" --order best") != std::string::npos);
+    CHECK(fixtures::run(bin + " query '(1,0,0)' --db " + dir + "/c.sqlite 2>&1", out) == 2);
+    CHECK(out.find("no triangulation has signature (1,0,0): the sum over the degrees d of (6 - d) x count must be 12 (Euler's "
+                   "formula), and here it is 3") != std::string::npos);
+    CHECK(fixtures::run(bin + " query '(0,1,10,1)' --db " + dir + "/c.sqlite 2>&1", out) == 2);
+    CHECK(out.find("outside") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " query 0,4,4 --db " + dir + "/c.sqlite", out) == 0);  // no parentheses
+    CHECK(out.rfind("(0,4,4)  key=G`zTzw", 0) == 0);
     std::ofstream(dir + "/junk.sqlite") << "not a database at all, but long enough to look like a file";
     CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + dir + "/junk.sqlite 2>&1", out) == 2);
     CHECK(out.find("file is not a database") != std::string::npos);
@@ -295,7 +329,7 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
 
     REQUIRE(fixtures::run(bin + " atlas --db " + db + " --max-n 7 --no-paper -o " + dir + "/atlas --json", out) == 0);
     auto j = nlohmann::json::parse(out);
-    CHECK(j["types"] == 9);  // 1 + 1 + 2 + 5, closed under their trees
+    CHECK(j["types"] == 11);  // 1 + 1 + 2 + 5, and the two types with n = 8 their best trees pass through
     CHECK(std::filesystem::exists(dir + "/atlas/index.html"));
     CHECK(fixtures::run(bin + " atlas --db " + db + " --max-n 40 -o " + dir + "/b 2>&1", out) == 2);
     CHECK(out.find("--max-n must be in 4..12") != std::string::npos);
@@ -304,4 +338,35 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
     CHECK(fixtures::run(bin + " atlas --db " + db + " --meshes " + dir + "/t.svg -o " + dir + "/b 2>&1", out) == 2);
     CHECK(!std::filesystem::exists(dir + "/b"));
     std::system(("rm -rf " + dir).c_str());
+}
+
+TEST_CASE("cli: the README's split example runs as written", "[cli]") {
+    // Issue 18: the octahedron line was not a valid triangulation. Take the
+    // lines from the README itself (with /tmp replaced by a private folder)
+    // and check the output against the comment line that follows them.
+    std::ifstream readme(std::string(HEXNODE_SOURCE_DIR) + "/README.md");
+    std::string line, echo, split, expected;
+    while (std::getline(readme, line)) {
+        if (line.rfind("echo \"6 ", 0) == 0 && line.find("oct.txt") != std::string::npos) echo = line.substr(0, line.find("   #"));
+        else if (!echo.empty() && split.empty() && line.rfind("build/hexnode split ", 0) == 0) split = line;
+        else if (!split.empty() && expected.empty() && line.rfind("# ", 0) == 0) expected = line.substr(2);
+    }
+    REQUIRE(!echo.empty());
+    REQUIRE(!split.empty());
+    REQUIRE(!expected.empty());
+    const auto dir = fixtures::temp_dir();
+    auto local = [&](const std::string& s) {  // one pass: the replacements contain what they replace
+        std::string o;
+        for (size_t i = 0; i < s.size();) {
+            if (s.compare(i, 5, "/tmp/") == 0) o += dir + "/", i += 5;
+            else if (s.compare(i, 13, "build/hexnode") == 0) o += bin, i += 13;
+            else o += s[i++];
+        }
+        return o;
+    };
+    std::string out;
+    REQUIRE(fixtures::run(local(echo), out) == 0);
+    REQUIRE(fixtures::run(local(split), out) == 0);
+    CHECK(out.substr(0, out.find('\n')) == expected);
+    std::filesystem::remove_all(dir);
 }
