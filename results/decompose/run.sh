@@ -4,7 +4,7 @@
 # complete ones) with build/hexnode decompose: the local meshes of the
 # paper's eight nodes (written to local/), and the meshes of ../shared/meshes
 # when that folder exists. Run from the repository root after building
-# (about 5 minutes).
+# (about 30 minutes, most of it knob and lever_arm).
 set -uo pipefail
 out=results/decompose
 tmp=$(mktemp -d)
