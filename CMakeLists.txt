@@ -111,6 +111,7 @@ add_executable(hexnode_tests
   tests/main.cpp
   tests/fixtures.cpp
   tests/atlas.cpp
+  tests/atomic_file.cpp
   tests/canonical.cpp
   tests/certificate.cpp
   tests/certification.cpp

@@ -4,6 +4,14 @@
 // If the writer is destroyed without commit() (an exception, an interrupt
 // handled by unwinding) the temporary file is removed and <path> is left as
 // it was. "-" means standard output (written directly, nothing to rename).
+//
+//   <path> is             written
+//   absent, a regular     atomically, as above
+//   file
+//   a character or block  directly into it, never renamed over: a rename
+//   device, FIFO, socket  would replace the device node (`-o /dev/null` as
+//                         root) with a regular file
+//   a directory           refused (InputError naming it)
 #pragma once
 
 #include <fstream>
@@ -26,7 +34,7 @@ public:
     void commit();
 
 private:
-    std::string path_, tmp_;
+    std::string path_, tmp_;  // tmp_ empty: written directly (stdout or a special file)
     std::ofstream file_;
     bool done_ = false;
 };

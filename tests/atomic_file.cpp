@@ -1,0 +1,90 @@
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "error.h"
+#include "fixtures.h"
+
+using namespace hexnode;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+}  // namespace
+
+TEST_CASE("atomic_file: a regular file appears whole, or stays as it was", "[atomic_file]") {
+    const auto dir = fixtures::temp_dir();
+    const std::string p = dir + "/out.txt";
+    std::ofstream(p) << "old";
+    {
+        AtomicFile f(p);
+        f.stream() << "new";
+        CHECK(slurp(p) == "old");  // not yet
+        f.commit();
+    }
+    CHECK(slurp(p) == "new");
+    {
+        AtomicFile f(p);
+        f.stream() << "half";
+    }  // no commit: an error on the way
+    CHECK(slurp(p) == "new");
+    for (auto& e : fs::directory_iterator(dir)) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("atomic_file: a directory is refused, a FIFO is written into and stays a FIFO", "[atomic_file][errors]") {
+    const auto dir = fixtures::temp_dir();
+    CHECK_THROWS_WITH(AtomicFile(dir), Catch::Contains(dir + " is a directory"));
+    const std::string fifo = dir + "/pipe";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    std::string got;
+    std::thread reader([&] { got = slurp(fifo); });
+    {
+        AtomicFile f(fifo);
+        f.stream() << "through the pipe\n";
+        f.commit();
+    }
+    reader.join();
+    CHECK(got == "through the pipe\n");
+    struct stat st{};
+    REQUIRE(::stat(fifo.c_str(), &st) == 0);
+    CHECK(S_ISFIFO(st.st_mode));
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);  // no temporary file beside it
+    fs::remove_all(dir);
+}
+
+TEST_CASE("atomic_file: -o onto a device node writes into the device and keeps it", "[atomic_file]") {
+    // Issue 17/20: `-o /dev/null` as root replaced the device by a regular
+    // file. A private node (mknod, as root) checks it without touching /dev.
+    if (::geteuid() != 0) return fixtures::skip("mknod needs root: the device-node case is not run here");
+    const auto dir = fixtures::temp_dir();
+    const std::string null = dir + "/null";
+    if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0)
+        return fixtures::skip("mknod of a character device is not permitted here (a container without CAP_MKNOD)");
+    {
+        AtomicFile f(null);
+        f.stream() << "discarded";
+        f.commit();
+    }
+    struct stat st{};
+    REQUIRE(::stat(null.c_str(), &st) == 0);
+    CHECK(S_ISCHR(st.st_mode));
+    std::string out;
+    CHECK(fixtures::run(std::string(HEXNODE_BINARY) + " enumerate -N 7 --format count -o " + null, out) == 0);
+    REQUIRE(::stat(null.c_str(), &st) == 0);
+    CHECK(S_ISCHR(st.st_mode));
+    fs::remove_all(dir);
+}
