@@ -481,6 +481,9 @@ void add_minimal(CLI::App& app) {
             if (tty) std::cerr << "\r\033[K";
             nlohmann::json j = minimal_json(t, m, mo);
             j["order"] = name(order);
+            // On a limit, the best tree at hand: the quick one (Proposition 1, then any shrinking split).
+            const MinimalTree q = !m.found && !m.limit.empty() ? quick_tree(t) : MinimalTree{};
+            if (q.found) j["best_found"] = {{"splits", q.cost}, {"proven_minimal", false}, {"recipe", q.recipe_lines()}};
             if (o->all) {
                 j["pareto"] = nlohmann::json::array();
                 for (auto& p : points) j["pareto"].push_back(minimal_json(t, p.tree, mo));
@@ -492,9 +495,15 @@ void add_minimal(CLI::App& app) {
             std::cout << j["signature"].get<std::string>() << "  key=" << j["key"].get<std::string>() << "  ";
             const std::string universe = "universe n <= " + std::to_string(mo.max_vertices);
             if (!m.found) {
-                if (!m.limit.empty())
+                if (!m.limit.empty()) {
                     std::cout << "stopped by the " << m.limit << ": at least " << m.lower_bound << " splits proven (" << universe
                               << ", " << m.expansions << " expansions)\n";
+                    if (q.found) {
+                        std::cout << "  best tree found (quick, not proven minimal): " << q.cost << " splits, gap <= "
+                                  << q.cost - m.lower_bound << "\n";
+                        for (auto& l : q.recipe_lines()) std::cout << "    " << l << "\n";
+                    }
+                }
                 else
                     std::cout << "no decomposition with <= " << o->max_splits << " splits within n <= " << mo.max_vertices << "\n";
                 continue;

@@ -149,6 +149,11 @@ TEST_CASE("cli: exit codes follow one rule", "[cli][errors]") {
     CHECK(out.find("hexnode: 1 type stays open (not decomposable within the universe); see the report") != std::string::npos);
     CHECK(fixtures::run(bin + " minimal '(0,3,6)' --max-splits 1", out) == 3);
     CHECK(out == "(0,3,6)  key=HEutZhj  no decomposition with <= 1 splits within n <= 11\n");
+    // A limit ends the search with the bound proven and the best tree at hand (exit 3).
+    CHECK(fixtures::run(bin + " minimal '(0,0,12)' --universe 14 --time-limit 0.001", out) == 3);
+    CHECK(out.find("stopped by the time limit") != std::string::npos);
+    CHECK(out.find("splits proven (universe n <= 14") != std::string::npos);
+    CHECK(out.find("best tree found (quick, not proven minimal): ") != std::string::npos);
     // 1: a check answered no; 0: yes.
     CHECK(fixtures::run(bin + " check-recipe '(0,0,12)=(0,4,4)+n(0,2,8)'", out) == 1);
     CHECK(fixtures::run(bin + " check-recipe '(0,3,6)=(0,4,4)+5(0,4,4)'", out) == 0);
