@@ -1,5 +1,8 @@
 // hexnode enumerate: every node type up to a vertex (and valence) bound.
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
 #include <iostream>
 #include <thread>
 
@@ -29,13 +32,50 @@ nlohmann::json counts_json(const GeneratorCounts& c, const GeneratorOptions& o) 
 
 }  // namespace
 
+void check_enumeration_size(const GeneratorOptions& g, bool yes, const std::string& command) {
+    if (g.max_n < 15) return;  // at most 2.4 million types: seconds
+    // The count: A000109 where known, then the last ratio.
+    double count = 0, last = static_cast<double>(a000109(20)), ratio = last / static_cast<double>(a000109(19));
+    for (int n = g.min_n; n <= g.max_n; ++n) {
+        double c = static_cast<double>(a000109(n));
+        if (c == 0) c = last * std::pow(ratio, n - 20);
+        count += c;
+    }
+    count /= g.parts;
+    // The rate: n = 13 on one thread, now.
+    GeneratorOptions cal;
+    cal.min_n = cal.max_n = 13;
+    cal.threads = 1;
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cal_count = static_cast<double>(generate(cal).total());
+    const double per_type = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / cal_count;
+    const double secs = count * per_type / std::max(1, g.threads);
+    if (secs < 60) return;
+    auto human = [](double s) {
+        char b[64];
+        if (s < 3600) std::snprintf(b, sizeof b, "%.0f minutes", s / 60);
+        else if (s < 86400 * 2) std::snprintf(b, sizeof b, "%.1f hours", s / 3600);
+        else if (s < 86400 * 365 * 2) std::snprintf(b, sizeof b, "%.0f days", s / 86400);
+        else std::snprintf(b, sizeof b, "%.1e years", s / (86400 * 365.25));
+        return std::string(b);
+    };
+    char what[256];
+    std::snprintf(what, sizeof what, "about %.3g types%s, about %s on %d thread%s (%.2f us per type, measured at n = 13)", count,
+                  g.max_n > 20 ? " (A000109 extrapolated beyond n = 20)" : "", human(secs).c_str(), g.threads,
+                  g.threads == 1 ? "" : "s", per_type * 1e6);
+    if (secs > 86400 && !yes)
+        throw InputError(command + " -N " + std::to_string(g.max_n) + ": " + what +
+                         ". That is more than a day: pass --yes to run it anyway, or split it with --part i/m");
+    std::cerr << command << ": " << what << "\n";
+}
+
 void add_enumerate(CLI::App& app) {
     auto* cmd = app.add_subcommand("enumerate",
                                    "Generate every sphere triangulation with minimum degree 3 (every node type), "
                                    "one per isomorphism class, M <= n <= N");
     struct Opt {
         int max_n = 0, min_n = 4, max_valence = 0, threads = 0;
-        bool oriented = false, json = false;
+        bool oriented = false, json = false, yes = false;
         std::string part = "1/1", format = "planar_code", out = "-";
     };
     auto o = std::make_shared<Opt>();
@@ -48,6 +88,7 @@ void add_enumerate(CLI::App& app) {
     cmd->add_option("-o,--output", o->out, "output file (written atomically), - for standard output")->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (default: all cores); the output order does not depend on it");
     cmd->add_flag("--json", o->json, "counts as JSON (on standard output with --format count, else on standard error)");
+    cmd->add_flag("--yes", o->yes, "run even when the estimate is more than a day of work");
     cmd->callback([o] {
         GeneratorOptions g;
         g.max_n = o->max_n;
@@ -61,6 +102,7 @@ void add_enumerate(CLI::App& app) {
             throw InputError("--format " + o->format + ": enumerate writes planar_code, ascii, graph6 or count");
         if (f == Format::ascii && g.max_n > 26) throw InputError("--format ascii holds at most 26 vertices");
         check_options(g);
+        check_enumeration_size(g, o->yes, "enumerate");
 
         const bool to_stdout = o->out == "-";
         AtomicFile file(o->out, true);

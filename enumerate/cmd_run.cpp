@@ -9,6 +9,7 @@
 #include "atomic_file.h"
 #include "certification.h"
 #include "commands.h"
+#include "error.h"
 #include "generator.h"
 
 namespace hexnode::cli {
@@ -18,20 +19,26 @@ void add_run(CLI::App& app) {
     struct Opt {
         int max_n = 10;
         std::string results = "results", meshes = "../shared/meshes";
-        bool json = false;
+        bool json = false, yes = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--max-vertices,-N", o->max_n, "the vertex bound of the run")->capture_default_str();
     cmd->add_option("--results", o->results, "the results folder")->capture_default_str();
     cmd->add_option("--meshes", o->meshes, "hex meshes whose node types join the atlas and whose quality Table 1 measures (skipped when absent)")->capture_default_str();
     cmd->add_flag("--json", o->json, "summary as JSON");
+    cmd->add_flag("--yes", o->yes, "run even when the estimate is more than a day of work");
     cmd->callback([o] {
+        // The bounds of every stage before any work: certify takes n <= 16.
+        if (o->max_n < 4 || o->max_n > 16)
+            throw InputError("run --max-vertices " + std::to_string(o->max_n) +
+                             " outside 4..16 (the run certifies every type; for larger n use enumerate or prove)");
         nlohmann::json summary;
         summary["max_vertices"] = o->max_n;
         // Stage 1: enumerate.
         GeneratorOptions g;
         g.max_n = o->max_n;
         g.threads = std::max(1u, std::thread::hardware_concurrency());
+        check_enumeration_size(g, o->yes, "run");
         auto t0 = std::chrono::steady_clock::now();
         auto counts = generate(g);
         double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

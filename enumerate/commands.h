@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "generator.h"
 #include "triangulation.h"
 
 namespace hexnode::cli {
@@ -76,5 +77,14 @@ bool stderr_is_terminal();
 /// "--part i/m" as (i - 1, m), 1 <= i <= m; anything else ("3", "1/2/3",
 /// "0/4", "2/x") throws InputError with the accepted form.
 std::pair<int, int> parse_part(const std::string& s);
+
+/// Before an enumeration: the expected count (OEIS A000109 for n <= 20,
+/// extrapolated beyond by the last ratio; an upper bound under a valence
+/// bound; divided among --part's parts) and time (a calibration run at
+/// n = 13, one thread, measured now). Prints the estimate on standard error
+/// when it exceeds a minute; beyond a day of work it throws InputError
+/// (exit 2) unless `yes`. Cost: about 0.05 s of calibration, only when the
+/// run is not obviously small (N >= 15).
+void check_enumeration_size(const GeneratorOptions& g, bool yes, const std::string& command);
 
 }  // namespace hexnode::cli

@@ -1,6 +1,9 @@
 #include "atomic_file.h"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <mutex>
 #include <cstdio>
 #include <cstring>
 #include <sys/stat.h>
@@ -9,6 +12,44 @@
 #include "error.h"
 
 namespace hexnode {
+
+namespace {
+
+// The temporary files being written, for the signal handler: on SIGINT,
+// SIGTERM or SIGHUP they are unlinked (async-signal-safe) before the
+// signal's default action ends the process, so an interrupted run leaves
+// no "<path>.tmp-<pid>" behind. (SIGKILL cannot be caught.)
+constexpr int kSlots = 32;
+char g_paths[kSlots][4096];
+std::atomic<bool> g_used[kSlots];
+
+extern "C" void remove_temporaries(int sig) {
+    for (int i = 0; i < kSlots; ++i)
+        if (g_used[i].load()) ::unlink(g_paths[i]);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+int register_temporary(const std::string& path) {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries);
+    });
+    if (path.size() >= sizeof g_paths[0]) return -1;
+    for (int i = 0; i < kSlots; ++i) {
+        bool expected = false;
+        if (g_used[i].load() || !g_used[i].compare_exchange_strong(expected, true)) continue;
+        std::memcpy(g_paths[i], path.c_str(), path.size() + 1);
+        return i;
+    }
+    return -1;  // more than kSlots files at once: not covered
+}
+
+void unregister_temporary(int slot) {
+    if (slot >= 0) g_used[slot].store(false);
+}
+
+}  // namespace
 
 AtomicFile::AtomicFile(const std::string& path, bool binary) : path_(path) {
     if (path_ == "-") return;
@@ -21,8 +62,12 @@ AtomicFile::AtomicFile(const std::string& path, bool binary) : path_(path) {
         return;
     }
     tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
+    slot_ = register_temporary(tmp_);
     file_.open(tmp_, mode | std::ios::trunc);
-    if (!file_) throw InputError("cannot create " + tmp_ + ": " + std::strerror(errno));
+    if (!file_) {
+        unregister_temporary(slot_);
+        throw InputError("cannot create " + tmp_ + ": " + std::strerror(errno));
+    }
 }
 
 AtomicFile::~AtomicFile() {
@@ -30,6 +75,7 @@ AtomicFile::~AtomicFile() {
         file_.close();
         std::remove(tmp_.c_str());
     }
+    unregister_temporary(slot_);
 }
 
 void AtomicFile::commit() {
@@ -45,7 +91,10 @@ void AtomicFile::commit() {
         done_ = true;
         return;
     }
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    const int r = std::rename(tmp_.c_str(), path_.c_str());
+    unregister_temporary(slot_);
+    slot_ = -1;
+    if (r != 0)
         throw InputError("cannot rename " + tmp_ + " to " + path_ + ": " + std::strerror(errno));
     done_ = true;
 }

@@ -12,6 +12,9 @@
 //   device, FIFO, socket  would replace the device node (`-o /dev/null` as
 //                         root) with a regular file
 //   a directory           refused (InputError naming it)
+//
+// SIGINT, SIGTERM and SIGHUP remove the temporary files being written
+// before the process ends (SIGKILL cannot be caught).
 #pragma once
 
 #include <fstream>
@@ -37,6 +40,7 @@ private:
     std::string path_, tmp_;  // tmp_ empty: written directly (stdout or a special file)
     std::ofstream file_;
     bool done_ = false;
+    int slot_ = -1;  // in the signal handler's list of temporary files
 };
 
 }  // namespace hexnode

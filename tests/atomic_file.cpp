@@ -88,3 +88,18 @@ TEST_CASE("atomic_file: -o onto a device node writes into the device and keeps i
     CHECK(S_ISCHR(st.st_mode));
     fs::remove_all(dir);
 }
+
+TEST_CASE("atomic_file: an interrupted run leaves no temporary file", "[atomic_file][cli]") {
+    // enumerate -N 16 writes for several seconds; SIGINT and SIGTERM after
+    // one second: no output, and no "out.pc.tmp-<pid>" beside it.
+    const auto dir = fixtures::temp_dir();
+    for (const char* sig : {"INT", "TERM"}) {
+        std::string out;
+        const int rc = fixtures::run("timeout -s " + std::string(sig) + " 1 " + HEXNODE_BINARY + " enumerate -N 16 --threads 1 -o " +
+                                         dir + "/out.pc",
+                                     out);
+        CHECK(rc == 124);  // timeout's status for a command it had to stop
+        CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 0);
+    }
+    fs::remove_all(dir);
+}

@@ -149,6 +149,12 @@ TEST_CASE("cli: exit codes follow one rule", "[cli][errors]") {
     CHECK(out.find("hexnode: 1 type stays open (not decomposable within the universe); see the report") != std::string::npos);
     CHECK(fixtures::run(bin + " minimal '(0,3,6)' --max-splits 1", out) == 3);
     CHECK(out == "(0,3,6)  key=HEutZhj  no decomposition with <= 1 splits within n <= 11\n");
+    // Huge runs are estimated and refused before any work (exit 2).
+    CHECK(fixtures::run(bin + " enumerate -N 30 --format count 2>&1", out) == 2);
+    CHECK(out.find("enumerate -N 30: about 5.16e+19 types (A000109 extrapolated beyond n = 20), about ") != std::string::npos);
+    CHECK(out.find("That is more than a day: pass --yes to run it anyway, or split it with --part i/m") != std::string::npos);
+    CHECK(fixtures::run(bin + " run -N 30 2>&1", out) == 2);
+    CHECK(out.find("run --max-vertices 30 outside 4..16") != std::string::npos);
     // A limit ends the search with the bound proven and the best tree at hand (exit 3).
     CHECK(fixtures::run(bin + " minimal '(0,0,12)' --universe 14 --time-limit 0.001", out) == 3);
     CHECK(out.find("stopped by the time limit") != std::string::npos);
