@@ -124,6 +124,7 @@ add_executable(hexnode_tests
   tests/formats.cpp
   tests/generator.cpp
   tests/hex_topology.cpp
+  tests/hex_mesh.cpp
   tests/hex_refinement.cpp
   tests/quality_table.cpp
   tests/layout.cpp

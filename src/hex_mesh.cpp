@@ -1,5 +1,7 @@
 #include "hex_mesh.h"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -20,6 +22,23 @@ class Tokens {
 public:
     Tokens(const std::string& path) : path_(path), in_(path) {
         if (!in_) throw InputError("cannot open " + path);
+        std::error_code ec;
+        size_ = static_cast<long>(std::filesystem::file_size(path, ec));
+        if (ec) size_ = -1;  // not a regular file: no size to check counts against
+    }
+    /// A count of items each taking at least `min_bytes` bytes of text: read,
+    /// and checked against what is left of the file before anything is
+    /// allocated for it (a 30-byte file saying "POINTS 100000000" is refused).
+    long count(const std::string& what, long min_bytes) {
+        const long n = integer(what);
+        if (n < 0) fail(what + " is negative (" + std::to_string(n) + ")");
+        if (size_ >= 0) {
+            const long pos = static_cast<long>(in_.tellg());
+            const long left = pos < 0 ? 0 : size_ - pos;
+            if (n > left / min_bytes + 1)
+                fail(what + " is " + std::to_string(n) + ", but only " + std::to_string(left) + " bytes are left in the file");
+        }
+        return n;
     }
     bool next(std::string& tok) {
         while (!(ss_ >> tok)) {
@@ -47,7 +66,10 @@ public:
         } catch (...) {
             used = 0;
         }
-        if (used != t.size()) fail("expected " + what + ", got \"" + t + "\"");
+        if (used != t.size()) {
+            const bool digits = t.find_first_not_of("+-0123456789") == std::string::npos && t.find_first_of("0123456789") != std::string::npos;
+            fail(digits ? what + ": \"" + t + "\" is too large for an integer" : "expected " + what + ", got \"" + t + "\"");
+        }
         return v;
     }
     double real(const std::string& what) {
@@ -77,7 +99,17 @@ private:
     std::ifstream in_;
     std::istringstream ss_;
     long line_ = 0;
+    long size_ = -1;
 };
+
+/// A corner index read as a long, range-checked before any arithmetic or
+/// narrowing (4294967301 is not read as 5): 0-based in VTK, 1-based in MEDIT.
+int corner_index(Tokens& tk, long v, long n_points, bool one_based, const std::string& where) {
+    const long lo = one_based ? 1 : 0, hi = one_based ? n_points : n_points - 1;
+    if (v < lo || v > hi)
+        tk.fail(where + ": corner index " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(one_based ? v - 1 : v);
+}
 
 void check_corners(Tokens& tk, const std::array<int, 8>& h, long n_points, long cell) {
     for (int i = 0; i < 8; ++i) {
@@ -112,16 +144,16 @@ HexMesh read_vtk(const std::string& path, bool strict) {
     std::vector<long> types;
     while (tk.next(t)) {
         if (t == "POINTS") {
-            long n = tk.integer("the point count");
+            long n = tk.count("the point count", 6);  // "0 0 0\n"
             tk.need("the point type");
-            if (n < 0 || n > 100000000) tk.fail("absurd point count " + std::to_string(n));
+            if (n > 100000000) tk.fail("absurd point count " + std::to_string(n));
             m.points.resize(n);
             for (long i = 0; i < n; ++i)
                 for (int k = 0; k < 3; ++k) m.points[i][k] = tk.real("a coordinate of point " + std::to_string(i));
         } else if (t == "CELLS") {
-            long n = tk.integer("the cell count");
-            long size = tk.integer("the cell list size");
-            if (n < 0 || n > 100000000 || size < n) tk.fail("absurd CELLS header");
+            long n = tk.count("the cell count", 4);         // "1 0\n"
+            long size = tk.count("the cell list size", 2);  // one number and a space each
+            if (n > 100000000 || size < n) tk.fail("absurd CELLS header");
             cells.resize(n);
             for (long i = 0; i < n; ++i) {
                 long k = tk.integer("the corner count of cell " + std::to_string(i));
@@ -130,7 +162,7 @@ HexMesh read_vtk(const std::string& path, bool strict) {
                 for (long j = 0; j < k; ++j) cells[i][j] = tk.integer("a corner of cell " + std::to_string(i));
             }
         } else if (t == "CELL_TYPES") {
-            long n = tk.integer("the cell type count");
+            long n = tk.count("the cell type count", 2);
             if (n != static_cast<long>(cells.size())) tk.fail("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cells.size()));
             types.resize(n);
             for (long i = 0; i < n; ++i) types[i] = tk.integer("the type of cell " + std::to_string(i));
@@ -154,7 +186,8 @@ HexMesh read_vtk(const std::string& path, bool strict) {
         }
         if (cells[i].size() != 8) tk.fail("hexahedron " + std::to_string(i) + " has " + std::to_string(cells[i].size()) + " corners");
         std::array<int, 8> h{};
-        for (int k = 0; k < 8; ++k) h[k] = static_cast<int>(cells[i][k]);
+        for (int k = 0; k < 8; ++k)
+            h[k] = corner_index(tk, cells[i][k], static_cast<long>(m.points.size()), false, "hex " + std::to_string(i));
         check_corners(tk, h, static_cast<long>(m.points.size()), static_cast<long>(i));
         m.hexes.push_back(h);
     }
@@ -177,8 +210,8 @@ HexMesh read_medit(const std::string& path, bool strict) {
             long v = tk.integer(t + "'s value");
             if (t == "Dimension" && v != 3) tk.fail("Dimension " + std::to_string(v) + ", expected 3");
         } else if (t == "Vertices") {
-            long n = tk.integer("the vertex count");
-            if (n < 0 || n > 100000000) tk.fail("absurd vertex count " + std::to_string(n));
+            long n = tk.count("the vertex count", 8);  // "0 0 0 0\n"
+            if (n > 100000000) tk.fail("absurd vertex count " + std::to_string(n));
             m.points.resize(n);
             for (long i = 0; i < n; ++i) {
                 for (int k = 0; k < 3; ++k) m.points[i][k] = tk.real("a coordinate of vertex " + std::to_string(i + 1));
@@ -187,11 +220,13 @@ HexMesh read_medit(const std::string& path, bool strict) {
             have_vertices = true;
         } else if (t == "Hexahedra") {
             if (!have_vertices) tk.fail("Hexahedra before Vertices");
-            long n = tk.integer("the hexahedron count");
-            if (n < 0 || n > 100000000) tk.fail("absurd hexahedron count " + std::to_string(n));
+            long n = tk.count("the hexahedron count", 18);  // "1 2 3 4 5 6 7 8 0\n"
+            if (n > 100000000) tk.fail("absurd hexahedron count " + std::to_string(n));
             for (long i = 0; i < n; ++i) {
                 std::array<int, 8> h{};
-                for (int k = 0; k < 8; ++k) h[k] = static_cast<int>(tk.integer("a corner of hexahedron " + std::to_string(i + 1)) - 1);
+                const std::string who = "hexahedron " + std::to_string(i + 1);
+                for (int k = 0; k < 8; ++k)
+                    h[k] = corner_index(tk, tk.integer("a corner of " + who), static_cast<long>(m.points.size()), true, who);
                 tk.integer("the reference of hexahedron " + std::to_string(i + 1));
                 check_corners(tk, h, static_cast<long>(m.points.size()), i + 1);
                 m.hexes.push_back(h);
@@ -205,7 +240,7 @@ HexMesh read_medit(const std::string& path, bool strict) {
                                                           {"Corners", 1}, {"Ridges", 1}, {"RequiredVertices", 1}};
             auto w = width.find(t);
             if (w == width.end()) tk.fail("unknown MEDIT section \"" + t + "\"");
-            long n = tk.integer(t + " count");
+            long n = tk.count(t + " count", 2L * w->second);  // entries of a number and a space
             if (n > 0 && strict && (t == "Tetrahedra" || t == "Prisms" || t == "Pyramids"))
                 tk.fail(std::to_string(n) + " " + t + " and --strict is on");
             for (long i = 0; i < n * w->second; ++i) tk.integer("an entry of " + t);

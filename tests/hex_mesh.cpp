@@ -1,0 +1,46 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "error.h"
+#include "fixtures.h"
+#include "hex_mesh.h"
+
+using namespace hexnode;
+
+namespace {
+std::string write(const std::string& dir, const std::string& name, const std::string& text) {
+    const std::string p = dir + "/" + name;
+    std::ofstream(p) << text;
+    return p;
+}
+const std::string kHead = "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+const std::string kPoints = "POINTS 8 double\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+}  // namespace
+
+TEST_CASE("hex_mesh: hostile counts and indices are refused before any arithmetic or allocation", "[hex_mesh][errors]") {
+    // Issue 20: each of these was read silently, overflowed, or allocated
+    // gigabytes before failing.
+    const auto dir = fixtures::temp_dir();
+    // A corner index of 2^32 + 5 was read as 5.
+    auto p = write(dir, "trunc.vtk", kHead + kPoints + "CELLS 1 9\n8 4294967301 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n");
+    CHECK_THROWS_WITH(read_vtk(p), Catch::Contains("trunc.vtk:17: hex 0: corner index 4294967301 is outside 0..7"));
+    // POINTS 100000000 in a 100-byte file reserved 2.4 GB first.
+    p = write(dir, "big.vtk", kHead + "POINTS 100000000 double\n");
+    CHECK_THROWS_WITH(read_vtk(p), Catch::Contains("the point count is 100000000, but only 0 bytes are left in the file"));
+    p = write(dir, "cells.vtk", kHead + kPoints + "CELLS 90000000 810000000\n8 0 1 2 3 4 5 6 7\n");
+    CHECK_THROWS_WITH(read_vtk(p), Catch::Contains("the cell count is 90000000, but only"));
+    // A number beyond a long is named as too large, not as a missing value.
+    p = write(dir, "huge.vtk", kHead + "POINTS 99999999999999999999 double\n");
+    CHECK_THROWS_WITH(read_vtk(p), Catch::Contains("the point count: \"99999999999999999999\" is too large for an integer"));
+    // MEDIT: LONG_MIN - 1 was signed overflow; 2^62 * 5 too.
+    const std::string mhead = "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\n";
+    p = write(dir, "min.mesh", mhead + "Hexahedra\n1\n-9223372036854775808 1 1 1 1 1 1 1 0\nEnd\n");
+    CHECK_THROWS_WITH(read_medit(p), Catch::Contains("min.mesh:8: hexahedron 1: corner index -9223372036854775808 is outside 1..1"));
+    p = write(dir, "tri.mesh", mhead + "Triangles\n4611686018427387904\nEnd\n");
+    CHECK_THROWS_WITH(read_medit(p), Catch::Contains("Triangles count is 4611686018427387904, but only"));
+    p = write(dir, "neg.mesh", mhead + "Hexahedra\n-3\nEnd\n");
+    CHECK_THROWS_WITH(read_medit(p), Catch::Contains("the hexahedron count is negative (-3)"));
+    std::filesystem::remove_all(dir);
+}
