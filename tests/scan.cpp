@@ -100,7 +100,8 @@ TEST_CASE("scan: bad meshes are named and rejected", "[scan][errors]") {
                       Catch::Contains("hex 0: corner index 9 is outside 0..7"));
     CHECK_THROWS_WITH(read_vtk(write(dir, "b.vtk", head + "CELLS 1 9\n8 0 1 2 3 4 5 6 6\nCELL_TYPES 1\n12\n")),
                       Catch::Contains("hex 0: corner 6 is repeated"));
-    CHECK_THROWS_WITH(read_vtk(write(dir, "c.vtk", head + "CELLS 1 9\n8 0 1 2 3\n")), Catch::Contains("unexpected end of file"));
+    CHECK_THROWS_WITH(read_vtk(write(dir, "c.vtk", head + "CELLS 1 9\n8 0 1 2 3\n")),
+                      Catch::Contains("the cell list size is 9, but only 10 bytes are left in the file"));
     CHECK_THROWS_WITH(read_vtk(write(dir, "d.vtk", "hello\n")), Catch::Contains("not a legacy VTK file"));
     CHECK_THROWS_WITH(read_vtk(write(dir, "e.vtk", head + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n9\n"), true),
                       Catch::Contains("cell 0 has type 9, not 12 (hexahedron), and --strict is on"));
