@@ -40,6 +40,16 @@ Signature signature_arg(const std::string& s) {
     return parse_signature(p != std::string::npos && s[p] == '(' ? s : "(" + s + ")");
 }
 
+/// N of a class text "n<=12 ..." (0 when absent).
+int class_max_n(const std::string& cls) {
+    if (cls.rfind("n<=", 0) != 0) return 0;
+    try {
+        return std::stoi(cls.substr(3));
+    } catch (const std::exception&) {
+        return 0;
+    }
+}
+
 /// Why a signature has no stored type: Euler's formula, or the database's
 /// class holds every type of that size and none has it, or it is outside
 /// the class (and how to get its recipe anyway).
@@ -50,11 +60,7 @@ std::string no_type_message(const Signature& sig, const std::string& db_path, co
         return "no triangulation has signature " + sig.str() + ": the sum over the degrees d of (6 - d) x count must be 12 "
                "(Euler's formula), and here it is " + std::to_string(sum);
     }
-    int max_n = 0;
-    if (cls.rfind("n<=", 0) == 0) try {
-            max_n = std::stoi(cls.substr(3));
-        } catch (const std::exception&) {
-        }
+    const int max_n = class_max_n(cls);
     if (sig.n() <= max_n)
         return "no triangulation has signature " + sig.str() + ": " + db_path + " holds every type with n <= " +
                std::to_string(max_n) + " (class " + cls + ") and none has it";
@@ -193,15 +199,6 @@ void add_certify(CLI::App& app) {
 
 namespace {
 
-/// N of a class text "n<=12 ..." (0 when absent).
-int class_max_n(const std::string& cls) {
-    if (cls.rfind("n<=", 0) != 0) return 0;
-    try {
-        return std::stoi(cls.substr(3));
-    } catch (const std::exception&) {
-        return 0;
-    }
-}
 
 /// "among trees whose types have at most 12 vertices (14 where needed)"
 /// from a class text "n<=12 slack=2 order=best [explore_slack=1]".
