@@ -362,3 +362,40 @@ TEST_CASE("certifier: order splits is exact where the old fixpoint was not", "[c
         if (x.type.n <= 9) total += x.type.tree_size;
     CHECK(total == 222);
 }
+
+TEST_CASE("certifier: the committed icosahedron tree is the paper's, valence-5 only and exact at its bound", "[certifier]") {
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", false);
+    CHECK(db.meta("class") == std::optional<std::string>("n<=12 slack=2 order=best"));
+    auto rows = db.types_with_signature("(0,0,12)");
+    REQUIRE(rows.size() == 1);
+    const TypeRow& r = rows[0];
+    CHECK(r.tree_size == 9);
+    const auto ann = db.annotation(r.key);
+    REQUIRE(ann);
+    CHECK(ann->optimum == 9);  // no tree with only valence-5 curves has fewer (within 12 vertices)
+    CHECK(ann->quality_bound == leaf_quality(5));
+    const auto s = db.split_of(r.key);
+    REQUIRE(s);
+    CHECK(db.type(s->child1)->signature == "(0,2,8,1)");
+    CHECK(db.type(s->child2)->signature == "(0,4,4,1)");
+    CHECK(s->k == 6);
+    // Every leaf of the stored tree is a valence-5 curve.
+    std::vector<std::string> todo{r.key};
+    int leaves = 0;
+    while (!todo.empty()) {
+        const auto k = todo.back();
+        todo.pop_back();
+        const auto t = db.type(k);
+        REQUIRE(t);
+        if (t->status == TypeStatus::leaf) {
+            CHECK(t->signature == "(0,5,2)");
+            ++leaves;
+            continue;
+        }
+        const auto sp = db.split_of(k);
+        REQUIRE(sp);
+        todo.push_back(sp->child1);
+        todo.push_back(sp->child2);
+    }
+    CHECK(leaves == 10);
+}
