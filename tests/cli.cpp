@@ -139,6 +139,46 @@ TEST_CASE("cli: the paper's recipes are confirmed by check-recipe", "[cli][certi
     CHECK(out.find("has no triangulation") != std::string::npos);
 }
 
+TEST_CASE("cli: the main job writes into its own folder and reproduces the committed results", "[cli]") {
+    // Issue 18: run used to rewrite committed files. It writes into --out,
+    // in the repository's layout, and compares every file with the committed
+    // one. Without the meshes, Table 1 is not measured and the atlas lacks
+    // its mesh tags: exactly those files are named.
+    const auto dir = fixtures::temp_dir();
+    const std::string src = HEXNODE_SOURCE_DIR;
+    const auto committed = std::filesystem::last_write_time(src + "/results/certificates-n10.sqlite");
+    std::string out;
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " run --out " + dir + "/out --meshes " + dir + "/none --json", out) == 0);
+    auto j = nlohmann::json::parse(out);
+    CHECK(std::filesystem::last_write_time(src + "/results/certificates-n10.sqlite") == committed);
+    CHECK(std::filesystem::exists(dir + "/out/results/certificates-n10.sqlite"));
+    CHECK(std::filesystem::exists(dir + "/out/paper_tables/table2_valence6.md"));
+    const auto& c = j["stages"]["compare"];
+    CHECK(c["identical"] == 252);
+    CHECK(c["not_regenerated"] == nlohmann::json{"paper_tables/table1_scaled_jacobian.csv", "paper_tables/table1_scaled_jacobian.md",
+                                                 "paper_tables/table1_scaled_jacobian.tex"});
+    CHECK(c["differ"] == nlohmann::json{"results/atlas/atlas.json", "results/atlas/index.html", "results/atlas/types/n04-4.0.0-1.html",
+                                        "results/atlas/types/n06-2.2.2-1.html", "results/atlas/types/n07-1.3.3-1.html",
+                                        "results/atlas/types/n08-0.4.4-1.html"});
+    // A reference tree with one split row less and one table edited: both named.
+    std::filesystem::create_directories(dir + "/ref/results");
+    std::filesystem::copy(src + "/paper_tables", dir + "/ref/paper_tables");
+    std::filesystem::copy(src + "/results/enumeration-n10.json", dir + "/ref/results/enumeration-n10.json");
+    std::filesystem::copy(src + "/results/certificates-n10.sqlite", dir + "/ref/results/certificates-n10.sqlite");
+    REQUIRE(fixtures::run("sqlite3 " + dir + "/ref/results/certificates-n10.sqlite 'DELETE FROM splits WHERE rowid = (SELECT max(rowid) FROM splits)'", out) == 0);
+    std::ofstream(dir + "/ref/paper_tables/table2_valence6.md", std::ios::app) << "edited\n";
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " run --out " + dir + "/out2 --compare " + dir + "/ref --meshes " + dir +
+                              "/none --json",
+                          out) == 0);
+    j = nlohmann::json::parse(out);
+    const auto& d = j["stages"]["compare"]["differ"];
+    CHECK(std::count(d.begin(), d.end(), "results/certificates-n10.sqlite (table splits: 1 rows only in the new database, 0 only in the committed one)") == 1);
+    CHECK(std::count(d.begin(), d.end(), "paper_tables/table2_valence6.md") == 1);
+    CHECK(std::count(d.begin(), d.end(), "results/atlas/index.html (not committed)") == 1);
+    CHECK(std::count(d.begin(), d.end(), "results/enumeration-n10.json") == 0);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: exit codes follow one rule", "[cli][errors]") {
     auto dir = fixtures::temp_dir();
     std::string out;
