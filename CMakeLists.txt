@@ -137,6 +137,7 @@ add_executable(hexnode_tests
   tests/prover.cpp
   tests/recipe.cpp
   tests/recipe_drawing.cpp
+  tests/readme.cpp
   tests/recipe_tree.cpp
   tests/scan.cpp
   tests/sheet.cpp

@@ -391,33 +391,3 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
     std::system(("rm -rf " + dir).c_str());
 }
 
-TEST_CASE("cli: the README's split example runs as written", "[cli]") {
-    // Issue 18: the octahedron line was not a valid triangulation. Take the
-    // lines from the README itself (with /tmp replaced by a private folder)
-    // and check the output against the comment line that follows them.
-    std::ifstream readme(std::string(HEXNODE_SOURCE_DIR) + "/README.md");
-    std::string line, echo, split, expected;
-    while (std::getline(readme, line)) {
-        if (line.rfind("echo \"6 ", 0) == 0 && line.find("oct.txt") != std::string::npos) echo = line.substr(0, line.find("   #"));
-        else if (!echo.empty() && split.empty() && line.rfind("build/hexnode split ", 0) == 0) split = line;
-        else if (!split.empty() && expected.empty() && line.rfind("# ", 0) == 0) expected = line.substr(2);
-    }
-    REQUIRE(!echo.empty());
-    REQUIRE(!split.empty());
-    REQUIRE(!expected.empty());
-    const auto dir = fixtures::temp_dir();
-    auto local = [&](const std::string& s) {  // one pass: the replacements contain what they replace
-        std::string o;
-        for (size_t i = 0; i < s.size();) {
-            if (s.compare(i, 5, "/tmp/") == 0) o += dir + "/", i += 5;
-            else if (s.compare(i, 13, "build/hexnode") == 0) o += bin, i += 13;
-            else o += s[i++];
-        }
-        return o;
-    };
-    std::string out;
-    REQUIRE(fixtures::run(local(echo), out) == 0);
-    REQUIRE(fixtures::run(local(split), out) == 0);
-    CHECK(out.substr(0, out.find('\n')) == expected);
-    std::filesystem::remove_all(dir);
-}

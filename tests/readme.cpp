@@ -1,0 +1,205 @@
+// README.md's shell examples, run as written (issue 18).
+//
+// Every command line of every ```sh block of README.md except Quick start's
+// (which is .ci/run itself) must appear in kExamples below with its exit
+// code and one line of its output, and every entry there must still be in
+// the README: a new, changed or removed example fails the first test until
+// this table says what it prints. The commands run in a sandbox that looks
+// like a clone: build/ (a link to this build), a copy of results/ and
+// paper_tables/, ../shared (a link, where present) and a private folder in
+// place of /tmp/. After the run every committed file in the copy must be as
+// it was: no example may write over a committed result.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fixtures.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Cost { fast, slow };
+
+struct Example {
+    const char* command;  ///< the README line, its trailing "  # comment" removed
+    int exit_code;
+    const char* line;  ///< a line (or part of one) of its standard output or error
+    Cost cost = Cost::fast;
+};
+
+// In README order. "slow" ones (minutes) run in the [.slow] test only.
+const Example kExamples[] = {
+    {R"~(echo "4 bcd,adc,abd,acb" | build/hexnode info)~", 0,
+     "#1  n=4  signature=(4,0,0)  class=node  key=C~  aut=24  chiral=no  degrees=3,3,3,3"},
+    {R"~(build/hexnode enumerate -N 7 -M 7 --format graph6 -o /tmp/n7.g6)~", 0, "enumerate: 5 classes in "},
+    {R"~(build/hexnode info --json /tmp/n7.g6)~", 0, R"~("signature": "(2,2,2,1)")~"},
+    {R"~(echo "6 bcde,aefc,abfd,acfe,adfb,edcb" > /tmp/oct.txt)~", 0, ""},
+    {R"~(build/hexnode split /tmp/oct.txt --cycle 0,2,1,4)~", 0, "(0,6,0) = (2,3,0) +4 (0,5,2)"},
+    {R"~(build/hexnode split /tmp/oct.txt --cycle 0,2,1,4 --json)~", 0, R"~("signature": "(0,5,2)")~"},
+    {R"~(build/hexnode enumerate -N 12 --format count)~", 0, "  12         7595"},
+    {R"~(build/hexnode enumerate -N 12 -M 12 --max-valence 6 --format graph6 -o /tmp/n12-d6.g6)~", 0, "enumerate: 77 classes in "},
+    {R"~(build/hexnode enumerate -N 16 --format count --json)~", 0, R"~("total": 20295520)~"},
+    {R"~(build/hexnode enumerate -N 14 --part 3/7 -o /tmp/part3.pc)~", 0, "enumerate: 55900 classes in "},
+    {R"~(build/hexnode enumerate -N 14 --threads 2 -o /tmp/n14.pc)~", 0, "enumerate: 398438 classes in "},
+    {R"~(build/hexnode certify -N 12 --db /tmp/n12.sqlite)~", 0, "stored: 9150 types (0 outside the class), 9142 splits; open: 0", Cost::slow},
+    {R"~(build/hexnode certify -N 12 --order first --db /tmp/first.sqlite --resume)~", 0, "stored: 9150 types (0 outside the class), 9142 splits; open: 0"},
+    {R"~(build/hexnode certify -N 9 --order splits --explore-slack 2 --db /tmp/min.sqlite)~", 0,
+     "certify n<=9 slack=2 order=splits explore_slack=2 -> "},
+    {R"~(build/hexnode certify -N 10 --max-leaf-valence 5 --db /tmp/v35.sqlite)~", 0, "certify n<=10 slack=2 order=best leaves<=5 -> "},
+    {R"~(build/hexnode minimal "(0,0,12)" --universe 11 --all)~", 0,
+     "  quality >= 0.951: fewest splits: 9 (exact: every tree with fewer was refuted), quality bound 0.951"},
+    {R"~(build/hexnode minimal "(0,2,8)" --order best --json)~", 0, R"~("quality_bound": 0.9510565162951535)~"},
+    {R"~(build/hexnode query "(0,0,12)")~", 0, "(0,0,12)  key=K}iWBDRIol@r  n=12  aut=120  class=node  splits=9  depth=4  rule=shrinking"},
+    {R"~(build/hexnode query "(2,0,6)" --all)~", 0, "(2,0,6)  key=GTlrY{  n=8  aut=12  class=node  splits=4  depth=3  rule=fixpoint"},
+    {R"~(build/hexnode query /tmp/n7.g6 --json)~", 0, R"~("class": "n<=12 slack=2 order=best")~"},
+    {R"~(build/hexnode splits "(0,4,4)")~", 0, "(0,4,4)  key=G`zTzw  57 splits up to automorphism"},
+    {R"~(build/hexnode check-recipe "(0,3,6)=(0,4,4)+5(0,4,4)")~", 0,
+     "(0,3,6) = (0,4,4) +5 (0,4,4): yes, split type HEutZhj along the 5-cycle 0,3,7,8,6"},
+    {R"~(build/hexnode check-recipe "(0,0,12)=(0,4,4)+n(0,2,8)")~", 1,
+     "no such split: (0,0,12) = (0,4,4) +4 (0,2,8) (exhaustive: all 30 simple 4-cycles of the 1 types with signature (0,0,12))"},
+    {R"~(build/hexnode prove -N 14)~", 0, "  14       339722        1      0      339721           0"},
+    {R"~(build/hexnode prove -N 16 --checkpoint /tmp/p16.ck -o /tmp/prove-n16.json)~", 0, "  (3,0,3,1)  key=FEl~w  resolved with 3 splits",
+     Cost::slow},
+    {R"~(for i in 1 2 3 4; do build/hexnode prove -N 14 --part $i/4 -o /tmp/part$i.json; done)~", 0, "exceptions (no leaf, base or shrinking split)"},
+    {R"~(build/hexnode prove --merge /tmp/part1.json /tmp/part2.json /tmp/part3.json /tmp/part4.json)~", 0,
+     "  14       339722        1      0      339721           0"},
+    {R"~(build/hexnode scan ../shared/meshes/lever_arm.mesh)~", 0, "818 hexes, 1231 vertices, 170 singular edges, 24 nodes, 64 curves (0 closed)"},
+    {R"~(build/hexnode local-mesh "(0,4,4)" -o /tmp/node044.vtk)~", 0, "local mesh of (0,4,4): 12 hexes, 39 points -> "},
+    {R"~(build/hexnode local-mesh "(2,2,2,2)" --key "G@lv]{" -o /tmp/node2222.vtk)~", 0, "local mesh of (2,2,2,2): 12 hexes, 39 points -> "},
+    {R"~(build/hexnode scan /tmp/node044.vtk --json --vtk /tmp/singular044.vtk)~", 0, R"~("signature": "(0,4,4)")~"},
+    {R"~(build/hexnode draw "(0,0,12)" -o /tmp/ico.svg)~", 0, "drawing of (0,0,12) -> "},
+    {R"~(build/hexnode draw "(0,4,4)" --cycle 0,1,5 -o /tmp/split.svg)~", 0, "drawing of (0,4,4) -> "},
+    {R"~(build/hexnode draw-recipe "(0,3,6)" -o /tmp/tree.svg)~", 0,
+     "decomposition of (0,3,6): 3 splits, depth 2 (database results/certificates-n12.sqlite) -> "},
+    {R"~(build/hexnode atlas --db results/certificates-n12.sqlite --meshes ../shared/meshes -o /tmp/atlas)~", 0,
+     "atlas: 78 types (73 with n <= 9, 13 from the paper, 4 from 14 meshes, 20 in their decompositions), 78 local meshes -> "},
+    {R"~(build/hexnode tables --out /tmp/tables --json)~", 0, "table1_scaled_jacobian.md", Cost::slow},
+    {R"~(build/hexnode tables --out /tmp/tables --no-table1)~", 0, "tables: 18 files in "},
+    {R"~(build/hexnode run)~", 0, "  verify     VERIFIED: 306 types, 300 splits, n <= 10 complete", Cost::slow},
+    {R"~(build/hexnode-verify results/certificates-n12.sqlite)~", 0, "VERIFIED: 9150 types, 9142 splits, n <= 12 complete"},
+    {R"~(build/hexnode-verify results/certificates-n12.sqlite --json --stats)~", 0, R"~({"verified": true, "types": 9150, "splits": 9142)~"},
+    {R"~(build/hexnode local-mesh "(0,3,6)" -o /tmp/node.vtk)~", 0, "local mesh of (0,3,6): 14 hexes, 45 points -> "},
+    {R"~(build/hexnode decompose /tmp/node.vtk -o /tmp/decomposed.vtk)~", 0,
+     "  3. node 45 (0,4,4): (0,4,4) = (0,5,2) +4 (0,5,2) [recipe (database)]; sheet of 10 faces"},
+    {R"~(build/hexnode decompose ../shared/meshes/tetpadded.vtk -o /tmp/tet.mesh --json)~", 0, R"~("complete": true)~"},
+    {R"~(build/hexnode scan /tmp/decomposed.vtk --vtk /tmp/singular.vtk)~", 0, "36 hexes, 88 vertices, 9 singular edges, 0 nodes, 3 curves (0 closed)"},
+    {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.1744, mean 0.2585, 0 inverted"},
+    {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.1744 -> 0.9"},
+    {R"~(build/hexnode refine /tmp/decomposed.vtk -o /tmp/fine.vtk --levels 1)~", 0, "36 hexes -> 288 hexes, 469 points -> "},
+};
+
+/// The command lines of README.md's ```sh blocks, Quick start's excepted,
+/// with a trailing " # comment" removed and blanks trimmed.
+std::vector<std::string> readme_commands() {
+    std::ifstream in(std::string(HEXNODE_SOURCE_DIR) + "/README.md");
+    REQUIRE(in);
+    std::vector<std::string> v;
+    std::string line, heading;
+    bool in_block = false;
+    while (std::getline(in, line)) {
+        if (line.rfind("## ", 0) == 0) heading = line;
+        if (line.rfind("```", 0) == 0) {
+            in_block = !in_block && line == "```sh";
+            continue;
+        }
+        if (!in_block || heading == "## Quick start") continue;
+        const auto first = line.find_first_not_of(' ');
+        if (first == std::string::npos || line[first] == '#') continue;
+        if (auto c = line.find(" # "); c != std::string::npos) line.erase(c);
+        line.erase(0, first);
+        line.erase(line.find_last_not_of(' ') + 1);
+        v.push_back(line);
+    }
+    return v;
+}
+
+bool needs_meshes(const Example& e) { return std::string(e.command).find("../shared/meshes") != std::string::npos; }
+
+/// A folder that looks like a clone, for the examples to run in.
+struct Sandbox {
+    std::string root = fixtures::temp_dir();
+    std::string repo = root + "/main", tmp = root + "/tmp";
+    fs::path source = HEXNODE_SOURCE_DIR;
+    Sandbox() {
+        fs::create_directories(repo);
+        fs::create_directories(tmp);
+        fs::create_symlink(fs::path(HEXNODE_BINARY).parent_path(), repo + "/build");
+        for (const char* d : {"results", "paper_tables"}) fs::copy(source / d, repo + "/" + d, fs::copy_options::recursive);
+        if (fs::is_directory(source / "../shared")) fs::create_symlink(fs::canonical(source / "../shared"), root + "/shared");
+    }
+    ~Sandbox() { fs::remove_all(root); }
+
+    /// Run one example as written, /tmp/ standing for the private folder,
+    /// and check its exit code and line.
+    void run(const Example& e) const {
+        std::string cmd;
+        for (const char* s = e.command; *s;)
+            if (std::string_view(s).rfind("/tmp/", 0) == 0) cmd += tmp + "/", s += 5;
+            else cmd += *s++;
+        std::string out;
+        INFO("README: " << e.command);
+        const int rc = fixtures::run("cd '" + repo + "' && { " + cmd + "; } 2>&1", out);
+        INFO("output:\n" << out.substr(0, 4000));
+        CHECK(rc == e.exit_code);
+        CHECK(out.find(e.line) != std::string::npos);
+    }
+
+    /// Every committed file of the copy is still byte for byte the source's.
+    void check_committed_untouched() const {
+        for (const char* d : {"results", "paper_tables"})
+            for (auto& f : fs::recursive_directory_iterator(source / d)) {
+                if (!f.is_regular_file()) continue;
+                const auto rel = fs::relative(f.path(), source);
+                std::ifstream a(f.path(), std::ios::binary), b(repo + "/" + rel.string(), std::ios::binary);
+                const std::string x{std::istreambuf_iterator<char>(a), {}}, y{std::istreambuf_iterator<char>(b), {}};
+                INFO("a README example changed the committed file " << rel.string());
+                CHECK(x == y);
+            }
+    }
+};
+
+}  // namespace
+
+TEST_CASE("readme: every example command has its expected result here, and each one listed is in the README", "[readme]") {
+    const auto readme = readme_commands();
+    std::vector<std::string> listed;
+    for (auto& e : kExamples) listed.push_back(e.command);
+    for (auto& c : readme) {
+        INFO("README.md has a command this test does not know: add it to kExamples in tests/readme.cpp\n  " << c);
+        CHECK(std::count(listed.begin(), listed.end(), c) == 1);
+    }
+    for (auto& c : listed) {
+        INFO("kExamples lists a command that is no longer in README.md:\n  " << c);
+        CHECK(std::count(readme.begin(), readme.end(), c) == 1);
+    }
+    CHECK(readme == listed);  // and in the same order, since later ones use earlier ones' files
+}
+
+TEST_CASE("readme: the quick examples run as written, with their exit code and output", "[readme]") {
+    Sandbox box;
+    for (auto& e : kExamples)
+        if (e.cost == Cost::fast && !needs_meshes(e)) box.run(e);
+    box.check_committed_untouched();
+}
+
+TEST_CASE("readme: the examples on ../shared/meshes run as written", "[readme]") {
+    if (fixtures::shared_meshes_or_skip().empty()) return;
+    Sandbox box;
+    for (auto& e : kExamples)
+        if (e.cost == Cost::fast && needs_meshes(e)) box.run(e);
+    box.check_committed_untouched();
+}
+
+TEST_CASE("readme: the long examples run as written (certify -N 12, prove -N 16, tables, run)", "[readme][.slow]") {
+    Sandbox box;
+    for (auto& e : kExamples)
+        if (e.cost == Cost::slow) box.run(e);
+    box.check_committed_untouched();
+}
