@@ -70,6 +70,8 @@ void add_decompose(CLI::App& app) {
             write_hex_mesh(r.mesh, o->out, f.stream(), "hexnode decompose of " + o->in + ": " + std::to_string(r.steps.size()) + " inflations");
             f.commit();
         }
+        // The summary names vertices as the written file does.
+        r.mesh.first_index = mesh_format_of(o->out)->first_vertex_number;
         auto result = scan_hex_mesh(r.mesh, write ? o->out : "(not written)", db.get());
         if (o->json) {
             nlohmann::json j{{"input", o->in},

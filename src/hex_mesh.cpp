@@ -203,6 +203,7 @@ HexMesh read_medit(const std::string& path, bool strict) {
     Tokens tk(path);
     tk.medit_comments_ = true;
     HexMesh m;
+    m.first_index = 1;
     std::string t;
     bool have_vertices = false;
     while (tk.next(t)) {

@@ -31,6 +31,11 @@ struct HexMesh {
     std::vector<std::array<double, 3>> points;
     std::vector<std::array<int, 8>> hexes;  ///< 0-based corner indices, VTK order
     long ignored_cells = 0;                 ///< cells of other types (warned about)
+    /// The number the file gives its first vertex: 0 in VTK and in meshes
+    /// built in code, 1 in MEDIT. `points` and `hexes` are always 0-based;
+    /// reports and messages add this to a vertex index, so that they name
+    /// vertices as the file does.
+    int first_index = 0;
     std::vector<std::string> warnings;
 };
 

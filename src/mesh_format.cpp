@@ -9,8 +9,8 @@ namespace hexnode {
 
 const std::vector<MeshFormat>& mesh_formats() {
     static const std::vector<MeshFormat> formats{
-        {"VTK", ".vtk", read_vtk, write_vtk},
-        {"MEDIT", ".mesh", read_medit, write_medit},
+        {"VTK", ".vtk", 0, read_vtk, write_vtk},
+        {"MEDIT", ".mesh", 1, read_medit, write_medit},
     };
     return formats;
 }

@@ -1,10 +1,10 @@
 // mesh_format.h - the hex mesh formats hexnode reads and writes, by file
 // extension: the one registry every command uses.
 //
-//   name   extension  reader              writer
-//   VTK    .vtk       read_vtk (legacy    write_vtk (legacy ASCII,
-//                     ASCII, cell 12)     cell type 12)
-//   MEDIT  .mesh      read_medit          write_medit
+//   name   extension  first vertex  reader              writer
+//   VTK    .vtk       0             read_vtk (legacy    write_vtk (legacy ASCII,
+//                                   ASCII, cell 12)     cell type 12)
+//   MEDIT  .mesh      1             read_medit          write_medit
 //
 // Adding a format means one row in mesh_format.cpp and its reader and
 // writer in hex_mesh.h.
@@ -21,6 +21,7 @@ namespace hexnode {
 struct MeshFormat {
     const char* name;       ///< "VTK"
     const char* extension;  ///< ".vtk" (lower case, with the dot)
+    int first_vertex_number;  ///< what the file calls its first vertex (HexMesh::first_index)
     HexMesh (*read)(const std::string& path, bool strict);
     void (*write)(const HexMesh& m, std::ostream& out, const std::string& title);
 };

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <ostream>
+#include <set>
 
 #include "canonical.h"
 #include "certificate_db.h"
@@ -58,6 +60,7 @@ nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, Certific
     j["hexes"] = m.hexes.size();
     j["vertices"] = m.points.size();
     j["ignored_cells"] = m.ignored_cells;
+    j["first_vertex_number"] = m.first_index;
     j["warnings"] = m.warnings;
     auto inv = inverted_hexes(m);
     j["inverted_hexes"] = inv.size();
@@ -67,7 +70,7 @@ nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, Certific
     j["nodes"] = nlohmann::json::array();
     std::map<std::string, long> per_sig;
     for (int v : g.nodes) {
-        nlohmann::json n{{"vertex", v}, {"position", m.points[v]}};
+        nlohmann::json n{{"vertex", v + m.first_index}, {"position", m.points[v]}};
         try {
             auto t = vertex_link(m, g, v);
             auto key = canonical_key(t);
@@ -87,14 +90,29 @@ nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, Certific
     }
     j["curves"] = nlohmann::json::array();
     std::map<int, long> per_val;
+    std::map<std::string, long> per_ends;
     long closed = 0;
+    const std::set<int> node_set(g.nodes.begin(), g.nodes.end());
+    // What a curve ends at: a node, the boundary, or nothing (closed). An
+    // open curve ending anywhere else would mean an interior vertex with one
+    // singular edge, which no manifold mesh has.
+    auto kind = [&](const SingularGraph::Curve& c, int v) -> std::string {
+        if (c.closed) return "closed";
+        if (node_set.count(v)) return "node";
+        if (g.boundary_vertex[v]) return "boundary";
+        return "interior";
+    };
     for (auto& c : g.curves) {
-        j["curves"].push_back({{"valence", c.valence}, {"closed", c.closed}, {"edges", c.vertices.size() - 1},
-                               {"ends", {c.vertices.front(), c.vertices.back()}}});
+        const std::string k0 = kind(c, c.vertices.front()), k1 = kind(c, c.vertices.back());
+        nlohmann::json ends = nlohmann::json::array();
+        for (auto [v, k] : {std::pair{c.vertices.front(), k0}, std::pair{c.vertices.back(), k1}})
+            ends.push_back({{"vertex", v + m.first_index}, {"kind", k}});
+        j["curves"].push_back({{"valence", c.valence}, {"closed", c.closed}, {"edges", c.vertices.size() - 1}, {"ends", ends}});
         ++per_val[c.valence];
+        ++per_ends[c.closed ? "closed" : std::min(k0, k1) + "-" + std::max(k0, k1)];
         closed += c.closed;
     }
-    j["summary"] = {{"nodes_per_signature", per_sig}, {"closed_curves", closed}};
+    j["summary"] = {{"nodes_per_signature", per_sig}, {"closed_curves", closed}, {"curve_ends", per_ends}};
     nlohmann::json pv = nlohmann::json::object();
     for (auto& [k, c] : per_val) pv[std::to_string(k)] = c;
     j["summary"]["curves_per_valence"] = pv;
@@ -110,8 +128,13 @@ void write_scan_text(const nlohmann::json& report, std::ostream& out) {
     for (auto& [k, v] : report.at("summary").at("nodes_per_signature").items()) out << "  " << k << ": " << v;
     out << "\ncurves per valence:";
     for (auto& [k, v] : report.at("summary").at("curves_per_valence").items()) out << "  " << k << ": " << v;
+    out << "\ncurves by their ends:";
+    for (auto& [k, v] : report.at("summary").at("curve_ends").items()) out << "  " << k << ": " << v;
     out << "\n";
-    if (!report.at("nodes").empty()) out << "  vertex  position                      signature      splits  recipe (source)  key\n";
+    const int first = report.at("first_vertex_number").get<int>();
+    if (!report.at("nodes").empty())
+        out << "vertices numbered as in the file, from " << first << (first == 1 ? " (MEDIT)" : "") << "\n"
+            << "  vertex  position                      signature      splits  recipe (source)  key\n";
     for (auto& n : report.at("nodes")) {
         char pos[96];
         std::snprintf(pos, sizeof pos, "(%.3f, %.3f, %.3f)", n.at("position").at(0).get<double>(), n.at("position").at(1).get<double>(),

@@ -13,11 +13,17 @@ namespace hexnode {
 /// from the database at db_path when it exists, else they are found on the
 /// fly (and a warning says so; db_path "" means on the fly, silently).
 /// Returns the report (hexnode scan --json): {file, hexes, vertices,
-/// ignored_cells, warnings, inverted_hexes, singular_edges, nodes: [{vertex,
-/// position, signature, key, recipe, splits, recipe_source} or {vertex,
-/// position, signature: "", error}], curves: [{valence, closed, edges,
-/// ends}], summary: {nodes_per_signature, closed_curves,
-/// curves_per_valence}}. Vertex numbers are 0-based. Throws InputError for
+/// ignored_cells, first_vertex_number, warnings, inverted_hexes,
+/// singular_edges, nodes: [{vertex, position, signature, key, recipe,
+/// splits, recipe_source} or {vertex, position, signature: "", error}],
+/// curves: [{valence, closed, edges, ends: [{vertex, kind}, {vertex,
+/// kind}]}], summary: {nodes_per_signature, closed_curves,
+/// curves_per_valence, curve_ends}}. Vertex numbers are the file's own
+/// (first_vertex_number: 1 for MEDIT, 0 for VTK). An end's kind is "node",
+/// "boundary", "closed" (both ends of a closed curve, at the vertex where
+/// it was cut open) or "interior" (an open end at an interior vertex with
+/// one singular edge: a broken mesh); curve_ends counts the curves by the
+/// pair of kinds ("boundary-node", "node-node", "closed", ...). Throws InputError for
 /// an unreadable mesh or a face shared by more than two hexes. Cost: the
 /// mesh's size, plus one canonical form and one recipe per node.
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);

@@ -118,7 +118,7 @@ Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::
         orient_faces(tri);  // from the triangles alone: a hex's corner order does not matter
         return from_faces(tri);
     } catch (const InputError& e) {
-        throw InputError("vertex " + std::to_string(v) + ": its hexes do not form a sphere around it (a non-manifold vertex): " + e.what());
+        throw InputError("vertex " + std::to_string(v + m.first_index) + ": its hexes do not form a sphere around it (a non-manifold vertex): " + e.what());
     }
 }
 

@@ -43,7 +43,8 @@ SingularGraph singular_graph(const HexMesh& m);
 /// in increasing order of the mesh vertex at its other end; `ends` receives
 /// those mesh vertices). The triangles are oriented from their adjacency
 /// alone, so hexes with mirrored corner order (inverted_hexes reports them)
-/// do not change T(v). Throws InputError naming v when the hexes around v
+/// do not change T(v). Throws InputError naming v (in the file's numbering,
+/// HexMesh::first_index) when the hexes around v
 /// do not close into a sphere (a boundary or non-manifold vertex).
 Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::vector<int>* ends = nullptr);
 
