@@ -114,6 +114,7 @@ add_executable(hexnode_tests
   tests/atomic_file.cpp
   tests/canonical.cpp
   tests/certificate.cpp
+  tests/certificate_db.cpp
   tests/certification.cpp
   tests/certifier.cpp
   tests/tree_order.cpp

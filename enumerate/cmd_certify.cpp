@@ -140,7 +140,7 @@ void add_certify(CLI::App& app) {
     cmd->callback([o] {
         if (std::filesystem::exists(o->db) && !o->resume)
             throw InputError(o->db + " exists: pass --resume to continue it, or remove it to start afresh");
-        CertificateDb db(o->db, true);
+        CertificateDb db(o->db, DbAccess::create);
         CertifyOptions c;
         c.max_n = o->max_n;
         c.max_valence = o->max_valence;
@@ -269,7 +269,8 @@ void add_query(CLI::App& app) {
     cmd->callback([o] {
         const std::string path = o->db.empty() ? default_db() : o->db;
         if (!std::filesystem::exists(path)) throw InputError("database " + path + " does not exist (run hexnode certify or hexnode run)");
-        CertificateDb db(path, false);
+        auto opened = open_database(path);
+        CertificateDb& db = *opened;
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {
             auto sig = signature_arg(o->what);

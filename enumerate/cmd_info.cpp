@@ -12,6 +12,12 @@
 
 namespace hexnode::cli {
 
+std::unique_ptr<CertificateDb> open_database(const std::string& path) {
+    auto db = std::make_unique<CertificateDb>(path, DbAccess::read_only);
+    if (!db->notice().empty()) std::cerr << "hexnode: warning: " << db->notice() << "\n";
+    return db;
+}
+
 std::unique_ptr<std::istream> open_input(const std::string& path) {
     if (path == "-") {
         auto s = std::make_unique<std::stringstream>();

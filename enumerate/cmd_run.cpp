@@ -149,7 +149,7 @@ void add_run(CLI::App& app) {
         std::filesystem::remove(tmp);
         CertifyReport rep;
         {
-            CertificateDb db(tmp, true);
+            CertificateDb db(tmp, DbAccess::create);
             CertifyOptions c;
             c.max_n = o->max_n;
             c.threads = g.threads;

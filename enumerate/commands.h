@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "certificate_db.h"
 #include "generator.h"
 #include "triangulation.h"
 
@@ -63,6 +64,11 @@ constexpr int kExitOk = 0, kExitNo = 1, kExitBadInput = 2, kExitOpen = 3, kExitI
 struct ExitCode {
     int code;
 };
+
+/// The certificate database at `path`, opened read-only (DbAccess); a hot
+/// journal it rolled back is reported on standard error. Throws InputError
+/// as CertificateDb does.
+std::unique_ptr<CertificateDb> open_database(const std::string& path);
 
 /// An input stream for a path, "-" meaning standard input (read whole, so
 /// that the format can be detected). Throws InputError if it cannot be opened.

@@ -2,7 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <filesystem>
 #include <sstream>
+
+#include <unistd.h>
 
 #include "error.h"
 #include "planar_code.h"
@@ -122,6 +125,9 @@ TypeRow read_type(Stmt& q, const std::string& path) {
     t.prop1 = word<Prop1Status>(path, t.key, "prop1", q.col_text(10));
     t.tree_size = q.col_int(11);
     t.depth = static_cast<int>(q.col_int(12));
+    if (t.status == TypeStatus::leaf && t.cls != TypeClass::curve && t.cls != TypeClass::regular)
+        throw InputError("database " + path + ": type " + t.key + " " + t.signature + " has status leaf but class " + name(t.cls) +
+                         ": only curves and the octahedron are leaves");
     return t;
 }
 const char* kTypeCols = "key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, prop1, tree_size, depth";
@@ -168,15 +174,53 @@ void CertificateDb::exec(const std::string& sql) {
     }
 }
 
-CertificateDb::CertificateDb(const std::string& path, bool create) : path_(path) {
-    int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
-    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-        std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
-        sqlite3_close(db_);
-        db_ = nullptr;
-        throw InputError("database " + path + ": " + m);
-    }
+namespace {
+/// The tables every reader needs (DbAccess's "complete schema").
+constexpr const char* kRequiredTables[] = {"meta", "types", "splits", "complete"};
+}  // namespace
+
+CertificateDb::CertificateDb(const std::string& path, DbAccess access) : path_(path) {
+    const bool create = access == DbAccess::create;
+    auto open = [&](int flags) {
+        if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+            std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
+            sqlite3_close(db_);
+            db_ = nullptr;
+            throw InputError("database " + path + ": " + m);
+        }
+        sqlite3_extended_result_codes(db_, 1);
+    };
+    const int ro = SQLITE_OPEN_READONLY, rw = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+    open(access == DbAccess::read_only ? ro : rw);
     try {
+        // A hot journal: a writer died inside a transaction. The database
+        // file still holds its last committed state plus the dead writer's
+        // partial pages, and the journal holds what undoes them; a read-only
+        // connection cannot apply it (SQLITE_READONLY_ROLLBACK). Apply it
+        // with a short read-write open where the file can be written.
+        if (access == DbAccess::read_only) {
+            sqlite3_stmt* probe = nullptr;
+            const int rc = sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master", -1, &probe, nullptr);
+            sqlite3_finalize(probe);
+            if (rc == SQLITE_READONLY_ROLLBACK) {
+                sqlite3_close(db_);
+                db_ = nullptr;
+                const std::string journal = path + "-journal";
+                const auto dir = std::filesystem::path(path).parent_path();
+                if (::access(path.c_str(), W_OK) != 0 || ::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+                    throw InputError("database " + path + " has a hot journal, " + journal +
+                                     ", left by a writer that was interrupted mid-transaction; the file is not damaged, but "
+                                     "its last committed state can only be restored with write access: run  sqlite3 '" + path +
+                                     "' 'PRAGMA quick_check'  as a user who may write it and its folder, then try again");
+                open(SQLITE_OPEN_READWRITE);
+                exec("PRAGMA quick_check");  // any read rolls the journal back
+                sqlite3_close(db_);
+                db_ = nullptr;
+                open(ro);
+                notice_ = "database " + path + ": rolled back the hot journal " + journal +
+                          " of a writer that was interrupted mid-transaction; the database is its last committed state";
+            }
+        }
         exec("PRAGMA foreign_keys = OFF");
         // Is it a database at all, and intact?
         {
@@ -204,6 +248,16 @@ CertificateDb::CertificateDb(const std::string& path, bool create) : path_(path)
             if (*v != kSchemaVersion) fail("schema version " + *v + ", this hexnode reads version " + kSchemaVersion);
             if (create) exec(kSchema);  // IF NOT EXISTS: adds tables a file of an older hexnode lacks
         }
+        // A reader never writes: a table missing is named, not re-created.
+        std::string missing;
+        for (const char* t : kRequiredTables) {
+            Stmt q(db_, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name=?1");
+            q.text(1, t);
+            if (q.step() && q.col_int(0) == 0) missing += std::string(missing.empty() ? "" : ", ") + t;
+        }
+        if (!missing.empty())
+            fail("the schema is incomplete: no " + missing + " table (a certificate database has meta, types, splits and complete); "
+                 "regenerate it with hexnode certify");
     } catch (const InputError& e) {
         sqlite3_close(db_);
         db_ = nullptr;

@@ -20,12 +20,29 @@ struct sqlite3_stmt;
 
 namespace hexnode {
 
+/// How a database is opened.
+///
+///   access      file absent   schema              writes
+///   read_only   error         must be complete    never (SQLITE_OPEN_READONLY)
+///   read_write  error         must be complete    allowed
+///   create      created       created/completed   allowed
+///
+/// A complete schema has the tables meta, types, splits and complete
+/// (annotations and runs are optional: older files lack them).
+enum class DbAccess { read_only, read_write, create };
+
 class CertificateDb {
 public:
-    /// Open (create = make the file and schema if absent). Throws InputError
-    /// naming the file for a file that is not an SQLite database, has another
-    /// schema version, or fails the integrity check.
-    CertificateDb(const std::string& path, bool create);
+    /// Open the database at `path`. Throws InputError naming the file for a
+    /// file that is absent (unless create), is not an SQLite database, is
+    /// not a hexnode database, lacks a table of the complete schema (without
+    /// create: "is incomplete"), has another schema version, or fails the
+    /// integrity check. A hot journal (`path`-journal, left by a writer that
+    /// was killed mid-transaction) is rolled back, which restores the last
+    /// committed state, whenever the file can be written (`notice()` says so);
+    /// where it cannot, the message says that the file is not damaged and how
+    /// to roll the journal back. Cost: one quick_check, O(file size).
+    CertificateDb(const std::string& path, DbAccess access);
     ~CertificateDb();
     CertificateDb(const CertificateDb&) = delete;
     CertificateDb& operator=(const CertificateDb&) = delete;
@@ -66,13 +83,16 @@ public:
                  double seconds, const std::string& summary_json);
 
     const std::string& path() const { return path_; }
+    /// What opening did that the user should hear about ("" when nothing):
+    /// the rolled-back hot journal. Commands print it as a warning.
+    const std::string& notice() const { return notice_; }
 
     /// Triangulation stored in a row (decoded planar code, validated).
     static Triangulation decode(const TypeRow& row);
 
 private:
     sqlite3* db_ = nullptr;
-    std::string path_;
+    std::string path_, notice_;
     void exec(const std::string& sql);
     [[noreturn]] void fail(const std::string& what);
 };

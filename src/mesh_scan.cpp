@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 
@@ -47,7 +48,10 @@ Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path) {
     HexMesh m = read_hex_mesh(path, strict);
     std::unique_ptr<CertificateDb> db;
-    if (!db_path.empty() && std::filesystem::exists(db_path)) db = std::make_unique<CertificateDb>(db_path, false);
+    if (!db_path.empty() && std::filesystem::exists(db_path)) {
+        db = std::make_unique<CertificateDb>(db_path, DbAccess::read_only);
+        if (!db->notice().empty()) m.warnings.push_back(db->notice());
+    }
     else if (!db_path.empty()) m.warnings.push_back("database " + db_path + " not found: every recipe is certified on the fly");
     return scan_hex_mesh(m, path, db.get());
 }
@@ -71,20 +75,24 @@ nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, Certific
     std::map<std::string, long> per_sig;
     for (int v : g.nodes) {
         nlohmann::json n{{"vertex", v + m.first_index}, {"position", m.points[v]}};
+        // Only the link's failure makes a vertex non-manifold: a fault of
+        // the database (recipe_of) is the database's, and propagates.
+        std::optional<Triangulation> t;
         try {
-            auto t = vertex_link(m, g, v);
-            auto key = canonical_key(t);
-            auto r = recipe_of(db, t);
-            n["signature"] = signature_of(t).str();
-            n["key"] = key;
-            n["recipe"] = r.recipe;
-            n["splits"] = r.splits;
-            n["recipe_source"] = r.source;
-            ++per_sig[n["signature"].get<std::string>()];
+            t = vertex_link(m, g, v);
         } catch (const InputError& e) {
             n["signature"] = "";
             n["error"] = e.what();
             ++per_sig["non-manifold"];
+        }
+        if (t) {
+            auto r = recipe_of(db, *t);
+            n["signature"] = signature_of(*t).str();
+            n["key"] = canonical_key(*t);
+            n["recipe"] = r.recipe;
+            n["splits"] = r.splits;
+            n["recipe_source"] = r.source;
+            ++per_sig[n["signature"].get<std::string>()];
         }
         j["nodes"].push_back(n);
     }

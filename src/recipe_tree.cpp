@@ -22,12 +22,18 @@ std::string leaf_text(const Triangulation& t) {
     return "curve, valence " + std::to_string(c.valences.at(0));
 }
 
-constexpr int kMaxDepth = 200;  // deeper than any certificate; guards against a cyclic database
-
 /// Appends the database tree below `key`; returns its index, or -1 when the
-/// type is not certified there.
-int from_db(CertificateDb& db, const std::string& key, RecipeTree& out, int depth) {
-    if (depth > kMaxDepth) throw InputError("database " + db.path() + ": the split graph below " + key + " is deeper than 200 (a cycle?)");
+/// type is not certified there. `path` holds the keys from the root down to
+/// key's parent: a key met again on it is a cycle in the split graph, which
+/// no sound database has (every split's tree is finite).
+int from_db(CertificateDb& db, const std::string& key, RecipeTree& out, std::vector<std::string>& path) {
+    const int depth = static_cast<int>(path.size());
+    if (auto at = std::find(path.begin(), path.end(), key); at != path.end()) {
+        std::string c;
+        for (auto i = at; i != path.end(); ++i) c += *i + " -> ";
+        throw InputError("database " + db.path() + ": the split graph has a cycle: " + c + key +
+                         " (a type split, through its children, into itself); the database is unsound: regenerate it with hexnode certify");
+    }
     auto row = db.type(key);
     if (!row) {
         if (depth == 0) return -1;
@@ -52,8 +58,10 @@ int from_db(CertificateDb& db, const std::string& key, RecipeTree& out, int dept
     n.k = s->k;
     n.cycle = s->cycle;
     out.nodes.push_back(std::move(n));
-    const int l = from_db(db, s->child1, out, depth + 1);
-    const int r = from_db(db, s->child2, out, depth + 1);
+    path.push_back(key);
+    const int l = from_db(db, s->child1, out, path);
+    const int r = from_db(db, s->child2, out, path);
+    path.pop_back();
     out.nodes[me].left = l;
     out.nodes[me].right = r;
     return me;
@@ -131,7 +139,8 @@ void RecipeTree::validate() const {
 
 RecipeTree database_tree(CertificateDb& db, const std::string& key) {
     RecipeTree out;
-    if (from_db(db, key, out, 0) == 0) out.source = "database " + db.path();
+    std::vector<std::string> path;
+    if (from_db(db, key, out, path) == 0) out.source = "database " + db.path();
     else out.nodes.clear();
     return out;
 }

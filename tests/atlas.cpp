@@ -48,7 +48,7 @@ const std::string& atlas_dir() {
         std::ofstream vtk(d + "/ico.vtk");
         write_vtk(local_mesh(fixtures::from(fixtures::gyroelongated_bipyramid(5))), vtk, "icosahedron");
         vtk.close();
-        CertificateDb db(kDb, false);
+        CertificateDb db(kDb, DbAccess::read_only);
         AtlasOptions o;
         o.meshes = {d + "/ico.vtk"};
         write_atlas(db, d + "/atlas", o);
@@ -68,7 +68,7 @@ std::vector<fs::path> files_with(const std::string& dir, const std::string& ext)
 }  // namespace
 
 TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     AtlasOptions o;
     o.paper = false;
     auto r = write_atlas(db, fixtures::temp_dir() + "/a", o);
@@ -161,7 +161,7 @@ TEST_CASE("atlas: no broken links, no network", "[atlas]") {
 }
 
 TEST_CASE("atlas: deterministic, replaces only an atlas, names bad requests", "[atlas][errors]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     const auto d = fixtures::temp_dir();
     AtlasOptions o;
     o.max_n = 6;
@@ -184,7 +184,7 @@ TEST_CASE("atlas: deterministic, replaces only an atlas, names bad requests", "[
     CHECK(!fs::exists(d + "/y"));
 
     // A database that holds only n <= 6 cannot give the n <= 9 atlas.
-    CertificateDb small(d + "/small.sqlite", true);
+    CertificateDb small(d + "/small.sqlite", DbAccess::create);
     small.claim_complete({4, 1, 0});
     o.meshes.clear();
     CHECK_THROWS_WITH(write_atlas(small, d + "/y", o), Catch::Contains("does not claim all"));

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     }
     const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
     std::unique_ptr<hexnode::CertificateDb> db;
-    if (std::filesystem::exists(db_path)) db = std::make_unique<hexnode::CertificateDb>(db_path, false);
+    if (std::filesystem::exists(db_path)) db = std::make_unique<hexnode::CertificateDb>(db_path, hexnode::DbAccess::read_only);
     std::printf("%-28s %7s %6s %6s %10s %10s %9s %12s\n", "mesh", "hexes", "nodes", "left", "inflations", "candidates", "total s", "s/inflation");
     for (const auto& path : meshes) {
         const auto m = hexnode::read_hex_mesh(path);

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     const std::string meshes = argc > 1 ? argv[1] : std::string(HEXNODE_SOURCE_DIR) + "/../shared/meshes";
     const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
     std::unique_ptr<hexnode::CertificateDb> db;
-    if (std::filesystem::exists(db_path)) db = std::make_unique<hexnode::CertificateDb>(db_path, false);
+    if (std::filesystem::exists(db_path)) db = std::make_unique<hexnode::CertificateDb>(db_path, hexnode::DbAccess::read_only);
     const auto t0 = std::chrono::steady_clock::now();
     const auto rows = hexnode::measure_table1(db.get(), meshes);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

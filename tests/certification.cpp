@@ -11,7 +11,7 @@ using namespace hexnode;
 
 TEST_CASE("certification: certify() leaves the database's meta alone; certify_database records the run", "[certification]") {
     auto dir = fixtures::temp_dir();
-    CertificateDb db(dir + "/c.sqlite", true);
+    CertificateDb db(dir + "/c.sqlite", DbAccess::create);
     CertifyOptions o;
     o.max_n = 6;
     o.order = TreeOrder::first;

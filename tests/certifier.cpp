@@ -54,7 +54,7 @@ std::map<std::string, long> tree_sizes(CertificateDb& db) {
 
 TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
     auto dir = fixtures::temp_dir();
-    CertificateDb db(dir + "/c.sqlite", true);
+    CertificateDb db(dir + "/c.sqlite", DbAccess::create);
     CertifyOptions o;
     o.max_n = 10;
     o.order = TreeOrder::first;  // pass 1 and the fixpoint: the theorem's method
@@ -93,7 +93,7 @@ TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
 
 TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certifier]") {
     auto dir = fixtures::temp_dir();
-    CertificateDb db(dir + "/m.sqlite", true);
+    CertificateDb db(dir + "/m.sqlite", DbAccess::create);
     CertifyOptions o;
     o.max_n = 8;
     o.order = TreeOrder::splits;
@@ -112,13 +112,13 @@ TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certif
 TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
     auto dir = fixtures::temp_dir();
     {
-        CertificateDb db(dir + "/r.sqlite", true);
+        CertificateDb db(dir + "/r.sqlite", DbAccess::create);
         CertifyOptions o;
         o.max_n = 8;
         o.order = TreeOrder::first;  // resumes keep what is settled (the exhaustive orders start afresh)
         certify_database(db, o, false, "test");
     }
-    CertificateDb db(dir + "/r.sqlite", false);
+    CertificateDb db(dir + "/r.sqlite", DbAccess::read_write);
     CertifyOptions o;
     o.max_n = 10;
     o.order = TreeOrder::first;
@@ -133,10 +133,10 @@ TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
 TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][errors]") {
     auto dir = fixtures::temp_dir();
     std::ofstream(dir + "/junk.sqlite") << "this is not a database, just text that is long enough to be read";
-    CHECK_THROWS_WITH(CertificateDb(dir + "/junk.sqlite", false), Catch::Contains("database " + dir + "/junk.sqlite: file is not a database"));
-    CHECK_THROWS_WITH(CertificateDb(dir + "/missing.sqlite", false), Catch::Contains("unable to open database file"));
+    CHECK_THROWS_WITH(CertificateDb(dir + "/junk.sqlite", DbAccess::read_only), Catch::Contains("database " + dir + "/junk.sqlite: file is not a database"));
+    CHECK_THROWS_WITH(CertificateDb(dir + "/missing.sqlite", DbAccess::read_only), Catch::Contains("unable to open database file"));
     {
-        CertificateDb db(dir + "/t.sqlite", true);
+        CertificateDb db(dir + "/t.sqlite", DbAccess::create);
         CertifyOptions o;
         o.max_n = 6;
         certify_database(db, o, false, "test");
@@ -146,8 +146,8 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     REQUIRE(f);
     REQUIRE(::ftruncate(fileno(f), 2048) == 0);
     std::fclose(f);
-    CHECK_THROWS_AS(CertificateDb(dir + "/t.sqlite", false), InputError);
-    CertificateDb fresh(dir + "/u.sqlite", true);
+    CHECK_THROWS_AS(CertificateDb(dir + "/t.sqlite", DbAccess::read_only), InputError);
+    CertificateDb fresh(dir + "/u.sqlite", DbAccess::create);
     CertifyOptions bad;
     bad.max_n = 40;
     CHECK_THROWS_WITH(certify_database(fresh, bad, false, "test"), Catch::Contains("--max-vertices 40 outside 4..16"));
@@ -241,7 +241,7 @@ TEST_CASE("minimal_tree: a time limit stops the search with the bound proven", "
 
 TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[certifier]") {
     auto dir = fixtures::temp_dir();
-    CertificateDb db(dir + "/l.sqlite", true);
+    CertificateDb db(dir + "/l.sqlite", DbAccess::create);
     CertifyOptions o;
     o.max_n = 9;
     o.max_leaf_valence = 5;
@@ -364,7 +364,7 @@ TEST_CASE("certifier: order splits is exact where the old fixpoint was not", "[c
 }
 
 TEST_CASE("certifier: the committed icosahedron tree is the paper's, valence-5 only and exact at its bound", "[certifier]") {
-    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", false);
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
     CHECK(db.meta("class") == std::optional<std::string>("n<=12 slack=2 order=best"));
     auto rows = db.types_with_signature("(0,0,12)");
     REQUIRE(rows.size() == 1);

@@ -36,7 +36,7 @@ std::map<int, int> curves_per_valence(const HexMesh& m) {
 }  // namespace
 
 TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]") {
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     struct Case {
         fixtures::Faces t;
         std::string signature;
@@ -74,7 +74,7 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
 }
 
 TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its best state", "[decomposition]") {
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     DecomposeOptions o;
     o.restarts = 0;
     auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
@@ -88,7 +88,7 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     const HexMesh m = fixtures::pad(local_mesh(fixtures::from(fixtures::tetrahedron())));
     auto r = decompose(m, &db, {});
     REQUIRE(r.complete);
@@ -109,7 +109,7 @@ TEST_CASE("decomposition: a padded grid (the sphere's structure) with one sheet"
     // (it bounds the core and two opposite pads). The sheet's closures along
     // a curve must agree: closed independently, neighbouring curve vertices
     // chose different sides and every sheet crossed itself.
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     HexMesh core = fixtures::grid(4, 4, 4);
     for (auto& p : core.points)
         for (double& x : p) x -= 2;
@@ -179,7 +179,7 @@ TEST_CASE("decomposition: node types do not depend on the hexes' corner order", 
 TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomposition][meshes]") {
     const std::string dir = fixtures::shared_meshes_or_skip();
     if (dir.empty()) return;
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     struct Case {
         std::string file;
         long nodes;

@@ -30,7 +30,7 @@ TEST_CASE("quality_table: upper bounds from the singular structure", "[quality_t
 }
 
 TEST_CASE("quality_table: the local rows of Table 1 reach the bounds, never above", "[quality_table]") {
-    CertificateDb db(db_path, false);
+    CertificateDb db(db_path, DbAccess::read_only);
     const std::string none = fixtures::temp_dir();  // no whole meshes here
     const auto rows = measure_table1(&db, none, nullptr, 2);
     REQUIRE(rows.size() == 13);

@@ -20,7 +20,7 @@ struct Box {
 }  // namespace
 
 TEST_CASE("recipe_drawing: one box per tree node, two arrows per split, boxes apart and inside", "[recipe_drawing]") {
-    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", false);
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
     for (auto faces : {fixtures::triaugmented_prism(), fixtures::gyroelongated_bipyramid(5), fixtures::tetrahedron()}) {
         auto tree = recipe_tree(&db, fixtures::from(faces));
         tree.validate();
@@ -62,7 +62,7 @@ TEST_CASE("recipe_drawing: one box per tree node, two arrows per split, boxes ap
 }
 
 TEST_CASE("recipe_drawing: captions", "[recipe_drawing]") {
-    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", false);
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
     auto tree = recipe_tree(&db, fixtures::from(fixtures::triaugmented_prism()));
     const auto svg = svg_recipe_tree(tree);
     CHECK(count(svg, ">= (0,4,4) +5 (0,4,4)</text>") == 1);

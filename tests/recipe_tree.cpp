@@ -18,7 +18,7 @@ const std::string kDb = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates
 }
 
 TEST_CASE("recipe_tree: the database's tree of (0,3,6), exactly", "[recipe_tree]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     auto t = fixtures::from(fixtures::triaugmented_prism());
     auto tree = recipe_tree(&db, t);
     tree.validate();
@@ -34,7 +34,7 @@ TEST_CASE("recipe_tree: the database's tree of (0,3,6), exactly", "[recipe_tree]
 }
 
 TEST_CASE("recipe_tree: a leaf is a one-node tree", "[recipe_tree]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     auto oct = recipe_tree(&db, fixtures::from(fixtures::bipyramid(4)));
     oct.validate();
     CHECK(oct.splits() == 0);
@@ -46,7 +46,7 @@ TEST_CASE("recipe_tree: a leaf is a one-node tree", "[recipe_tree]") {
 }
 
 TEST_CASE("recipe_tree: every type with n <= 9 from the database, n <= 8 on the fly, validates", "[recipe_tree]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     GeneratorOptions o;
     o.max_n = 9;
     long checked = 0, on_the_fly = 0;
@@ -80,7 +80,7 @@ TEST_CASE("recipe_tree: the icosahedron on the fly (n > 9: Proposition 1 first)"
 }
 
 TEST_CASE("recipe_tree: validate() names a broken split", "[recipe_tree]") {
-    CertificateDb db(kDb, false);
+    CertificateDb db(kDb, DbAccess::read_only);
     auto tree = recipe_tree(&db, fixtures::from(fixtures::triaugmented_prism()));
     auto bad = tree;
     std::swap(bad.nodes[0].left, bad.nodes[0].right);  // (0,4,4) both: still fine
@@ -102,7 +102,7 @@ TEST_CASE("recipe_tree: a database with a missing child is named", "[recipe_tree
     std::filesystem::copy_file(kDb, copy);
     std::string key;
     {
-        CertificateDb db(copy, false);
+        CertificateDb db(copy, DbAccess::read_write);
         auto rows = db.types_with_signature("(0,3,6)");
         REQUIRE(rows.size() == 1);
         auto s = db.split_of(rows[0].key);
@@ -112,7 +112,7 @@ TEST_CASE("recipe_tree: a database with a missing child is named", "[recipe_tree
         db.put_split(*s);
         db.commit();
     }
-    CertificateDb db(copy, false);
+    CertificateDb db(copy, DbAccess::read_only);
     CHECK_THROWS_WITH(recipe_tree(&db, fixtures::from(fixtures::triaugmented_prism())),
                       Catch::Contains("db.sqlite") && Catch::Contains("referenced but missing"));
 }

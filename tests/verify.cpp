@@ -20,7 +20,7 @@ struct Fixture {
     Fixture() {
         dir = fixtures::temp_dir();
         good = dir + "/good.sqlite";
-        CertificateDb db(good, true);
+        CertificateDb db(good, DbAccess::create);
         CertifyOptions o;
         o.max_n = 8;
         certify_database(db, o, false, "test");

@@ -145,6 +145,20 @@ bool check_file(State& st, const std::string& path) {
         st.fail("cannot open " + path + ": " + sqlite3_errmsg(st.db));
         return false;
     }
+    // A hot journal (a writer killed mid-transaction) cannot be rolled back
+    // by a read-only connection: the file is sound, this checker will not
+    // write it, so it says what to do.
+    sqlite3_extended_result_codes(st.db, 1);
+    sqlite3_stmt* probe = nullptr;
+    const int rc = sqlite3_prepare_v2(st.db, "SELECT count(*) FROM sqlite_master", -1, &probe, nullptr);
+    sqlite3_finalize(probe);
+    if (rc == SQLITE_READONLY_ROLLBACK) {
+        st.fail("cannot read " + path + " yet: it has a hot journal, " + path +
+                "-journal, left by a writer interrupted mid-transaction; the file is not damaged, but its last committed state "
+                "must first be restored by a process that may write it: run  sqlite3 '" + path + "' 'PRAGMA quick_check'  (or any "
+                "hexnode command that reads the database), then verify again");
+        return false;
+    }
     std::string integrity;
     std::string e = query(st.db, "PRAGMA integrity_check", [&](sqlite3_stmt* s) {
         std::string r;
