@@ -73,7 +73,7 @@ std::vector<Triangulation> read_types(const std::string& file) {
     auto in = open_input(file);
     TriangulationReader r(*in);
     std::vector<Triangulation> out;
-    while (auto t = r.next()) out.push_back(t->relabelled(canonical_form(*t).canon));
+    while (auto t = next_in(r, file)) out.push_back(t->relabelled(canonical_form(*t).canon));
     if (out.empty()) throw InputError("no triangulation in " + file);
     return out;
 }
@@ -138,9 +138,6 @@ void add_certify(CLI::App& app) {
     cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)");
     cmd->add_flag("--json", o->json, "the report as JSON");
     cmd->callback([o] {
-        if (std::filesystem::exists(o->db) && !o->resume)
-            throw InputError(o->db + " exists: pass --resume to continue it, or remove it to start afresh");
-        CertificateDb db(o->db, DbAccess::create);
         CertifyOptions c;
         c.max_n = o->max_n;
         c.max_valence = o->max_valence;
@@ -149,10 +146,23 @@ void add_certify(CLI::App& app) {
         c.order = o->minimal ? TreeOrder::splits : parse_tree_order(o->order);
         c.max_leaf_valence = o->max_leaf_valence;
         c.threads = o->threads > 0 ? o->threads : default_threads();
+        // Every bound before any file: a refused run leaves nothing behind.
+        check_certify_options(c);
+        const bool fresh = !std::filesystem::exists(o->db);
+        if (!fresh && !o->resume) throw InputError(o->db + " exists: pass --resume to continue it, or remove it to start afresh");
+        CertificateDb db(o->db, DbAccess::create);
         const bool tty = stderr_is_terminal();
         if (tty) c.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         const std::string bounds = class_bounds(c);
-        auto rep = certify_database(db, c, o->resume, "hexnode certify " + bounds);
+        CertifyReport rep;
+        try {
+            rep = certify_database(db, c, o->resume, "hexnode certify " + bounds);
+        } catch (...) {
+            // A fresh file that holds nothing yet is not left behind to
+            // block the next run ("exists: pass --resume").
+            if (fresh && db.count_types() == 0) std::filesystem::remove(o->db);
+            throw;
+        }
         if (tty) std::cerr << "\r\033[K";
         if (o->json) {
             std::cout << certify_report_json(rep, c, o->db).dump(2) << "\n";

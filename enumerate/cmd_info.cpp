@@ -1,4 +1,5 @@
 // hexnode info: describe each triangulation of a file.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -18,12 +19,21 @@ std::unique_ptr<CertificateDb> open_database(const std::string& path) {
     return db;
 }
 
+std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& file) {
+    try {
+        return r.next();
+    } catch (const InputError& e) {
+        throw InputError((file == "-" ? std::string("standard input") : file) + ": " + e.what());
+    }
+}
+
 std::unique_ptr<std::istream> open_input(const std::string& path) {
     if (path == "-") {
         auto s = std::make_unique<std::stringstream>();
         *s << std::cin.rdbuf();
         return s;
     }
+    if (std::filesystem::is_directory(path)) throw InputError(path + " is a directory, not a file");
     auto f = std::make_unique<std::ifstream>(path, std::ios::binary);
     if (!*f) throw InputError("cannot open " + path + ": " + std::strerror(errno));
     return f;
@@ -89,7 +99,7 @@ void add_info(CLI::App& app) {
         }();
         nlohmann::json all = nlohmann::json::array();
         long count = 0;
-        while (auto t = r.next()) {
+        while (auto t = next_in(r, o->file)) {
             ++count;
             auto j = describe(*t);
             if (o->json) {

@@ -11,6 +11,7 @@
 
 #include "certificate_db.h"
 #include "generator.h"
+#include "reader.h"
 #include "triangulation.h"
 
 namespace hexnode::cli {
@@ -69,6 +70,10 @@ struct ExitCode {
 /// journal it rolled back is reported on standard error. Throws InputError
 /// as CertificateDb does.
 std::unique_ptr<CertificateDb> open_database(const std::string& path);
+
+/// r.next(), with the file's name put before an InputError's message
+/// ("in.txt: line 3: ..."), so that every reading error names its file.
+std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& file);
 
 /// An input stream for a path, "-" meaning standard input (read whole, so
 /// that the format can be detected). Throws InputError if it cannot be opened.

@@ -68,21 +68,29 @@ struct Edge {
     SplitRow row;
 };
 
+}  // namespace
+
+void check_certify_options(const CertifyOptions& o) {
+    if (o.max_n < 4 || o.max_n > 16)
+        throw InputError("--max-vertices " + std::to_string(o.max_n) + " outside 4..16 (certification enumerates every cycle)");
+    if (o.slack < 0 || o.slack > 6) throw InputError("--slack " + std::to_string(o.slack) + " outside 0..6");
+    if (o.explore_slack < 0 || o.explore_slack > o.slack)
+        throw InputError("--explore-slack " + std::to_string(o.explore_slack) + " outside 0..slack (" + std::to_string(o.slack) + ")");
+    if (o.max_leaf_valence != 0 && (o.max_leaf_valence < 3 || o.max_leaf_valence > 63))
+        throw InputError("--max-leaf-valence " + std::to_string(o.max_leaf_valence) + " outside 3..63");
+    if (o.max_valence != 0 && (o.max_valence < 3 || o.max_valence > 63))
+        throw InputError("--max-valence " + std::to_string(o.max_valence) + " outside 3..63");
+}
+
+namespace {
+
 class Certifier {
 public:
     Certifier(const CertifyOptions& o, const CertificateSink& save) : save_(save), o_(o) {}
 
     CertifyReport run(const std::vector<Certificate>& settled) {
         const auto t0 = std::chrono::steady_clock::now();
-        if (o_.max_n < 4 || o_.max_n > 16)
-            throw InputError("--max-vertices " + std::to_string(o_.max_n) + " outside 4..16 (certification enumerates every cycle)");
-        if (o_.slack < 0 || o_.slack > 6) throw InputError("--slack " + std::to_string(o_.slack) + " outside 0..6");
-        if (o_.explore_slack < 0 || o_.explore_slack > o_.slack)
-            throw InputError("--explore-slack " + std::to_string(o_.explore_slack) + " outside 0..slack (" + std::to_string(o_.slack) + ")");
-        if (o_.max_leaf_valence != 0 && (o_.max_leaf_valence < 3 || o_.max_leaf_valence > 63))
-            throw InputError("--max-leaf-valence " + std::to_string(o_.max_leaf_valence) + " outside 3..63");
-        if (o_.max_valence != 0 && (o_.max_valence < 3 || o_.max_valence > 63))
-            throw InputError("--max-valence " + std::to_string(o_.max_valence) + " outside 3..63");
+        check_certify_options(o_);
         if (o_.order == TreeOrder::first) load_settled(settled);  // the exhaustive orders start afresh
 
         // The class, grouped by n.

@@ -83,6 +83,12 @@ struct CertifyReport {
     OrderStats order_stats;
 };
 
+/// Throws InputError naming the first bound of `o` outside its range
+/// (max_n 4..16, slack 0..6, explore_slack 0..slack, valences 0 or 3..63);
+/// certify() calls it first, and commands call it before they create any
+/// file, so that a refused run leaves nothing behind. Cost O(1).
+void check_certify_options(const CertifyOptions& o);
+
 /// Receives the search's results: one batch per completed n (the types
 /// settled or met on the way, with their splits), then one with the
 /// completeness claims. A store writes each batch atomically.

@@ -4,6 +4,8 @@
 #include <istream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "error.h"
 
@@ -73,17 +75,23 @@ Triangulation read_face_list(std::istream& in) {
         size_t p = line.find_first_not_of(" \t\r");
         if (p == std::string::npos || line[p] == '#') continue;
         std::istringstream ss(line);
-        std::array<long, 3> v{};
-        std::string rest;
-        if (!(ss >> v[0] >> v[1] >> v[2]))
-            throw InputError("line " + std::to_string(ln) + ": expected three vertex indices, got \"" + line.substr(0, 60) + "\"");
-        if (ss >> rest)
-            throw InputError("line " + std::to_string(ln) + ": unexpected text \"" + rest + "\" after three vertex indices");
+        std::vector<std::string> tok;
+        for (std::string w; ss >> w && tok.size() < 4;) tok.push_back(w);
+        const std::string at = "line " + std::to_string(ln) + ": ";
+        if (tok.size() < 3)
+            throw InputError(at + "expected three vertex indices, got " + std::to_string(tok.size()) + " in \"" + line.substr(0, 60) + "\"");
+        if (tok.size() > 3) throw InputError(at + "unexpected text \"" + tok[3].substr(0, 40) + "\" after three vertex indices");
+        // Each index digit by digit, so that no value is cut or wraps.
         std::array<int, 3> f{};
         for (int i = 0; i < 3; ++i) {
-            if (v[i] < 0 || v[i] > 1000000)
-                throw InputError("line " + std::to_string(ln) + ": vertex index " + std::to_string(v[i]) + " out of range");
-            f[i] = static_cast<int>(v[i]);
+            const std::string& w = tok[i];
+            const bool negative = w[0] == '-';
+            if (w.size() == size_t(negative) || w.find_first_not_of("0123456789", negative) != std::string::npos)
+                throw InputError(at + "\"" + w.substr(0, 40) + "\" is not a vertex index (a non-negative integer)");
+            long v = 0;
+            for (size_t k = negative; k < w.size() && v <= 1000000; ++k) v = v * 10 + (w[k] - '0');
+            if (negative || v > 1000000) throw InputError(at + "vertex index " + w.substr(0, 40) + " out of range (0..1000000)");
+            f[i] = static_cast<int>(v);
         }
         faces.push_back(f);
         lines.push_back(ln);

@@ -21,6 +21,7 @@ namespace {
 class Tokens {
 public:
     Tokens(const std::string& path) : path_(path), in_(path) {
+        if (std::filesystem::is_directory(path)) throw InputError(path + " is a directory, not a mesh file");
         if (!in_) throw InputError("cannot open " + path);
         std::error_code ec;
         size_ = static_cast<long>(std::filesystem::file_size(path, ec));

@@ -1,6 +1,8 @@
 #include "reader.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <istream>
 #include <regex>
 
@@ -32,6 +34,47 @@ const char* format_name(Format f) {
     return "?";
 }
 
+namespace {
+
+/// A graph6 line: every character in 63..126 (a trailing '\r' aside).
+bool is_graph6_line(std::string s) {
+    if (!s.empty() && s.back() == '\r') s.pop_back();
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= 63 && c <= 126; });
+}
+
+/// Why the first record fits no format, naming each candidate's first
+/// problem (the text formats) or the bytes (binary data).
+std::string no_format_message(const std::string& line, long ln) {
+    auto hex = [](const std::string& s) {
+        std::string o;
+        char b[4];
+        for (size_t i = 0; i < s.size() && i < 8; ++i) {
+            std::snprintf(b, sizeof b, "%02x", static_cast<unsigned char>(s[i]));
+            o += (i ? " " : "") + std::string(b);
+        }
+        return o;
+    };
+    const bool binary = std::any_of(line.begin(), line.end(), [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return u >= 127 || (u < 32 && u != '\t' && u != '\r');
+    });
+    if (binary)
+        return "the input is binary but not planar_code (no \">>planar_code<<\" header, and it does not start with a vertex count): "
+               "its first bytes are " + hex(line) + (line.rfind("\x89PNG", 0) == 0 ? " (a PNG image)" : "") + "; use --format if it is planar_code";
+    std::string g6;
+    for (size_t i = 0; i < line.size(); ++i)
+        if (line[i] != '\r' && (line[i] < 63 || line[i] > 126)) {
+            g6 = "character '" + std::string(1, line[i]) + "' at column " + std::to_string(i + 1) + " is outside graph6's '?'..'~'";
+            break;
+        }
+    const std::string shown = line.size() > 60 ? line.substr(0, 60) + "..." : line;
+    return "line " + std::to_string(ln) + " (\"" + shown + "\") fits no triangulation format: not plantri ascii (a vertex count, a space and "
+           "the neighbour letters, as in \"4 bcd,adc,abd,acb\"), not a face list (three vertex indices per line), not graph6 (" + g6 +
+           "); name the format with --format to see that reader's own message";
+}
+
+}  // namespace
+
 TriangulationReader::TriangulationReader(std::istream& in, Format f) : in_(in), format_(f) {
     if (format_ == Format::automatic) {
         int c = in_.peek();
@@ -52,7 +95,9 @@ TriangulationReader::TriangulationReader(std::istream& in, Format f) : in_(in), 
             // Peek a line without consuming: read it, then decide; keep it.
             std::streampos p = in_.tellg();
             std::string line, first;
+            long ln = 0;
             while (std::getline(in_, line)) {
+                ++ln;
                 if (first.empty()) first = line;
                 size_t q = line.find_first_not_of(" \t\r");
                 if (q != std::string::npos && line[q] != '#') break;
@@ -69,7 +114,8 @@ TriangulationReader::TriangulationReader(std::istream& in, Format f) : in_(in), 
             static const std::regex faces_re(R"(^\s*-?\d+\s+-?\d+\s+-?\d+.*$)");
             if (std::regex_match(line, ascii_re)) format_ = Format::ascii;
             else if (std::regex_match(line, faces_re)) format_ = Format::faces;
-            else format_ = Format::graph6;
+            else if (is_graph6_line(line)) format_ = Format::graph6;
+            else throw InputError(no_format_message(line, ln));
         }
     }
     if (format_ == Format::planar_code) pc_ = std::make_unique<PlanarCodeReader>(in_);

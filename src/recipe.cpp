@@ -37,8 +37,9 @@ Recipe parse_recipe(const std::string& text) {
     } else {
         for (char c : kk)
             if (!std::isdigit(static_cast<unsigned char>(c))) fail("join valence \"" + kk + "\" is not a number (or n for any)");
+        // Digits only, so only the length can make it unreadable.
+        if (kk.size() > 4 || std::stoi(kk) < 3 || std::stoi(kk) > 1000) fail("join valence " + kk + " outside 3..1000");
         r.k = std::stoi(kk);
-        if (r.k < 3 || r.k > 1000) fail("join valence " + kk + " outside 3..1000");
     }
     return r;
 }

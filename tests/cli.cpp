@@ -76,6 +76,41 @@ TEST_CASE("cli: bad input exits with code 2 and names the problem", "[cli][error
     std::system(("rm -rf " + dir).c_str());
 }
 
+TEST_CASE("cli: input that fits no format is named as such, never guessed to be graph6 (issue 20)", "[cli][errors]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const auto png = write(dir, "a.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16));
+    CHECK(fixtures::run(bin + " info " + png + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: " + png +
+                     ": the input is binary but not planar_code (no \">>planar_code<<\" header, and it does not start with a vertex count): "
+                     "its first bytes are 89 50 4e 47 0d (a PNG image); use --format if it is planar_code\n");
+    const auto text = write(dir, "b.txt", "# a comment\nhello world\n");
+    CHECK(fixtures::run(bin + " info " + text + " 2>&1", out) == 2);
+    CHECK(out.find(text + ": line 2 (\"hello world\") fits no triangulation format: not plantri ascii") != std::string::npos);
+    CHECK(out.find("not graph6 (character ' ' at column 6 is outside graph6's '?'..'~')") != std::string::npos);
+    CHECK(out.find("character code") == std::string::npos);
+    // A number too large to read is named as that, with the file.
+    const auto big = write(dir, "c.txt", "0 1 99999999999999999999\n");
+    CHECK(fixtures::run(bin + " info " + big + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: " + big + ": line 1: vertex index 99999999999999999999 out of range (0..1000000)\n");
+    const auto two = write(dir, "d.txt", "0 1\n0 1 2\n");
+    CHECK(fixtures::run(bin + " info --format faces " + two + " 2>&1", out) == 2);
+    CHECK(out.find("line 1: expected three vertex indices, got 2 in \"0 1\"") != std::string::npos);
+    CHECK(fixtures::run(bin + " info " + dir + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: " + dir + " is a directory, not a file\n");
+    CHECK(fixtures::run(bin + " scan " + dir + "/ 2>&1", out) == 2);
+    // The join valence of a recipe is range-checked before it is read.
+    CHECK(fixtures::run(bin + " check-recipe '(0,3,6)=(0,4,4)+4294967296(0,4,4)' 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: recipe \"(0,3,6)=(0,4,4)+4294967296(0,4,4)\": join valence 4294967296 outside 3..1000\n");
+    // A refused certify leaves no file to block the next run.
+    CHECK(fixtures::run(bin + " certify -N 30 --db " + dir + "/x.sqlite 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: --max-vertices 30 outside 4..16 (certification enumerates every cycle)\n");
+    CHECK(!std::filesystem::exists(dir + "/x.sqlite"));
+    CHECK(fixtures::run(bin + " certify -N 5 --slack 9 --db " + dir + "/x.sqlite 2>&1", out) == 2);
+    CHECK(!std::filesystem::exists(dir + "/x.sqlite"));
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: split prints both children", "[cli]") {
     auto dir = fixtures::temp_dir();
     auto o = write(dir, "oct.txt", hexnode::to_planar_ascii(fixtures::from(fixtures::bipyramid(4))) + "\n");
