@@ -13,6 +13,13 @@ option(HEXNODE_WERROR "treat compiler warnings as errors" OFF)
 if(HEXNODE_WERROR)
   add_compile_options(-Werror)
 endif()
+# Sanitizers for every target (issue 20): cmake -DHEXNODE_SANITIZE=ON, then
+# the test suite and its fuzz test ([fuzz]; the longer [.fuzz-long] run too).
+option(HEXNODE_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(HEXNODE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: Debian packages only (see README "Quick start").
 find_package(PkgConfig REQUIRED)
@@ -123,6 +130,7 @@ add_executable(hexnode_tests
   tests/decomposition.cpp
   tests/drawing.cpp
   tests/formats.cpp
+  tests/fuzz.cpp
   tests/generator.cpp
   tests/hex_topology.cpp
   tests/hex_mesh.cpp

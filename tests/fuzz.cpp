@@ -1,0 +1,302 @@
+// Mutation fuzzing of every reader (issue 20, item 7).
+//
+// Each target takes valid inputs built here (the seeds), mutates them with
+// a fixed-seed generator (bit flips, random bytes, inserted, deleted and
+// repeated ranges, truncation, and numbers replaced by extreme ones: -1,
+// 2^32 + 5, LONG_MIN, 20 nines ...) and hands each mutant to the reader.
+// A reader may accept a mutant or refuse it with InputError (the CLI's exit
+// 2 with a message); any other exception is what main() calls an "internal
+// error", and fails the test with the input that caused it. A crash or a
+// sanitizer report (cmake -DHEXNODE_SANITIZE=ON) fails it too.
+//
+// [fuzz] runs 2,000 mutants per text reader and a few hundred per database,
+// checkpoint and part (seconds in all), plus a sample through the programs
+// themselves, whose exit codes must be 0..3 and never "internal error".
+// [.fuzz-long] runs 25 times as many, for developers (about 2 minutes).
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "certificate_db.h"
+#include "certification.h"
+#include "error.h"
+#include "face_list.h"
+#include "fixtures.h"
+#include "graph6.h"
+#include "hex_mesh.h"
+#include "local_mesh.h"
+#include "mesh_format.h"
+#include "mesh_scan.h"
+#include "planar_code.h"
+#include "prover.h"
+#include "reader.h"
+#include "recipe.h"
+#include "recipe_tree.h"
+#include "signature.h"
+
+using namespace hexnode;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string bin = HEXNODE_BINARY, verifier = HEXNODE_VERIFY;
+
+/// Mutants of seed inputs, reproducible from the generator's seed.
+class Mutator {
+public:
+    explicit Mutator(std::uint64_t seed) : rng_(seed) {}
+
+    /// One to four mutations of `s`. `structural` = false keeps the length
+    /// (byte and bit changes only: for databases, whose pages must stay put).
+    std::string operator()(std::string s, bool structural = true) {
+        const int rounds = 1 + static_cast<int>(below(4));
+        for (int r = 0; r < rounds; ++r) {
+            if (s.empty()) s = "0";
+            const size_t at = below(s.size());
+            switch (structural ? below(8) : below(2)) {
+                case 0: s[at] = static_cast<char>(s[at] ^ (1 << below(8))); break;
+                case 1: s[at] = static_cast<char>(below(256)); break;
+                case 2: s.insert(at, std::string(1 + below(3), static_cast<char>(below(256)))); break;
+                case 3: s.erase(at, 1 + below(std::min<size_t>(16, s.size() - at))); break;
+                case 4: s.insert(at, s.substr(at, 1 + below(32))); break;
+                case 5: s.resize(at); break;
+                default: replace_number(s, at); break;
+            }
+        }
+        return s;
+    }
+
+private:
+    std::mt19937_64 rng_;
+    size_t below(size_t n) { return n ? std::uniform_int_distribution<size_t>(0, n - 1)(rng_) : 0; }
+
+    /// The first run of digits at or after `at` (else before it) becomes an
+    /// extreme value.
+    void replace_number(std::string& s, size_t at) {
+        static const char* const extreme[] = {"0",          "1",          "-1",         "3",
+                                              "2147483647", "2147483648", "4294967301", "-2147483649",
+                                              "9223372036854775807",      "-9223372036854775808",
+                                              "99999999999999999999",     "1e308",      "nan",
+                                              "4611686018427387904"};
+        auto digit = [&](size_t i) { return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); };
+        size_t b = at;
+        while (b < s.size() && !digit(b)) ++b;
+        if (b == s.size()) {
+            b = at;
+            while (b > 0 && !digit(b)) --b;
+            if (!digit(b)) return;
+        }
+        while (b > 0 && digit(b - 1)) --b;
+        size_t e = b;
+        while (digit(e)) ++e;
+        s.replace(b, e - b, extreme[below(std::size(extreme))]);
+    }
+};
+
+std::string printable(const std::string& s) {
+    std::ostringstream o;
+    for (unsigned char c : s.substr(0, 400))
+        if (c == '\n') o << "\\n";
+        else if (c < 32 || c >= 127) o << "\\x" << std::hex << int(c) << std::dec;
+        else o << c;
+    return o.str();
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void spit(const std::string& path, const std::string& data) { std::ofstream(path, std::ios::binary | std::ios::trunc) << data; }
+
+/// Run `read` on `runs` mutants of the seeds; every exception but
+/// InputError fails, naming the target and the input. Returns how many
+/// mutants were accepted (to show the target is not refusing everything).
+long fuzz(const std::string& target, const std::vector<std::string>& seeds, long runs, std::uint64_t seed,
+          const std::function<void(const std::string&)>& read, bool structural = true) {
+    Mutator mutate(seed);
+    long accepted = 0, internal = 0;
+    for (long i = 0; i < runs && internal < 3; ++i) {
+        const std::string input = mutate(seeds[i % seeds.size()], structural);
+        try {
+            read(input);
+            ++accepted;
+        } catch (const InputError&) {
+        } catch (const std::exception& e) {
+            ++internal;
+            FAIL_CHECK(target << ": mutant " << i << " gives an internal error: " << e.what() << "\n  input: " << printable(input));
+        }
+    }
+    return accepted;
+}
+
+/// The text readers' seeds: the degree <= 5 family in every format.
+std::vector<std::string> triangulation_seeds() {
+    std::vector<std::string> seeds;
+    std::string pc = planar_code_header(), ascii, g6;
+    for (auto& f : fixtures::degree5_family()) {
+        append_planar_code(f.t, pc);
+        ascii += to_planar_ascii(f.t) + "\n";
+        g6 += to_graph6(f.t) + "\n";
+        seeds.push_back(to_face_list(f.t));
+    }
+    seeds.insert(seeds.end(), {pc, ascii, g6, ">>graph6<<" + g6});
+    return seeds;
+}
+
+void read_all(const std::string& input, Format f) {
+    std::istringstream in(input);
+    TriangulationReader r(in, f);
+    for (int k = 0; k < 1000 && r.next(); ++k) {
+    }
+}
+
+/// Seeds for the mesh readers: a grid and two local meshes, in `ext`.
+std::vector<std::string> mesh_seeds(const std::string& dir, const std::string& ext) {
+    std::vector<std::string> seeds;
+    int i = 0;
+    for (const HexMesh& m : {fixtures::grid(2, 2, 1), local_mesh(fixtures::from(fixtures::triaugmented_prism())),
+                             local_mesh(fixtures::from(fixtures::gyroelongated_bipyramid(5)))}) {
+        const std::string p = dir + "/seed" + std::to_string(i++) + ext;
+        {
+            std::ofstream out(p);
+            write_hex_mesh(m, p, out, "fuzz seed");
+        }
+        seeds.push_back(slurp(p));
+    }
+    return seeds;
+}
+
+void run_all_targets(long runs) {
+    const auto dir = fixtures::temp_dir();
+    const auto tri = triangulation_seeds();
+    long ok = 0;
+    for (Format f : {Format::automatic, Format::planar_code, Format::ascii, Format::graph6, Format::faces})
+        ok += fuzz(std::string("TriangulationReader ") + format_name(f), tri, runs, 1 + static_cast<int>(f),
+                   [&](const std::string& s) { read_all(s, f); });
+    CHECK(ok > runs / 20);
+    // Hex meshes: read, then scanned (with the committed database, so that
+    // node types need no search).
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
+    for (const std::string ext : {".vtk", ".mesh"}) {
+        const std::string p = dir + "/mutant" + ext;
+        CHECK(fuzz("mesh reader " + ext, mesh_seeds(dir, ext), runs / 2, 7, [&](const std::string& s) {
+                  spit(p, s);
+                  scan_hex_mesh(read_hex_mesh(p, false), p, &db);
+              }) > 0);
+    }
+    CHECK(fuzz("parse_signature", {"(0,0,12)", "(2,3,0)", "(0,2,8,1)", " ( 4 , 0 , 0 ) "}, runs, 11,
+               [](const std::string& s) { parse_signature(s); }) > 0);
+    CHECK(fuzz("parse_recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)", "(0,0,12)=(0,4,4)+n(0,2,8)", "(4,0,0) = (2,3,0) +3 (2,3,0)"}, runs, 12,
+               [](const std::string& s) { parse_recipe(s); }) > 0);
+    // Certificate databases: bytes changed in place, then everything read.
+    const std::string good = dir + "/good.sqlite", mutant = dir + "/mutant.sqlite";
+    {
+        CertificateDb w(good, DbAccess::create);
+        CertifyOptions c;
+        c.max_n = 7;
+        certify_database(w, c, false, "fuzz seed");
+    }
+    fuzz("certificate database", {slurp(good)}, runs / 8, 13,
+         [&](const std::string& s) {
+             spit(mutant, s);
+             fs::remove(mutant + "-journal");
+             CertificateDb m(mutant, DbAccess::read_only);
+             for (auto& row : m.all_types()) {
+                 m.annotation(row.key);
+                 recipe_tree(&m, CertificateDb::decode(row));
+             }
+             m.claims();
+         },
+         false);
+    // Prove checkpoints and part reports.
+    ProveOptions po;
+    po.max_n = 8;
+    po.chunks = 4;
+    po.checkpoint = dir + "/p.ck";
+    prove(po);
+    const std::string ck = slurp(po.checkpoint);
+    fuzz("prove checkpoint", {ck}, runs / 8, 14, [&](const std::string& s) {
+        spit(po.checkpoint, s);
+        prove(po);
+    });
+    ProveOptions half = po;
+    half.checkpoint.clear();
+    half.parts = 2;
+    half.part = 0;
+    const auto a = prove(half);
+    half.part = 1;
+    const auto b = prove(half);
+    fuzz("prove --merge part", {a.dump(1), b.dump(1)}, runs / 4, 15, [&](const std::string& s) {
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(s);
+        } catch (const nlohmann::json::exception&) {
+            return;  // the CLI names it "is not valid JSON" (tested in prover)
+        }
+        merge_prove_reports({j, s == a.dump(1) ? b : a});
+    });
+    fs::remove_all(dir);
+}
+
+/// The programs on a few mutants per input kind: exit code 0..3, a message
+/// on exit 2, never "internal error".
+void run_programs(long runs) {
+    const auto dir = fixtures::temp_dir();
+    struct Target {
+        std::string what;
+        std::vector<std::string> seeds;
+        std::string command;  ///< FILE stands for the mutant's path
+        std::string ext = "";   ///< the mutant's file name extension
+        bool structural = true;
+    };
+    std::vector<Target> targets = {
+        {"info", triangulation_seeds(), bin + " info FILE"},
+        {"scan vtk", mesh_seeds(dir, ".vtk"), bin + " scan FILE", ".vtk"},
+        {"scan mesh", mesh_seeds(dir, ".mesh"), bin + " scan FILE", ".mesh"},
+        {"query", {"(0,0,12)", "(0,4,4)", "(2,0,6)"}, bin + " query \"$(cat FILE)\""},
+        {"check-recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)"}, bin + " check-recipe \"$(cat FILE)\""},
+        {"verify", {slurp(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite")}, verifier + " FILE", "", false},
+    };
+    Mutator mutate(99);
+    for (auto& t : targets)
+        for (long i = 0; i < runs; ++i) {
+            const std::string input = mutate(t.seeds[i % t.seeds.size()], t.structural);
+            const std::string file = dir + "/m" + t.ext;
+            spit(file, input);
+            std::string cmd = t.command;
+            cmd.replace(cmd.find("FILE"), 4, file);
+            std::string out;
+            const int rc = fixtures::run("cd " + dir + " && timeout 60 " + cmd + " 2>&1", out);
+            INFO(t.what << " mutant " << i << ": exit " << rc << "\n" << out.substr(0, 600) << "\n  input: " << printable(input));
+            CHECK(rc >= 0);
+            CHECK(rc <= 3);
+            CHECK(out.find("internal error") == std::string::npos);
+            if (rc == 2) CHECK(out.find("error") != std::string::npos);
+            fs::remove(file + "-journal");
+        }
+    fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: every reader refuses mutated input with a message, never an internal error", "[fuzz]") {
+    run_all_targets(2000);
+    run_programs(25);
+}
+
+TEST_CASE("fuzz: the long run (25 times as many mutants)", "[.fuzz-long]") {
+    run_all_targets(50000);
+    run_programs(600);
+}
