@@ -279,8 +279,7 @@ void add_query(CLI::App& app) {
     cmd->callback([o] {
         const std::string path = o->db.empty() ? default_db() : o->db;
         if (!std::filesystem::exists(path)) throw InputError("database " + path + " does not exist (run hexnode certify or hexnode run)");
-        auto opened = open_database(path);
-        CertificateDb& db = *opened;
+        CertificateDb db(path, DbAccess::read_only);
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {
             auto sig = signature_arg(o->what);

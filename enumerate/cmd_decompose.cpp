@@ -52,7 +52,7 @@ void add_decompose(CLI::App& app) {
         HexMesh m = read_hex_mesh(o->in, o->strict);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         std::unique_ptr<CertificateDb> db;
-        if (std::filesystem::exists(o->db)) db = open_database(o->db);
+        if (std::filesystem::exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
         else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly\n";
         DecomposeOptions d;
         d.seed = o->seed;

@@ -13,12 +13,6 @@
 
 namespace hexnode::cli {
 
-std::unique_ptr<CertificateDb> open_database(const std::string& path) {
-    auto db = std::make_unique<CertificateDb>(path, DbAccess::read_only);
-    if (!db->notice().empty()) std::cerr << "hexnode: warning: " << db->notice() << "\n";
-    return db;
-}
-
 std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& file) {
     try {
         return r.next();

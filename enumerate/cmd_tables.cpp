@@ -17,8 +17,7 @@ namespace hexnode::cli {
 TablesWritten write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir,
                            const std::optional<std::string>& meshes) {
     if (!std::filesystem::exists(db_path)) throw InputError("database " + db_path + " does not exist");
-    auto opened = open_database(db_path);
-    CertificateDb& db = *opened;
+    CertificateDb db(db_path, DbAccess::read_only);
     nlohmann::json prove;
     bool have_prove = false;
     if (!prove_path.empty()) {

@@ -66,11 +66,6 @@ struct ExitCode {
     int code;
 };
 
-/// The certificate database at `path`, opened read-only (DbAccess); a hot
-/// journal it rolled back is reported on standard error. Throws InputError
-/// as CertificateDb does.
-std::unique_ptr<CertificateDb> open_database(const std::string& path);
-
 /// r.next(), with the file's name put before an InputError's message
 /// ("in.txt: line 3: ..."), so that every reading error names its file.
 std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& file);

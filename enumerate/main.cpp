@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                  "Hexahedral Singular Nodes into Singular Curves\")."};
     app.set_version_flag("--version", std::string(HEXNODE_VERSION) + " (" + HEXNODE_GIT_COMMIT + ")");
     app.require_subcommand(1);
+    hexnode::set_warning_handler([](const std::string& w) { std::cerr << "hexnode: warning: " << w << "\n"; });
     hexnode::cli::add_info(app);
     hexnode::cli::add_enumerate(app);
     hexnode::cli::add_split(app);

@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 
 #include <atomic>
+#include <filesystem>
 #include <cerrno>
 #include <csignal>
 #include <mutex>
@@ -51,6 +52,27 @@ void unregister_temporary(int slot) {
 
 }  // namespace
 
+void remove_stale_temporaries(const std::string& path) {
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const std::string prefix = target.filename().string() + ".tmp-";
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string digits = name.substr(prefix.size());
+        if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+        const long pid = std::stol(digits);
+        if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+        std::error_code rm;
+        const auto size = fs::file_size(it->path(), rm);
+        if (fs::remove(it->path(), rm))
+            warn("removed " + it->path().string() + " (" + std::to_string(rm ? 0 : size) + " bytes), a temporary file of process " +
+                 digits + ", which ended without finishing it");
+    }
+}
+
 AtomicFile::AtomicFile(const std::string& path, bool binary) : path_(path) {
     if (path_ == "-") return;
     const auto mode = binary ? std::ios::binary | std::ios::out : std::ios::out;
@@ -61,6 +83,7 @@ AtomicFile::AtomicFile(const std::string& path, bool binary) : path_(path) {
         if (!file_) throw InputError("cannot open " + path_ + ": " + std::strerror(errno));
         return;
     }
+    remove_stale_temporaries(path_);
     tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
     slot_ = register_temporary(tmp_);
     file_.open(tmp_, mode | std::ios::trunc);

@@ -14,7 +14,9 @@
 //   a directory           refused (InputError naming it)
 //
 // SIGINT, SIGTERM and SIGHUP remove the temporary files being written
-// before the process ends (SIGKILL cannot be caught).
+// before the process ends. SIGKILL cannot be caught: the next AtomicFile for
+// the same path removes "<path>.tmp-<pid>" files whose process no longer
+// runs (remove_stale_temporaries), and warn()s about each.
 #pragma once
 
 #include <fstream>
@@ -22,6 +24,12 @@
 #include <string>
 
 namespace hexnode {
+
+/// Remove the "<path>.tmp-<pid>" files next to `path` whose process is no
+/// longer running (a writer killed with SIGKILL, or a crash), with a warn()
+/// for each; files of live processes are kept. Never throws. Cost: one
+/// listing of path's folder.
+void remove_stale_temporaries(const std::string& path);
 
 class AtomicFile {
 public:

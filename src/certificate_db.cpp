@@ -219,6 +219,7 @@ CertificateDb::CertificateDb(const std::string& path, DbAccess access) : path_(p
                 open(ro);
                 notice_ = "database " + path + ": rolled back the hot journal " + journal +
                           " of a writer that was interrupted mid-transaction; the database is its last committed state";
+                warn(notice_);
             }
         }
         exec("PRAGMA foreign_keys = OFF");

@@ -39,7 +39,7 @@ public:
     /// create: "is incomplete"), has another schema version, or fails the
     /// integrity check. A hot journal (`path`-journal, left by a writer that
     /// was killed mid-transaction) is rolled back, which restores the last
-    /// committed state, whenever the file can be written (`notice()` says so);
+    /// committed state, whenever the file can be written (`notice()` and warn() say so);
     /// where it cannot, the message says that the file is not damaged and how
     /// to roll the journal back. Cost: one quick_check, O(file size).
     CertificateDb(const std::string& path, DbAccess access);
@@ -84,7 +84,7 @@ public:
 
     const std::string& path() const { return path_; }
     /// What opening did that the user should hear about ("" when nothing):
-    /// the rolled-back hot journal. Commands print it as a warning.
+    /// the rolled-back hot journal. It was also passed to warn() (error.h).
     const std::string& notice() const { return notice_; }
 
     /// Triangulation stored in a row (decoded planar code, validated).

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -101,5 +102,39 @@ TEST_CASE("atomic_file: an interrupted run leaves no temporary file", "[atomic_f
         CHECK(rc == 124);  // timeout's status for a command it had to stop
         CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 0);
     }
+    fs::remove_all(dir);
+}
+
+TEST_CASE("atomic_file: temporary files of dead processes are removed, and said so; a live one's are kept", "[atomic_file]") {
+    const auto dir = fixtures::temp_dir();
+    const pid_t dead = fork();
+    REQUIRE(dead >= 0);
+    if (dead == 0) _exit(0);
+    int status = 0;
+    waitpid(dead, &status, 0);  // reaped: that pid runs nothing now
+    const std::string target = dir + "/out.txt";
+    const std::string stale = target + ".tmp-" + std::to_string(dead), live = target + ".tmp-1",
+                      other = dir + "/other.txt.tmp-" + std::to_string(dead);
+    for (auto& p : {stale, live, other}) std::ofstream(p) << "half";
+    std::vector<std::string> warnings;
+    set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+    {
+        AtomicFile f(target);
+        f.stream() << "whole\n";
+        f.commit();
+    }
+    set_warning_handler(nullptr);
+    CHECK(slurp(target) == "whole\n");
+    CHECK(!fs::exists(stale));
+    CHECK(fs::exists(live));   // pid 1 runs
+    CHECK(fs::exists(other));  // another target's: not this writer's business
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0] == "removed " + stale + " (4 bytes), a temporary file of process " + std::to_string(dead) +
+                             ", which ended without finishing it");
+    // Through the program: the warning reaches standard error.
+    std::ofstream(stale) << "half";
+    std::string out;
+    REQUIRE(fixtures::run(std::string(HEXNODE_BINARY) + " enumerate -N 6 --format count -o " + target + " 2>&1", out) == 0);
+    CHECK(out.find("hexnode: warning: removed " + stale + " (4 bytes)") != std::string::npos);
     fs::remove_all(dir);
 }
