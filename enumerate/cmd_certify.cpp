@@ -117,6 +117,7 @@ void add_certify(CLI::App& app) {
     auto* cmd = app.add_subcommand("certify", "Find a decomposition of every node type with n <= N and store the certificates in an SQLite database");
     struct Opt {
         int max_n = 0, max_valence = 0, slack = 2, explore_slack = 0, threads = 0, max_leaf_valence = 0;
+        double commit_seconds = 5;
         bool minimal = false, resume = false, json = false;
         std::string db, order = "best";
     };
@@ -135,6 +136,10 @@ void add_certify(CLI::App& app) {
     cmd->add_option("--max-leaf-valence", o->max_leaf_valence, "accept only curves of valence <= V as leaves (5: only valence 3 and 5 curves)");
     cmd->add_option("--db", o->db, "the database file")->required();
     cmd->add_flag("--resume", o->resume, "continue an interrupted run in the same database");
+    cmd->add_option("--commit-every", o->commit_seconds,
+                    "order first: save the settled types every this many seconds within a level, so that a kill loses at most that much")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 3600.0));
     cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)");
     cmd->add_flag("--json", o->json, "the report as JSON");
     cmd->callback([o] {
@@ -145,6 +150,7 @@ void add_certify(CLI::App& app) {
         c.explore_slack = o->explore_slack;
         c.order = o->minimal ? TreeOrder::splits : parse_tree_order(o->order);
         c.max_leaf_valence = o->max_leaf_valence;
+        c.commit_seconds = o->commit_seconds;
         c.threads = o->threads > 0 ? o->threads : default_threads();
         // Every bound before any file: a refused run leaves nothing behind.
         check_certify_options(c);

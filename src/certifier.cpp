@@ -121,7 +121,17 @@ public:
         // pass 2 before the next level uses them.
         for (size_t level = 0; level < class_ids_.size(); ++level) {
             const auto tl = std::chrono::steady_clock::now();
-            for (int id : class_ids_[level]) settle(id);
+            // Saved every commit_seconds within the level too: a kill costs
+            // at most that much work. What pass 1 settled is final (its
+            // children are smaller and settled); --resume loads it and goes on.
+            auto last = tl;
+            for (int id : class_ids_[level]) {
+                settle(id);
+                if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() >= o_.commit_seconds) {
+                    flush();
+                    last = std::chrono::steady_clock::now();
+                }
+            }
             fixpoint();
             flush();
             level_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count());

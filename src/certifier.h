@@ -49,6 +49,9 @@ struct CertifyOptions {
     /// the paper prefers. Such curves are then decomposed like nodes.
     int max_leaf_valence = 0;
     int threads = 1;       ///< for the enumeration
+    /// Order first: within a level, the settled types are also saved after
+    /// every this many seconds of work (a level ends with a save anyway).
+    double commit_seconds = 5;
     /// Called now and then with a one-line status (may be null).
     std::function<void(const std::string&)> progress;
 };
@@ -89,9 +92,10 @@ struct CertifyReport {
 /// file, so that a refused run leaves nothing behind. Cost O(1).
 void check_certify_options(const CertifyOptions& o);
 
-/// Receives the search's results: one batch per completed n (the types
-/// settled or met on the way, with their splits), then one with the
-/// completeness claims. A store writes each batch atomically.
+/// Receives the search's results: batches of the types settled or met on
+/// the way, with their splits (order first: one per commit_seconds and one
+/// per completed n; the exhaustive orders: one at the end), then one with
+/// the completeness claims. A store writes each batch atomically.
 using CertificateSink = std::function<void(const CertificateBatch&)>;
 
 /// Certify the class. `settled` holds certificates an earlier run stored
