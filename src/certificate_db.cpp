@@ -110,12 +110,22 @@ E word(const std::string& path, const std::string& key, const char* column, cons
     throw InputError("database " + path + ": type " + key + ": " + column + " \"" + text + "\" is not a word hexnode knows");
 }
 
+/// An integer column of a type row, range-checked before it is narrowed
+/// (a stored 4294967301 is not 5).
+long in_range(Stmt& q, int col, long lo, long hi, const std::string& path, const std::string& who, const char* column) {
+    const long v = q.col_int(col);
+    if (v < lo || v > hi)
+        throw InputError("database " + path + ": " + who + ": " + column + " " + std::to_string(v) + " outside " + std::to_string(lo) +
+                         ".." + std::to_string(hi));
+    return v;
+}
+
 TypeRow read_type(Stmt& q, const std::string& path) {
     TypeRow t;
     t.key = q.col_text(0);
-    t.n = static_cast<int>(q.col_int(1));
+    t.n = static_cast<int>(in_range(q, 1, 4, 100000, path, "type " + t.key, "n"));
     t.signature = q.col_text(2);
-    t.max_valence = static_cast<int>(q.col_int(3));
+    t.max_valence = static_cast<int>(in_range(q, 3, 3, 100000, path, "type " + t.key, "max_valence"));
     t.aut = q.col_int(4);
     t.chiral = q.col_int(5) != 0;
     t.cls = word<TypeClass>(path, t.key, "class", q.col_text(6));
@@ -124,7 +134,7 @@ TypeRow read_type(Stmt& q, const std::string& path) {
     t.rule = word<Rule>(path, t.key, "rule", q.col_text(9));
     t.prop1 = word<Prop1Status>(path, t.key, "prop1", q.col_text(10));
     t.tree_size = q.col_int(11);
-    t.depth = static_cast<int>(q.col_int(12));
+    t.depth = static_cast<int>(in_range(q, 12, -1, 100000, path, "type " + t.key, "depth"));
     if (t.status == TypeStatus::leaf && t.cls != TypeClass::curve && t.cls != TypeClass::regular)
         throw InputError("database " + path + ": type " + t.key + " " + t.signature + " has status leaf but class " + name(t.cls) +
                          ": only curves and the octahedron are leaves");
@@ -331,11 +341,11 @@ std::optional<SplitRow> CertificateDb::split_of(const std::string& parent) {
     } catch (const InputError& e) {
         fail("split of " + parent + ": " + e.what());
     }
-    s.k = static_cast<int>(q.col_int(2));
+    s.k = static_cast<int>(in_range(q, 2, 3, 100000, path_, "split of " + parent, "k"));
     s.child1 = q.col_text(3);
     s.child2 = q.col_text(4);
     s.tree_size = q.col_int(7);
-    s.depth = static_cast<int>(q.col_int(8));
+    s.depth = static_cast<int>(in_range(q, 8, 0, 100000, path_, "split of " + parent, "depth"));
     return s;
 }
 
@@ -375,7 +385,9 @@ void CertificateDb::claim_complete(const CompletenessClaim& c) {
 std::vector<CompletenessClaim> CertificateDb::claims() {
     Stmt q(db_, "SELECT n, count, max_valence FROM complete ORDER BY n");
     std::vector<CompletenessClaim> out;
-    while (q.step()) out.push_back({static_cast<int>(q.col_int(0)), q.col_int(1), static_cast<int>(q.col_int(2))});
+    while (q.step())
+        out.push_back({static_cast<int>(in_range(q, 0, 0, 100000, path_, "completeness claim", "n")), q.col_int(1),
+                       static_cast<int>(in_range(q, 2, 0, 100000, path_, "completeness claim", "max_valence"))});
     return out;
 }
 

@@ -83,6 +83,13 @@ TEST_CASE("certificate_db: a node stored as a leaf, and a cycle in the split gra
         CHECK(fixtures::run(bin + cmd + " 2>&1", out) == 2);
         CHECK(out.find("has status leaf but class node") != std::string::npos);
     }
+    // Stored integers are range-checked before they are narrowed: 2^32 + 5 is not 5.
+    const auto wide = damaged_copy(dir, "wide.sqlite", "UPDATE types SET n = 4294967301 WHERE signature = '(0,4,4)'");
+    CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + wide + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: database " + wide + ": type G`zTzw: n 4294967301 outside 4..100000\n");
+    const auto k = damaged_copy(dir, "k.sqlite", "UPDATE splits SET k = -9223372036854775808 WHERE parent = 'G`zTzw'");
+    CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + k + " 2>&1", out) == 2);
+    CHECK(out.find("split of G`zTzw: k -9223372036854775808 outside 3..100000") != std::string::npos);
     // (0,4,4)'s split made to point back at (0,3,6), whose split points at
     // (0,4,4): scan once called the node non-manifold.
     const auto cyc = damaged_copy(dir, "cycle.sqlite",
