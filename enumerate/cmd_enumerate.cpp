@@ -33,10 +33,13 @@ nlohmann::json counts_json(const GeneratorCounts& c, const GeneratorOptions& o) 
 }  // namespace
 
 void check_enumeration_size(const GeneratorOptions& g, bool yes, const std::string& command) {
-    if (g.max_n < 15) return;  // at most 2.4 million types: seconds
-    // The count: A000109 where known, then the last ratio.
+    // Types beyond euler_max_n(D) do not exist, and the search stops there.
+    const int top = std::min(g.max_n, euler_max_n(g.max_degree));
+    if (top < 15) return;  // at most 2.4 million types: seconds
+    // The count: A000109 where known, then the last ratio (an upper bound
+    // under a valence bound).
     double count = 0, last = static_cast<double>(a000109(20)), ratio = last / static_cast<double>(a000109(19));
-    for (int n = g.min_n; n <= g.max_n; ++n) {
+    for (int n = g.min_n; n <= top; ++n) {
         double c = static_cast<double>(a000109(n));
         if (c == 0) c = last * std::pow(ratio, n - 20);
         count += c;

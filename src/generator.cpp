@@ -49,6 +49,14 @@ void GeneratedMap::append_planar_code(std::string& out) const {
     }
 }
 
+int euler_max_n(int max_degree) {
+    // Sum over the vertices of (6 - deg) = 12, and each vertex gives at
+    // least 6 - D > 0: n <= 12 / (6 - D). D = 3: 4 (the tetrahedron),
+    // D = 4: 6 (the octahedron), D = 5: 12 (the icosahedron).
+    if (max_degree == 0 || max_degree >= 6) return kGeneratorMaxN;
+    return 12 / (6 - max_degree);
+}
+
 void check_options(const GeneratorOptions& o) {
     const std::string lim = std::to_string(kGeneratorMaxN);
     if (o.max_n < 4 || o.max_n > kGeneratorMaxN)
@@ -84,7 +92,7 @@ struct Reduction {
 /// scratch space for codes.
 class Engine {
 public:
-    Engine(const GeneratorOptions& o) : opt_(o) {}
+    Engine(const GeneratorOptions& o) : opt_(o), last_n_(std::min(o.max_n, euler_max_n(o.max_degree))) {}
 
     /// Depth-first generation; calls visit(level n) in DFS order for every
     /// accepted node. `on_split` decides at the split level whether this
@@ -108,6 +116,7 @@ public:
 private:
     uint64_t unpublished_ = 0;
     const GeneratorOptions& opt_;
+    const int last_n_;  ///< max_n, or less where Euler's formula leaves nothing beyond
     GeneratedMap g_;
     const std::function<bool(uint64_t)>* take_ = nullptr;
     const std::function<void(const GeneratedMap&)>* emit_ = nullptr;
@@ -464,6 +473,18 @@ private:
         return true;
     }
 
+    /// The sum over the vertices of max(0, deg - D): how far the map is from
+    /// the bound. Every expansion adds one vertex and lowers at most one
+    /// degree, by one (E3 and E4 only raise degrees; E5 lowers its centre
+    /// by one), so the excess falls by at most one per vertex added: a map
+    /// whose excess exceeds the vertices still to come has no descendant
+    /// within the bound. Cost O(n).
+    int degree_excess(int bound) const {
+        int s = 0;
+        for (int v = 0; v < g_.n; ++v) s += std::max(0, g_.deg[v] - bound);
+        return s;
+    }
+
     // ---- the search -----------------------------------------------------
     void report() {
         const int n = g_.n;
@@ -516,8 +537,8 @@ private:
         } else {
             report();
         }
-        if (n == opt_.max_n) return;
-        if (opt_.max_degree && g_.max_degree() - (opt_.max_n - n) > opt_.max_degree) return;
+        if (n == last_n_) return;
+        if (opt_.max_degree && degree_excess(opt_.max_degree) > opt_.max_n - n) return;
         const bool need_aut = n + 1 < opt_.max_n;
         std::vector<Perm> child_aut;
         std::vector<Perm>* ca = need_aut ? &child_aut : nullptr;

@@ -89,11 +89,19 @@ struct GeneratorCounts {
 /// use generate_serialised().
 using GeneratorSink = std::function<void(const GeneratedMap&)>;
 
+/// The largest n a type with every degree <= max_degree can have (0: no
+/// bound): 4, 6 and 12 for 3, 4 and 5 (Euler: the sum of 6 - deg is 12),
+/// else kGeneratorMaxN. generate() stops there. Cost O(1).
+int euler_max_n(int max_degree);
+
 /// Generate all classes with min_n <= n <= max_n (and max degree <= D) in
 /// part `part` of `parts`. Returns the counts. `progress` (may be null) is
 /// called about once a second with the number reported so far. Cost: about
 /// linear in the number of classes up to max_n; memory O(max_n^2) per thread.
-/// Exceptions thrown by `sink` are rethrown here.
+/// Exceptions thrown by `sink` are rethrown here. With a bound D, a map
+/// whose degrees exceed D by more than the vertices still to come is not
+/// extended (degree_excess in generator.cpp), nor is any beyond
+/// euler_max_n(D).
 GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink = nullptr,
                          const std::function<void(uint64_t)>& progress = nullptr);
 

@@ -133,8 +133,9 @@ TEST_CASE("certification: certify and prove, killed at random moments, resume to
     CHECK(content(cut) == content(whole));
     CHECK(fixtures::run(verifier + " " + cut, out) == 0);
     // prove: a checkpoint after every chunk.
-    const double tp = wall_seconds(bin + " prove -N 13 --chunks 16 -o " + dir + "/whole.json");
-    const std::string prove = bin + " prove -N 13 --chunks 16 --checkpoint " + dir + "/p.ck -o " + dir + "/cut.json";
+    const std::string base = " --db " + std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+    const double tp = wall_seconds(bin + " prove -N 13 --chunks 16" + base + " -o " + dir + "/whole.json");
+    const std::string prove = bin + " prove -N 13 --chunks 16" + base + " --checkpoint " + dir + "/p.ck -o " + dir + "/cut.json";
     for (int i = 0; i < 4; ++i) {
         kill_after(prove, std::uniform_real_distribution<double>(0.1, 0.9)(rng) * tp, i % 2 ? "KILL" : "INT");
         // The report appears whole or not at all (a resumed run may finish).

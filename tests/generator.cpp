@@ -97,7 +97,9 @@ TEST_CASE("generator: the 11 types with all degrees <= 5", "[generator]") {
 }
 
 TEST_CASE("generator: --max-valence equals filtering the unbounded output", "[generator]") {
-    for (auto [n, bound] : std::vector<std::pair<int, int>>{{8, 4}, {9, 5}, {10, 6}, {11, 5}, {11, 7}, {12, 6}}) {
+    // The excess rule (issue 19) prunes a map whose degrees exceed D by more
+    // than the vertices still to come; n = 13, D = 6 and 7 exercise it most.
+    for (auto [n, bound] : std::vector<std::pair<int, int>>{{4, 3}, {6, 4}, {8, 4}, {9, 5}, {10, 6}, {11, 5}, {11, 7}, {12, 6}, {13, 6}, {13, 7}}) {
         const int d = bound;  // a lambda may not capture a structured binding (C++20, Clang 14)
         INFO("n = " << n << ", D = " << d);
         auto o = opts(n, n);
@@ -112,6 +114,24 @@ TEST_CASE("generator: --max-valence equals filtering the unbounded output", "[ge
         CHECK(filtered == bounded);
         CHECK(c.by_n[n] == bounded.size());
     }
+}
+
+TEST_CASE("generator: Euler's formula bounds n under a valence bound <= 5", "[generator]") {
+    CHECK(euler_max_n(3) == 4);
+    CHECK(euler_max_n(4) == 6);
+    CHECK(euler_max_n(5) == 12);
+    CHECK(euler_max_n(6) == kGeneratorMaxN);
+    CHECK(euler_max_n(0) == kGeneratorMaxN);
+    // -N 20 -M 20 --max-valence 5 used to search for minutes to print 0.
+    auto o = opts(20, 20);
+    o.max_degree = 5;
+    CHECK(generate(o).total() == 0);
+    o = opts(4, 20);
+    o.max_degree = 4;
+    auto c = generate(o);
+    CHECK(c.total() == 3);  // the tetrahedron, (2,3,0) and the octahedron
+    CHECK(c.by_n[5] == 1);
+    CHECK(c.by_n[6] == 1);
 }
 
 TEST_CASE("generator: every output is valid and keys are pairwise distinct", "[generator]") {
