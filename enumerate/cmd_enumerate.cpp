@@ -63,10 +63,13 @@ void check_enumeration_size(const GeneratorOptions& g, bool yes, const std::stri
         return std::string(b);
     };
     char what[256];
-    std::snprintf(what, sizeof what, "about %.3g types%s, about %s on %d thread%s (%.2f us per type, measured at n = 13)", count,
-                  g.max_n > 20 ? " (A000109 extrapolated beyond n = 20)" : "", human(secs).c_str(), g.threads,
-                  g.threads == 1 ? "" : "s", per_type * 1e6);
-    if (secs > 86400 && !yes)
+    // Under a valence bound the count is only an upper bound (D = 6 keeps
+    // about 1 type in 40,000 at n = 16), so such a run is not refused.
+    const bool bounded = g.max_degree != 0;
+    std::snprintf(what, sizeof what, "%s %.3g types%s, %s %s on %d thread%s (%.2f us per type, measured at n = 13)",
+                  bounded ? "at most" : "about", count, g.max_n > 20 ? " (A000109 extrapolated beyond n = 20)" : "",
+                  bounded ? "at most" : "about", human(secs).c_str(), g.threads, g.threads == 1 ? "" : "s", per_type * 1e6);
+    if (secs > 86400 && !yes && !bounded)
         throw InputError(command + " -N " + std::to_string(g.max_n) + ": " + what +
                          ". That is more than a day: pass --yes to run it anyway, or split it with --part i/m");
     std::cerr << command << ": " << what << "\n";

@@ -62,6 +62,20 @@ int main(int argc, char** argv) {
         }
         std::printf("\n");
         std::fflush(stdout);
+        // The valence bounds against the unbounded run just measured.
+        for (int d : {6, 7}) {
+            o.max_degree = d;
+            double bbest = 1e30;
+            uint64_t bcount = 0;
+            for (int r = 0; r < repeat; ++r) {
+                double t0 = now();
+                bcount = hexnode::generate(o).total();
+                bbest = std::min(bbest, now() - t0);
+            }
+            std::printf("%4d %12llu %10.3f   --max-valence %d: %.1f%% of the unbounded run\n", n, static_cast<unsigned long long>(bcount),
+                        bbest, d, 100 * bbest / best);
+        }
+        std::fflush(stdout);
     }
     return 0;
 }
