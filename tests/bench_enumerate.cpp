@@ -20,6 +20,17 @@ namespace {
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
+/// The least wall time of `repeat` runs of f.
+template <class F>
+double best_of(int repeat, F f) {
+    double best = 1e30;
+    for (int r = 0; r < std::max(1, repeat); ++r) {
+        const double t0 = now();
+        f();
+        best = std::min(best, now() - t0);
+    }
+    return best;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,13 +50,8 @@ int main(int argc, char** argv) {
         hexnode::GeneratorOptions o;
         o.min_n = o.max_n = n;
         o.threads = 1;
-        double best = 1e30;
         uint64_t count = 0;
-        for (int r = 0; r < repeat; ++r) {
-            double t0 = now();
-            count = hexnode::generate(o).total();
-            best = std::min(best, now() - t0);
-        }
+        const double best = best_of(repeat, [&] { count = hexnode::generate(o).total(); });
         std::printf("%4d %12llu %10.3f %14.0f", n, static_cast<unsigned long long>(count), best, count / best);
         if (plantri) {
             double pbest = 1e30;
@@ -65,13 +71,8 @@ int main(int argc, char** argv) {
         // The valence bounds against the unbounded run just measured.
         for (int d : {6, 7}) {
             o.max_degree = d;
-            double bbest = 1e30;
             uint64_t bcount = 0;
-            for (int r = 0; r < repeat; ++r) {
-                double t0 = now();
-                bcount = hexnode::generate(o).total();
-                bbest = std::min(bbest, now() - t0);
-            }
+            const double bbest = best_of(repeat, [&] { bcount = hexnode::generate(o).total(); });
             std::printf("%4d %12llu %10.3f   --max-valence %d: %.1f%% of the unbounded run\n", n, static_cast<unsigned long long>(bcount),
                         bbest, d, 100 * bbest / best);
         }
