@@ -26,6 +26,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NAUTY REQUIRED IMPORTED_TARGET nauty)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 find_package(Boost 1.74 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -47,6 +48,7 @@ add_library(hexnode_core STATIC
   src/canonical.cpp
   src/certificate.cpp
   src/certificate_db.cpp
+  src/certificate_stream.cpp
   src/certification.cpp
   src/certifier.cpp
   src/tree_order.cpp
@@ -86,7 +88,7 @@ add_library(hexnode_core STATIC
 )
 target_include_directories(hexnode_core PUBLIC src)
 target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
-target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC PkgConfig::NLOPT)
+target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC PkgConfig::NLOPT PkgConfig::ZSTD)
 target_compile_definitions(hexnode_core PUBLIC
   HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
 
@@ -156,6 +158,7 @@ add_executable(hexnode_tests
   tests/triangulation.cpp
   tests/tutte_embedding.cpp
   tests/verify.cpp
+  tests/certificate_stream.cpp
   tests/vocabulary.cpp
 )
 target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
@@ -174,8 +177,8 @@ set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 
 # build/hexnode-verify: the independent checker. Its own sources only, plus
 # SQLite to read the file: it links neither nauty nor the library above.
-add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp)
-target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3)
+add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/theorem.cpp)
+target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_decompose tests/bench_decompose.cpp)
 target_link_libraries(bench_decompose PRIVATE hexnode_core)

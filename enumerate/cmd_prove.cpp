@@ -31,6 +31,12 @@ void print_table(const nlohmann::json& j) {
                   << "\n";
         for (auto& l : e.at("recipe")) std::cout << "      " << l.get<std::string>() << "\n";
     }
+    if (j.contains("certificates")) {
+        const auto& c = j["certificates"];
+        std::cout << "certificates: " << c.at("path").get<std::string>() << ", " << c.at("records").get<long>() << " records, "
+                  << c.at("bytes").get<long>() << " bytes (" << std::setprecision(1) << c.at("bytes_per_type").get<double>()
+                  << " per type); check them with hexnode-verify --theorem " << c.at("path").get<std::string>() << " --db DB\n";
+    }
 }
 
 }  // namespace
@@ -39,7 +45,7 @@ void add_prove(CLI::App& app) {
     auto* cmd = app.add_subcommand("prove", "Check that every node type with n <= N is decomposable (streaming, chunked, resumable)");
     struct Opt {
         int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
-        std::string part = "1/1", checkpoint, out, db = "results/certificates-n12.sqlite";
+        std::string part = "1/1", checkpoint, out, certificates, db = "results/certificates-n12.sqlite";
         std::vector<std::string> merge;
         bool json = false;
     };
@@ -50,6 +56,8 @@ void add_prove(CLI::App& app) {
     cmd->add_option("--chunks", o->chunks, "K: the run is cut into K chunks")->capture_default_str();
     cmd->add_option("--part", o->part, "take chunks k with k % m == i - 1 (i/m)")->capture_default_str();
     cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file: completed chunks are kept there and skipped on restart");
+    cmd->add_option("--certificates", o->certificates,
+                    "write the certificate stream (zstd, one record per type; check it with hexnode-verify --theorem) here");
     cmd->add_option("--slack", o->slack, "exception search universe: n + slack vertices")->capture_default_str();
     cmd->add_option("--db", o->db, "database certifying the base types")->capture_default_str();
     cmd->add_option("-o,--output", o->out, "write the report (JSON) here, atomically");
@@ -81,6 +89,8 @@ void add_prove(CLI::App& app) {
             p.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
             std::tie(p.part, p.parts) = parse_part(o->part);
             p.checkpoint = o->checkpoint;
+            if (o->certificates == "-") throw InputError("--certificates needs a file name: each chunk's frame is written beside it first");
+            p.certificates = o->certificates;
             if (stderr_is_terminal()) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
             const auto t0 = std::chrono::steady_clock::now();
             j = prove(p);

@@ -17,6 +17,7 @@
 #include "cycles.h"
 #include "proposition1.h"
 #include "error.h"
+#include "certificate_stream.h"
 #include "generator.h"
 #include "minimal_tree.h"
 #include "signature.h"
@@ -246,9 +247,17 @@ nlohmann::json prove(const ProveOptions& o) {
             }
         }
     }
-    std::vector<int> todo;
-    for (int k = o.part; k < o.chunks; k += o.parts)
+    std::vector<int> todo, mine;
+    for (int k = o.part; k < o.chunks; k += o.parts) {
+        mine.push_back(k);
+        if (done.count(k) && !o.certificates.empty() && !std::filesystem::is_regular_file(certificate_chunk_path(o.certificates, k))) {
+            warn("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " has no certificate file (" +
+                 certificate_chunk_path(o.certificates, k) + "); it is run again");
+            done.erase(k);
+        }
         if (!done.count(k)) todo.push_back(k);
+    }
+    if (!o.certificates.empty()) remove_stale_temporaries(o.certificates);
     std::mutex mu;
     std::atomic<size_t> next{0};
     std::exception_ptr failure;
@@ -275,6 +284,11 @@ nlohmann::json prove(const ProveOptions& o) {
                 g.threads = 1;
                 std::vector<Row> rows(o.max_n + 1);
                 nlohmann::json exc = nlohmann::json::array();
+                std::unique_ptr<CertificateStream> certs;
+                if (!o.certificates.empty()) {
+                    remove_stale_temporaries(certificate_chunk_path(o.certificates, k));
+                    certs = std::make_unique<CertificateStream>(certificate_chunk_path(o.certificates, k), k, o.chunks, o.max_n, o.min_n);
+                }
                 generate(g, [&](const GeneratedMap& m) {
                     const auto t0 = std::chrono::steady_clock::now();
                     Triangulation t = m.to_triangulation();
@@ -283,6 +297,11 @@ nlohmann::json prove(const ProveOptions& o) {
                     ++r.total;
                     if (v.prop1 == Prop1Status::no_path) ++r.no_path;
                     if (v.prop1 == Prop1Status::found_not_shrinking) ++r.not_shrinking;
+                    if (certs) {
+                        if (v.rule == Rule::leaf) certs->leaf(t);
+                        else if (v.rule == Rule::prop1 || v.rule == Rule::shrinking) certs->split(t, v.cycle);
+                        else certs->database(t);  // base types and exceptions: certified in the database
+                    }
                     switch (v.rule) {
                         case Rule::leaf: ++r.leaf; break;
                         case Rule::base: ++r.base; break;
@@ -299,6 +318,7 @@ nlohmann::json prove(const ProveOptions& o) {
                 nlohmann::json c{{"chunk", k}, {"rows", nlohmann::json::array()}, {"exceptions", exc}};
                 for (int n = o.min_n; n <= o.max_n; ++n) c["rows"].push_back(row_json(n, rows[n]));
                 c["checksum"] = prove_chunk_checksum(c, o);
+                if (certs) certs->commit();
                 std::lock_guard<std::mutex> lock(mu);
                 done[k] = c;
                 save();
@@ -317,6 +337,14 @@ nlohmann::json prove(const ProveOptions& o) {
     if (failure) std::rethrow_exception(failure);
     auto j = summarise(o, done);
     if (o.parts == 1) check_counts(j, "the run (with its checkpoint)");
+    if (!o.certificates.empty()) {
+        assemble_certificate_stream(o.certificates, mine);
+        long types = 0;
+        for (auto& r : j["rows"]) types += r["total"].get<long>();
+        const auto bytes = static_cast<long>(std::filesystem::file_size(o.certificates));
+        j["certificates"] = {{"path", o.certificates}, {"bytes", bytes}, {"records", types},
+                             {"bytes_per_type", types ? static_cast<double>(bytes) / types : 0.0}};
+    }
     return j;
 }
 

@@ -48,6 +48,11 @@ struct ProveOptions {
     int slack = 2;              ///< exception search universe: n + slack vertices
     int max_splits = 12;        ///< exception search budget
     std::string checkpoint;     ///< JSON file of completed chunks ("" = none)
+    /// The certificate stream (certificate_stream.h) of this part ("" =
+    /// none): each chunk's frame goes to "<path>.chunk-<k>" when it
+    /// completes, and the part's frames are assembled into path at the end.
+    /// A chunk in the checkpoint whose frame file is missing is run again.
+    std::string certificates;
     std::function<void(const std::string&)> progress;
 };
 
@@ -55,7 +60,8 @@ struct ProveOptions {
 /// {max_vertices, min_vertices, chunks, part, rows: [{n, total, leaf, base,
 /// prop1, shrinking, exceptions, unresolved, prop1_no_path,
 /// prop1_not_shrinking, seconds}], exceptions: [{key, signature, n,
-/// resolved, splits, recipe}], chunks_done: [k...]}. Throws InputError for
+/// resolved, splits, recipe}], chunks_done: [k...]}; with certificates
+/// also certificates: {path, bytes, records, bytes_per_type}. Throws InputError for
 /// bad options or an unreadable/mismatched checkpoint.
 nlohmann::json prove(const ProveOptions& o);
 

@@ -34,9 +34,11 @@
 #include <functional>
 #include <iostream>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 #include "sphere.h"
+#include "theorem.h"
 
 using verify::Rotation;
 
@@ -74,11 +76,7 @@ struct State {
     ~State() { sqlite3_close(db); }
 };
 
-// OEIS A000109, n = 4..16: every class a complete claim must reach.
-long a000109(long n) {
-    static const long v[] = {1, 1, 2, 5, 14, 50, 233, 1249, 7595, 49566, 339722, 2406841, 17490241};
-    return n >= 4 && n <= 16 ? v[n - 4] : -1;
-}
+using verify::a000109;
 
 /// "0,3,5" -> {0, 3, 5}; false on anything else (empty items, signs, junk).
 bool parse_ints(const std::string& s, std::vector<int>& out) {
@@ -500,14 +498,66 @@ long complete_up_to(std::vector<Claim> claims) {
 
 }  // namespace
 
+/// --theorem: the database first (the stream's base types and exceptions
+/// point into it), then the stream. Prints the verdict; returns the exit code.
+int verify_theorem_run(const std::vector<std::string>& streams, const std::string& db, bool json, size_t max_failures, int threads) {
+    State st;
+    verify_database(st, db);
+    std::set<std::string> certified;
+    for (auto& [k, t] : st.types)
+        if (t.status == "leaf" || t.status == "certified") {
+            const auto c = verify::canonical_code(t.rot);
+            certified.insert(std::string(c.begin(), c.end()));
+        }
+    verify::TheoremReport rep;
+    if (st.failures.empty()) rep = verify::check_theorem(streams, certified, max_failures, threads);
+    std::vector<std::string> failures;
+    for (auto& f : st.failures) failures.push_back("database " + db + ": " + f);
+    failures.insert(failures.end(), rep.failures.begin(), rep.failures.end());
+    const bool ok = failures.empty();
+    const double rate = rep.seconds > 0 ? rep.records / rep.seconds : 0;
+    if (json) {
+        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"theorem_up_to\": " << (ok ? rep.max_n : 0) << ", \"types\": " << rep.records
+                  << ", \"leaves\": " << rep.leaves << ", \"splits\": " << rep.splits << ", \"database\": " << rep.database
+                  << ", \"chunks\": " << rep.chunks << ", \"per_n\": [";
+        for (size_t n = 4; n < rep.per_n.size(); ++n) std::cout << (n > 4 ? ", " : "") << "{\"n\": " << n << ", \"types\": " << rep.per_n[n] << "}";
+        std::cout << "], \"compressed_bytes\": " << rep.compressed_bytes << ", \"bytes_per_type\": "
+                  << (rep.records ? static_cast<double>(rep.compressed_bytes) / rep.records : 0) << ", \"seconds\": " << rep.seconds
+                  << ", \"types_per_second\": " << rate << ", \"failures\": [";
+        for (size_t i = 0; i < failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(failures[i]) << "\"";
+        std::cout << "], \"failure_count\": " << failures.size() << "}\n";
+    } else if (ok) {
+        std::cout << "VERIFIED: theorem for n <= " << rep.max_n << ": " << rep.records << " distinct types, each decomposable ("
+                  << rep.leaves << " leaves, " << rep.splits << " split into smaller types, " << rep.database
+                  << " certified in the database; " << static_cast<long>(rate) << " types/s)\n";
+    } else {
+        std::cout << "NOT VERIFIED: " << failures.size() << " failure" << (failures.size() == 1 ? "" : "s") << "\n";
+        for (size_t i = 0; i < failures.size() && i < max_failures; ++i) std::cout << "  " << failures[i] << "\n";
+    }
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
-    std::string path;
+    std::string path, db;
+    std::vector<std::string> streams;
+    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool json = false, stats = false;
     size_t max_failures = 20;
-    const char* usage = "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n";
+    const char* usage =
+        "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n"
+        "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--threads T] [--json] [--max-failures N]\n";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--json") json = true;
+        else if (a == "--theorem" && i + 1 < argc) streams.push_back(argv[++i]);
+        else if (a == "--db" && i + 1 < argc) db = argv[++i];
+        else if (a == "--threads" && i + 1 < argc) {
+            threads = std::atoi(argv[++i]);
+            if (threads < 1 || threads > 256) {
+                std::cerr << "hexnode-verify: --threads " << argv[i] << " outside 1..256\n";
+                return 2;
+            }
+        }
         else if (a == "--stats") stats = true;
         else if (a == "--max-failures" && i + 1 < argc) max_failures = std::strtoul(argv[++i], nullptr, 10);
         else if (a == "-h" || a == "--help") {
@@ -521,6 +571,13 @@ int main(int argc, char** argv) {
             std::cerr << "hexnode-verify: more than one database given\n";
             return 2;
         }
+    }
+    if (!streams.empty() || !db.empty()) {
+        if (streams.empty() || db.empty() || !path.empty()) {
+            std::cerr << "hexnode-verify: --theorem needs its streams and --db DB, and no other database\n" << usage;
+            return 2;
+        }
+        return verify_theorem_run(streams, db, json, max_failures, threads);
     }
     if (path.empty()) {
         std::cerr << usage;

@@ -19,7 +19,11 @@ int index_of(const std::vector<int>& l, int w) {
 /// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger.
 int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& code, const std::vector<uint8_t>* best) {
     const int n = static_cast<int>(r.size());
-    std::vector<int> num(n, 0), order{v0}, start{i0};
+    // Scratch kept between calls: this runs once per dart and orientation.
+    thread_local std::vector<int> num, order, start;
+    num.assign(n, 0);
+    order.assign(1, v0);
+    start.assign(1, i0);
     num[v0] = 1;
     code.clear();
     bool less = best == nullptr;
@@ -70,13 +74,14 @@ std::string check_sphere(const Rotation& r) {
     const int n = static_cast<int>(r.size());
     if (n < 4) return "fewer than 4 vertices";
     long darts = 0;
+    std::vector<int> mark(n, 0);  // mark[w] == v + 1: w already listed at v
     for (int v = 0; v < n; ++v) {
         if (r[v].size() < 3) return "vertex " + S(v) + " has degree " + S(static_cast<long>(r[v].size())) + " < 3";
-        std::set<int> seen;
         for (int w : r[v]) {
             if (w < 0 || w >= n) return "vertex " + S(v) + " lists " + S(w) + ", out of range";
             if (w == v) return "loop at vertex " + S(v);
-            if (!seen.insert(w).second) return "double edge " + S(v) + "-" + S(w);
+            if (mark[w] == v + 1) return "double edge " + S(v) + "-" + S(w);
+            mark[w] = v + 1;
             if (index_of(r[w], v) < 0) return "edge " + S(v) + "-" + S(w) + " is not listed at " + S(w);
         }
         darts += static_cast<long>(r[v].size());
@@ -247,11 +252,22 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b) {
     return matches(1) || matches(-1);
 }
 
+/// The smallest degree. A code from a vertex of degree d begins 2, 3, ...,
+/// d + 1, 0 (its neighbours are distinct and all new), so a root at a
+/// larger degree is larger at entry d: the minimum is rooted at a vertex of
+/// the smallest degree, and only those roots are tried.
+size_t min_degree(const Rotation& r) {
+    size_t m = r.empty() ? 0 : r[0].size();
+    for (auto& l : r) m = std::min(m, l.size());
+    return m;
+}
+
 std::vector<uint8_t> canonical_code(const Rotation& r) {
     std::vector<uint8_t> best, cur;
+    const size_t dmin = min_degree(r);
     for (int dir : {1, -1})
         for (size_t v = 0; v < r.size(); ++v)
-            for (size_t i = 0; i < r[v].size(); ++i) {
+            for (size_t i = 0; i < r[v].size() && r[v].size() == dmin; ++i) {
                 int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), dir, cur, best.empty() ? nullptr : &best);
                 if (best.empty() || c < 0) best = cur;
             }
@@ -261,9 +277,10 @@ std::vector<uint8_t> canonical_code(const Rotation& r) {
 void symmetry(const Rotation& r, long& aut, bool& chiral) {
     std::vector<uint8_t> best[2], cur;
     long count[2] = {0, 0};
+    const size_t dmin = min_degree(r);
     for (int o = 0; o < 2; ++o)
         for (size_t v = 0; v < r.size(); ++v)
-            for (size_t i = 0; i < r[v].size(); ++i) {
+            for (size_t i = 0; i < r[v].size() && r[v].size() == dmin; ++i) {
                 int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), o ? -1 : 1, cur, best[o].empty() ? nullptr : &best[o]);
                 if (best[o].empty() || c < 0) best[o] = cur, count[o] = 0;
                 if (c <= 0) ++count[o];

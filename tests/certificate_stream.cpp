@@ -1,0 +1,189 @@
+// The theorem run's certificate stream: prove --certificates writes it,
+// hexnode-verify --theorem accepts it whole and rejects every damage, gap,
+// duplicate and forged record with a message naming it.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "certificate_db.h"
+#include "certificate_stream.h"
+#include "certification.h"
+#include "error.h"
+#include "fixtures.h"
+#include "prover.h"
+#include "triangulation.h"
+
+using namespace hexnode;
+
+namespace {
+
+const std::string verifier = HEXNODE_VERIFY;
+
+struct Dir {
+    std::string path = fixtures::temp_dir();
+    ~Dir() { std::filesystem::remove_all(path); }
+};
+
+/// A database certifying every type with n <= max_n.
+std::string make_db(const std::string& dir, int max_n) {
+    const std::string p = dir + "/db" + std::to_string(max_n) + ".sqlite";
+    CertificateDb db(p, DbAccess::create);
+    CertifyOptions o;
+    o.max_n = max_n;
+    certify_database(db, o, false, "test");
+    return p;
+}
+
+nlohmann::json prove_with(const std::string& certs, int max_n, int part, int parts, const std::string& checkpoint = "") {
+    ProveOptions o;
+    o.max_n = max_n;
+    o.chunks = 4;
+    o.part = part;
+    o.parts = parts;
+    o.threads = 2;
+    o.certificates = certs;
+    o.checkpoint = checkpoint;
+    return prove(o);
+}
+
+int verify(const std::vector<std::string>& streams, const std::string& db, std::string& out) {
+    std::string cmd = verifier;
+    for (auto& s : streams) cmd += " --theorem '" + s + "'";
+    return fixtures::run(cmd + " --db '" + db + "' 2>&1", out);
+}
+
+std::string read_all(const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_all(const std::string& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+// n = 4..6: the tetrahedron (a base type), the bipyramid (a curve), the
+// octahedron (regular) and (2,2,2) (a base type).
+Triangulation tetrahedron() { return fixtures::from(fixtures::tetrahedron()); }
+Triangulation bipyramid() { return fixtures::from(fixtures::bipyramid(3)); }
+Triangulation octahedron() { return fixtures::from(fixtures::bipyramid(4)); }
+Triangulation t222() { return fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)); }
+
+}  // namespace
+
+TEST_CASE("certificate stream: prove writes it, the verifier accepts it (n <= 8, whole and in parts)", "[certificate_stream]") {
+    Dir d;
+    const std::string db = make_db(d.path, 8);
+    auto j = prove_with(d.path + "/all.zst", 8, 0, 1);
+    CHECK(j["certificates"]["records"] == 23);  // 1 + 1 + 2 + 5 + 14 (OEIS A000109, n = 4..8)
+    CHECK(j["certificates"]["bytes"].get<long>() == static_cast<long>(std::filesystem::file_size(d.path + "/all.zst")));
+    for (int k = 0; k < 4; ++k) CHECK_FALSE(std::filesystem::exists(certificate_chunk_path(d.path + "/all.zst", k)));
+    std::string out;
+    CHECK(verify({d.path + "/all.zst"}, db, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types, each decomposable", 0) == 0);
+
+    prove_with(d.path + "/p1.zst", 8, 0, 2);  // chunks 0 and 2
+    prove_with(d.path + "/p2.zst", 8, 1, 2);  // chunks 1 and 3
+    CHECK(verify({d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types", 0) == 0);
+
+    CHECK(verify({d.path + "/p1.zst"}, db, out) == 1);
+    CHECK(out.find("chunk 1 of 4 is missing") != std::string::npos);
+    CHECK(out.find("chunk 3 of 4 is missing") != std::string::npos);
+    CHECK(out.find("(OEIS A000109)") != std::string::npos);
+
+    CHECK(verify({d.path + "/p1.zst", d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 1);
+    CHECK(out.find("chunk 0: occurs twice") != std::string::npos);
+    CHECK(out.find("two records are the same type") != std::string::npos);
+
+    // The database must verify too: a stream's base types point into it.
+    const std::string small = make_db(d.path, 5);  // the tetrahedron and the bipyramid
+    CHECK(verify({d.path + "/all.zst"}, small, out) == 1);
+    CHECK(out.find("(2,2,2) is not a leaf or certified type of the database") != std::string::npos);
+}
+
+TEST_CASE("certificate stream: damaged files are rejected", "[certificate_stream][errors]") {
+    Dir d;
+    const std::string db = make_db(d.path, 8);
+    prove_with(d.path + "/all.zst", 8, 0, 1);
+    const std::string good = read_all(d.path + "/all.zst");
+    std::string out;
+    std::string flipped = good;
+    flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x10);
+    write_all(d.path + "/flipped.zst", flipped);
+    CHECK(verify({d.path + "/flipped.zst"}, db, out) == 1);
+    CHECK(out.find("zstd: ") != std::string::npos);
+    write_all(d.path + "/short.zst", good.substr(0, good.size() - 7));
+    CHECK(verify({d.path + "/short.zst"}, db, out) == 1);
+    CHECK(out.find("NOT VERIFIED") == 0);
+    write_all(d.path + "/empty.zst", "");
+    CHECK(verify({d.path + "/empty.zst"}, db, out) == 1);
+    CHECK(out.find("the stream holds no chunk") != std::string::npos);
+    CHECK(verify({d.path + "/absent.zst"}, db, out) == 1);
+    CHECK(out.find("absent.zst: cannot be opened") != std::string::npos);
+    CHECK(fixtures::run(verifier + " --theorem '" + d.path + "/all.zst' 2>&1", out) == 2);  // no --db
+}
+
+TEST_CASE("certificate stream: forged records are rejected, each by its own check", "[certificate_stream][errors]") {
+    Dir d;
+    const std::string db = make_db(d.path, 6);
+    struct Rec {
+        Triangulation t;
+        int kind;
+        std::vector<int> cycle;
+    };
+    auto write = [&](const std::string& name, const std::vector<Rec>& recs) {
+        const std::string p = d.path + "/" + name + ".zst";
+        {
+            CertificateStream s(certificate_chunk_path(p, 0), 0, 1, 6, 4);
+            for (auto& r : recs) {
+                if (r.kind == 0) s.leaf(r.t);
+                else if (r.kind == 1) s.split(r.t, r.cycle);
+                else s.database(r.t);
+            }
+            s.commit();
+        }
+        assemble_certificate_stream(p, {0});
+        return p;
+    };
+    // The degree-3 vertex of (2,2,2) and its link: cutting it off leaves a
+    // child with all 6 vertices, not fewer.
+    const Triangulation t = t222();
+    int v3 = -1;
+    for (int v = 0; v < t.n(); ++v)
+        if (t.degree(v) == 3) v3 = v;
+    REQUIRE(v3 >= 0);
+    const std::vector<int> link(t.neighbours(v3).begin(), t.neighbours(v3).end());
+    std::string out;
+    CHECK(verify({write("good", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 6: 4 distinct types", 0) == 0);
+
+    CHECK(verify({write("leaf", {{tetrahedron(), 0, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
+    CHECK(out.find("record 1: a leaf record of class node (4,0,0)") != std::string::npos);
+
+    CHECK(verify({write("grow", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 1, link}})}, db, out) == 1);
+    CHECK(out.find("record 4: the split's children have") != std::string::npos);
+    CHECK(out.find("not both fewer than 6") != std::string::npos);
+
+    CHECK(verify({write("twice", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {octahedron(), 0, {}}})}, db, out) == 1);
+    CHECK(out.find("n = 6: two records are the same type") != std::string::npos);
+
+    CHECK(verify({write("lost", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
+    CHECK(out.find("n = 6: 1 types, but there are 2 (OEIS A000109)") != std::string::npos);
+
+    const std::string tiny = make_db(d.path, 5);
+    CHECK(verify({write("nodb", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, tiny, out) == 1);
+    CHECK(out.find("record 4: (2,2,2) is not a leaf or certified type of the database") != std::string::npos);
+}
+
+TEST_CASE("certificate stream: a resumed run rewrites chunks whose frames are gone", "[certificate_stream]") {
+    Dir d;
+    const std::string db = make_db(d.path, 8), cp = d.path + "/cp.json", certs = d.path + "/c.zst";
+    prove_with(certs, 8, 0, 1, cp);
+    std::vector<std::string> warnings;
+    set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
+    prove_with(certs, 8, 0, 1, cp);  // every chunk is in the checkpoint, no frame is left: all run again
+    set_warning_handler({});
+    CHECK(warnings.size() == 4);
+    std::string out;
+    CHECK(verify({certs}, db, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types", 0) == 0);
+}

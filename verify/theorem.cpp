@@ -1,0 +1,322 @@
+#include "theorem.h"
+
+#include <zstd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "sphere.h"
+
+namespace verify {
+
+long a000109(long n) {
+    static const long v[] = {1,         1,         2,          5,         14,          50,         233,          1249,         7595,
+                             49566,     339722,    2406841,    17490241,  129664753,   977526957,  7475907149,   57896349553};
+    return n >= 4 && n <= 20 ? v[n - 4] : -1;
+}
+
+namespace {
+
+std::string S(long x) { return std::to_string(x); }
+
+/// The decompressed bytes of one file, read on demand.
+class Reader {
+public:
+    explicit Reader(const std::string& path)
+        : f_(std::fopen(path.c_str(), "rb")), d_(ZSTD_createDCtx()), in_(ZSTD_DStreamInSize()), chunk_(ZSTD_DStreamOutSize()) {}
+    ~Reader() {
+        if (f_) std::fclose(f_);
+        ZSTD_freeDCtx(d_);
+    }
+    bool opened() const { return f_ != nullptr; }
+    /// The next n bytes into out; false when the data ends first.
+    bool get(size_t n, std::string& out) {
+        while (out_.size() - pos_ < n)
+            if (!refill()) return false;
+        out.resize(n);
+        for (size_t i = 0; i < n; ++i) out[i] = static_cast<char>(out_[pos_ + i]);
+        pos_ += n;
+        return true;
+    }
+    /// At the end of the data with nothing left over (or at an error).
+    bool at_end() {
+        while (pos_ == out_.size())
+            if (!refill()) return true;
+        return false;
+    }
+    const std::string& error() const { return error_; }
+    long compressed() const { return compressed_; }
+
+private:
+    FILE* f_;
+    ZSTD_DCtx* d_;
+    std::vector<unsigned char> in_, chunk_, out_;
+    size_t in_pos_ = 0, in_size_ = 0, pos_ = 0;
+    size_t frame_left_ = 0;  // 0: between frames
+    long compressed_ = 0;
+    std::string error_;
+    bool refill() {
+        if (!error_.empty()) return false;
+        out_.erase(out_.begin(), out_.begin() + static_cast<long>(pos_));
+        pos_ = 0;
+        if (in_pos_ == in_size_) {
+            in_size_ = std::fread(in_.data(), 1, in_.size(), f_);
+            in_pos_ = 0;
+            compressed_ += static_cast<long>(in_size_);
+            if (in_size_ == 0) {
+                if (frame_left_ != 0) error_ = "the last zstd frame is truncated";
+                return false;
+            }
+        }
+        ZSTD_inBuffer in{in_.data(), in_size_, in_pos_};
+        ZSTD_outBuffer o{chunk_.data(), chunk_.size(), 0};
+        const size_t r = ZSTD_decompressStream(d_, &o, &in);
+        if (ZSTD_isError(r)) {
+            error_ = std::string("zstd: ") + ZSTD_getErrorName(r);
+            return false;
+        }
+        frame_left_ = r;
+        in_pos_ = in.pos;
+        out_.insert(out_.end(), chunk_.begin(), chunk_.begin() + static_cast<long>(o.pos));
+        return true;
+    }
+};
+
+uint64_t le(const std::string& b, size_t at, int bytes) {
+    uint64_t x = 0;
+    for (int i = bytes - 1; i >= 0; --i) x = (x << 8) | static_cast<unsigned char>(b[at + i]);
+    return x;
+}
+
+uint64_t hash_code(const std::vector<uint8_t>& c) {
+    uint64_t h = 1469598103934665603ull;
+    for (uint8_t x : c) h = (h ^ x) * 1099511628211ull;
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return h;
+}
+
+/// One type record as read, checked later by a worker.
+struct Record {
+    std::string code;         // the planar code
+    int kind = 0;
+    std::vector<int> cycle;   // kind 1
+    int file = 0;             // index into the files
+    long chunk = 0, number = 0;
+};
+
+/// What the workers found: hashes per n and counts, merged at the end.
+struct Findings {
+    std::vector<std::vector<uint64_t>> hashes;
+    std::vector<long> per_n;
+    long leaves = 0, splits = 0, database = 0;
+    std::vector<std::string> failures;
+};
+
+/// The checks of one record (the header's list, first half).
+void check_record(const Record& r, const std::string& where, const std::set<std::string>& certified, int min_n, int max_n, Findings& out) {
+    auto fail = [&](const std::string& s) { out.failures.push_back(where + ": " + s); };
+    Rotation rot;
+    std::string e = decode_planar_code(r.code, rot);
+    if (e.empty()) e = check_sphere(rot);
+    const long n = static_cast<long>(rot.size());
+    if (e.empty() && (n < min_n || n > max_n)) e = "n = " + S(n) + " outside the run's " + S(min_n) + ".." + S(max_n);
+    if (!e.empty()) return fail(e);
+    const auto canon = canonical_code(rot);
+    if (r.kind == 0) {
+        ++out.leaves;
+        const std::string c = type_class(rot);
+        if (c != "curve" && c != "regular") fail("a leaf record of class " + c + " " + signature(rot));
+    } else if (r.kind == 1) {
+        ++out.splits;
+        Rotation a, b;
+        if (std::string se = split(rot, r.cycle, a, b); !se.empty()) fail(se);
+        else if (std::string ce = check_sphere(a); !ce.empty()) fail("the first child: " + ce);
+        else if (std::string ce2 = check_sphere(b); !ce2.empty()) fail("the second child: " + ce2);
+        else if (a.size() >= rot.size() || b.size() >= rot.size())
+            fail("the split's children have " + S(static_cast<long>(a.size())) + " and " + S(static_cast<long>(b.size())) +
+                 " vertices, not both fewer than " + S(n));
+    } else if (r.kind == 2) {
+        ++out.database;
+        if (!certified.count(std::string(canon.begin(), canon.end()))) fail(signature(rot) + " is not a leaf or certified type of the database");
+    } else {
+        return fail("unknown kind " + S(r.kind));
+    }
+    out.hashes[n].push_back(hash_code(canon));
+    ++out.per_n[n];
+}
+
+}  // namespace
+
+TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads) {
+    const auto t0 = std::chrono::steady_clock::now();
+    TheoremReport rep;
+    auto fail = [&](const std::string& s) { rep.failures.push_back(s); };
+    auto record_name = [&](const Record& r) { return files[r.file] + ", chunk " + S(r.chunk) + ", record " + S(r.number); };
+    // The reader (this thread) parses the frames and hands batches of
+    // records to the workers, at most 4 batches per worker in flight.
+    std::mutex mu;
+    std::condition_variable ready, space;
+    std::deque<std::vector<Record>> queue;
+    bool finished = false;
+    int header_n = 20;  // hashes are indexed up to the largest N allowed
+    std::vector<Findings> found(std::max(1, threads));
+    for (auto& f : found) f.hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
+    std::atomic<int> min_n{4}, max_n{20};
+    auto worker = [&](Findings& out) {
+        for (;;) {
+            std::vector<Record> batch;
+            {
+                std::unique_lock<std::mutex> lock(mu);
+                ready.wait(lock, [&] { return finished || !queue.empty(); });
+                if (queue.empty()) return;
+                batch = std::move(queue.front());
+                queue.pop_front();
+            }
+            space.notify_one();
+            for (const Record& r : batch) check_record(r, record_name(r), certified, min_n, max_n, out);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (auto& f : found) pool.emplace_back(worker, std::ref(f));
+    auto hand_over = [&](std::vector<Record>& batch) {
+        if (batch.empty()) return;
+        std::unique_lock<std::mutex> lock(mu);
+        space.wait(lock, [&] { return queue.size() < 4 * found.size(); });
+        queue.push_back(std::move(batch));
+        batch.clear();
+        ready.notify_one();
+    };
+    std::map<long, std::string> seen_chunks;  // chunk -> file
+    bool header_known = false;
+    std::vector<Record> batch;
+    for (size_t fi = 0; fi < files.size(); ++fi) {
+        const std::string& file = files[fi];
+        Reader rd(file);
+        if (!rd.opened()) {
+            fail(file + ": cannot be opened");
+            continue;
+        }
+        std::string b;
+        while (!rd.at_end()) {
+            // A chunk: header, records, end.
+            if (!rd.get(11, b) || b[0] != 'C') {
+                fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
+                break;
+            }
+            const long k = static_cast<long>(le(b, 1, 4)), K = static_cast<long>(le(b, 5, 4));
+            const int N = static_cast<unsigned char>(b[9]), M = static_cast<unsigned char>(b[10]);
+            const std::string where = file + ", chunk " + S(k);
+            if (!header_known) {
+                header_known = true;
+                rep.chunks = static_cast<int>(K), rep.max_n = N, rep.min_n = M;
+                if (N < 4 || N > 20 || M != 4 || K < 1)
+                    fail(where + ": N = " + S(N) + ", M = " + S(M) + ", K = " + S(K) + " (the theorem needs M = 4, 4 <= N <= 20, K >= 1)");
+                min_n = M;
+                max_n = std::min(N, header_n);
+            } else if (K != rep.chunks || N != rep.max_n || M != rep.min_n) {
+                fail(where + ": N, M, K = " + S(N) + ", " + S(M) + ", " + S(K) + " differ from the first chunk's " + S(rep.max_n) + ", " +
+                     S(rep.min_n) + ", " + S(rep.chunks));
+            }
+            if (k >= K) fail(where + ": chunk number outside 0.." + S(K - 1));
+            else if (!seen_chunks.emplace(k, file).second) fail(where + ": occurs twice (also in " + seen_chunks[k] + ")");
+            long records = 0;
+            bool broken = false;
+            for (;;) {
+                if (!rd.get(1, b)) {
+                    fail(where + ": the chunk ends without its end record" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
+                    broken = true;
+                    break;
+                }
+                if (b[0] == 'E') {
+                    if (!rd.get(8, b)) {
+                        fail(where + ": truncated end record");
+                        broken = true;
+                    } else if (static_cast<long>(le(b, 0, 8)) != records) {
+                        fail(where + ": the end record counts " + S(static_cast<long>(le(b, 0, 8))) + " records, the chunk has " + S(records));
+                    }
+                    break;
+                }
+                if (b[0] != 'T') {
+                    fail(where + ": record " + S(records + 1) + " has tag " + S(static_cast<unsigned char>(b[0])) + " (expected 'T' or 'E')");
+                    broken = true;
+                    break;
+                }
+                Record r;
+                r.file = static_cast<int>(fi), r.chunk = k, r.number = ++records;
+                std::string kind;
+                if (!rd.get(1, b) || !rd.get(static_cast<unsigned char>(b[0]), r.code) || !rd.get(1, kind)) {
+                    fail(record_name(r) + ": truncated");
+                    broken = true;
+                    break;
+                }
+                r.kind = static_cast<unsigned char>(kind[0]);
+                if (r.kind == 1) {
+                    std::string k1, cyc;
+                    if (!rd.get(1, k1) || !rd.get(static_cast<unsigned char>(k1[0]), cyc)) {
+                        fail(record_name(r) + ": truncated cycle");
+                        broken = true;
+                        break;
+                    }
+                    for (char c : cyc) r.cycle.push_back(static_cast<unsigned char>(c));
+                }
+                batch.push_back(std::move(r));
+                if (batch.size() == 4096) hand_over(batch);
+            }
+            rep.records += records;
+            if (broken) break;
+        }
+        if (!rd.error().empty()) fail(file + ": " + rd.error());
+        rep.compressed_bytes += rd.compressed();
+    }
+    hand_over(batch);
+    {
+        std::lock_guard<std::mutex> lock(mu);
+        finished = true;
+    }
+    ready.notify_all();
+    for (auto& t : pool) t.join();
+    // Merge the workers' findings, then the whole-run checks.
+    rep.per_n.assign(header_n + 1, 0);
+    std::vector<std::vector<uint64_t>> hashes(header_n + 1);
+    for (auto& f : found) {
+        rep.leaves += f.leaves, rep.splits += f.splits, rep.database += f.database;
+        rep.failures.insert(rep.failures.end(), f.failures.begin(), f.failures.end());
+        for (int n = 0; n <= header_n; ++n) {
+            rep.per_n[n] += f.per_n[n];
+            hashes[n].insert(hashes[n].end(), f.hashes[n].begin(), f.hashes[n].end());
+            std::vector<uint64_t>().swap(f.hashes[n]);
+        }
+    }
+    for (long k = 0; k < rep.chunks; ++k)
+        if (!seen_chunks.count(k)) fail("chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
+    for (long n = 4; n <= std::min(rep.max_n, header_n); ++n) {
+        auto& h = hashes[n];
+        std::sort(h.begin(), h.end());
+        if (std::adjacent_find(h.begin(), h.end()) != h.end())
+            fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
+        if (rep.per_n[n] != a000109(n))
+            fail("n = " + S(n) + ": " + S(rep.per_n[n]) + " types, but there are " + S(a000109(n)) + " (OEIS A000109)");
+        std::vector<uint64_t>().swap(h);
+    }
+    rep.per_n.resize(std::max(rep.max_n, 4) + 1);
+    if (!header_known) fail("the stream holds no chunk");
+    if (rep.failures.size() > max_failures) {
+        const size_t more = rep.failures.size() - max_failures;
+        rep.failures.resize(max_failures);
+        rep.failures.push_back("... and " + S(static_cast<long>(more)) + " more failures");
+    }
+    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return rep;
+}
+
+}  // namespace verify
