@@ -177,7 +177,7 @@ set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 
 # build/hexnode-verify: the independent checker. Its own sources only, plus
 # SQLite to read the file: it links neither nauty nor the library above.
-add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/theorem.cpp)
+add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/theorem.cpp verify/counts.cpp)
 target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_decompose tests/bench_decompose.cpp)

@@ -1,4 +1,7 @@
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -202,4 +205,37 @@ TEST_CASE("generator: rejects unsupported bounds", "[generator][errors]") {
     o.parts = 3;
     o.part = 3;
     CHECK_THROWS_WITH(generate(o), Catch::Contains("i = 4 is outside 1..m = 3"));
+}
+
+TEST_CASE("generator: --max-valence counts equal plantri's output counted by maximum degree (n <= 14)", "[generator][plantri]") {
+    // An independent check of the valence-bounded counts (issue 19): plantri
+    // (PLANTRI=/path, or on PATH) writes every triangulation with n
+    // vertices; its maximum degrees are counted here.
+    std::string plantri;
+    if (const char* p = std::getenv("PLANTRI")) plantri = p;
+    else if (std::string out; fixtures::run("command -v plantri", out) == 0) plantri = out.substr(0, out.find('\n'));
+    if (plantri.empty()) return fixtures::skip("plantri is not on PATH and PLANTRI is not set: the cross-check needs it");
+    const std::string dir = fixtures::temp_dir();
+    for (int n = 4; n <= 14; ++n) {
+        const std::string file = dir + "/p" + std::to_string(n);
+        std::string out;
+        REQUIRE(fixtures::run("'" + plantri + "' " + std::to_string(n) + " '" + file + "' 2>/dev/null", out) == 0);
+        std::ifstream in(file, std::ios::binary);
+        PlanarCodeReader r(in);
+        std::map<int, long> by_max;  // maximum degree -> triangulations
+        while (auto t = r.next()) ++by_max[t->max_degree()];
+        long total = 0;
+        for (auto [d, c] : by_max) total += c;
+        INFO("n = " << n);
+        CHECK(total == static_cast<long>(a000109(n)));
+        for (int bound : {5, 6, 7}) {
+            auto o = opts(n, n);
+            o.max_degree = bound;
+            long want = 0;
+            for (auto [d, c] : by_max)
+                if (d <= bound) want += c;
+            CHECK(static_cast<long>(generate(o).by_n[n]) == want);
+        }
+    }
+    std::filesystem::remove_all(dir);
 }

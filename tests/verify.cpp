@@ -222,11 +222,22 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
                        out) == 1);
         CHECK(out.find("claim n = 8, valence <= 100: 13 types claimed, but there are 14 (OEIS A000109)") != std::string::npos);
     }
-    SECTION("a real valence bound weakens the verdict") {
+    SECTION("a real valence bound is checked against plantri's counts by maximum degree") {
         CHECK(f.tamper("bounded", "UPDATE complete SET max_valence = 5, count = (SELECT count(*) FROM types WHERE n = 8 AND "
                                   "max_valence <= 5) WHERE n = 8",
                        out) == 0);
-        CHECK(out.find("n <= 8 complete (1 of the counts under a valence bound: stored, not independently known)") !=
+        CHECK(out.find("n <= 8 complete (1 of the counts under a valence bound, checked against plantri's counts by maximum degree)") !=
+              std::string::npos);
+        // A deleted type and a claim lowered to match, under a real bound:
+        // only the independent count can notice.
+        const std::string q = f.query1("SELECT key FROM types WHERE n = 8 AND max_valence = 6 AND key NOT IN (SELECT child1 FROM splits) "
+                                       "AND key NOT IN (SELECT child2 FROM splits) ORDER BY key LIMIT 1");
+        REQUIRE_FALSE(q.empty());
+        CHECK(f.tamper("bounded_deleted", "DELETE FROM types WHERE key = " + quote(q) + "; DELETE FROM splits WHERE parent = " + quote(q) +
+                                              "; DELETE FROM annotations WHERE key = " + quote(q) +
+                                              "; UPDATE complete SET count = 9, max_valence = 6 WHERE n = 8",
+                       out) == 1);
+        CHECK(out.find("claim n = 8, valence <= 6: 9 types claimed, but there are 10 (plantri's triangulations counted by maximum degree)") !=
               std::string::npos);
     }
     SECTION("an annotation's quality bound changed") {

@@ -22,7 +22,8 @@
 //   check_trees              the split graph is acyclic, reaches only leaves, and stored tree sizes and depths are right
 //   check_annotations        each annotation's type exists, its quality bound is its stored tree's, 0 <= optimum <= tree size
 //                            (that the optimum is the fewest splits is the search's claim: counted, reported unchecked)
-//   check_claims             each completeness claim: the count is stored, is OEIS A000109's (bound D >= n - 1 = none), and the types
+//   check_claims             each completeness claim: the count is stored, is OEIS A000109's (bound D >= n - 1 = none) or,
+//                            under a real bound D and n <= 16, plantri's count with maximum degree <= D, and the types
 //                            are pairwise non-isomorphic
 #include <sqlite3.h>
 
@@ -37,6 +38,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "counts.h"
 #include "sphere.h"
 #include "theorem.h"
 
@@ -70,7 +72,8 @@ struct State {
     std::unordered_map<std::string, double> quality;  // of each stored tree (check_trees)
     long annotations = 0;
     long prop1_unchecked = 0;  // Proposition 1 outcomes that only a search could confirm
-    long bounded_claims = 0;   // completeness claims with a real valence bound (no independent count)
+    long bounded_claims = 0;   // completeness claims with a real valence bound outside the table of counts
+    long bounded_checked = 0;  // and those checked against it
     double split_seconds = 0;
     void fail(const std::string& s) { failures.push_back(s); }
     ~State() { sqlite3_close(db); }
@@ -471,9 +474,16 @@ bool check_claims(State& st) {
         if (have != c.count) st.fail(claim + std::to_string(c.count) + " types claimed, " + std::to_string(have) + " stored");
         // A bound D >= n - 1 bounds nothing (no degree exceeds n - 1).
         const bool unbounded = c.max_valence == 0 || c.max_valence >= c.n - 1;
-        if (!unbounded) ++st.bounded_claims;
         if (unbounded && a000109(c.n) >= 0 && c.count != a000109(c.n))
             st.fail(claim + std::to_string(c.count) + " types claimed, but there are " + std::to_string(a000109(c.n)) + " (OEIS A000109)");
+        if (unbounded) continue;
+        // A real bound: against plantri's counts by maximum degree (n <= 16).
+        const long known = verify::count_with_max_degree(c.n, c.max_valence);
+        if (known < 0) ++st.bounded_claims;
+        else if (c.count != known)
+            st.fail(claim + std::to_string(c.count) + " types claimed, but there are " + std::to_string(known) +
+                    " (plantri's triangulations counted by maximum degree)");
+        else ++st.bounded_checked;
     }
     return true;
 }
@@ -593,15 +603,17 @@ int main(int argc, char** argv) {
     if (json) {
         std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"types\": " << st.types.size() << ", \"splits\": " << st.splits.size()
                   << ", \"complete_up_to\": " << max_complete << ", \"annotations_optimality_unchecked\": " << st.annotations
-                  << ", \"prop1_outcomes_unchecked\": " << st.prop1_unchecked << ", \"bounded_claims_not_independent\": " << st.bounded_claims
+                  << ", \"prop1_outcomes_unchecked\": " << st.prop1_unchecked << ", \"bounded_claims_not_independent\": " << st.bounded_claims << ", \"bounded_claims_checked\": " << st.bounded_checked
                   << ", \"seconds\": " << secs << ", \"splits_per_second\": " << rate
                   << ", \"failures\": [";
         for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(st.failures[i]) << "\"";
         std::cout << "], \"failure_count\": " << st.failures.size() << "}\n";
     } else if (ok) {
         std::cout << "VERIFIED: " << st.types.size() << " types, " << st.splits.size() << " splits, n <= " << max_complete << " complete";
+        if (st.bounded_checked > 0)
+            std::cout << " (" << st.bounded_checked << " of the counts under a valence bound, checked against plantri's counts by maximum degree)";
         if (st.bounded_claims > 0)
-            std::cout << " (" << st.bounded_claims << " of the counts under a valence bound: stored, not independently known)";
+            std::cout << " (" << st.bounded_claims << " of the counts under a valence bound, for n > 16: stored, not independently known)";
         if (st.annotations > 0)
             std::cout << "; " << st.annotations << " annotations: quality bounds checked, optimality claims not checked";
         if (st.prop1_unchecked > 0)

@@ -13,15 +13,11 @@
 #include <mutex>
 #include <thread>
 
+#include "counts.h"
 #include "sphere.h"
 
 namespace verify {
 
-long a000109(long n) {
-    static const long v[] = {1,         1,         2,          5,         14,          50,         233,          1249,         7595,
-                             49566,     339722,    2406841,    17490241,  129664753,   977526957,  7475907149,   57896349553};
-    return n >= 4 && n <= 20 ? v[n - 4] : -1;
-}
 
 namespace {
 

@@ -45,8 +45,5 @@ struct TheoremReport {
 /// 8 bytes per record (the hashes), plus 4 batches of 4096 records per worker.
 TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads);
 
-/// OEIS A000109: the number of sphere triangulations with minimum degree 3
-/// on n vertices, n = 4..20; -1 outside.
-long a000109(long n);
 
 }  // namespace verify
