@@ -159,6 +159,7 @@ add_executable(hexnode_tests
   tests/tutte_embedding.cpp
   tests/verify.cpp
   tests/certificate_stream.cpp
+  tests/cluster.cpp
   tests/vocabulary.cpp
 )
 target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
@@ -192,5 +193,7 @@ add_executable(bench_certify tests/bench_certify.cpp)
 target_compile_definitions(bench_certify PRIVATE HEXNODE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 set_target_properties(bench_certify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_prove tests/bench_prove.cpp)
-target_link_libraries(bench_prove PRIVATE hexnode_core)
+target_link_libraries(bench_prove PRIVATE hexnode_core nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_prove PRIVATE HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(bench_prove hexnode-verify)
 set_target_properties(bench_prove PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,37 +1,81 @@
-// bench_prove: the theorem run's per-type speed, one thread (a benchmark,
-// not a test). For each n it times generation alone, then generation plus
-// prove_one on every type, and prints types/s and the share of the time
-// spent deciding.
+// bench_prove: the theorem run's speed against enumeration, one thread (a
+// benchmark, not a test). For each N it times, in the same run:
+//   generate   enumeration of every type with n <= N (the floor: any method
+//              visits every type);
+//   prove      hexnode prove -N N with --certificates (deciding each type and
+//              writing its record);
+//   verify     hexnode-verify --theorem on that stream (--threads 1; the
+//              database check before it is not counted);
+// and prints types per second and the ratios prove/generate and
+// verify/generate (the goals of issue 17: <= 3 each).
 //
-//   build/bench_prove [n ...]        default n = 12 13 14
+//   build/bench_prove [N ...]        default N = 14 15
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "generator.h"
 #include "prover.h"
 
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The verifier's own timing of the stream check (its "seconds" field).
+double verify_seconds(const std::string& stream) {
+    const std::string cmd = std::string(HEXNODE_VERIFY) + " --theorem '" + stream + "' --db '" + HEXNODE_SOURCE_DIR +
+                            "/results/certificates-n12.sqlite' --threads 1 --json";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    std::string out;
+    char buf[4096];
+    while (size_t k = fread(buf, 1, sizeof buf, p)) out.append(buf, k);
+    if (pclose(p) != 0) {
+        std::fprintf(stderr, "bench_prove: the verifier did not accept %s: %s\n", stream.c_str(), out.c_str());
+        return -1;
+    }
+    return nlohmann::json::parse(out).at("seconds").get<double>();
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     std::vector<int> ns;
     for (int i = 1; i < argc; ++i) ns.push_back(std::atoi(argv[i]));
-    if (ns.empty()) ns = {12, 13, 14};
-    std::printf("%4s %10s %12s %12s %14s %10s\n", "n", "types", "generate s", "prove s", "types/s/thread", "decide %");
+    if (ns.empty()) ns = {14, 15};
+    const std::string dir = std::filesystem::temp_directory_path() / ("bench_prove." + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    std::printf("one thread; types with 4 <= n <= N\n");
+    std::printf("%4s %10s %11s %10s %12s %10s %12s %13s %13s\n", "N", "types", "generate s", "prove s", "prove/gen", "verify s",
+                "verify/gen", "prove types/s", "verify types/s");
     for (int n : ns) {
-        hexnode::GeneratorOptions o;
-        o.min_n = o.max_n = n;
-        o.threads = 1;
+        hexnode::GeneratorOptions g;
+        g.min_n = 4;
+        g.max_n = n;
+        g.threads = 1;
         auto t0 = std::chrono::steady_clock::now();
-        auto c = hexnode::generate(o).total();
-        double gen = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        long settled = 0;
+        const auto types = hexnode::generate(g).total();
+        const double gen = seconds_since(t0);
+        hexnode::ProveOptions o;
+        o.max_n = n;
+        o.threads = 1;
+        o.certificates = dir + "/n" + std::to_string(n) + ".zst";
         t0 = std::chrono::steady_clock::now();
-        hexnode::generate(o, [&](const hexnode::GeneratedMap& m) {
-            settled += hexnode::prove_one(m.to_triangulation()).rule != hexnode::Rule::exception;
-        });
-        double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("%4d %10llu %12.3f %12.3f %14.0f %9.1f%%\n", n, static_cast<unsigned long long>(c), gen, all, c / all,
-                    100.0 * (all - gen) / all);
+        hexnode::prove(o);
+        const double pr = seconds_since(t0);
+        const double ver = verify_seconds(o.certificates);
+        std::filesystem::remove(o.certificates);
+        std::printf("%4d %10llu %11.3f %10.3f %12.2f %10.3f %12.2f %13.0f %13.0f\n", n, static_cast<unsigned long long>(types), gen, pr,
+                    pr / gen, ver, ver / gen, types / pr, types / ver);
     }
+    std::filesystem::remove_all(dir);
     return 0;
 }
