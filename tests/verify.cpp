@@ -145,6 +145,23 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         CHECK(f.tamper("loop", "UPDATE splits SET child1 = " + quote(a) + " WHERE parent = " + quote(bb), out) == 1);
         CHECK(out.find("the split graph has a cycle: ") != std::string::npos);
     }
+    SECTION("a stored key changed (types.key)") {
+        // A leaf no split points to: the key is then checked on its own.
+        const std::string leaf = f.query1("SELECT key FROM types WHERE status = 'leaf' AND n = 8");
+        CHECK(f.tamper("key", "UPDATE types SET key = 'G~~~~~~' WHERE key = " + quote(leaf), out) == 1);
+        CHECK(out.find("type G~~~~~~: the key is not the graph6 of the stored triangulation (" + leaf + ")") != std::string::npos);
+    }
+    SECTION("a split's second child replaced (splits.child2)") {
+        const std::string a = f.query1("SELECT key FROM types WHERE signature = '(1,3,3)'");
+        const std::string other = f.query1("SELECT key FROM types WHERE signature = '(0,6,0)'");
+        CHECK(f.tamper("child2", "UPDATE splits SET child2 = " + quote(other) + " WHERE parent = " + quote(a), out) == 1);
+        CHECK(out.find("split of " + a + ": ") != std::string::npos);
+    }
+    SECTION("a deleted completeness row weakens the verdict") {
+        CHECK(f.tamper("nocomplete", "DELETE FROM complete WHERE n = 6", out) == 0);
+        CHECK(out.find("VERIFIED: ") == 0);
+        CHECK(out.find("n <= 5 complete") != std::string::npos);
+    }
     SECTION("a stored signature changed") {
         CHECK(f.tamper("sig", "UPDATE types SET signature = '(0,5,3)' WHERE key = " + quote(p), out) == 1);
         CHECK(out.find("type " + p + ": stored signature (0,5,3) but the triangulation has (0,4,4)") != std::string::npos);

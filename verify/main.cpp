@@ -604,7 +604,7 @@ int main(int argc, char** argv) {
         std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"types\": " << st.types.size() << ", \"splits\": " << st.splits.size()
                   << ", \"complete_up_to\": " << max_complete << ", \"annotations_optimality_unchecked\": " << st.annotations
                   << ", \"prop1_outcomes_unchecked\": " << st.prop1_unchecked << ", \"bounded_claims_not_independent\": " << st.bounded_claims << ", \"bounded_claims_checked\": " << st.bounded_checked
-                  << ", \"seconds\": " << secs << ", \"splits_per_second\": " << rate
+                  << ", \"seconds\": " << secs << ", \"types_per_second\": " << (secs > 0 ? st.types.size() / secs : 0) << ", \"splits_per_second\": " << rate
                   << ", \"failures\": [";
         for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(st.failures[i]) << "\"";
         std::cout << "], \"failure_count\": " << st.failures.size() << "}\n";
@@ -625,6 +625,7 @@ int main(int argc, char** argv) {
     }
     if (stats)
         std::cerr << "hexnode-verify: " << st.types.size() << " types, " << st.splits.size() << " splits in " << secs
-                  << " s; splits checked at " << static_cast<long>(rate) << " /s\n";
+                  << " s (" << static_cast<long>(secs > 0 ? st.types.size() / secs : 0) << " types/s end to end); splits checked at "
+                  << static_cast<long>(rate) << " /s\n";
     return ok ? 0 : 1;
 }

@@ -283,26 +283,38 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     for (auto& t : pool) t.join();
     // Merge the workers' findings, then the whole-run checks.
     rep.per_n.assign(header_n + 1, 0);
-    std::vector<std::vector<uint64_t>> hashes(header_n + 1);
     for (auto& f : found) {
         rep.leaves += f.leaves, rep.splits += f.splits, rep.database += f.database;
         rep.failures.insert(rep.failures.end(), f.failures.begin(), f.failures.end());
-        for (int n = 0; n <= header_n; ++n) {
-            rep.per_n[n] += f.per_n[n];
-            hashes[n].insert(hashes[n].end(), f.hashes[n].begin(), f.hashes[n].end());
-            std::vector<uint64_t>().swap(f.hashes[n]);
-        }
+        for (int n = 0; n <= header_n; ++n) rep.per_n[n] += f.per_n[n];
     }
     for (long k = 0; k < rep.chunks; ++k)
         if (!seen_chunks.count(k)) fail("chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
     for (long n = 4; n <= std::min(rep.max_n, header_n); ++n) {
-        auto& h = hashes[n];
-        std::sort(h.begin(), h.end());
-        if (std::adjacent_find(h.begin(), h.end()) != h.end())
-            fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
+        // Each worker's hashes sorted in place, then one merged pass over
+        // them all (no copy: the hashes are the verifier's largest memory).
+        std::vector<std::vector<uint64_t>*> lists;
+        for (auto& f : found) {
+            std::sort(f.hashes[n].begin(), f.hashes[n].end());
+            lists.push_back(&f.hashes[n]);
+        }
+        std::vector<size_t> at(lists.size(), 0);
+        bool duplicate = false, first = true;
+        uint64_t last = 0;
+        for (;;) {
+            int pick = -1;
+            for (size_t i = 0; i < lists.size(); ++i)
+                if (at[i] < lists[i]->size() && (pick < 0 || (*lists[i])[at[i]] < (*lists[pick])[at[pick]])) pick = static_cast<int>(i);
+            if (pick < 0) break;
+            const uint64_t h = (*lists[pick])[at[pick]++];
+            if (!first && h == last) duplicate = true;
+            first = false;
+            last = h;
+        }
+        if (duplicate) fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
         if (rep.per_n[n] != a000109(n))
             fail("n = " + S(n) + ": " + S(rep.per_n[n]) + " types, but there are " + S(a000109(n)) + " (OEIS A000109)");
-        std::vector<uint64_t>().swap(h);
+        for (auto* l : lists) std::vector<uint64_t>().swap(*l);
     }
     rep.per_n.resize(std::max(rep.max_n, 4) + 1);
     if (!header_known) fail("the stream holds no chunk");
