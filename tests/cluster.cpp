@@ -124,7 +124,7 @@ TEST_CASE("cluster: GNU parallel runs the theorem in 4 parts, merged and verifie
     const std::string dir = fixtures::temp_dir();
     std::string out;
     INFO(out);
-    REQUIRE(fixtures::run("cd '" + source + "' && bash enumerate/cluster/prove-parallel.sh -N 13 -M 4 -j 2 -o '" + dir + "/run' 2>&1", out) == 0);
+    REQUIRE(fixtures::run("cd '" + source + "' && bash enumerate/cluster/prove-parallel.sh -N 13 -p 4 -j 2 -o '" + dir + "/run' 2>&1", out) == 0);
     CHECK(out.find("\"verified\": true, \"theorem_up_to\": 13, \"types\": 58716") != std::string::npos);
     check_run(dir + "/run");
     std::filesystem::remove_all(dir);
@@ -138,7 +138,7 @@ TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a depend
         LocalSlurm slurm(dir + "/slurm");
         if (!slurm.ok()) return fixtures::skip(slurm.why());
         std::string out;
-        REQUIRE(fixtures::run("cd '" + source + "' && " + slurm.env() + "bash enumerate/cluster/prove-slurm.sh -N 13 -M 4 -c 1 -o '" + dir +
+        REQUIRE(fixtures::run("cd '" + source + "' && " + slurm.env() + "bash enumerate/cluster/prove-slurm.sh -N 13 -p 4 -c 1 -o '" + dir +
                                   "/run' 2>&1",
                               out) == 0);
         INFO(out);

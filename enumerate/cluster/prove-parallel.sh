@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # prove-parallel.sh: the theorem run on workstations with GNU parallel. Runs
-# M parts (`hexnode prove --part i/M`, each with its checkpoint and its part
+# P parts (`hexnode prove --part i/P`, each with its checkpoint and its part
 # of the certificate stream), J at a time, then merges the part reports and
 # verifies all stream parts with hexnode-verify --theorem.
 #
-#   enumerate/cluster/prove-parallel.sh -N 17 -M 8 -o /tmp/run17 [-j 2] [-c 1] [--db DB] [-- parallel options...]
+#   enumerate/cluster/prove-parallel.sh -N 17 -p 8 -o /tmp/run17 [-j 2] [-c 1] [--db DB] [-- parallel options...]
 #
 # The verdict: OUT/verify.json (hexnode-verify --theorem --json), and the
 # exit code (0 only when verified); the merged report: OUT/prove.json.
@@ -15,33 +15,15 @@
 # (a shared folder). An interrupted run resumes: run the same command again
 # (each part skips the chunks in its checkpoint).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-N= M= out= jobs=2 cpus=1 db="$here/results/certificates-n12.sqlite"
-hexnode="$here/build/hexnode" verify="$here/build/hexnode-verify"
-usage() { echo "usage: $0 -N max_vertices -M parts -o folder [-j jobs] [-c threads_per_part] [--db DB] [-- parallel options]" >&2; exit 2; }
-while [ $# -gt 0 ]; do
-    case "$1" in
-        -N) N=$2; shift 2 ;;
-        -M) M=$2; shift 2 ;;
-        -o) out=$2; shift 2 ;;
-        -j) jobs=$2; shift 2 ;;
-        -c) cpus=$2; shift 2 ;;
-        --db) db=$2; shift 2 ;;
-        --) shift; break ;;
-        *) usage ;;
-    esac
-done
-[ -n "$N" ] && [ -n "$M" ] && [ -n "$out" ] || usage
-[[ "$N" =~ ^[0-9]+$ && "$M" =~ ^[0-9]+$ && "$jobs" =~ ^[0-9]+$ && "$cpus" =~ ^[0-9]+$ && "$M" -ge 1 && "$M" -le 10000 ]] || usage
+usage_line="-N max_vertices -p parts -o folder [-j jobs] [-c threads_per_part] [--db DB] [-- parallel options]"
+cpus=1 jobs=2
+. "$(dirname "$0")/options.sh"
 command -v parallel > /dev/null || { echo "$0: GNU parallel is not installed (apt-get install parallel)" >&2; exit 2; }
-chunks=$(( M > 64 ? M : 64 ))
-mkdir -p "$out"
-out=$(cd "$out" && pwd)
-seq 1 "$M" | parallel --will-cite --halt now,fail=1 -j "$jobs" "$@" \
-    "'$hexnode' prove -N $N --chunks $chunks --part {}/$M --threads $cpus --db '$db' --checkpoint '$out/part-{}.ck' \
+seq 1 "$P" | parallel --will-cite --halt now,fail=1 -j "$jobs" "${engine[@]}" \
+    "'$hexnode' prove -N $N --chunks $chunks --part {}/$P --threads $cpus --db '$db' --checkpoint '$out/part-{}.ck' \
      --certificates '$out/theorem-{}.zst' -o '$out/part-{}.json' > '$out/part-{}.txt'"
 parts=() streams=()
-for i in $(seq 1 "$M"); do parts+=("$out/part-$i.json"); streams+=(--theorem "$out/theorem-$i.zst"); done
+for i in $(seq 1 "$P"); do parts+=("$out/part-$i.json"); streams+=(--theorem "$out/theorem-$i.zst"); done
 "$hexnode" prove --merge "${parts[@]}" -o "$out/prove.json" > "$out/prove.txt"
 # One verification, as JSON; its verdict decides the exit code.
 rc=0
