@@ -50,6 +50,7 @@ struct Type {
     std::string key, signature, cls, code, status, rule, prop1;
     long n = 0, max_valence = 0, aut = 0, chiral = 0, tree_size = 0, depth = 0;
     Rotation rot;
+    uint64_t canon_hash = 0;  // code_hash of the canonical code (check_type_facts)
 };
 
 struct Split {
@@ -185,7 +186,7 @@ bool check_file(State& st, const std::string& path) {
 
 /// n, signature, class, max valence, key (graph6), |Aut| and chirality of a
 /// type are those of its stored triangulation.
-void check_type_facts(State& st, const Type& t) {
+void check_type_facts(State& st, Type& t) {
     const std::string who = "type " + t.key + ": ";
     if (static_cast<long>(t.rot.size()) != t.n)
         st.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(t.rot.size()) + " vertices");
@@ -197,7 +198,9 @@ void check_type_facts(State& st, const Type& t) {
     if (verify::graph6(t.rot) != t.key) st.fail(who + "the key is not the graph6 of the stored triangulation (" + verify::graph6(t.rot) + ")");
     long aut = 0;
     bool chiral = false;
-    verify::symmetry(t.rot, aut, chiral);
+    std::vector<uint8_t> code;
+    verify::symmetry(t.rot, aut, chiral, &code);
+    t.canon_hash = verify::code_hash(code);
     if (aut != t.aut) st.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
     if (chiral != (t.chiral != 0))
         st.fail(who + "stored chiral = " + std::to_string(t.chiral) + " but the map is " + (chiral ? "chiral" : "not chiral"));
@@ -256,7 +259,8 @@ bool read_types(State& st) {
                               if (!m.empty()) return st.fail("type " + t.key + ": stored triangulation is invalid: " + m);
                               check_type_facts(st, t);
                               check_type_status(st, t);
-                              if (!st.types.emplace(t.key, t).second) st.fail("type " + t.key + ": stored twice");
+                              const std::string key = t.key;
+                              if (!st.types.emplace(key, std::move(t)).second) st.fail("type " + key + ": stored twice");
                           });
     if (!e.empty()) st.fail("reading types: " + e);
     return e.empty();
@@ -460,15 +464,16 @@ bool check_claims(State& st) {
         st.fail("reading complete: " + e);
         return false;
     }
+    std::unordered_map<long, std::vector<std::pair<const std::string*, const Type*>>> by_n;
+    for (auto& [k, t] : st.types) by_n[t.n].push_back({&k, &t});
     for (const Claim& c : st.claims) {
-        std::set<std::string> codes;  // canonical codes, as bytes
+        std::set<uint64_t> codes;  // hashes of the canonical codes (equal hashes fail: at worst a false alarm)
         long have = 0;
-        for (auto& [k, t] : st.types) {
-            if (t.n != c.n || (c.max_valence && t.max_valence > c.max_valence)) continue;
+        for (auto [k, t] : by_n[c.n]) {
+            if (c.max_valence && t->max_valence > c.max_valence) continue;
             ++have;
-            const auto code = verify::canonical_code(t.rot);
-            if (!codes.insert(std::string(code.begin(), code.end())).second)
-                st.fail("n = " + std::to_string(c.n) + ": type " + k + " is isomorphic to another stored type");
+            const uint64_t code = t->canon_hash;
+            if (!codes.insert(code).second) st.fail("n = " + std::to_string(c.n) + ": type " + *k + " is isomorphic to another stored type");
         }
         const std::string claim = "claim n = " + std::to_string(c.n) + (c.max_valence ? ", valence <= " + std::to_string(c.max_valence) : "") + ": ";
         if (have != c.count) st.fail(claim + std::to_string(c.count) + " types claimed, " + std::to_string(have) + " stored");

@@ -274,7 +274,7 @@ std::vector<uint8_t> canonical_code(const Rotation& r) {
     return best;
 }
 
-void symmetry(const Rotation& r, long& aut, bool& chiral) {
+void symmetry(const Rotation& r, long& aut, bool& chiral, std::vector<uint8_t>* code) {
     std::vector<uint8_t> best[2], cur;
     long count[2] = {0, 0};
     const size_t dmin = min_degree(r);
@@ -287,6 +287,18 @@ void symmetry(const Rotation& r, long& aut, bool& chiral) {
             }
     chiral = best[0] != best[1];
     aut = chiral ? count[0] : count[0] + count[1];
+    // All codes have the same length, so the smaller of the two minima is
+    // canonical_code's minimum over both orientations.
+    if (code) *code = std::min(best[0], best[1]);
+}
+
+uint64_t code_hash(const std::vector<uint8_t>& c) {
+    uint64_t h = 1469598103934665603ull;
+    for (uint8_t x : c) h = (h ^ x) * 1099511628211ull;
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return h;
 }
 
 }  // namespace verify

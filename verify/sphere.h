@@ -49,7 +49,13 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b);
 /// for two triangulations exactly when they are isomorphic as unoriented maps.
 std::vector<uint8_t> canonical_code(const Rotation& rot);
 /// Number of (dart, orientation) roots attaining the minimum: |Aut| with
-/// reflections; and whether the map is chiral.
-void symmetry(const Rotation& rot, long& aut, bool& chiral);
+/// reflections; and whether the map is chiral. With `code`, also the
+/// canonical code (as canonical_code, from the same pass).
+void symmetry(const Rotation& rot, long& aut, bool& chiral, std::vector<uint8_t>* code = nullptr);
+
+/// A 64-bit hash of a canonical code (FNV-1a, then a final mix). Equal
+/// types have equal hashes; the duplicate checks report equal hashes as a
+/// duplicate, so a collision can only raise a false alarm.
+uint64_t code_hash(const std::vector<uint8_t>& code);
 
 }  // namespace verify

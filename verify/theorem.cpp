@@ -92,14 +92,6 @@ uint64_t le(const std::string& b, size_t at, int bytes) {
     return x;
 }
 
-uint64_t hash_code(const std::vector<uint8_t>& c) {
-    uint64_t h = 1469598103934665603ull;
-    for (uint8_t x : c) h = (h ^ x) * 1099511628211ull;
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    return h;
-}
 
 /// One type record as read, checked later by a worker.
 struct Record {
@@ -147,7 +139,7 @@ void check_record(const Record& r, const std::string& where, const std::set<std:
     } else {
         return fail("unknown kind " + S(r.kind));
     }
-    out.hashes[n].push_back(hash_code(canon));
+    out.hashes[n].push_back(code_hash(canon));
     ++out.per_n[n];
 }
 
