@@ -578,6 +578,9 @@ int main(int argc, char** argv) {
         else if (a == "-h" || a == "--help") {
             std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n";
             return 0;
+        } else if (a == "--theorem" || a == "--db" || a == "--threads" || a == "--max-failures") {
+            std::cerr << "hexnode-verify: " << a << " needs a value\n" << usage;
+            return 2;
         } else if (!a.empty() && a[0] == '-') {
             std::cerr << "hexnode-verify: unknown option " << a << "\n";
             return 2;
