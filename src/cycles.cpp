@@ -46,9 +46,10 @@ long for_each_simple_cycle(const Triangulation& t, int min_length, int max_lengt
 
 std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& cycle) {
     const int n = t.n(), k = static_cast<int>(cycle.size());
-    std::vector<int> side(n, -1);
+    thread_local std::vector<int> side, stack;  // scratch: this runs once per type in prove
+    side.assign(n, -1);
+    stack.clear();
     for (int c : cycle) side[c] = 0;
-    std::vector<int> stack;
     for (int i = 0; i < k; ++i) {
         int c = cycle[i], nx = cycle[(i + 1) % k], pv = cycle[(i + k - 1) % k];
         int d = t.find_dart(c, nx), e = t.find_dart(c, pv);

@@ -36,9 +36,20 @@ int GeneratedMap::max_degree() const {
 }
 
 Triangulation GeneratedMap::to_triangulation() const {
-    std::vector<std::vector<int>> r(n);
-    for (int v = 0; v < n; ++v) r[v].assign(adj[v], adj[v] + deg[v]);
-    return Triangulation::from_rotation(r);
+    Triangulation t;
+    to_triangulation(t);
+    return t;
+}
+
+void GeneratedMap::to_triangulation(Triangulation& out) const {
+    thread_local std::vector<int> first, heads;
+    first.assign(1, 0);
+    heads.clear();
+    for (int v = 0; v < n; ++v) {
+        heads.insert(heads.end(), adj[v], adj[v] + deg[v]);
+        first.push_back(static_cast<int>(heads.size()));
+    }
+    out.assign_rotation(first, heads);
 }
 
 void GeneratedMap::append_planar_code(std::string& out) const {
@@ -698,17 +709,6 @@ private:
     }
 };
 
-/// The split level: the smallest n with at least 2048 classes per part
-/// (capped at max_n). It depends on the number of parts only, never on the
-/// number of threads, so that parts and output order are the same for any
-/// thread count.
-int split_level(const GeneratorOptions& o) {
-    const uint64_t want = 2048ULL * static_cast<uint64_t>(o.parts);
-    for (int n = 4; n < o.max_n; ++n)
-        if (a000109(n) >= want) return n;
-    return o.max_n;
-}
-
 void init_counts(GeneratorCounts& c, int max_n) {
     c.by_n.assign(max_n + 1, 0);
     c.by_n_degree.assign(max_n + 1, std::vector<uint64_t>(max_n, 0));
@@ -722,6 +722,20 @@ void add_counts(GeneratorCounts& into, const GeneratorCounts& c) {
 }
 
 }  // namespace
+
+int split_level(const GeneratorOptions& o) {
+    const uint64_t m = static_cast<uint64_t>(o.parts);
+    int level = o.max_n;
+    for (int n = 4; n < o.max_n; ++n)
+        if (a000109(n) >= 2048 * m) {
+            level = n;
+            break;
+        }
+    const uint64_t budget = a000109(o.max_n) / 32;  // 0 past the table: no cap
+    if (m > 1 && budget > 0)
+        while (level > 4 && m * a000109(level) > budget) --level;
+    return level;
+}
 
 GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink,
                          const std::function<void(uint64_t)>& progress) {

@@ -26,7 +26,9 @@
 // with memory that does not grow with the output (depth-first, in place).
 //
 // Output order is deterministic: the generation tree is cut at a split level
-// L (the smallest n with at least 2048 classes per part, or N). First come the
+// L (the smallest n with at least 2048 classes per part, or N; with m > 1
+// parts at most the largest L with m A000109(L) <= A000109(N) / 32, since
+// every part replays the tree above L: split_level in generator.cpp). First come the
 // classes with n < L in depth-first order, then the subtrees of the level-L
 // nodes one after another, each in depth-first order. Parts (--part i/m) take
 // every m-th level-L subtree; threads process subtrees in parallel and their
@@ -58,6 +60,8 @@ struct GeneratedMap {
 
     int max_degree() const;
     Triangulation to_triangulation() const;
+    /// The same into `out`, reusing its storage (no allocation once warm).
+    void to_triangulation(Triangulation& out) const;
     /// Append binary planar_code (clockwise lists, no header).
     void append_planar_code(std::string& out) const;
 };
@@ -113,6 +117,20 @@ GeneratorCounts generate_serialised(const GeneratorOptions& o,
                                     const std::function<void(const GeneratedMap&, std::string&)>& serialise,
                                     const std::function<void(const std::string&)>& write,
                                     const std::function<void(uint64_t)>& progress = nullptr);
+
+/// The split level L (see the output order above): the subtrees at n = L
+/// are numbered in DFS order and dealt out to parts (k % m) and, within a
+/// part, to threads. Every part
+/// replays the whole tree above L, so m parts cost m times the generation
+/// of n <= L on top of the run. L is the smallest n with at least 2048
+/// classes per part (balance), but with m > 1 parts no deeper than the
+/// largest L with m * A000109(L) <= A000109(N) / 32, which keeps the replay
+/// near 1/32 of the run (the class count grows about 7-fold per vertex).
+/// Without that cap, 64 parts of N = 14 split at L = 14 and each part
+/// replayed nearly the whole run. L depends on N and m only, never on the
+/// number of threads, so that parts and output order are the same for any
+/// thread count. Cost O(N).
+int split_level(const GeneratorOptions& o);
 
 /// OEIS A000109: triangulations with n vertices, min degree 3, up to
 /// reflection, for n = 4..23 (0 outside). Used to choose split levels and

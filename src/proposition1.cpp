@@ -1,7 +1,6 @@
 #include "proposition1.h"
 
 #include <algorithm>
-#include <deque>
 
 #include "cycles.h"
 
@@ -10,36 +9,42 @@ namespace hexnode {
 Prop1Result proposition1(const Triangulation& t) {
     Prop1Result first;
     const int n = t.n();
+    // Scratch for every pair: blocked[w] == stamp marks u's umbrella, and
+    // prev[w] (valid when seen[w] == stamp) the BFS tree.
+    std::vector<int> blocked(n, -1), seen(n, -1), prev(n, -1), queue, path;
+    queue.reserve(n);
+    int stamp = 0;
     for (int u = 0; u < n; ++u) {
         const int d = t.degree(u);
         if (d < 6) continue;
         if (first.status == Prop1Status::not_applicable) first.status = Prop1Status::no_path;
-        auto link = t.neighbours(u);
+        const auto link = t.neighbours(u);
         for (int i = 0; i < d; ++i)
             for (int j = i + 3; j < d; ++j) {
                 if (d - (j - i) < 3) continue;  // link distance min(j-i, d-(j-i)) >= 3
                 const int a = link[i], b = link[j];
                 // BFS from a to b avoiding u and the link except a, b.
-                std::vector<int> blocked(n, 0), prev(n, -1);
-                blocked[u] = 1;
-                for (int w : link) blocked[w] = 1;
-                blocked[a] = blocked[b] = 0;
-                std::deque<int> q{a};
+                ++stamp;
+                blocked[u] = stamp;
+                for (int w : link) blocked[w] = stamp;
+                blocked[a] = blocked[b] = -1;
+                queue.assign(1, a);
+                seen[a] = stamp;
                 prev[a] = a;
-                while (!q.empty() && prev[b] < 0) {
-                    int v = q.front();
-                    q.pop_front();
+                for (size_t q = 0; q < queue.size() && seen[b] != stamp; ++q) {
+                    const int v = queue[q];
                     for (int w : t.neighbours(v)) {
-                        if (blocked[w] || prev[w] >= 0) continue;
+                        if (blocked[w] == stamp || seen[w] == stamp) continue;
                         if (v == a && w == b) continue;  // handled below as a direct edge
+                        seen[w] = stamp;
                         prev[w] = v;
-                        q.push_back(w);
+                        queue.push_back(w);
                     }
                 }
-                std::vector<int> path;
+                path.clear();
                 if (t.adjacent(a, b)) {
                     path = {a, b};
-                } else if (prev[b] >= 0) {
+                } else if (seen[b] == stamp) {
                     for (int v = b; v != a; v = prev[v]) path.push_back(v);
                     path.push_back(a);
                     std::reverse(path.begin(), path.end());

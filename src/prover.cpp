@@ -21,31 +21,59 @@
 #include "generator.h"
 #include "minimal_tree.h"
 #include "signature.h"
-#include "split.h"
 
 namespace hexnode {
 
 namespace {
 
-/// The re-check: a simple cycle, valid children, both smaller.
+/// The re-check of a split before it counts: a simple cycle of t (k >= 3
+/// distinct vertices, consecutive ones adjacent) whose sides each hold at
+/// least two vertices, and together with the cycle all n. Both children are
+/// then valid and smaller without building them: a child is one side's
+/// closed disk coned off by a new apex, so a cycle vertex keeps its two
+/// cycle neighbours and gains the apex (degree >= 3), the apex has degree
+/// k >= 3, no edge is doubled (the apex is new; every other edge is t's and
+/// lies on one side or on the cycle), and the child has |side| + k + 1
+/// vertices, fewer than n exactly when the other side holds two or more.
+/// (split() builds children and its tests check them; hexnode-verify
+/// --theorem re-checks every record on its own.) Cost O(n + E).
 bool recheck(const Triangulation& t, const std::vector<int>& cycle) {
-    SplitResult r = split(t, cycle);  // throws on a bad cycle
-    r.t1.validate();
-    r.t2.validate();
-    return r.t1.n() < t.n() && r.t2.n() < t.n();
+    const int k = static_cast<int>(cycle.size());
+    if (k < 3) return false;
+    std::vector<char> on(t.n(), 0);
+    for (int c : cycle) {
+        if (c < 0 || c >= t.n() || on[c]) return false;
+        on[c] = 1;
+    }
+    for (int i = 0; i < k; ++i)
+        if (t.find_dart(cycle[i], cycle[(i + 1) % k]) < 0) return false;
+    auto [l, r] = cycle_sides(t, cycle);
+    return l >= 2 && r >= 2 && l + r + k == t.n();
 }
 
 }  // namespace
 
+/// The generator's split level for the chunks of this run: what a chunk
+/// holds depends on it, so it salts the checksum (a checkpoint written by a
+/// hexnode that cut chunks elsewhere is refused).
+static int chunk_split_level(const ProveOptions& o) {
+    GeneratorOptions g;
+    g.min_n = o.min_n;
+    g.max_n = o.max_n;
+    g.parts = o.chunks;
+    return split_level(g);
+}
+
 /// FNV-1a (64 bits) of the chunk's JSON without its checksum, salted with
-/// the run's parameters: a chunk copied from another run, edited by hand or
+/// the run's parameters and split level: a chunk copied from another run, edited by hand or
 /// damaged on disk no longer matches. (Not a defence against a forger, who
 /// could recompute it; the counts are also held against OEIS A000109.)
 std::string prove_chunk_checksum(const nlohmann::json& c, const ProveOptions& o) {
     nlohmann::json x = c;
     x.erase("checksum");
     const std::string text = std::to_string(o.max_n) + " " + std::to_string(o.min_n) + " " + std::to_string(o.chunks) + " " +
-                             std::to_string(o.slack) + " " + std::to_string(o.max_splits) + "|" + x.dump();
+                             std::to_string(o.slack) + " " + std::to_string(o.max_splits) + " L" + std::to_string(chunk_split_level(o)) +
+                             "|" + x.dump();
     uint64_t h = 1469598103934665603ull;
     for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
     char buf[17];
@@ -289,9 +317,10 @@ nlohmann::json prove(const ProveOptions& o) {
                     remove_stale_temporaries(certificate_chunk_path(o.certificates, k));
                     certs = std::make_unique<CertificateStream>(certificate_chunk_path(o.certificates, k), k, o.chunks, o.max_n, o.min_n);
                 }
+                Triangulation t;  // reused by every type of the chunk
                 generate(g, [&](const GeneratedMap& m) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    Triangulation t = m.to_triangulation();
+                    m.to_triangulation(t);
                     ProveVerdict v = prove_one(t);
                     Row& r = rows[t.n()];
                     ++r.total;

@@ -5,7 +5,8 @@
 // or has a split whose children both have fewer vertices (settled by the
 // induction, since every smaller type is covered): Proposition 1's
 // construction first, then any shrinking split. Every split used is
-// re-checked (simple cycle, valid children, both smaller) before it counts.
+// re-checked (a simple cycle with two or more vertices on each side, so both
+// children are valid and smaller) before it counts.
 // The rest are exceptions, resolved afterwards by an exact decomposition
 // search (minimal_tree.h).
 //
@@ -34,9 +35,10 @@ struct ProveVerdict {
     Prop1Status prop1 = Prop1Status::not_applicable;
 };
 
-/// Decide one type (rules above, in order). The split is re-checked with
-/// split() and validate(); a failed re-check throws std::logic_error (a bug,
-/// never an exception of the theorem). Cost: Proposition 1 is O(n deg^2 E);
+/// Decide one type (rules above, in order). The split is re-checked (a
+/// simple cycle of t with two or more vertices on each side, which makes
+/// both children valid and smaller: prover.cpp, recheck); a failed re-check
+/// throws std::logic_error (a bug, never an exception of the theorem). Cost: Proposition 1 is O(n deg^2 E);
 /// the shrinking search enumerates cycles until one works.
 ProveVerdict prove_one(const Triangulation& t);
 
@@ -75,8 +77,9 @@ void check_base_types(const std::string& db_path);
 nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts);
 
 /// The checksum stored in each chunk record ("checksum": 16 hex digits,
-/// FNV-1a over the record without it and the run's N, M, chunks, slack and
-/// split budget). Checkpoints and parts whose records do not match are
+/// FNV-1a over the record without it and the run's N, M, chunks, slack,
+/// split budget and the generator's split level, which decides what a chunk
+/// holds). Checkpoints and parts whose records do not match are
 /// refused; a forged checksum still meets the A000109 check of the totals.
 std::string prove_chunk_checksum(const nlohmann::json& chunk, const ProveOptions& o);
 

@@ -14,45 +14,74 @@ std::string dart_name(const Triangulation& t, int d) {
 }  // namespace
 
 Triangulation Triangulation::from_rotation(const std::vector<std::vector<int>>& ccw) {
-    Triangulation t;
-    const int n = static_cast<int>(ccw.size());
-    t.first_.assign(n + 1, 0);
-    for (int v = 0; v < n; ++v) t.first_[v + 1] = t.first_[v] + static_cast<int>(ccw[v].size());
-    const int darts = t.first_[n];
-    t.head_.resize(darts);
-    t.tail_.resize(darts);
-    t.twin_.assign(darts, -1);
-    for (int v = 0; v < n; ++v) {
-        for (size_t i = 0; i < ccw[v].size(); ++i) {
-            int w = ccw[v][i];
-            if (w < 0 || w >= n)
-                throw InputError("vertex " + std::to_string(v) + " lists neighbour " +
-                                 std::to_string(w) + ", outside 0.." + std::to_string(n - 1));
-            t.head_[t.first_[v] + i] = w;
-            t.tail_[t.first_[v] + i] = v;
-        }
+    std::vector<int> first{0}, heads;
+    for (auto& l : ccw) {
+        heads.insert(heads.end(), l.begin(), l.end());
+        first.push_back(static_cast<int>(heads.size()));
     }
+    Triangulation t;
+    t.assign_rotation(first, heads);
+    return t;
+}
+
+void Triangulation::assign_rotation(const std::vector<int>& first, const std::vector<int>& heads) {
+    first_ = first;
+    head_ = heads;
+    const int n = static_cast<int>(first.size()) - 1, darts = static_cast<int>(heads.size());
+    tail_.resize(darts);
+    twin_.assign(darts, -1);
+    for (int v = 0; v < n; ++v)
+        for (int d = first_[v]; d < first_[v + 1]; ++d) {
+            const int w = head_[d];
+            if (w < 0 || w >= n)
+                throw InputError("vertex " + std::to_string(v) + " lists neighbour " + std::to_string(w) + ", outside 0.." +
+                                 std::to_string(n - 1));
+            tail_[d] = v;
+        }
     // Twin pointers: each dart v -> w pairs with the first still unpaired
     // dart w -> v (multi-edges survive here so that validate() can name them).
+    // Fast path, O(E), for a graph without multi-edges (where the pairing is
+    // unique): a dart w -> x with w < x waits in x's slots (x has as many as
+    // its degree); at x, at[y] is the dart x -> y, which pairs with the
+    // waiting dart from y. Anything left (a multi-edge, an asymmetric list)
+    // goes to the general scan below, which names the problem.
+    thread_local std::vector<int> at, slot, fill;
+    at.assign(n, -1);
+    fill.assign(n, 0);
+    slot.resize(darts);
+    bool simple = true;
+    for (int x = 0; x < n && simple; ++x) {
+        for (int e = first_[x]; e < first_[x + 1]; ++e) {
+            if (at[head_[e]] >= 0) simple = false;
+            at[head_[e]] = e;
+        }
+        for (int i = 0; i < fill[x]; ++i) {
+            const int e = slot[first_[x] + i], f = at[tail_[e]];
+            if (f >= 0) twin_[e] = f, twin_[f] = e;
+        }
+        for (int e = first_[x]; e < first_[x + 1]; ++e) {
+            const int y = head_[e];
+            at[y] = -1;
+            if (y > x && fill[y] < first_[y + 1] - first_[y]) slot[first_[y] + fill[y]++] = e;
+        }
+    }
+    if (!simple) twin_.assign(darts, -1);
     for (int d = 0; d < darts; ++d) {
-        if (t.twin_[d] >= 0) continue;
-        const int v = t.tail_[d], w = t.head_[d];
-        // Pair with the first unpaired dart w -> v.
+        if (twin_[d] >= 0) continue;
+        const int v = tail_[d], w = head_[d];
         int match = -1;
-        for (int e = t.first_[w]; e < t.first_[w + 1]; ++e) {
-            if (t.head_[e] == v && t.twin_[e] < 0 && e != d) {
+        for (int e = first_[w]; e < first_[w + 1]; ++e) {
+            if (head_[e] == v && twin_[e] < 0 && e != d) {
                 match = e;
                 break;
             }
         }
         if (match < 0)
-            throw InputError("adjacency is not symmetric: vertex " + std::to_string(v) + " lists " +
-                             std::to_string(w) + " but " + std::to_string(w) +
-                             " does not list " + std::to_string(v) + " back");
-        t.twin_[d] = match;
-        t.twin_[match] = d;
+            throw InputError("adjacency is not symmetric: vertex " + std::to_string(v) + " lists " + std::to_string(w) + " but " +
+                             std::to_string(w) + " does not list " + std::to_string(v) + " back");
+        twin_[d] = match;
+        twin_[match] = d;
     }
-    return t;
 }
 
 int Triangulation::find_dart(int u, int w) const {

@@ -51,6 +51,14 @@ public:
     /// Cost: O(sum of degree^2) for the twin pointers.
     static Triangulation from_rotation(const std::vector<std::vector<int>>& ccw);
 
+    /// The same from flat arrays, in place (reusing this triangulation's
+    /// storage, so a loop over many maps does not allocate): the
+    /// neighbours of v, counter-clockwise, are heads[first[v] ..
+    /// first[v + 1]), first has n + 1 entries with first[0] = 0. Same
+    /// checks and throws as from_rotation (on a throw *this is unspecified).
+    /// Cost: O(sum of degree^2) for the twin pointers.
+    void assign_rotation(const std::vector<int>& first, const std::vector<int>& heads);
+
     /// Throws ValidationError naming the first violated property and where:
     /// at least 4 vertices; no loops or multiple edges; connected; every face a
     /// triangle; Euler characteristic V - E + F = 2; every vertex link one
