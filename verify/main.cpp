@@ -46,17 +46,38 @@ using verify::Rotation;
 
 namespace {
 
+/// A `types` row. Only the planar code is kept of the triangulation (it is
+/// decoded again where needed: rotation_of), so that memory stays small.
 struct Type {
     std::string key, signature, cls, code, status, rule, prop1;
     long n = 0, max_valence = 0, aut = 0, chiral = 0, tree_size = 0, depth = 0;
-    Rotation rot;
     uint64_t canon_hash = 0;  // code_hash of the canonical code (check_type_facts)
+    // check_trees: 0 new, 1 on the stack, 2 done; then the recomputed tree
+    // size, depth and quality bound (quality < 0: no tree reached).
+    int color = 0;
+    long tree_splits = 0, tree_depth = 0;
+    double quality = -1;
 };
 
+/// The triangulation of a type read by read_types (whose planar code was
+/// checked there, so decoding cannot fail).
+Rotation rotation_of(const Type& t) {
+    Rotation r;
+    verify::decode_planar_code(t.code, r);
+    return r;
+}
+
+/// A `splits` row as read and checked (check_split).
 struct Split {
     std::string parent, child1, child2;
     std::vector<int> cycle, map1, map2;
     long k = 0, tree_size = 0, depth = 0;
+};
+
+/// What check_trees needs of a split, kept for every type after check_split.
+struct Link {
+    std::string child1, child2;
+    long tree_size = 0, depth = 0;
 };
 
 struct Claim {
@@ -67,10 +88,9 @@ struct Claim {
 struct State {
     sqlite3* db = nullptr;
     std::unordered_map<std::string, Type> types;
-    std::unordered_map<std::string, Split> splits;
+    std::unordered_map<std::string, Link> splits;
     std::vector<Claim> claims;
     std::vector<std::string> failures;
-    std::unordered_map<std::string, double> quality;  // of each stored tree (check_trees)
     long annotations = 0;
     long prop1_unchecked = 0;  // Proposition 1 outcomes that only a search could confirm
     long bounded_claims = 0;   // completeness claims with a real valence bound outside the table of counts
@@ -186,20 +206,20 @@ bool check_file(State& st, const std::string& path) {
 
 /// n, signature, class, max valence, key (graph6), |Aut| and chirality of a
 /// type are those of its stored triangulation.
-void check_type_facts(State& st, Type& t) {
+void check_type_facts(State& st, Type& t, const Rotation& rot) {
     const std::string who = "type " + t.key + ": ";
-    if (static_cast<long>(t.rot.size()) != t.n)
-        st.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(t.rot.size()) + " vertices");
-    if (verify::signature(t.rot) != t.signature)
-        st.fail(who + "stored signature " + t.signature + " but the triangulation has " + verify::signature(t.rot));
-    if (verify::type_class(t.rot) != t.cls) st.fail(who + "stored class " + t.cls + " but the triangulation is " + verify::type_class(t.rot));
-    if (verify::max_degree(t.rot) != t.max_valence)
-        st.fail(who + "stored max valence " + std::to_string(t.max_valence) + " but it is " + std::to_string(verify::max_degree(t.rot)));
-    if (verify::graph6(t.rot) != t.key) st.fail(who + "the key is not the graph6 of the stored triangulation (" + verify::graph6(t.rot) + ")");
+    if (static_cast<long>(rot.size()) != t.n)
+        st.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(rot.size()) + " vertices");
+    if (verify::signature(rot) != t.signature)
+        st.fail(who + "stored signature " + t.signature + " but the triangulation has " + verify::signature(rot));
+    if (verify::type_class(rot) != t.cls) st.fail(who + "stored class " + t.cls + " but the triangulation is " + verify::type_class(rot));
+    if (verify::max_degree(rot) != t.max_valence)
+        st.fail(who + "stored max valence " + std::to_string(t.max_valence) + " but it is " + std::to_string(verify::max_degree(rot)));
+    if (verify::graph6(rot) != t.key) st.fail(who + "the key is not the graph6 of the stored triangulation (" + verify::graph6(rot) + ")");
     long aut = 0;
     bool chiral = false;
     std::vector<uint8_t> code;
-    verify::symmetry(t.rot, aut, chiral, &code);
+    verify::symmetry(rot, aut, chiral, &code);
     t.canon_hash = verify::code_hash(code);
     if (aut != t.aut) st.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
     if (chiral != (t.chiral != 0))
@@ -210,7 +230,7 @@ void check_type_facts(State& st, Type& t) {
 /// leaf is a curve or regular, with tree size and depth 0. A certified type
 /// may be of any class: a curve is decomposed further when the run forbade
 /// high-valence leaves.
-void check_type_status(State& st, const Type& t) {
+void check_type_status(State& st, const Type& t, const Rotation& rot) {
     const std::string who = "type " + t.key + ": ";
     // The rule: leaf exactly for leaves; a certified type names how its
     // split was found (prop1 and shrinking: both children smaller, checked
@@ -221,19 +241,19 @@ void check_type_status(State& st, const Type& t) {
     // Proposition 1's outcome: not_applicable exactly when no degree is >= 6
     // (leaves: never run); found when the rule is prop1 (its cycle is checked
     // with the split); the other outcomes are the construction's claims.
-    const bool big = verify::max_degree(t.rot) >= 6;
+    const bool big = verify::max_degree(rot) >= 6;
     if (t.prop1 != "not_applicable" && t.prop1 != "no_path" && t.prop1 != "found" && t.prop1 != "found_not_shrinking")
         st.fail(who + "unknown prop1 \"" + t.prop1 + "\"");
     else if (t.status == "leaf" && t.prop1 != "not_applicable")
         st.fail(who + "a leaf with prop1 " + t.prop1 + " (the construction is not run on leaves)");
     else if (t.status == "certified" && (t.prop1 == "not_applicable") == big)
-        st.fail(who + "prop1 " + t.prop1 + " but the largest degree is " + std::to_string(verify::max_degree(t.rot)));
+        st.fail(who + "prop1 " + t.prop1 + " but the largest degree is " + std::to_string(verify::max_degree(rot)));
     else if (t.rule == "prop1" && t.prop1 != "found")
         st.fail(who + "rule prop1 but prop1 " + t.prop1);
     else if (t.status == "certified" && big && t.rule != "prop1")
         ++st.prop1_unchecked;
     if (t.status == "leaf") {
-        if (t.cls != "regular" && t.cls != "curve") st.fail(who + "status leaf but class " + verify::type_class(t.rot));
+        if (t.cls != "regular" && t.cls != "curve") st.fail(who + "status leaf but class " + verify::type_class(rot));
         if (t.tree_size != 0 || t.depth != 0) st.fail(who + "a leaf with tree size/depth != 0");
     } else if (t.status == "open") {
         st.fail(who + "open: no decomposition is certified");
@@ -254,11 +274,12 @@ bool read_types(State& st) {
                                         col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth) &&
                                         col_text(s, 12, t.prop1);
                               if (!ok) return st.fail("type " + t.key + ": row cannot be parsed (a column has the wrong type)");
-                              std::string m = verify::decode_planar_code(t.code, t.rot);
-                              if (m.empty()) m = verify::check_sphere(t.rot);
+                              thread_local Rotation rot;
+                              std::string m = verify::decode_planar_code(t.code, rot);
+                              if (m.empty()) m = verify::check_sphere(rot);
                               if (!m.empty()) return st.fail("type " + t.key + ": stored triangulation is invalid: " + m);
-                              check_type_facts(st, t);
-                              check_type_status(st, t);
+                              check_type_facts(st, t, rot);
+                              check_type_status(st, t, rot);
                               const std::string key = t.key;
                               if (!st.types.emplace(key, std::move(t)).second) st.fail("type " + key + ": stored twice");
                           });
@@ -300,7 +321,8 @@ void check_split(State& st, const Split& sp) {
     if (static_cast<long>(sp.cycle.size()) != sp.k)
         st.fail(who + "the cycle has " + std::to_string(sp.cycle.size()) + " vertices but k = " + std::to_string(sp.k));
     Rotation left, right;
-    std::string m = verify::split(p->second.rot, sp.cycle, left, right);
+    const Rotation prot = rotation_of(p->second);
+    std::string m = verify::split(prot, sp.cycle, left, right);
     if (!m.empty()) return st.fail(who + "the cycle is not a simple cycle of the parent: " + m);
     const Type& parent = p->second;
     if (parent.rule == "prop1" || parent.rule == "shrinking")
@@ -308,7 +330,7 @@ void check_split(State& st, const Split& sp) {
             if (static_cast<long>(c->size()) >= parent.n)
                 st.fail(who + "rule " + parent.rule + " but a child has " + std::to_string(c->size()) + " vertices, not fewer than " +
                         std::to_string(parent.n));
-    if (parent.rule == "prop1" && !is_prop1_cycle(parent.rot, sp.cycle))
+    if (parent.rule == "prop1" && !is_prop1_cycle(prot, sp.cycle))
         st.fail(who + "rule prop1 but the cycle is not Proposition 1's: no vertex u of degree >= 6 on it whose cycle "
                       "neighbours are 3 apart around u with the rest of the cycle off u's link");
     int side = 1;
@@ -325,7 +347,7 @@ void check_split(State& st, const Split& sp) {
             st.fail(w + "(" + key + "): " + m);
             continue;
         }
-        if (!verify::same_map_up_to_reversal(mapped, c->second.rot))
+        if (!verify::same_map_up_to_reversal(mapped, rotation_of(c->second)))
             st.fail(w + "(" + key + "): the child computed from the cycle, mapped by the stored vertex map, is not the stored child");
     }
 }
@@ -340,8 +362,8 @@ bool read_and_check_splits(State& st) {
                   col_text(s, 4, sp.child2) && col_text(s, 5, m1) && col_text(s, 6, m2) && col_int(s, 7, sp.tree_size) &&
                   col_int(s, 8, sp.depth) && parse_ints(cyc, sp.cycle) && parse_ints(m1, sp.map1) && parse_ints(m2, sp.map2);
         if (!ok) return st.fail("split of " + sp.parent + ": row cannot be parsed");
-        st.splits[sp.parent] = sp;
         check_split(st, sp);
+        st.splits[sp.parent] = Link{sp.child1, sp.child2, sp.tree_size, sp.depth};
     });
     st.split_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     if (!e.empty()) st.fail("reading splits: " + e);
@@ -369,53 +391,54 @@ double leaf_quality(const Rotation& rot) {
 }
 
 void check_trees(State& st) {
-    std::unordered_map<std::string, int> color;  // 0 new, 1 on stack, 2 done
-    std::unordered_map<std::string, std::pair<long, long>> size;
     std::vector<std::string> stack;
     std::function<bool(const std::string&)> visit = [&](const std::string& k) -> bool {
         auto t = st.types.find(k);
         if (t == st.types.end()) return false;
-        if (color[k] == 2) return true;
-        if (color[k] == 1) {
+        Type& x = t->second;
+        if (x.color == 2) return true;
+        if (x.color == 1) {
             std::string cyc;
             auto at = std::find(stack.begin(), stack.end(), k);
             for (auto it = at; it != stack.end(); ++it) cyc += *it + " -> ";
             st.fail("the split graph has a cycle: " + cyc + k);
             return false;
         }
-        if (t->second.status == "leaf") {
-            color[k] = 2;
-            size[k] = {0, 0};
-            st.quality[k] = leaf_quality(t->second.rot);
+        if (x.status == "leaf") {
+            x.color = 2;
+            x.tree_splits = x.tree_depth = 0;
+            x.quality = leaf_quality(rotation_of(x));
             return true;
         }
         auto s = st.splits.find(k);
         if (s == st.splits.end()) return false;
-        color[k] = 1;
+        const Link& sp = s->second;
+        x.color = 1;
         stack.push_back(k);
-        bool ok = visit(s->second.child1) && visit(s->second.child2);
+        bool ok = visit(sp.child1) && visit(sp.child2);
         stack.pop_back();
-        color[k] = 2;
+        x.color = 2;
         if (!ok) return false;
-        auto a = size[s->second.child1], b = size[s->second.child2];
-        size[k] = {1 + a.first + b.first, 1 + std::max(a.second, b.second)};
-        st.quality[k] = std::min(st.quality[s->second.child1], st.quality[s->second.child2]);
-        if (size[k].first != t->second.tree_size)
-            st.fail("type " + k + ": stored tree size " + std::to_string(t->second.tree_size) + " but the tree has " +
-                    std::to_string(size[k].first) + " splits");
-        if (size[k].first != s->second.tree_size)
-            st.fail("split of " + k + ": stored tree size " + std::to_string(s->second.tree_size) + " but the tree has " +
-                    std::to_string(size[k].first) + " splits");
-        if (size[k].second != t->second.depth)
-            st.fail("type " + k + ": stored depth " + std::to_string(t->second.depth) + " but the tree has depth " +
-                    std::to_string(size[k].second));
-        if (size[k].second != s->second.depth)
-            st.fail("split of " + k + ": stored depth " + std::to_string(s->second.depth) + " but the tree has depth " +
-                    std::to_string(size[k].second));
+        const Type &a = st.types.at(sp.child1), &b = st.types.at(sp.child2);  // visit found both
+        x.tree_splits = 1 + a.tree_splits + b.tree_splits;
+        x.tree_depth = 1 + std::max(a.tree_depth, b.tree_depth);
+        x.quality = std::min(a.quality, b.quality);
+        if (x.tree_splits != x.tree_size)
+            st.fail("type " + k + ": stored tree size " + std::to_string(x.tree_size) + " but the tree has " +
+                    std::to_string(x.tree_splits) + " splits");
+        if (x.tree_splits != sp.tree_size)
+            st.fail("split of " + k + ": stored tree size " + std::to_string(sp.tree_size) + " but the tree has " +
+                    std::to_string(x.tree_splits) + " splits");
+        if (x.tree_depth != x.depth)
+            st.fail("type " + k + ": stored depth " + std::to_string(x.depth) + " but the tree has depth " +
+                    std::to_string(x.tree_depth));
+        if (x.tree_depth != sp.depth)
+            st.fail("split of " + k + ": stored depth " + std::to_string(sp.depth) + " but the tree has depth " +
+                    std::to_string(x.tree_depth));
         return true;
     };
     for (auto& [k, t] : st.types)
-        if (t.status == "certified" && color[k] == 0 && !visit(k)) st.fail("type " + k + ": its decomposition does not reach only leaves");
+        if (t.status == "certified" && t.color == 0 && !visit(k)) st.fail("type " + k + ": its decomposition does not reach only leaves");
 }
 
 /// The search's annotations (a table of claims hexnode-verify does not
@@ -437,10 +460,9 @@ void check_annotations(State& st) {
         ++st.annotations;
         auto t = st.types.find(key);
         if (t == st.types.end()) return st.fail("annotation of " + key + ": no such type");
-        auto have = st.quality.find(key);
         const bool leaf = t->second.status == "leaf";
-        if (!leaf && have == st.quality.end()) return st.fail("annotation of " + key + ": the type has no stored tree");
-        const double real = leaf ? leaf_quality(t->second.rot) : have->second;
+        if (!leaf && t->second.quality < 0) return st.fail("annotation of " + key + ": the type has no stored tree");
+        const double real = leaf ? leaf_quality(rotation_of(t->second)) : t->second.quality;
         if (std::abs(real - q) > 1e-9)
             st.fail("annotation of " + key + ": quality bound " + std::to_string(q) + " but the stored tree's leaves give " +
                     std::to_string(real));
@@ -521,7 +543,7 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
     std::set<std::string> certified;
     for (auto& [k, t] : st.types)
         if (t.status == "leaf" || t.status == "certified") {
-            const auto c = verify::canonical_code(t.rot);
+            const auto c = verify::canonical_code(rotation_of(t));
             certified.insert(std::string(c.begin(), c.end()));
         }
     verify::TheoremReport rep;

@@ -15,9 +15,22 @@ int index_of(const std::vector<int>& l, int w) {
     return -1;
 }
 
+/// at[v * n + w] = the index of w in r[v], or -1: the rotation's positions
+/// for O(1) lookups (n^2 entries, rebuilt per triangulation). Precondition:
+/// none (a neighbour out of range is left out).
+void positions(const Rotation& r, std::vector<int>& at) {
+    const int n = static_cast<int>(r.size());
+    at.assign(static_cast<size_t>(n) * n, -1);
+    for (int v = 0; v < n; ++v)
+        for (size_t i = 0; i < r[v].size(); ++i)
+            if (r[v][i] >= 0 && r[v][i] < n) at[static_cast<size_t>(v) * n + r[v][i]] = static_cast<int>(i);
+}
+
 /// BFS code from root (v, i) in orientation dir (+1 ccw, -1 cw), bounded by
 /// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger.
-int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& code, const std::vector<uint8_t>* best) {
+/// `at` is positions(r); r is a valid triangulation (check_sphere).
+int bfs_code(const Rotation& r, const std::vector<int>& at, int v0, int i0, int dir, std::vector<uint8_t>& code,
+             const std::vector<uint8_t>* best) {
     const int n = static_cast<int>(r.size());
     // Scratch kept between calls: this runs once per dart and orientation.
     thread_local std::vector<int> num, order, start;
@@ -29,12 +42,12 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
     bool less = best == nullptr;
     for (size_t q = 0; q < order.size(); ++q) {
         const int v = order[q], d = static_cast<int>(r[v].size());
-        for (int t = 0; t < d; ++t) {
-            const int w = r[v][((start[q] + dir * t) % d + d) % d];
+        for (int t = 0, j = start[q]; t < d; ++t, j = dir > 0 ? (j + 1 == d ? 0 : j + 1) : (j == 0 ? d - 1 : j - 1)) {
+            const int w = r[v][j];
             if (!num[w]) {
                 num[w] = static_cast<int>(order.size()) + 1;
                 order.push_back(w);
-                start.push_back(index_of(r[w], v));
+                start.push_back(at[static_cast<size_t>(w) * n + v]);
             }
             code.push_back(static_cast<uint8_t>(num[w]));
             if (!less) {
@@ -50,13 +63,14 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
 }
 }  // namespace
 
-std::string decode_planar_code(const std::string& b, Rotation& out) {
+std::string decode_planar_code(std::string_view b, Rotation& out) {
     if (b.empty()) return "empty planar code";
     const int n = static_cast<unsigned char>(b[0]);
     if (n < 4) return "planar code with n = " + S(n);
-    out.assign(n, {});
+    out.resize(n);  // the lists keep their storage when out is reused
     size_t p = 1;
     for (int v = 0; v < n; ++v) {
+        out[v].clear();
         for (;;) {
             if (p >= b.size()) return "planar code truncated at vertex " + S(v + 1);
             int w = static_cast<unsigned char>(b[p++]);
@@ -74,37 +88,53 @@ std::string check_sphere(const Rotation& r) {
     const int n = static_cast<int>(r.size());
     if (n < 4) return "fewer than 4 vertices";
     long darts = 0;
-    std::vector<int> mark(n, 0);  // mark[w] == v + 1: w already listed at v
     for (int v = 0; v < n; ++v) {
         if (r[v].size() < 3) return "vertex " + S(v) + " has degree " + S(static_cast<long>(r[v].size())) + " < 3";
         for (int w : r[v]) {
             if (w < 0 || w >= n) return "vertex " + S(v) + " lists " + S(w) + ", out of range";
             if (w == v) return "loop at vertex " + S(v);
-            if (mark[w] == v + 1) return "double edge " + S(v) + "-" + S(w);
-            mark[w] = v + 1;
-            if (index_of(r[w], v) < 0) return "edge " + S(v) + "-" + S(w) + " is not listed at " + S(w);
         }
         darts += static_cast<long>(r[v].size());
     }
+    thread_local std::vector<int> at;  // at[v * n + w]: the index of w in r[v], or -1
+    positions(r, at);
+    auto pos = [&](int v, int w) { return at[static_cast<size_t>(v) * n + w]; };
+    for (int v = 0; v < n; ++v)
+        for (size_t i = 0; i < r[v].size(); ++i) {
+            const int w = r[v][i];
+            if (pos(v, w) != static_cast<int>(i)) return "double edge " + S(v) + "-" + S(w);  // listed again later
+            if (pos(w, v) < 0) return "edge " + S(v) + "-" + S(w) + " is not listed at " + S(w);
+        }
     // Faces: the face left of v->w continues w->x, x preceding v around w.
+    // Each face is walked once, from its first dart not yet walked (dart
+    // (v, i) is number first[v] + i).
+    thread_local std::vector<int> first;
+    thread_local std::vector<char> walked;
+    first.assign(n + 1, 0);
+    for (int v = 0; v < n; ++v) first[v + 1] = first[v] + static_cast<int>(r[v].size());
+    walked.assign(darts, 0);
     for (int v = 0; v < n; ++v) {
         const int d = static_cast<int>(r[v].size());
         for (int i = 0; i < d; ++i) {
-            int a = v, b = r[v][i];
+            // Link: consecutive neighbours adjacent.
+            if (pos(r[v][i], r[v][i + 1 == d ? 0 : i + 1]) < 0) return "the link of " + S(v) + " is not a cycle";
+            if (walked[first[v] + i]) continue;
+            int a = v, b = r[v][i], j = i;
             int len = 0;
             do {
-                const int db = static_cast<int>(r[b].size());
-                int c = r[b][(index_of(r[b], a) + db - 1) % db];
+                walked[first[a] + j] = 1;
+                j = pos(b, a);
+                j = j == 0 ? static_cast<int>(r[b].size()) - 1 : j - 1;
                 a = b;
-                b = c;
+                b = r[a][j];
                 ++len;
             } while (!(a == v && b == r[v][i]) && len <= darts);
             if (len != 3) return "the face left of " + S(v) + "->" + S(r[v][i]) + " has " + S(len) + " sides";
-            // Link: consecutive neighbours adjacent.
-            if (index_of(r[r[v][i]], r[v][(i + 1) % d]) < 0) return "the link of " + S(v) + " is not a cycle";
         }
     }
-    std::vector<int> stack{0}, seen(n, 0);
+    thread_local std::vector<int> stack, seen;
+    stack.assign(1, 0);
+    seen.assign(n, 0);
     seen[0] = 1;
     int reached = 1;
     while (!stack.empty()) {
@@ -162,10 +192,15 @@ std::string graph6(const Rotation& r) {
     return s;
 }
 
-std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, Rotation& right) {
+namespace {
+/// side[v] = 0 on the cycle c, 1 left of it, 2 right of it; "" or the
+/// problem (not a simple cycle of r, or it does not separate). pos[v] = the
+/// index of v in c, or -1.
+std::string label_sides(const Rotation& r, const std::vector<int>& c, std::vector<int>& pos, std::vector<int>& side) {
     const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
     if (k < 3) return "cycle of length " + S(k);
-    std::vector<int> pos(n, -1), side(n, -1);
+    pos.assign(n, -1);
+    side.assign(n, -1);
     for (int i = 0; i < k; ++i) {
         if (c[i] < 0 || c[i] >= n) return "cycle vertex " + S(c[i]) + " out of range";
         if (pos[c[i]] >= 0) return "cycle vertex " + S(c[i]) + " repeated";
@@ -175,7 +210,8 @@ std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, 
     for (int i = 0; i < k; ++i)
         if (index_of(r[c[i]], c[(i + 1) % k]) < 0) return "cycle edge " + S(c[i]) + "-" + S(c[(i + 1) % k]) + " missing";
     // Wedges: left of the cycle at c_i runs ccw from c_{i+1} to c_{i-1}.
-    std::vector<int> stack;
+    thread_local std::vector<int> stack;
+    stack.clear();
     auto wedge = [&](int v, int from, int to, int s) {
         const int d = static_cast<int>(r[v].size());
         for (int j = (index_of(r[v], from) + 1) % d; r[v][j] != to; j = (j + 1) % d)
@@ -193,6 +229,23 @@ std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, 
             else if (side[w] > 0 && side[w] != side[v]) return "the cycle does not separate";
         }
     }
+    return "";
+}
+}  // namespace
+
+std::string split_sides(const Rotation& r, const std::vector<int>& c, int& left, int& right) {
+    thread_local std::vector<int> pos, side;
+    std::string e = label_sides(r, c, pos, side);
+    left = right = 0;
+    for (int s : side) left += s == 1, right += s == 2;
+    if (e.empty() && left + right + static_cast<int>(c.size()) != static_cast<int>(r.size())) e = "the cycle does not separate";
+    return e;
+}
+
+std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, Rotation& right) {
+    const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
+    std::vector<int> pos, side;
+    if (std::string e = label_sides(r, c, pos, side); !e.empty()) return e;
     for (int s = 1; s <= 2; ++s) {
         Rotation& out = s == 1 ? left : right;
         std::vector<int> map(n, -1);
@@ -252,43 +305,64 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b) {
     return matches(1) || matches(-1);
 }
 
-/// The smallest degree. A code from a vertex of degree d begins 2, 3, ...,
-/// d + 1, 0 (its neighbours are distinct and all new), so a root at a
-/// larger degree is larger at entry d: the minimum is rooted at a vertex of
-/// the smallest degree, and only those roots are tried.
-size_t min_degree(const Rotation& r) {
-    size_t m = r.empty() ? 0 : r[0].size();
-    for (auto& l : r) m = std::min(m, l.size());
-    return m;
+/// The least BFS codes of r, best[0] over counter-clockwise roots and
+/// best[1] over clockwise ones, and how many roots attain each. The roots
+/// tried in orientation dir are the darts (v, i) such that v has the least
+/// degree and the degrees of v's neighbours, read from r[v][i] in direction
+/// dir, form the least sequence. An isomorphism maps these roots onto the
+/// other map's (a reflection swaps the two orientations' sets), so the
+/// least codes are invariants; and since a code determines the map from its
+/// root, the roots attaining best[o] are one orbit of the automorphisms
+/// that keep the orientation: count[o] = their number. (Before this
+/// filter, every dart at a vertex of least degree was tried: a code from a
+/// vertex of degree d begins 2, 3, ..., d + 1, 0, so a larger degree loses
+/// at entry d; the filter is what makes it fast, not what makes it right.)
+void least_codes(const Rotation& r, std::vector<uint8_t> best[2], long count[2]) {
+    const int n = static_cast<int>(r.size());
+    size_t dmin = r.empty() ? 0 : r[0].size();
+    for (auto& l : r) dmin = std::min(dmin, l.size());
+    const int d = static_cast<int>(dmin);
+    thread_local std::vector<int> at;
+    thread_local std::vector<uint8_t> cur, key, least;
+    thread_local std::vector<std::pair<int, int>> roots;
+    positions(r, at);
+    for (int o = 0; o < 2; ++o) {
+        const int dir = o ? -1 : 1;
+        roots.clear();
+        least.clear();
+        for (int v = 0; v < n; ++v) {
+            if (static_cast<int>(r[v].size()) != d) continue;
+            for (int i = 0; i < d; ++i) {
+                key.clear();
+                for (int t = 0; t < d; ++t) key.push_back(static_cast<uint8_t>(r[r[v][((i + dir * t) % d + d) % d]].size()));
+                if (least.empty() || key < least) least = key, roots.clear();
+                if (key == least) roots.emplace_back(v, i);
+            }
+        }
+        best[o].clear();
+        count[o] = 0;
+        for (auto [v, i] : roots) {
+            const int c = bfs_code(r, at, v, i, dir, cur, best[o].empty() ? nullptr : &best[o]);
+            if (best[o].empty() || c < 0) best[o] = cur, count[o] = 0;
+            if (c <= 0) ++count[o];
+        }
+    }
 }
 
 std::vector<uint8_t> canonical_code(const Rotation& r) {
-    std::vector<uint8_t> best, cur;
-    const size_t dmin = min_degree(r);
-    for (int dir : {1, -1})
-        for (size_t v = 0; v < r.size(); ++v)
-            for (size_t i = 0; i < r[v].size() && r[v].size() == dmin; ++i) {
-                int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), dir, cur, best.empty() ? nullptr : &best);
-                if (best.empty() || c < 0) best = cur;
-            }
-    return best;
+    std::vector<uint8_t> best[2];
+    long count[2];
+    least_codes(r, best, count);
+    // All codes have the same length: the smaller of the two is the least.
+    return std::min(best[0], best[1]);
 }
 
 void symmetry(const Rotation& r, long& aut, bool& chiral, std::vector<uint8_t>* code) {
-    std::vector<uint8_t> best[2], cur;
-    long count[2] = {0, 0};
-    const size_t dmin = min_degree(r);
-    for (int o = 0; o < 2; ++o)
-        for (size_t v = 0; v < r.size(); ++v)
-            for (size_t i = 0; i < r[v].size() && r[v].size() == dmin; ++i) {
-                int c = bfs_code(r, static_cast<int>(v), static_cast<int>(i), o ? -1 : 1, cur, best[o].empty() ? nullptr : &best[o]);
-                if (best[o].empty() || c < 0) best[o] = cur, count[o] = 0;
-                if (c <= 0) ++count[o];
-            }
+    std::vector<uint8_t> best[2];
+    long count[2];
+    least_codes(r, best, count);
     chiral = best[0] != best[1];
     aut = chiral ? count[0] : count[0] + count[1];
-    // All codes have the same length, so the smaller of the two minima is
-    // canonical_code's minimum over both orientations.
     if (code) *code = std::min(best[0], best[1]);
 }
 

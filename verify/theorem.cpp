@@ -93,13 +93,20 @@ uint64_t le(const std::string& b, size_t at, int bytes) {
 }
 
 
-/// One type record as read, checked later by a worker.
+/// One type record as read, checked later by a worker: its planar code
+/// and (kind 1) cycle are byte ranges of the batch's buffer, so that reading
+/// a record allocates nothing.
 struct Record {
-    std::string code;         // the planar code
+    size_t code_at = 0, code_len = 0;
+    size_t cycle_at = 0, cycle_len = 0;  // kind 1
     int kind = 0;
-    std::vector<int> cycle;   // kind 1
-    int file = 0;             // index into the files
+    int file = 0;                        // index into the files
     long chunk = 0, number = 0;
+};
+
+struct Batch {
+    std::string bytes;
+    std::vector<Record> records;
 };
 
 /// What the workers found: hashes per n and counts, merged at the end.
@@ -111,10 +118,14 @@ struct Findings {
 };
 
 /// The checks of one record (the header's list, first half).
-void check_record(const Record& r, const std::string& where, const std::set<std::string>& certified, int min_n, int max_n, Findings& out) {
-    auto fail = [&](const std::string& s) { out.failures.push_back(where + ": " + s); };
-    Rotation rot;
-    std::string e = decode_planar_code(r.code, rot);
+/// `where` names the record (called only on a failure).
+template <class Where>
+void check_record(const Batch& batch, const Record& r, const Where& where, const std::set<std::string>& certified, int min_n,
+                  int max_n, Findings& out) {
+    auto fail = [&](const std::string& s) { out.failures.push_back(where(r) + ": " + s); };
+    thread_local Rotation rot;  // its lists keep their storage from record to record
+    thread_local std::vector<int> cycle;
+    std::string e = decode_planar_code(std::string_view(batch.bytes).substr(r.code_at, r.code_len), rot);
     if (e.empty()) e = check_sphere(rot);
     const long n = static_cast<long>(rot.size());
     if (e.empty() && (n < min_n || n > max_n)) e = "n = " + S(n) + " outside the run's " + S(min_n) + ".." + S(max_n);
@@ -126,13 +137,19 @@ void check_record(const Record& r, const std::string& where, const std::set<std:
         if (c != "curve" && c != "regular") fail("a leaf record of class " + c + " " + signature(rot));
     } else if (r.kind == 1) {
         ++out.splits;
-        Rotation a, b;
-        if (std::string se = split(rot, r.cycle, a, b); !se.empty()) fail(se);
-        else if (std::string ce = check_sphere(a); !ce.empty()) fail("the first child: " + ce);
-        else if (std::string ce2 = check_sphere(b); !ce2.empty()) fail("the second child: " + ce2);
-        else if (a.size() >= rot.size() || b.size() >= rot.size())
-            fail("the split's children have " + S(static_cast<long>(a.size())) + " and " + S(static_cast<long>(b.size())) +
-                 " vertices, not both fewer than " + S(n));
+        // The children need not be built: each is one side's closed disk
+        // coned off by a new apex, hence a sphere triangulation with minimum
+        // degree 3 (a cycle vertex keeps its two cycle neighbours and gains
+        // the apex; the apex has degree k >= 3; the apex's edges are new and
+        // every other edge lies on one side or on the cycle, so none is
+        // doubled), with side + k + 1 vertices.
+        int left = 0, right = 0;
+        cycle.clear();
+        for (size_t i = 0; i < r.cycle_len; ++i) cycle.push_back(static_cast<unsigned char>(batch.bytes[r.cycle_at + i]));
+        const long k = static_cast<long>(cycle.size());
+        if (std::string se = split_sides(rot, cycle, left, right); !se.empty()) fail(se);
+        else if (left + k + 1 >= n || right + k + 1 >= n)
+            fail("the split's children have " + S(left + k + 1) + " and " + S(right + k + 1) + " vertices, not both fewer than " + S(n));
     } else if (r.kind == 2) {
         ++out.database;
         if (!certified.count(std::string(canon.begin(), canon.end()))) fail(signature(rot) + " is not a leaf or certified type of the database");
@@ -154,7 +171,7 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     // records to the workers, at most 4 batches per worker in flight.
     std::mutex mu;
     std::condition_variable ready, space;
-    std::deque<std::vector<Record>> queue;
+    std::deque<Batch> queue;
     bool finished = false;
     int header_n = 20;  // hashes are indexed up to the largest N allowed
     std::vector<Findings> found(std::max(1, threads));
@@ -162,7 +179,7 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     std::atomic<int> min_n{4}, max_n{20};
     auto worker = [&](Findings& out) {
         for (;;) {
-            std::vector<Record> batch;
+            Batch batch;
             {
                 std::unique_lock<std::mutex> lock(mu);
                 ready.wait(lock, [&] { return finished || !queue.empty(); });
@@ -171,22 +188,22 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
                 queue.pop_front();
             }
             space.notify_one();
-            for (const Record& r : batch) check_record(r, record_name(r), certified, min_n, max_n, out);
+            for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
         }
     };
     std::vector<std::thread> pool;
     for (auto& f : found) pool.emplace_back(worker, std::ref(f));
-    auto hand_over = [&](std::vector<Record>& batch) {
-        if (batch.empty()) return;
+    auto hand_over = [&](Batch& batch) {
+        if (batch.records.empty()) return;
         std::unique_lock<std::mutex> lock(mu);
         space.wait(lock, [&] { return queue.size() < 4 * found.size(); });
         queue.push_back(std::move(batch));
-        batch.clear();
+        batch = Batch();
         ready.notify_one();
     };
     std::map<long, std::string> seen_chunks;  // chunk -> file
     bool header_known = false;
-    std::vector<Record> batch;
+    Batch batch;
     for (size_t fi = 0; fi < files.size(); ++fi) {
         const std::string& file = files[fi];
         Reader rd(file);
@@ -241,13 +258,15 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
                 }
                 Record r;
                 r.file = static_cast<int>(fi), r.chunk = k, r.number = ++records;
-                std::string kind;
-                if (!rd.get(1, b) || !rd.get(static_cast<unsigned char>(b[0]), r.code) || !rd.get(1, kind)) {
+                std::string kind, code;
+                if (!rd.get(1, b) || !rd.get(static_cast<unsigned char>(b[0]), code) || !rd.get(1, kind)) {
                     fail(record_name(r) + ": truncated");
                     broken = true;
                     break;
                 }
                 r.kind = static_cast<unsigned char>(kind[0]);
+                r.code_at = batch.bytes.size(), r.code_len = code.size();
+                batch.bytes += code;
                 if (r.kind == 1) {
                     std::string k1, cyc;
                     if (!rd.get(1, k1) || !rd.get(static_cast<unsigned char>(k1[0]), cyc)) {
@@ -255,10 +274,11 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
                         broken = true;
                         break;
                     }
-                    for (char c : cyc) r.cycle.push_back(static_cast<unsigned char>(c));
+                    r.cycle_at = batch.bytes.size(), r.cycle_len = cyc.size();
+                    batch.bytes += cyc;
                 }
-                batch.push_back(std::move(r));
-                if (batch.size() == 4096) hand_over(batch);
+                batch.records.push_back(r);
+                if (batch.records.size() == 4096) hand_over(batch);
             }
             rep.records += records;
             if (broken) break;

@@ -31,17 +31,18 @@ struct TheoremReport {
 ///     occurs exactly once;
 ///   - each record is a sphere triangulation with minimum degree 3 and
 ///     M <= n <= N; a leaf is a curve or the octahedron; a split's cycle is
-///     a simple cycle whose two children are sphere triangulations with
-///     minimum degree 3 and fewer vertices; a database record's canonical
-///     code is in `certified`;
+///     a simple cycle with at least two vertices on each side, so that both
+///     children (each a side coned off by a new apex: sphere triangulations
+///     with minimum degree 3, theorem.cpp says why) have fewer vertices; a
+///     database record's canonical code is in `certified`;
 ///   - no type occurs twice (a 64-bit hash of each canonical code; equal
 ///     hashes are reported as a duplicate: a false alarm is possible, a
 ///     missed duplicate is not);
 ///   - the records per n are OEIS A000109's for every n = 4..N.
 /// Together: every node type with n <= N is a leaf, certified in the
 /// database, or splits into smaller types, which by induction decompose.
-/// Cost: per record one canonical code (O(n^2) per dart, all darts) and
-/// one split, on `threads` workers (>= 1) while this thread reads; memory
+/// Cost: per record one canonical code (O(n^2) per root, roots at the
+/// vertices of least degree) and one side count (O(n + E)), on `threads` workers (>= 1) while this thread reads; memory
 /// 8 bytes per record (the hashes), plus 4 batches of 4096 records per worker.
 TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads);
 
