@@ -7,42 +7,16 @@
 //
 //   build/bench_certify [N ...] [--order best|splits|first] [--threads T]
 //                                       default N = 10 11 12, order best, 2 threads
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
-namespace {
-struct Run {
-    double seconds = 0;
-    long peak_kb = 0;
-    int status = 0;
-};
+#include "bench_child.h"
 
-Run run(const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const auto t0 = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (!freopen("/dev/null", "w", stdout)) _exit(127);  // read-only use of the device: no file is replaced
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    Run r;
-    rusage u{};
-    wait4(pid, &r.status, 0, &u);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.peak_kb = u.ru_maxrss;
-    return r;
-}
-}  // namespace
+using bench::Run;
 
 int main(int argc, char** argv) {
     std::vector<int> ns;
@@ -65,9 +39,9 @@ int main(int argc, char** argv) {
         if (fd < 0) return 2;
         close(fd);
         unlink(db);  // certify refuses an existing file
-        Run r = run({exe, "certify", "-N", std::to_string(n), "--order", order, "--threads", threads, "--db", db});
+        Run r = bench::run_child({exe, "certify", "-N", std::to_string(n), "--order", order, "--threads", threads, "--db", db});
         unlink(db);
-        if (!WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0) {
+        if (!r.ok()) {
             std::printf("%4d certify failed (status %d)\n", n, r.status);
             return 1;
         }

@@ -373,3 +373,24 @@ TEST_CASE("verify: the committed certificate databases verify", "[verify]") {
         CHECK(out == verdict);
     }
 }
+
+TEST_CASE("verify: the per-row checks give the same verdict and failures, in row order, on any number of threads", "[verify]") {
+    // 9150 types: enough rows for several workers per batch. Two faults on
+    // many rows (|Aut| of every n = 11 type, the tree size of every n = 12
+    // split) give thousands of failures, which must come out identically.
+    const std::string dir = fixtures::temp_dir(), db = dir + "/n12.sqlite";
+    std::filesystem::copy_file(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", db);
+    sqlite3* h = nullptr;
+    REQUIRE(sqlite3_open(db.c_str(), &h) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(h,
+                         "UPDATE types SET aut = aut + 1 WHERE n = 11; "
+                         "UPDATE splits SET tree_size = tree_size + 1 WHERE parent IN (SELECT key FROM types WHERE n = 12)",
+                         nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(h);
+    std::string one, three;
+    CHECK(fixtures::run(verifier + " --threads 1 --max-failures 100000 " + db, one) == 1);
+    CHECK(fixtures::run(verifier + " --threads 3 --max-failures 100000 " + db, three) == 1);
+    CHECK(one.rfind("NOT VERIFIED: 8843 failures\n", 0) == 0);
+    CHECK(one == three);
+    std::filesystem::remove_all(dir);
+}

@@ -1,4 +1,4 @@
-// hexnode-verify DB [--json] [--stats] [--max-failures N]
+// hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N]
 //
 // The independent checker of a certificate database (results/SCHEMA.md). It
 // trusts nothing that wrote the database: it recomputes every split from the
@@ -46,11 +46,18 @@ using verify::Rotation;
 
 namespace {
 
-/// A `types` row. Only the planar code is kept of the triangulation (it is
-/// decoded again where needed: rotation_of), so that memory stays small.
-struct Type {
+/// A `types` row as read; read_types checks it whole.
+struct Row {
     std::string key, signature, cls, code, status, rule, prop1;
     long n = 0, max_valence = 0, aut = 0, chiral = 0, tree_size = 0, depth = 0;
+};
+
+/// What the later checks need of a type, kept for every type: of the
+/// triangulation only its planar code (decoded again where needed:
+/// rotation_of), so that memory stays small.
+struct Type {
+    std::string code, status, rule;
+    long n = 0, max_valence = 0, tree_size = 0, depth = 0;
     uint64_t canon_hash = 0;  // code_hash of the canonical code (check_type_facts)
     // check_trees: 0 new, 1 on the stack, 2 done; then the recomputed tree
     // size, depth and quality bound (quality < 0: no tree reached).
@@ -63,6 +70,12 @@ struct Type {
 /// checked there, so decoding cannot fail).
 Rotation rotation_of(const Type& t) {
     Rotation r;
+    verify::decode_planar_code(t.code, r);
+    return r;
+}
+
+/// The same into `r`, reusing its storage (the split check's hot path).
+const Rotation& rotation_of(const Type& t, Rotation& r) {
     verify::decode_planar_code(t.code, r);
     return r;
 }
@@ -96,9 +109,41 @@ struct State {
     long bounded_claims = 0;   // completeness claims with a real valence bound outside the table of counts
     long bounded_checked = 0;  // and those checked against it
     double split_seconds = 0;
+    int threads = 1;           // workers for the per-row checks (in_slices)
     void fail(const std::string& s) { failures.push_back(s); }
     ~State() { sqlite3_close(db); }
 };
+
+/// What a per-row check found (one per worker; merged by in_slices).
+struct Sink {
+    std::vector<std::string> failures;
+    long prop1_unchecked = 0;
+    void fail(const std::string& s) { failures.push_back(s); }
+};
+
+/// Rows are read in batches of this many, each checked by in_slices.
+constexpr size_t kBatch = 8192;
+
+/// Run check(i, sink) for every i < count on st.threads workers, each over
+/// one contiguous slice, and append their findings to st in slice order, so
+/// that the failures come in row order whatever the number of threads. The
+/// checks only read shared state.
+template <class Check>
+void in_slices(State& st, size_t count, const Check& check) {
+    const size_t T = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(st.threads), count / 256 + 1));
+    std::vector<Sink> sinks(T);
+    auto slice = [&](size_t t) {
+        for (size_t i = count * t / T; i < count * (t + 1) / T; ++i) check(i, sinks[t]);
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < T; ++t) pool.emplace_back(slice, t);
+    slice(0);
+    for (auto& th : pool) th.join();
+    for (auto& s : sinks) {
+        st.failures.insert(st.failures.end(), s.failures.begin(), s.failures.end());
+        st.prop1_unchecked += s.prop1_unchecked;
+    }
+}
 
 using verify::a000109;
 
@@ -206,7 +251,8 @@ bool check_file(State& st, const std::string& path) {
 
 /// n, signature, class, max valence, key (graph6), |Aut| and chirality of a
 /// type are those of its stored triangulation.
-void check_type_facts(State& st, Type& t, const Rotation& rot) {
+/// Returns the canonical code's hash.
+uint64_t check_type_facts(Sink& st, const Row& t, const Rotation& rot) {
     const std::string who = "type " + t.key + ": ";
     if (static_cast<long>(rot.size()) != t.n)
         st.fail(who + "stored n = " + std::to_string(t.n) + " but the triangulation has " + std::to_string(rot.size()) + " vertices");
@@ -220,17 +266,17 @@ void check_type_facts(State& st, Type& t, const Rotation& rot) {
     bool chiral = false;
     std::vector<uint8_t> code;
     verify::symmetry(rot, aut, chiral, &code);
-    t.canon_hash = verify::code_hash(code);
     if (aut != t.aut) st.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
     if (chiral != (t.chiral != 0))
         st.fail(who + "stored chiral = " + std::to_string(t.chiral) + " but the map is " + (chiral ? "chiral" : "not chiral"));
+    return verify::code_hash(code);
 }
 
 /// The status is leaf or certified (an open type has no certificate); a
 /// leaf is a curve or regular, with tree size and depth 0. A certified type
 /// may be of any class: a curve is decomposed further when the run forbade
 /// high-valence leaves.
-void check_type_status(State& st, const Type& t, const Rotation& rot) {
+void check_type_status(Sink& st, const Row& t, const Rotation& rot) {
     const std::string who = "type " + t.key + ": ";
     // The rule: leaf exactly for leaves; a certified type names how its
     // split was found (prop1 and shrinking: both children smaller, checked
@@ -265,24 +311,42 @@ void check_type_status(State& st, const Type& t, const Rotation& rot) {
 /// Every `types` row parses and holds a sphere triangulation with minimum
 /// degree 3; each key is stored once. Runs the per-type checks.
 bool read_types(State& st) {
+    std::vector<Row> batch;
+    std::vector<char> valid;
+    std::vector<Type> kept;
+    auto flush = [&] {
+        valid.assign(batch.size(), 0);
+        kept.assign(batch.size(), Type());
+        in_slices(st, batch.size(), [&](size_t i, Sink& out) {
+            Row& t = batch[i];
+            thread_local Rotation rot;
+            std::string m = verify::decode_planar_code(t.code, rot);
+            if (m.empty()) m = verify::check_sphere(rot);
+            if (!m.empty()) return out.fail("type " + t.key + ": stored triangulation is invalid: " + m);
+            Type& k = kept[i];
+            k.canon_hash = check_type_facts(out, t, rot);
+            check_type_status(out, t, rot);
+            k.code = std::move(t.code), k.status = std::move(t.status), k.rule = std::move(t.rule);
+            k.n = t.n, k.max_valence = t.max_valence, k.tree_size = t.tree_size, k.depth = t.depth;
+            valid[i] = 1;
+        });
+        for (size_t i = 0; i < batch.size(); ++i)
+            if (valid[i] && !st.types.emplace(batch[i].key, std::move(kept[i])).second) st.fail("type " + batch[i].key + ": stored twice");
+        batch.clear();
+    };
     std::string e = query(st.db, "SELECT key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, tree_size, depth, prop1 FROM types",
                           [&](sqlite3_stmt* s) {
-                              Type t;
+                              Row t;
                               bool ok = col_text(s, 0, t.key) && col_int(s, 1, t.n) && col_text(s, 2, t.signature) &&
                                         col_int(s, 3, t.max_valence) && col_int(s, 4, t.aut) && col_int(s, 5, t.chiral) &&
                                         col_text(s, 6, t.cls) && col_blob(s, 7, t.code) && col_text(s, 8, t.status) &&
                                         col_text(s, 9, t.rule) && col_int(s, 10, t.tree_size) && col_int(s, 11, t.depth) &&
                                         col_text(s, 12, t.prop1);
                               if (!ok) return st.fail("type " + t.key + ": row cannot be parsed (a column has the wrong type)");
-                              thread_local Rotation rot;
-                              std::string m = verify::decode_planar_code(t.code, rot);
-                              if (m.empty()) m = verify::check_sphere(rot);
-                              if (!m.empty()) return st.fail("type " + t.key + ": stored triangulation is invalid: " + m);
-                              check_type_facts(st, t, rot);
-                              check_type_status(st, t, rot);
-                              const std::string key = t.key;
-                              if (!st.types.emplace(key, std::move(t)).second) st.fail("type " + key + ": stored twice");
+                              batch.push_back(std::move(t));
+                              if (batch.size() == kBatch) flush();
                           });
+    flush();
     if (!e.empty()) st.fail("reading types: " + e);
     return e.empty();
 }
@@ -313,15 +377,15 @@ bool is_prop1_cycle(const Rotation& rot, const std::vector<int>& cycle) {
 /// The split's cycle is a simple cycle of length k of its certified parent,
 /// and each child split() computes, relabelled by the stored vertex map, is
 /// the stored child (up to a global reversal of the rotation).
-void check_split(State& st, const Split& sp) {
+void check_split(const State& db, Sink& st, const Split& sp) {
     const std::string who = "split of " + sp.parent + ": ";
-    auto p = st.types.find(sp.parent);
-    if (p == st.types.end()) return st.fail(who + "the parent type is missing");
+    auto p = db.types.find(sp.parent);
+    if (p == db.types.end()) return st.fail(who + "the parent type is missing");
     if (p->second.status != "certified") st.fail(who + "the parent's status is " + p->second.status);
     if (static_cast<long>(sp.cycle.size()) != sp.k)
         st.fail(who + "the cycle has " + std::to_string(sp.cycle.size()) + " vertices but k = " + std::to_string(sp.k));
-    Rotation left, right;
-    const Rotation prot = rotation_of(p->second);
+    thread_local Rotation left, right, parent_rot, mapped, stored;
+    const Rotation& prot = rotation_of(p->second, parent_rot);
     std::string m = verify::split(prot, sp.cycle, left, right);
     if (!m.empty()) return st.fail(who + "the cycle is not a simple cycle of the parent: " + m);
     const Type& parent = p->second;
@@ -336,18 +400,17 @@ void check_split(State& st, const Split& sp) {
     int side = 1;
     for (auto [child, map, key] : {std::tuple{&left, &sp.map1, sp.child1}, std::tuple{&right, &sp.map2, sp.child2}}) {
         const std::string w = who + "child " + std::to_string(side++) + " ";
-        auto c = st.types.find(key);
-        if (c == st.types.end()) {
+        auto c = db.types.find(key);
+        if (c == db.types.end()) {
             st.fail(w + key + " is missing from types");
             continue;
         }
-        Rotation mapped;
         m = verify::relabel(*child, *map, mapped);
         if (!m.empty()) {
             st.fail(w + "(" + key + "): " + m);
             continue;
         }
-        if (!verify::same_map_up_to_reversal(mapped, rotation_of(c->second)))
+        if (!verify::same_map_up_to_reversal(mapped, rotation_of(c->second, stored)))
             st.fail(w + "(" + key + "): the child computed from the cycle, mapped by the stored vertex map, is not the stored child");
     }
 }
@@ -355,6 +418,12 @@ void check_split(State& st, const Split& sp) {
 /// Every `splits` row parses; runs check_split on each.
 bool read_and_check_splits(State& st) {
     const auto ts = std::chrono::steady_clock::now();
+    std::vector<Split> batch;
+    auto flush = [&] {
+        in_slices(st, batch.size(), [&](size_t i, Sink& out) { check_split(st, out, batch[i]); });
+        for (auto& sp : batch) st.splits[sp.parent] = Link{std::move(sp.child1), std::move(sp.child2), sp.tree_size, sp.depth};
+        batch.clear();
+    };
     std::string e = query(st.db, "SELECT parent, cycle, k, child1, child2, map1, map2, tree_size, depth FROM splits", [&](sqlite3_stmt* s) {
         Split sp;
         std::string cyc, m1, m2;
@@ -362,9 +431,10 @@ bool read_and_check_splits(State& st) {
                   col_text(s, 4, sp.child2) && col_text(s, 5, m1) && col_text(s, 6, m2) && col_int(s, 7, sp.tree_size) &&
                   col_int(s, 8, sp.depth) && parse_ints(cyc, sp.cycle) && parse_ints(m1, sp.map1) && parse_ints(m2, sp.map2);
         if (!ok) return st.fail("split of " + sp.parent + ": row cannot be parsed");
-        check_split(st, sp);
-        st.splits[sp.parent] = Link{sp.child1, sp.child2, sp.tree_size, sp.depth};
+        batch.push_back(std::move(sp));
+        if (batch.size() == kBatch) flush();
     });
+    flush();
     st.split_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     if (!e.empty()) st.fail("reading splits: " + e);
     return e.empty();
@@ -539,6 +609,7 @@ long complete_up_to(std::vector<Claim> claims) {
 /// point into it), then the stream. Prints the verdict; returns the exit code.
 int verify_theorem_run(const std::vector<std::string>& streams, const std::string& db, bool json, size_t max_failures, int threads) {
     State st;
+    st.threads = threads;
     verify_database(st, db);
     std::set<std::string> certified;
     for (auto& [k, t] : st.types)
@@ -581,7 +652,7 @@ int main(int argc, char** argv) {
     bool json = false, stats = false;
     size_t max_failures = 20;
     const char* usage =
-        "usage: hexnode-verify DB [--json] [--stats] [--max-failures N]\n"
+        "usage: hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N]\n"
         "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--threads T] [--json] [--max-failures N]\n";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -625,6 +696,7 @@ int main(int argc, char** argv) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     State st;
+    st.threads = threads;
     verify_database(st, path);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const long max_complete = complete_up_to(st.claims);

@@ -253,7 +253,8 @@ std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, 
         for (int v = 0; v < n; ++v)
             if (side[v] == 0 || side[v] == s) map[v] = m++;
         const int apex = m;
-        out.assign(m + 1, {});
+        out.resize(m + 1);  // the lists keep their storage when out is reused
+        for (auto& l : out) l.clear();
         for (int v = 0; v < n; ++v) {
             if (map[v] < 0) continue;
             if (side[v] == s) {
@@ -281,7 +282,8 @@ std::string relabel(const Rotation& r, const std::vector<int>& map, Rotation& ou
     for (int v = 0; v < n; ++v) {
         if (map[v] < 0 || map[v] >= n || used[map[v]]++) return "vertex map is not a permutation (entry " + S(v) + ")";
     }
-    out.assign(n, {});
+    out.resize(n);
+    for (auto& l : out) l.clear();
     for (int v = 0; v < n; ++v)
         for (int w : r[v]) out[map[v]].push_back(map[w]);
     return "";
