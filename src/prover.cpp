@@ -65,8 +65,8 @@ static int chunk_split_level(const ProveOptions& o) {
 }
 
 /// FNV-1a (64 bits) of the chunk's JSON without its checksum, salted with
-/// the run's parameters and split level: a chunk copied from another run, edited by hand or
-/// damaged on disk no longer matches. (Not a defence against a forger, who
+/// the run's parameters and split level: a chunk copied from another run,
+/// edited by hand or damaged on disk no longer matches. (Not a defence against a forger, who
 /// could recompute it; the counts are also held against OEIS A000109.)
 std::string prove_chunk_checksum(const nlohmann::json& c, const ProveOptions& o) {
     nlohmann::json x = c;

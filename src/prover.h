@@ -38,8 +38,9 @@ struct ProveVerdict {
 /// Decide one type (rules above, in order). The split is re-checked (a
 /// simple cycle of t with two or more vertices on each side, which makes
 /// both children valid and smaller: prover.cpp, recheck); a failed re-check
-/// throws std::logic_error (a bug, never an exception of the theorem). Cost: Proposition 1 is O(n deg^2 E);
-/// the shrinking search enumerates cycles until one works.
+/// throws std::logic_error (a bug, never an exception of the theorem).
+/// Cost: Proposition 1 is O(n deg^2 E); the shrinking search enumerates
+/// cycles until one works.
 ProveVerdict prove_one(const Triangulation& t);
 
 struct ProveOptions {

@@ -25,6 +25,9 @@ Triangulation Triangulation::from_rotation(const std::vector<std::vector<int>>& 
 }
 
 void Triangulation::assign_rotation(const std::vector<int>& first, const std::vector<int>& heads) {
+    if (first.empty() || first.front() != 0 || first.back() != static_cast<int>(heads.size()) ||
+        !std::is_sorted(first.begin(), first.end()))
+        throw InputError("assign_rotation: the offsets do not run from 0 to the number of darts");
     first_ = first;
     head_ = heads;
     const int n = static_cast<int>(first.size()) - 1, darts = static_cast<int>(heads.size());

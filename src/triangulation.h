@@ -54,8 +54,9 @@ public:
     /// The same from flat arrays, in place (reusing this triangulation's
     /// storage, so a loop over many maps does not allocate): the
     /// neighbours of v, counter-clockwise, are heads[first[v] ..
-    /// first[v + 1]), first has n + 1 entries with first[0] = 0. Same
-    /// checks and throws as from_rotation (on a throw *this is unspecified).
+    /// first[v + 1]), first has n + 1 entries, non-decreasing from 0 to
+    /// heads.size() (else InputError). Same checks and throws as
+    /// from_rotation (on a throw *this is unspecified).
     /// Cost: O(sum of degree^2) for the twin pointers.
     void assign_rotation(const std::vector<int>& first, const std::vector<int>& heads);
 
