@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "error.h"
 #include "face_list.h"
 #include "fixtures.h"
@@ -43,6 +45,31 @@ TEST_CASE("triangulation: mirror, relabel, normalise", "[triangulation]") {
     }
     auto t = fixtures::from(fixtures::tetrahedron());
     CHECK_THROWS_WITH(t.relabelled({0, 1, 1, 2}), Catch::Contains("not a permutation"));
+}
+
+TEST_CASE("triangulation: assign_rotation rebuilds in place, with the reverse darts as twins", "[triangulation]") {
+    std::mt19937 rng(7);
+    Triangulation reused;
+    for (int i = 0; i < 30; ++i) {
+        auto t = fixtures::random_triangulation(5 + i % 12, 40, rng);
+        std::vector<int> first{0}, heads;
+        for (int v = 0; v < t.n(); ++v) {
+            for (int w : t.neighbours(v)) heads.push_back(w);
+            first.push_back(static_cast<int>(heads.size()));
+        }
+        reused.assign_rotation(first, heads);  // a smaller or larger map than the last one
+        reused.validate();
+        REQUIRE(reused.n() == t.n());
+        CHECK(reused.rotation() == t.rotation());
+        for (int d = 0; d < reused.num_darts(); ++d) {  // the twin is the reverse dart, by definition
+            const int e = reused.twin(d);
+            REQUIRE(e >= 0);
+            CHECK((reused.tail(e) == reused.head(d) && reused.head(e) == reused.tail(d) && reused.twin(e) == d));
+        }
+    }
+    CHECK_THROWS_WITH(reused.assign_rotation({0, 2}, {1}), Catch::Contains("offsets do not run from 0 to the number of darts"));
+    CHECK_THROWS_WITH(reused.assign_rotation({1, 1}, {1}), Catch::Contains("offsets do not run from 0"));
+    CHECK_THROWS_WITH(reused.assign_rotation({0, 2, 1, 3}, {1, 2, 0}), Catch::Contains("offsets do not run from 0"));
 }
 
 TEST_CASE("triangulation: validate names each violation", "[triangulation][errors]") {
