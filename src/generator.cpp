@@ -731,9 +731,9 @@ int split_level(const GeneratorOptions& o) {
             level = n;
             break;
         }
-    const uint64_t budget = a000109(o.max_n) / 32;  // 0 past the table: no cap
-    if (m > 1 && budget > 0)
-        while (level > 4 && m * a000109(level) > budget) --level;
+    const uint64_t all = a000109(o.max_n);  // 0 past the table: no cap
+    if (m > 1 && all > 0)
+        while (level > 4 && 16 * m * a000109(level) > all && a000109(level - 1) >= m) --level;
     return level;
 }
 

@@ -27,7 +27,7 @@
 //
 // Output order is deterministic: the generation tree is cut at a split level
 // L (the smallest n with at least 2048 classes per part, or N; with m > 1
-// parts at most the largest L with m A000109(L) <= A000109(N) / 32, since
+// parts at most the largest L with m A000109(L) <= A000109(N) / 16, since
 // every part replays the tree above L: split_level in generator.cpp). First come the
 // classes with n < L in depth-first order, then the subtrees of the level-L
 // nodes one after another, each in depth-first order. Parts (--part i/m) take
@@ -124,8 +124,11 @@ GeneratorCounts generate_serialised(const GeneratorOptions& o,
 /// replays the whole tree above L, so m parts cost m times the generation
 /// of n <= L on top of the run. L is the smallest n with at least 2048
 /// classes per part (balance), but with m > 1 parts no deeper than the
-/// largest L with m * A000109(L) <= A000109(N) / 32, which keeps the replay
-/// near 1/32 of the run (the class count grows about 7-fold per vertex).
+/// largest L with m * A000109(L) <= A000109(N) / 16 (yet with at least m
+/// classes at L, one subtree per part, where N allows), which keeps the replay
+/// near 1/16 of the run (the class count grows about 7-fold per vertex;
+/// a deeper cap would leave parts with too few subtrees to balance: at
+/// N = 17 and m = 1000, L = 12 gives 7.6 subtrees per part, L = 11 1.2).
 /// Without that cap, 64 parts of N = 14 split at L = 14 and each part
 /// replayed nearly the whole run. L depends on N and m only, never on the
 /// number of threads, so that parts and output order are the same for any

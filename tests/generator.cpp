@@ -239,3 +239,25 @@ TEST_CASE("generator: --max-valence counts equal plantri's output counted by max
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("generator: the split level balances parts without replaying the run", "[generator]") {
+    // L: the smallest n with 2048 classes per part, capped for m > 1 parts
+    // at the largest L with 16 m A000109(L) <= A000109(N) (each part replays
+    // the tree above L), but not below m classes at L. Before the cap, 64
+    // parts of N = 14 split at 14.
+    auto level = [](int n, int m) {
+        GeneratorOptions o;
+        o.max_n = n;
+        o.parts = m;
+        return split_level(o);
+    };
+    CHECK(level(14, 1) == 12);   // 7595 >= 2048
+    CHECK(level(14, 64) == 10);  // 64 * 233 * 16 <= 339722 < 64 * 1249 * 16
+    CHECK(level(17, 64) == 13);  // the committed n <= 17 run's chunks
+    CHECK(level(17, 1000) == 12);
+    CHECK(level(20, 1000) == 15);  // 2,406,841 >= 2048 * 1000: balance decides
+    CHECK(level(8, 64) == 8);  // no level below 8 has 64 classes
+    CHECK(level(8, 4) == 7);   // 5 classes at n = 7: one subtree or more per part
+    CHECK(level(12, 1000) == 11);
+    CHECK(level(30, 64) == 14);  // N past the table of A000109 (n <= 23): the balance rule alone
+}

@@ -72,7 +72,7 @@ const Example kExamples[] = {
      "  14       339722        1      0      339721           0"},
     {R"~(build/hexnode prove -N 12 --certificates /tmp/theorem-n12.zst)~", 0, "theorem-n12.zst, 9150 records, "},
     {R"~(for i in 1 2; do build/hexnode prove -N 12 --part $i/2 --certificates /tmp/theorem-n12-$i.zst -o /tmp/theorem-part$i.json; done)~", 0,
-     "theorem-n12-2.zst, 4161 records, "},
+     "theorem-n12-2.zst, 4271 records, "},
     {R"~(build/hexnode scan ../shared/meshes/lever_arm.mesh)~", 0, "818 hexes, 1231 vertices, 170 singular edges, 24 nodes, 64 curves (0 closed)"},
     {R"~(build/hexnode local-mesh "(0,4,4)" -o /tmp/node044.vtk)~", 0, "local mesh of (0,4,4): 12 hexes, 39 points -> "},
     {R"~(build/hexnode local-mesh "(2,2,2,2)" --key "G@lv]{" -o /tmp/node2222.vtk)~", 0, "local mesh of (2,2,2,2): 12 hexes, 39 points -> "},
