@@ -22,7 +22,7 @@ nlohmann::json step_json(const DecomposeStep& s) {
     return {{"node", s.node},           {"signature", s.signature}, {"key", s.key},
             {"split", s.split},         {"split_source", s.split_source}, {"sheet_faces", s.sheet_faces},
             {"closed_at", s.closed_at}, {"nodes_passed", passed},   {"nodes_after", s.nodes_after},
-            {"potential_after", s.potential_after}, {"offset", s.offset}, {"rejected", s.rejected}};
+            {"potential_after", s.potential_after}, {"offset", s.offset}, {"backtracks", s.backtracks}, {"rejected", s.rejected}};
 }
 
 }  // namespace
@@ -30,9 +30,9 @@ nlohmann::json step_json(const DecomposeStep& s) {
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
-        std::string in, out, db = "results/certificates-n12.sqlite";
+        std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8, restarts = 2;
+        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2;
         bool json = false, partial = false, strict = false;
     };
     auto o = std::make_shared<Opt>();
@@ -43,10 +43,12 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str();
     cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str();
     cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
+    cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
     cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
+    cmd->add_option("--json-log", o->json_log, "also write the JSON log to this file (atomically), the report staying text");
     cmd->callback([o] {
         if (!mesh_format_of(o->out)) throw InputError("-o " + o->out + ": unknown mesh format (" + mesh_extensions_text() + ")");
         HexMesh m = read_hex_mesh(o->in, o->strict);
@@ -59,6 +61,7 @@ void add_decompose(CLI::App& app) {
         d.max_inflations = o->max_inflations;
         d.max_candidates = o->max_candidates;
         d.variants = o->variants;
+        d.backtracks = o->backtracks;
         d.restarts = o->restarts;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
@@ -73,7 +76,7 @@ void add_decompose(CLI::App& app) {
         // The summary names vertices as the written file does.
         r.mesh.first_index = mesh_format_of(o->out)->first_vertex_number;
         auto result = scan_hex_mesh(r.mesh, write ? o->out : "(not written)", db.get());
-        if (o->json) {
+        if (o->json || !o->json_log.empty()) {
             nlohmann::json j{{"input", o->in},
                              {"output", write ? nlohmann::json(o->out) : nlohmann::json(nullptr)},
                              {"nodes_before", r.nodes_before},
@@ -88,14 +91,21 @@ void add_decompose(CLI::App& app) {
                              {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
-            std::cout << j.dump(2) << "\n";
-        } else {
+            if (o->json) std::cout << j.dump(2) << "\n";
+            if (!o->json_log.empty()) {
+                AtomicFile f(o->json_log);
+                f.stream() << j.dump(2) << "\n";
+                f.commit();
+            }
+        }
+        if (!o->json) {
             std::cout << "decompose " << o->in << ": " << r.nodes_before << " nodes (potential " << r.potential_before << " splits)\n";
             int i = 0;
             for (auto& s : r.steps) {
                 std::cout << "  " << ++i << ". node " << s.node << " " << s.signature << ": " << s.split << " [" << s.split_source << "]; sheet of "
                           << s.sheet_faces << " faces";
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
+                if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
                 std::cout << "; through " << s.passed.size() << " node" << (s.passed.size() == 1 ? "" : "s") << ":";
                 for (auto& p : s.passed) std::cout << " " << p.vertex << " " << p.before << " -> " << p.after_first << " + " << p.after_second << ";";
                 std::cout << " " << s.nodes_after << " nodes left";

@@ -202,6 +202,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.max_candidates < 1 || o.max_candidates > 100000)
         throw InputError("--max-candidates " + std::to_string(o.max_candidates) + " outside 1..100000");
     if (o.variants < 1 || o.variants > 1000) throw InputError("--variants " + std::to_string(o.variants) + " outside 1..1000");
+    if (o.backtracks < 0 || o.backtracks > 10000) throw InputError("--backtracks " + std::to_string(o.backtracks) + " outside 0..10000");
     if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
     check_faces(input);
     Costs costs(db);
@@ -295,79 +296,90 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         };
         std::vector<std::string> rejected;
         bool done = false;
-        for (int ni : order) {
-            const Node& n = cur.nodes[ni];
-            auto cands = recipe_candidate(n, db);
-            bool others_added = cands.empty();
-            if (others_added) cands = other_candidates(n, costs, {}, o.max_candidates);
-            for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o.max_candidates); ++ci) {
-                const Candidate c = cands[ci];
-                if (position++ < resume) {  // used before the search restarted here
+        // Pass 0 grows every sheet greedily; only when no candidate works
+        // does pass 1 try them all again with backtracking over closures.
+        // Pass 1 retries only the candidates whose sheet did not grow.
+        std::vector<char> retry;  // by candidate of pass 0, in order
+        for (int pass = 0; pass < (o.backtracks > 0 ? 2 : 1) && !done; ++pass) {
+            size_t index = 0;  // candidates of this pass, in order
+            for (int ni : order) {
+                const Node& n = cur.nodes[ni];
+                auto cands = recipe_candidate(n, db);
+                bool others_added = cands.empty();
+                if (others_added) cands = other_candidates(n, costs, {}, o.max_candidates);
+                for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o.max_candidates); ++ci) {
+                    const Candidate c = cands[ci];
+                    const size_t i = index++;
+                    if (pass == 0) retry.push_back(1);
+                    if (position++ < resume || (pass == 1 && (i >= retry.size() || !retry[i]))) {  // used before the search restarted here, or not to retry
+                        if (ci + 1 == cands.size() && !others_added) {
+                            others_added = true;
+                            for (auto& x : other_candidates(n, costs, cands[0].cycle, o.max_candidates - 1)) cands.push_back(std::move(x));
+                        }
+                        continue;
+                    }
+                    ++res.candidates_tried;
+                    const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + (pass ? ", backtracking" : "") + ")";
+                    auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
+                    // Straight sheets first (every closure variant), then sheets
+                    // that may turn where they would cross themselves.
+                    GrownSheet grown;
+                    for (bool turn : {false, true}) {
+                        for (variant = 0; variant < static_cast<unsigned>(o.variants); ++variant) {
+                            grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, turn, pass ? o.backtracks : 0);
+                            if (grown.ok || grown.closed_at.empty()) break;  // no closure to vary
+                        }
+                        if (grown.ok) break;
+                    }
+                    Inflated inf;
+                    Scan next;
+                    if (pass == 0) retry[i] = !grown.ok;
+                    if (!grown.ok) {
+                        reject("sheet: " + grown.failure);
+                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces)).ok) {
+                        reject("inflation: " + inf.failure);
+                    } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
+                        reject("inflated mesh invalid: " + next.invalid);
+                    } else if (!next.lower_than(cur)) {
+                        reject("no progress: potential " + std::to_string(cur.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
+                               std::to_string(cur.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
+                    } else {
+                        DecomposeStep st;
+                        st.node = n.v;
+                        st.signature = n.signature;
+                        st.key = n.key;
+                        st.split = c.split;
+                        st.split_source = c.source;
+                        st.sheet_faces = static_cast<long>(grown.faces.size());
+                        st.closed_at = grown.closed_at;
+                        st.offset = inf.offset;
+                        st.backtracks = grown.backtracks;
+                        const SingularGraph after = singular_graph(inf.mesh);
+                        std::map<int, int> copy(inf.copies.begin(), inf.copies.end());
+                        for (const Node& x : cur.nodes) {
+                            auto it = copy.find(x.v);
+                            if (it == copy.end()) continue;
+                            st.passed.push_back({x.v, x.signature, vertex_type(inf.mesh, after, x.v), vertex_type(inf.mesh, after, it->second)});
+                        }
+                        st.nodes_after = static_cast<long>(next.nodes.size());
+                        st.potential_after = next.potential;
+                        st.rejected = rejected;
+                        path.push_back({std::move(res.mesh), std::move(cur), order, position});
+                        res.steps.push_back(std::move(st));
+                        res.mesh = std::move(inf.mesh);
+                        cur = std::move(next);
+                        resume = 0;
+                        done = true;
+                        break;
+                    }
                     if (ci + 1 == cands.size() && !others_added) {
                         others_added = true;
-                        for (auto& x : other_candidates(n, costs, cands[0].cycle, o.max_candidates - 1)) cands.push_back(std::move(x));
+                        const std::vector<int> skip = cands.empty() ? std::vector<int>{} : cands[0].cycle;
+                        for (auto& x : other_candidates(n, costs, skip, o.max_candidates - 1)) cands.push_back(std::move(x));
                     }
-                    continue;
                 }
-                ++res.candidates_tried;
-                const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + ")";
-                auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
-                // Straight sheets first (every closure variant), then sheets
-                // that may turn where they would cross themselves.
-                GrownSheet grown;
-                for (bool turn : {false, true}) {
-                    for (variant = 0; variant < static_cast<unsigned>(o.variants); ++variant) {
-                        grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, turn);
-                        if (grown.ok || grown.closed_at.empty()) break;  // no closure to vary
-                    }
-                    if (grown.ok) break;
-                }
-                Inflated inf;
-                Scan next;
-                if (!grown.ok) {
-                    reject("sheet: " + grown.failure);
-                } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces)).ok) {
-                    reject("inflation: " + inf.failure);
-                } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
-                    reject("inflated mesh invalid: " + next.invalid);
-                } else if (!next.lower_than(cur)) {
-                    reject("no progress: potential " + std::to_string(cur.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
-                           std::to_string(cur.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
-                } else {
-                    DecomposeStep st;
-                    st.node = n.v;
-                    st.signature = n.signature;
-                    st.key = n.key;
-                    st.split = c.split;
-                    st.split_source = c.source;
-                    st.sheet_faces = static_cast<long>(grown.faces.size());
-                    st.closed_at = grown.closed_at;
-                    st.offset = inf.offset;
-                    const SingularGraph after = singular_graph(inf.mesh);
-                    std::map<int, int> copy(inf.copies.begin(), inf.copies.end());
-                    for (const Node& x : cur.nodes) {
-                        auto it = copy.find(x.v);
-                        if (it == copy.end()) continue;
-                        st.passed.push_back({x.v, x.signature, vertex_type(inf.mesh, after, x.v), vertex_type(inf.mesh, after, it->second)});
-                    }
-                    st.nodes_after = static_cast<long>(next.nodes.size());
-                    st.potential_after = next.potential;
-                    st.rejected = rejected;
-                    path.push_back({std::move(res.mesh), std::move(cur), order, position});
-                    res.steps.push_back(std::move(st));
-                    res.mesh = std::move(inf.mesh);
-                    cur = std::move(next);
-                    resume = 0;
-                    done = true;
-                    break;
-                }
-                if (ci + 1 == cands.size() && !others_added) {
-                    others_added = true;
-                    const std::vector<int> skip = cands.empty() ? std::vector<int>{} : cands[0].cycle;
-                    for (auto& x : other_candidates(n, costs, skip, o.max_candidates - 1)) cands.push_back(std::move(x));
-                }
+                if (done) break;
             }
-            if (done) break;
         }
         if (o.progress)
             o.progress("decompose: " + std::to_string(res.steps.size()) + " inflations, " + std::to_string(cur.nodes.size()) + " nodes left");

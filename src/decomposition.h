@@ -14,6 +14,8 @@
 //   3. grow_sheet (sheet.h, Algorithm 2) extends it to a manifold sheet
 //      ending on the boundary (straight sheets first, then sheets that turn
 //      where they would cross themselves), and inflate_sheet pillows it;
+//      the growth is greedy, and only when no candidate of any node works
+//      are they all tried again with backtracking over the closures;
 //   4. the result must be a valid hex mesh (no face in three hexes, every
 //      interior vertex's hexes close into a sphere, no inverted hex touched)
 //      and must lower the potential: first the sum over the nodes of the
@@ -46,6 +48,10 @@ struct DecomposeOptions {
     /// the others break ties between equally cheap paths at random (seeded
     /// by the try), for a sheet that does not cross itself.
     int variants = 8;
+    /// Backtracks per sheet growth (0..10000; sheet.h's grow_sheet): after
+    /// a failure at a vertex, the growth takes another path at the latest
+    /// closure near it. 0 is the greedy growth.
+    int backtracks = 32;
     /// Restarts at dead ends (0..100000): when no candidate of a step works,
     /// the search starts again from the input with the first step's next
     /// candidate (the (0,0,12) local mesh needs one). The state with the
@@ -69,6 +75,7 @@ struct DecomposeStep {
     std::vector<Passed> passed;    ///< every node on the sheet
     long nodes_after = 0, potential_after = 0;
     double offset = 0;             ///< the copies' offset (sheet.h)
+    int backtracks = 0;            ///< other closures the sheet's growth tried (sheet.h; 0: the greedy growth)
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 

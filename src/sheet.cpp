@@ -35,69 +35,86 @@ std::vector<int> faces_at(const HexTopology& t, int v) {
     return out;
 }
 
+/// The growth of one sheet, with chronological backtracking over the ways of
+/// closing it: each closure with more than one candidate path is a choice
+/// point (the state before it, the ranked paths, the next one to try). On a
+/// failure at vertex w the growth resumes at the latest choice point with an
+/// untried path whose closure (or the growth after it) put a face near w,
+/// that is with a vertex on a hex at w; choice points that did not come near
+/// w are dropped, since taking another path there leaves w as it was.
 class Grower {
 public:
-    Grower(const HexTopology& t, const ClosureScore& score, bool turn)
-        : t_(t), score_(score), turn_(turn), in_(t.faces.size(), 0), count_(t.edges.size(), 0), blocked_(t.edges.size(), 0),
-          dirty_(t.boundary_vertex.size(), 0) {}
+    Grower(const HexTopology& t, const ClosureScore& score, bool turn, int backtracks)
+        : t_(t), score_(score), turn_(turn), budget_(backtracks), near_(t.boundary_vertex.size(), 0) {
+        s_.in.assign(t.faces.size(), 0);
+        s_.count.assign(t.edges.size(), 0);
+        s_.blocked.assign(t.edges.size(), 0);
+        s_.dirty.assign(t.boundary_vertex.size(), 0);
+        s_.next_to_closed.assign(t.boundary_vertex.size(), 0);
+    }
 
     GrownSheet run(const std::vector<int>& seed) {
         for (int f : seed)
             if (!add(f)) return result();
-        // One closure at a time, the straight growth propagated after each:
-        // a closure sees every face the closures before it added. Vertices
-        // along the singular edges of one just closed come first, so that a
-        // curve is closed vertex after vertex from one end, each closure
-        // continuing the one before (closed independently, neighbours on a
-        // curve chose different sides and the sheet crossed itself).
-        std::vector<char> next_to_closed(dirty_.size(), 0);
-        for (;;) {
-            if (!propagate()) return result();
-            if (dirty_list_.empty()) break;
-            std::vector<int> vs;
-            for (int v : dirty_list_) {
-                dirty_[v] = 0;
-                vs.push_back(v);
-            }
-            dirty_list_.clear();
-            std::sort(vs.begin(), vs.end(), [&](int a, int b) { return std::pair(!next_to_closed[a], a) < std::pair(!next_to_closed[b], b); });
-            for (size_t i = 0; i < vs.size(); ++i) {
-                const int added = close_at(vs[i]);
-                if (added < 0) return result();
-                if (added == 0) continue;
-                for (size_t j = i + 1; j < vs.size(); ++j) mark_dirty(vs[j]);
-                for (int e : t_.vertex_edges[vs[i]])
-                    if (!t_.regular(e)) next_to_closed[t_.edges[e].a == vs[i] ? t_.edges[e].b : t_.edges[e].a] = 1;
-                break;
+        bool ok = grow();
+        if (!ok) {
+            const GrownSheet first = s_.out;  // the failure reported when no other closure helps
+            while (!ok && backtrack()) ok = grow();
+            if (!ok) {
+                s_.out = first;
+                if (tried_) s_.out.failure += " (and after " + std::to_string(tried_) + " other closures)";
             }
         }
-        out_.ok = true;
+        s_.out.ok = ok;
+        s_.out.backtracks = tried_;
         return result();
     }
 
 private:
+    /// Everything a choice point restores.
+    struct State {
+        std::vector<char> in;              // faces in the sheet
+        std::vector<int> count;            // sheet faces per edge
+        std::vector<char> blocked;         // regular edges where the straight continuation would hit the sheet
+        std::vector<char> dirty;           // vertices to check
+        std::vector<int> dirty_list;
+        std::vector<char> next_to_closed;  // along a singular edge from a closed vertex
+        std::deque<int> edges;             // edges whose count changed
+        GrownSheet out;
+    };
+    struct Choice {
+        State before;                            // the state before the closure
+        int v = -1;                              // the vertex closed
+        std::vector<int> rest;                   // the vertices still to check after v in that round
+        std::vector<std::vector<int>> options;   // the closing paths (faces), best first
+        size_t next = 1;                         // the next option to try
+        size_t mark = 0;                         // sheet faces before the closure
+    };
+
     const HexTopology& t_;
     const ClosureScore& score_;
     bool turn_;
-    std::vector<char> in_;
-    std::vector<int> count_;  // sheet faces per edge
-    std::vector<char> blocked_;  // regular edges where the straight continuation would hit the sheet
-    std::vector<char> dirty_;
-    std::vector<int> dirty_list_;
-    std::deque<int> edges_;   // edges whose count changed
-    GrownSheet out_;
+    int budget_;       // backtracks left
+    int tried_ = 0;    // backtracks taken
+    State s_;
+    std::vector<Choice> choices_;
+    std::vector<int> pending_;  // this round's vertices to check, in order
+    size_t at_ = 0;             // the one being checked
+    std::vector<int> near_;     // stamps: vertices on the hexes at the failure vertex
+    int stamp_ = 0;
 
     GrownSheet result() {
-        std::sort(out_.faces.begin(), out_.faces.end());
-        std::sort(out_.closed_at.begin(), out_.closed_at.end());
-        std::sort(out_.turned_at.begin(), out_.turned_at.end());
-        return out_;
+        GrownSheet r = s_.out;
+        std::sort(r.faces.begin(), r.faces.end());
+        std::sort(r.closed_at.begin(), r.closed_at.end());
+        std::sort(r.turned_at.begin(), r.turned_at.end());
+        return r;
     }
 
     bool fail(const std::string& why, int v) {
-        out_.ok = false;
-        out_.failure = why;
-        out_.failure_vertex = v;
+        s_.out.ok = false;
+        s_.out.failure = why;
+        s_.out.failure_vertex = v;
         return false;
     }
 
@@ -107,23 +124,103 @@ private:
         return -1;
     }
 
+    /// One closure at a time, the straight growth propagated after each: a
+    /// closure sees every face the closures before it added. Vertices along
+    /// the singular edges of one just closed come first, so that a curve is
+    /// closed vertex after vertex from one end, each closure continuing the
+    /// one before (closed independently, neighbours on a curve chose
+    /// different sides and the sheet crossed itself). False on a failure.
+    bool grow() {
+        for (;;) {
+            if (!propagate()) return false;
+            if (s_.dirty_list.empty()) return true;
+            pending_.clear();
+            for (int v : s_.dirty_list) {
+                s_.dirty[v] = 0;
+                pending_.push_back(v);
+            }
+            s_.dirty_list.clear();
+            const auto& nc = s_.next_to_closed;
+            std::sort(pending_.begin(), pending_.end(), [&](int a, int b) { return std::pair(!nc[a], a) < std::pair(!nc[b], b); });
+            for (at_ = 0; at_ < pending_.size(); ++at_) {
+                const int added = close_at(pending_[at_]);
+                if (added < 0) return false;
+                if (added == 0) continue;
+                closed(pending_[at_], std::vector<int>(pending_.begin() + static_cast<long>(at_) + 1, pending_.end()));
+                break;
+            }
+        }
+    }
+
+    /// After closing v: the round's remaining vertices are checked again, and
+    /// v's neighbours along singular edges come first.
+    void closed(int v, const std::vector<int>& rest) {
+        for (int w : rest) mark_dirty(w);
+        for (int e : t_.vertex_edges[v])
+            if (!t_.regular(e)) s_.next_to_closed[t_.edges[e].a == v ? t_.edges[e].b : t_.edges[e].a] = 1;
+    }
+
+    /// Resume at the latest choice point near the failure with a path left
+    /// to try (see the class comment). False when there is none or the
+    /// budget is spent.
+    bool backtrack() {
+        for (;;) {
+            const int w = s_.out.failure_vertex;
+            if (w < 0 || budget_ <= 0) return false;
+            ++stamp_;
+            for (int h : t_.vertex_hexes[w])
+                for (int f : t_.hex_faces[h])
+                    for (int x : t_.faces[f].v) near_[x] = stamp_;
+            const auto& faces = s_.out.faces;
+            auto touches = [&](size_t i) {
+                if (near_[choices_[i].v] == stamp_) return true;
+                const size_t end = i + 1 < choices_.size() ? choices_[i + 1].mark : faces.size();
+                for (size_t k = choices_[i].mark; k < end; ++k)
+                    for (int x : t_.faces[faces[k]].v)
+                        if (near_[x] == stamp_) return true;
+                return false;
+            };
+            size_t i = choices_.size();
+            while (i > 0 && (choices_[i - 1].next >= choices_[i - 1].options.size() || !touches(i - 1))) --i;
+            if (i == 0) return false;
+            choices_.resize(i);
+            --budget_;
+            ++tried_;
+            Choice& c = choices_.back();
+            s_ = c.before;
+            const std::vector<int> path = c.options[c.next++];
+            const int v = c.v;
+            const std::vector<int> rest = c.rest;
+            if (c.next >= c.options.size()) choices_.pop_back();  // its state is no longer needed
+            if (apply(v, path)) {
+                closed(v, rest);
+                return true;
+            }
+        }
+    }
+
+    /// Close the sheet at v by a path's faces.
+    bool apply(int v, const std::vector<int>& path) {
+        s_.out.closed_at.push_back(v);
+        for (int f : path)
+            if (!add(f)) return false;
+        return true;
+    }
+
     bool add(int f) {
-        if (in_[f]) return true;
+        if (s_.in[f]) return true;
         const auto& q = t_.faces[f].v;
         if (t_.faces[f].boundary()) return fail("the sheet would contain the boundary face at vertex " + std::to_string(q[0]), q[0]);
-        in_[f] = 1;
-        out_.faces.push_back(f);
+        s_.in[f] = 1;
+        s_.out.faces.push_back(f);
         for (int i = 0; i < 4; ++i) {
             const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
-            ++count_[e];
-            if (count_[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
-            if (t_.edges[e].boundary && count_[e] > 1)
+            ++s_.count[e];
+            if (s_.count[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
+            if (t_.edges[e].boundary && s_.count[e] > 1)
                 return fail("boundary edge " + edge_name(t_, e) + " has two sheet faces (the sheet pinches the boundary)", q[i]);
-            edges_.push_back(e);
-            if (!dirty_[q[i]]) {
-                dirty_[q[i]] = 1;
-                dirty_list_.push_back(q[i]);
-            }
+            s_.edges.push_back(e);
+            mark_dirty(q[i]);
         }
         return true;
     }
@@ -131,19 +228,19 @@ private:
     /// Whether face f can join the sheet without an edge getting three
     /// sheet faces (or a boundary edge two).
     bool fits(int f) const {
-        if (in_[f] || t_.faces[f].boundary()) return false;
+        if (s_.in[f] || t_.faces[f].boundary()) return false;
         const auto& q = t_.faces[f].v;
         for (int i = 0; i < 4; ++i) {
             const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
-            if (count_[e] >= 2 || (t_.edges[e].boundary && count_[e] >= 1)) return false;
+            if (s_.count[e] >= 2 || (t_.edges[e].boundary && s_.count[e] >= 1)) return false;
         }
         return true;
     }
 
     void mark_dirty(int v) {
-        if (!dirty_[v]) {
-            dirty_[v] = 1;
-            dirty_list_.push_back(v);
+        if (!s_.dirty[v]) {
+            s_.dirty[v] = 1;
+            s_.dirty_list.push_back(v);
         }
     }
 
@@ -152,19 +249,19 @@ private:
     /// blocked instead: the sheet then turns there, closed at the edge's
     /// ends like at a singular edge.
     bool propagate() {
-        while (!edges_.empty()) {
-            const int e = edges_.front();
-            edges_.pop_front();
-            if (count_[e] != 1 || !t_.regular(e) || blocked_[e]) continue;
+        while (!s_.edges.empty()) {
+            const int e = s_.edges.front();
+            s_.edges.pop_front();
+            if (s_.count[e] != 1 || !t_.regular(e) || s_.blocked[e]) continue;
             int f = -1;
             for (int g : t_.edges[e].faces)
-                if (in_[g]) f = g;
+                if (s_.in[g]) f = g;
             const int g = t_.opposite_face(f, e);
             if (g < 0) return fail("no face opposite the sheet at regular edge " + edge_name(t_, e), t_.edges[e].a);
             if (!fits(g) && !turn_) return add(g);  // names the edge with three sheet faces
             if (!fits(g)) {
-                blocked_[e] = 1;
-                out_.turned_at.push_back(e);
+                s_.blocked[e] = 1;
+                s_.out.turned_at.push_back(e);
                 mark_dirty(t_.edges[e].a);
                 mark_dirty(t_.edges[e].b);
                 continue;
@@ -174,8 +271,8 @@ private:
         return true;
     }
 
-    /// Check the sheet at v, closing it by a shortest link path where it ends
-    /// on singular edges. Returns the faces added, or -1 on failure.
+    /// Check the sheet at v, closing it by a link path where it ends on
+    /// singular edges. Returns the faces added, or -1 on failure.
     int close_at(int v) {
         const auto& ve = t_.vertex_edges[v];
         std::map<int, int> local;  // edge id -> link vertex
@@ -186,14 +283,14 @@ private:
         std::iota(parent.begin(), parent.end(), 0);
         std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
         for (int f : fs)
-            if (in_[f]) {
+            if (s_.in[f]) {
                 auto [a, b] = edges_at(t_, f, v);
                 parent[find(local[a])] = find(local[b]);
             }
         std::vector<int> ends, interior_ends;
         int components = 0;
         for (size_t i = 0; i < ve.size(); ++i) {
-            const int c = count_[ve[i]];
+            const int c = s_.count[ve[i]];
             if (c == 0) continue;
             if (find(static_cast<int>(i)) == static_cast<int>(i)) ++components;
             if (c == 1) {
@@ -218,17 +315,41 @@ private:
         // Extend the first interior end to a free boundary edge.
         std::vector<int> targets;
         for (int e : ve)
-            if (t_.edges[e].boundary && count_[e] == 0) targets.push_back(e);
+            if (t_.edges[e].boundary && s_.count[e] == 0) targets.push_back(e);
         for (int e : interior_ends)
             if (e != interior_ends[0]) targets.push_back(e);
         return close_path(v, ve, local, fs, interior_ends[0], targets);
     }
 
-    /// Shortest path in v's link from edge `from` to one of `to`, through edges
-    /// without sheet faces and along interior faces not in the sheet; adds
-    /// its faces. Returns their number, or -1 when there is none.
+    /// Close the sheet at v by a path in v's link from edge `from` to one of
+    /// `to`, through edges without sheet faces and along interior faces not
+    /// in the sheet (closures() ranks them); with budget left and more than
+    /// one path, the others are kept in a choice point. Returns the faces
+    /// added, or -1 when there is no path.
     int close_path(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs, int from,
                    const std::vector<int>& to) {
+        auto options = closures(v, ve, local, fs, from, to);
+        if (options.empty()) return stuck("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v);
+        if (options.size() > 1 && budget_ > 0) {
+            Choice c;
+            c.before = s_;
+            c.v = v;
+            c.rest.assign(pending_.begin() + static_cast<long>(at_) + 1, pending_.end());
+            c.mark = s_.out.faces.size();
+            c.options = options;
+            choices_.push_back(std::move(c));
+        }
+        if (!apply(v, options[0])) return -1;
+        return static_cast<int>(options[0].size());
+    }
+
+    /// The paths closing the sheet at v, best first: the shortest (found by
+    /// breadth-first search); with a scorer at an interior vertex, the
+    /// scorer's best of the simple paths at most 3 longer (at most 64 tried;
+    /// ties: the shorter, then the first found); then, with backtracks left,
+    /// the other such paths in the same order. Empty when there is none.
+    std::vector<std::vector<int>> closures(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs, int from,
+                                           const std::vector<int>& to) {
         const int n = static_cast<int>(ve.size());
         std::vector<std::vector<std::pair<int, int>>> adj(n);  // link vertex -> (link vertex, face)
         for (int f : fs) {
@@ -239,16 +360,17 @@ private:
         }
         std::vector<char> goal(n, 0);
         for (int e : to) goal[local[e]] = 1;
+        const int a = local[from];
         std::vector<int> prev(n, -2), via(n, -1);
-        std::deque<int> q{local[from]};
-        prev[local[from]] = -1;
+        std::deque<int> q{a};
+        prev[a] = -1;
         int hit = -1;
         while (!q.empty() && hit < 0) {
             const int x = q.front();
             q.pop_front();
             for (auto [y, f] : adj[x]) {
                 if (prev[y] != -2) continue;
-                if (!goal[y] && count_[ve[y]] != 0) continue;  // through free edges only
+                if (!goal[y] && s_.count[ve[y]] != 0) continue;  // through free edges only
                 prev[y] = x;
                 via[y] = f;
                 if (goal[y]) {
@@ -258,27 +380,66 @@ private:
                 q.push_back(y);
             }
         }
-        if (hit < 0) return stuck("no path in the link of vertex " + std::to_string(v) + " closes the sheet there", v);
-        std::vector<int> chosen;  // faces of the closing path
-        for (int y = hit; prev[y] >= 0; y = prev[y]) chosen.push_back(via[y]);
-        if (score_ && !t_.boundary_vertex[v] && to.size() == 1) chosen = best_closure(v, ve, local, fs, adj, local[from], local[to[0]], chosen);
-        out_.closed_at.push_back(v);
-        for (int f : chosen)
-            if (!add(f)) return -1;
-        return static_cast<int>(chosen.size());
+        if (hit < 0) return {};
+        std::vector<int> shortest;  // faces of the closing path
+        for (int y = hit; prev[y] >= 0; y = prev[y]) shortest.push_back(via[y]);
+        const bool scored = score_ && !t_.boundary_vertex[v] && to.size() == 1;
+        if (!scored && budget_ <= 0) return {shortest};
+        // The simple paths at most 3 longer than the shortest (at most 64).
+        struct Path {
+            std::vector<int> vertices, faces;  // link vertices after a; the faces along them
+            double score = 0;
+        };
+        std::vector<Path> paths;
+        const size_t limit = shortest.size() + 3;
+        std::vector<int> stack_v, stack_f;
+        std::vector<char> on(n, 0);
+        on[a] = 1;
+        std::function<void(int)> dfs = [&](int x) {
+            for (auto [y, f] : adj[x]) {
+                if (paths.size() >= 64) return;
+                if (on[y] || (!goal[y] && s_.count[ve[y]] != 0)) continue;
+                stack_v.push_back(y);
+                stack_f.push_back(f);
+                if (goal[y]) {
+                    paths.push_back({stack_v, stack_f, 0});
+                } else if (stack_v.size() < limit) {
+                    on[y] = 1;
+                    dfs(y);
+                    on[y] = 0;
+                }
+                stack_v.pop_back();
+                stack_f.pop_back();
+            }
+        };
+        dfs(a);
+        const bool use_score = scored && score_paths(v, ve, fs, local, a, to[0], paths);
+        std::stable_sort(paths.begin(), paths.end(), [&](const Path& x, const Path& y) {
+            return std::pair(use_score ? x.score : 0.0, x.faces.size()) < std::pair(use_score ? y.score : 0.0, y.faces.size());
+        });
+        std::vector<std::vector<int>> out;
+        if (!use_score) out.push_back(shortest);
+        for (auto& p : paths) {
+            if (budget_ <= 0 && !out.empty()) break;  // no backtracking: the first only
+            if (!use_score && std::is_permutation(p.faces.begin(), p.faces.end(), shortest.begin(), shortest.end())) continue;
+            out.push_back(std::move(p.faces));
+        }
+        if (out.empty()) out.push_back(shortest);
+        return out;
     }
 
-    /// Among the simple link paths from a to b through free edges (at most
-    /// 64, at most 3 longer than the shortest), the one whose closed cycle
-    /// the scorer ranks best (ties: the shorter, then the first found).
-    std::vector<int> best_closure(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs,
-                                  const std::vector<std::vector<std::pair<int, int>>>& adj, int a, int b, const std::vector<int>& shortest) {
+    /// Scores each path by the cycle it closes at v: the sheet's path from
+    /// a to edge `to`, then back along the new path. False when the
+    /// sheet's path at v cannot be followed (the scorer is then not used).
+    template <class Path>
+    bool score_paths(int v, const std::vector<int>& ve, const std::vector<int>& fs, std::map<int, int>& local, int a, int to,
+                     std::vector<Path>& paths) {
         const int n = static_cast<int>(ve.size());
+        const int b = local[to];
         auto other = [&](int x) { return t_.edges[ve[x]].a == v ? t_.edges[ve[x]].b : t_.edges[ve[x]].a; };
-        // The sheet's path at v from a to b (link vertices).
         std::vector<std::vector<int>> sheet_adj(n);
         for (int f : fs)
-            if (in_[f]) {
+            if (s_.in[f]) {
                 auto [x, y] = edges_at(t_, f, v);
                 sheet_adj[local[x]].push_back(local[y]);
                 sheet_adj[local[y]].push_back(local[x]);
@@ -288,54 +449,18 @@ private:
             int next = -1;
             for (int y : sheet_adj[cur])
                 if (y != prev) next = y;
-            if (next < 0 || existing.size() > static_cast<size_t>(n)) return shortest;
+            if (next < 0 || existing.size() > static_cast<size_t>(n)) return false;
             prev = cur;
             cur = next;
             existing.push_back(cur);
         }
-        const size_t limit = shortest.size() + 3;
-        std::vector<std::vector<int>> paths;  // link vertices after a, ending at b
-        std::vector<std::vector<int>> path_faces;
-        std::vector<int> stack_v, stack_f;
-        std::vector<char> on(n, 0);
-        on[a] = 1;
-        std::function<void(int)> dfs = [&](int x) {
-            if (paths.size() >= 64) return;
-            for (auto [y, f] : adj[x]) {
-                if (on[y]) continue;
-                if (y != b && count_[ve[y]] != 0) continue;
-                stack_v.push_back(y);
-                stack_f.push_back(f);
-                if (y == b) {
-                    paths.push_back(stack_v);
-                    path_faces.push_back(stack_f);
-                } else if (stack_v.size() < limit) {
-                    on[y] = 1;
-                    dfs(y);
-                    on[y] = 0;
-                }
-                stack_v.pop_back();
-                stack_f.pop_back();
-                if (paths.size() >= 64) return;
-            }
-        };
-        dfs(a);
-        double best = 0;
-        size_t best_len = 0;
-        int pick = -1;
-        for (size_t i = 0; i < paths.size(); ++i) {
-            // The cycle: the sheet's path a..b, then back from b to a along the new path.
+        for (auto& p : paths) {
             std::vector<int> cycle;
             for (int x : existing) cycle.push_back(other(x));
-            for (size_t k = paths[i].size() - 1; k-- > 0;) cycle.push_back(other(paths[i][k]));
-            const double sc = score_(v, cycle);
-            if (pick < 0 || sc < best || (sc == best && paths[i].size() < best_len)) {
-                best = sc;
-                best_len = paths[i].size();
-                pick = static_cast<int>(i);
-            }
+            for (size_t k = p.vertices.size() - 1; k-- > 0;) cycle.push_back(other(p.vertices[k]));
+            p.score = score_(v, cycle);
         }
-        return pick < 0 ? shortest : path_faces[pick];
+        return true;
     }
 };
 
@@ -385,8 +510,8 @@ std::array<double, 3> centroid(const HexMesh& m, int h) {
 
 }  // namespace
 
-GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score, bool turn) {
-    Grower g(t, score, turn);
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score, bool turn, int backtracks) {
+    Grower g(t, score, turn, backtracks);
     return g.run(seed);
 }
 

@@ -28,6 +28,7 @@ struct GrownSheet {
     std::vector<int> turned_at;  ///< regular edges where the sheet turned instead of crossing itself
     std::string failure;         ///< why not, naming the vertex or edge, when !ok
     int failure_vertex = -1;
+    int backtracks = 0;          ///< other closures tried after a failure (at most grow_sheet's budget)
 };
 
 /// Ranks a way of closing the sheet at interior vertex v: `cycle` lists the
@@ -38,19 +39,24 @@ using ClosureScore = std::function<double(int v, const std::vector<int>& cycle)>
 /// Grow the partial sheet `seed` (face ids): add the parallel face across
 /// every regular edge on the sheet's boundary (unless that face would make
 /// the sheet cross itself: with `turn` the sheet then turns at the edge,
-/// else the growth fails), and at every vertex where the
-/// sheet ends on singular edges close it by a path in the vertex's link
-/// avoiding the sheet (the paper's Put-v-In-S): the shortest, or with
-/// `score` the best ranked of the simple paths at most 3 longer (at most 64
-/// tried), one vertex at a time with the straight growth propagated after
-/// each closure, the neighbours of a closed vertex along singular edges
-/// first (so that closures along a curve continue each other); repeat
-/// until nothing changes. Fails (ok false,
-/// with the reason) when the sheet becomes non-manifold: an edge with more
-/// than two sheet faces, a boundary edge with two, a vertex the sheet meets
-/// more than once, a vertex where no closing path exists. Never throws for
-/// a valid topology. Cost: O(sheet faces x link size).
-GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score = {}, bool turn = true);
+/// else the growth fails), and at every vertex where the sheet ends on
+/// singular edges close it by a path in the vertex's link avoiding the
+/// sheet (the paper's Put-v-In-S): the shortest, or with `score` the best
+/// ranked of the simple paths at most 3 longer (at most 64 tried), one
+/// vertex at a time with the straight growth propagated after each
+/// closure, the neighbours of a closed vertex along singular edges first
+/// (so that closures along a curve continue each other); repeat until
+/// nothing changes. The growth fails when the sheet becomes non-manifold:
+/// an edge with more than two sheet faces, a boundary edge with two, a
+/// vertex the sheet meets more than once, a vertex where no closing path
+/// exists. After a failure at vertex w it backtracks, at most `backtracks`
+/// times (0..: 0 is the greedy growth), to the latest closure that put a
+/// face on a hex at w and has an untried path (ranked as above), and grows
+/// on from there. Returns the first manifold sheet found, or ok false with
+/// the first failure's reason. Never throws for a valid topology. Cost:
+/// O(sheet faces x link size) per growth, and O(mesh size) per closure
+/// kept as a choice point (its saved state), times (1 + backtracks).
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score = {}, bool turn = true, int backtracks = 0);
 
 struct Inflated {
     bool ok = false;

@@ -249,7 +249,16 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
     REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/n.vtk", out) == 0);
-    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh", out) == 0);
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --json-log " + dir + "/log.json", out) == 0);
+    {
+        // The text report on stdout, the same run's JSON log in the file.
+        std::ifstream log(dir + "/log.json");
+        const auto jl = nlohmann::json::parse(log);
+        CHECK(jl["complete"] == true);
+        CHECK(jl["inflations"].size() == 2);
+        CHECK(jl["inflations"][0]["split"] == "(1,3,3) = (0,4,4) +4 (2,3,0)");
+        CHECK(jl["inflations"][0]["backtracks"] == 0);
+    }
     CHECK(out.find("decompose " + dir + "/n.vtk: 1 nodes (potential 2 splits)\n"
                    "  1. node 0 (1,3,3): (1,3,3) = (0,4,4) +4 (2,3,0) [recipe (database)]; sheet of 4 faces; through 1 node: 0 (1,3,3) -> (0,4,4) + curve(3); 1 nodes left\n") == 0);
     CHECK(out.find("result: 18 hexes, 0 nodes, 3 curves (0 closed); curves per valence:  3: 1  5: 2\n") != std::string::npos);

@@ -85,6 +85,9 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     CHECK(r.stop_reason.find("no split of any of the 2 remaining nodes") == 0);
     o.restarts = -1;
     CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--restarts -1 outside 0..100000"));
+    o.restarts = 0;
+    o.backtracks = 10001;
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--backtracks 10001 outside 0..10000"));
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
@@ -196,8 +199,7 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2},         // G2; the paper ends with 12 curves, 2 closed
         {"hex_sphere.vtk", 8, 1, {{3, 6}}, 2},               // the same one sheet as the ellipsoid
         {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2},         // G1; the paper ends with 7 curves, 1 closed
-        // bone.mesh is not here: with the best-order recipes it ends with two
-        // (2,3,0,2) nodes whose sheets cannot be closed (issue 14 is open).
+        // bone.mesh is in a slow test below: it needs backtracking.
         {"cactus.mesh", 24, 7, {{3, 15}, {5, 2}, {6, 2}}, 5},  // the paper ends with valence-6 curves too
     };
     for (auto& c : cases) {
@@ -212,6 +214,32 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         CHECK(closed == c.closed);
         CHECK(inverted_hexes(r.mesh).empty());
     }
+}
+
+TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures (2.5 minutes)", "[decomposition][meshes][.slow]") {
+    // Without backtracking (the greedy growth of every sheet), bone ends
+    // with two (2,3,0,2) nodes: no sheet through them could be closed.
+    const std::string dir = fixtures::shared_meshes_or_skip();
+    if (dir.empty()) return;
+    CertificateDb db(db_path, DbAccess::read_only);
+    const HexMesh m = read_hex_mesh(dir + "/bone.mesh");
+    auto r = decompose(m, &db, {});
+    REQUIRE(r.complete);
+    CHECK(r.nodes_before == 18);
+    CHECK(r.steps.size() == 8);
+    CHECK(curves_per_valence(r.mesh) == std::map<int, int>{{3, 12}, {5, 3}, {6, 1}});
+    long closed = 0;
+    for (auto& x : singular_graph(r.mesh).curves) closed += x.closed;
+    CHECK(closed == 3);
+    CHECK(inverted_hexes(r.mesh).empty());
+    long backtracked = 0;
+    for (auto& s : r.steps) backtracked += s.backtracks > 0;
+    CHECK(backtracked >= 1);
+    DecomposeOptions greedy;
+    greedy.backtracks = 0;
+    const auto g = decompose(m, &db, greedy);
+    CHECK_FALSE(g.complete);
+    CHECK(g.nodes_left.size() == 2);
 }
 
 TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "[decomposition][meshes]") {

@@ -1,8 +1,18 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <map>
+#include <numeric>
 
+#include "certificate_db.h"
+#include "cycles.h"
+#include "decomposition.h"
+#include "error.h"
 #include "fixtures.h"
+#include "generator.h"
+#include "local_mesh.h"
+#include "signature.h"
+#include "split.h"
 #include "hex_topology.h"
 #include "mesh_quality.h"
 #include "sheet.h"
@@ -77,4 +87,73 @@ TEST_CASE("sheet: three faces at one edge are not a manifold sheet", "[sheet][er
     CHECK_FALSE(s.ok);
     CHECK(s.failure == "edge " + std::to_string(at(n, 1, 1, 1)) + "-" + std::to_string(at(n, 1, 2, 1)) +
                            " has three sheet faces (the sheet is not manifold there)");
+}
+
+TEST_CASE("sheet: backtracking over closures grows the sheets the greedy growth cannot", "[sheet][decomposition]") {
+    // The (0,3,6) local mesh after its first (greedy) inflation has nodes at
+    // vertices 0 and 45 and singular curves around them. Growing a sheet from every simple
+    // cycle of vertex 0's link (vertex links excluded, straight sheets
+    // only), the greedy growth fails for some: an earlier closure took a
+    // path that a later one needs. Backtracking finds a manifold sheet for
+    // every one of them; most inflate to a valid mesh.
+    CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
+    const auto types = types_with_signature(parse_signature("(0,3,6)"), 1);
+    REQUIRE(types.size() == 1);
+    DecomposeOptions o;
+    o.max_inflations = 1;
+    o.backtracks = 0;
+    const auto r = decompose(local_mesh(types[0]), &db, o);
+    REQUIRE(r.steps.size() == 1);
+    const HexMesh& m = r.mesh;
+    const auto t = hex_topology(m);
+    const auto g = singular_graph(m);
+    REQUIRE(g.nodes == std::vector<int>{0, 45});
+    std::vector<int> ends;
+    const auto link = vertex_link(m, g, 0, &ends);
+    int cycles = 0, greedy_failures = 0, fixed = 0, inflated = 0, most_backtracks = 0;
+    std::string first_failure;
+    for_each_simple_cycle(link, 3, link.n(), [&](const std::vector<int>& c) {
+        if (is_vertex_link(link, c)) return true;
+        ++cycles;
+        std::vector<int> seed;
+        for (size_t i = 0; i < c.size(); ++i) seed.push_back(t.face_at(0, ends[c[i]], ends[c[(i + 1) % c.size()]]));
+        const auto greedy = grow_sheet(t, seed, {}, false, 0);
+        CHECK(greedy.backtracks == 0);
+        if (greedy.ok) return true;
+        ++greedy_failures;
+        if (first_failure.empty()) first_failure = greedy.failure;
+        const auto s = grow_sheet(t, seed, {}, false, 32);
+        if (!s.ok) return true;
+        ++fixed;
+        most_backtracks = std::max(most_backtracks, s.backtracks);
+        CHECK(s.backtracks >= 1);
+        const auto inf = inflate_sheet(m, t, s.faces);
+        if (inf.ok) {
+            // As valid as any input: faces, a sphere at every interior
+            // vertex, no inverted hex.
+            CHECK_NOTHROW(check_faces(inf.mesh));
+            const auto gi = singular_graph(inf.mesh);
+            int not_spheres = 0;
+            for (int v = 0; v < static_cast<int>(inf.mesh.points.size()); ++v) {
+                if (gi.boundary_vertex[v] || gi.vertex_hexes[v].empty()) continue;
+                try {
+                    vertex_link(inf.mesh, gi, v);
+                } catch (const InputError&) {
+                    ++not_spheres;
+                }
+            }
+            CHECK(not_spheres == 0);
+            std::vector<int> all(inf.mesh.hexes.size());
+            std::iota(all.begin(), all.end(), 0);
+            CHECK(min_scaled_jacobian(inf.mesh, all) > 0);
+            ++inflated;
+        }
+        return true;
+    });
+    CHECK(cycles == 355);
+    CHECK(greedy_failures == 179);
+    CHECK(first_failure == "edge 0-1 has three sheet faces (the sheet is not manifold there)");
+    CHECK(fixed == 179);  // every one
+    CHECK(most_backtracks == 2);
+    CHECK(inflated == 162);  // the other 17 sheets are manifold, but their copies cannot be placed without inverting a hex
 }
