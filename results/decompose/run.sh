@@ -3,8 +3,9 @@
 # per-mesh JSON logs (logs/) and the decomposed meshes (decomposed/, the
 # complete ones) with build/hexnode decompose: the local meshes of the
 # paper's eight nodes (written to local/), and the meshes of ../shared/meshes
-# when that folder exists. Run from the repository root after building
-# (about 30 minutes, most of it knob and lever_arm).
+# when that folder exists, $JOBS meshes at a time (default 2). Run from the
+# repository root after building (most of the time goes to knob and
+# lever_arm).
 set -uo pipefail
 out=results/decompose
 tmp=$(mktemp -d)
@@ -12,16 +13,18 @@ trap 'rm -rf "$tmp"' EXIT
 rm -rf "$out/logs" "$out/decomposed" "$out/local" "$out"/*.json
 mkdir -p "$out/logs" "$out/decomposed" "$out/local"
 H=build/hexnode
-row() {  # name, mesh, paper's inflations
-    local name=$1 mesh=$2 paper=$3 log="$tmp/log.txt"
-    "$H" decompose "$mesh" -o "$out/decomposed/$name.vtk" --json > "$out/logs/$name.json" 2> "$tmp/err.txt"
+JOBS=${JOBS:-2}
+rows=() jobs_=()  # the rows' names in table order; the jobs' arguments
+row() { rows+=("$1"); jobs_+=("$1|$2|$3"); }  # name, mesh, paper's inflations
+row_job() {  # writes $tmp/$name.row
+    local name=$1 mesh=$2 paper=$3 log="$tmp/$1.log"
+    "$H" decompose "$mesh" -o "$out/decomposed/$name.vtk" --json-log "$out/logs/$name.json" > "$log" 2> /dev/null
     local rc=$?
-    "$H" decompose "$mesh" -o "$tmp/out.vtk" > "$log" 2> /dev/null
     local before inflations result
     before=$(sed -n '1s/.*: \([0-9]*\) nodes.*/\1/p' "$log")
     inflations=$(grep -c '^  [0-9]*\. node' "$log")
     result=$(grep '^result:' "$log" | sed 's/^result: //')
-    echo "| $name | $before | $inflations | $paper | $result | $([ $rc = 0 ] && echo yes || echo "no (exit $rc)") |" >> "$out/summary.md"
+    echo "| $name | $before | $inflations | $paper | $result | $([ $rc = 0 ] && echo yes || echo "no (exit $rc)") |" > "$tmp/$name.row"
 }
 {
     echo "# Decomposing hex meshes: summary"
@@ -44,7 +47,18 @@ if [ -d "$shared" ]; then
     for f in sing1.vtk sing3.vtk tetpadded.vtk hex_ellipsoid_coarse.vtk hex_sphere.vtk Lpadded.vtk Cpadded.vtk cube_minus_sphere.mesh bone.mesh knob.mesh lever_arm.mesh cactus.mesh; do
         row "${f%.*}" "$shared/$f" "-"
     done
-else
-    echo "| (../shared/meshes is absent: its meshes were not run) | | | | | |" >> "$out/summary.md"
 fi
+# The slowest first, then the rest, $JOBS at a time.
+for slow in 1 0; do
+    for j in "${jobs_[@]}"; do
+        IFS='|' read -r name mesh paper <<< "$j"
+        case " knob lever_arm cactus bone " in *" $name "*) is_slow=1 ;; *) is_slow=0 ;; esac
+        [ "$is_slow" = "$slow" ] || continue
+        while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done
+        row_job "$name" "$mesh" "$paper" &
+    done
+done
+wait
+for name in "${rows[@]}"; do cat "$tmp/$name.row" >> "$out/summary.md"; done
+[ -d "$shared" ] || echo "| (../shared/meshes is absent: its meshes were not run) | | | | | |" >> "$out/summary.md"
 echo "wrote $out/summary.md"
