@@ -296,9 +296,9 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         };
         std::vector<std::string> rejected;
         bool done = false;
-        // Pass 0 grows every sheet greedily; only when no candidate works
-        // does pass 1 try them all again with backtracking over closures.
-        // Pass 1 retries only the candidates whose sheet did not grow.
+        // Pass 0 grows every sheet greedily. Only when no candidate works
+        // does pass 1 retry, with backtracking over closures, the candidates
+        // whose sheet did not grow (the others would fail as before).
         std::vector<char> retry;  // by candidate of pass 0, in order
         for (int pass = 0; pass < (o.backtracks > 0 ? 2 : 1) && !done; ++pass) {
             size_t index = 0;  // candidates of this pass, in order
@@ -311,7 +311,8 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     const Candidate c = cands[ci];
                     const size_t i = index++;
                     if (pass == 0) retry.push_back(1);
-                    if (position++ < resume || (pass == 1 && (i >= retry.size() || !retry[i]))) {  // used before the search restarted here, or not to retry
+                    // Skipped: used before the search restarted here, or not to retry.
+                    if (position++ < resume || (pass == 1 && (i >= retry.size() || !retry[i]))) {
                         if (ci + 1 == cands.size() && !others_added) {
                             others_added = true;
                             for (auto& x : other_candidates(n, costs, cands[0].cycle, o.max_candidates - 1)) cands.push_back(std::move(x));
