@@ -56,6 +56,10 @@ void add_decompose(CLI::App& app) {
         std::unique_ptr<CertificateDb> db;
         if (std::filesystem::exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
         else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly\n";
+        // The log's file is created before the run: a bad --json-log path
+        // fails at once and leaves nothing behind (not even the mesh).
+        std::unique_ptr<AtomicFile> log;
+        if (!o->json_log.empty()) log = std::make_unique<AtomicFile>(o->json_log);
         DecomposeOptions d;
         d.seed = o->seed;
         d.max_inflations = o->max_inflations;
@@ -92,10 +96,9 @@ void add_decompose(CLI::App& app) {
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
             if (o->json) std::cout << j.dump(2) << "\n";
-            if (!o->json_log.empty()) {
-                AtomicFile f(o->json_log);
-                f.stream() << j.dump(2) << "\n";
-                f.commit();
+            if (log) {
+                log->stream() << j.dump(2) << "\n";
+                log->commit();
             }
         }
         if (!o->json) {

@@ -468,16 +468,49 @@ private:
 /// directions, the step halved on failure) to raise the smallest scaled
 /// Jacobian of its hexes, sweeping until every hex of `hexes` is valid or
 /// nothing improves. `vertex_hexes[i]` lists the hexes at movable[i].
+///
+/// A trial position of x changes only the corners that x is at or joined
+/// to (4 of each hex's 8); the others bound what x can reach. A trial is
+/// rejected at the first moving corner no better than the best so far, and
+/// a vertex whose fixed corners already bound it is left at once. The
+/// accepted moves, hence the result, are those of evaluating every corner
+/// of every trial (a minimum is exact in any order).
 bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
               const std::vector<int>& hexes, double scale) {
+    std::vector<std::pair<int, int>> moving;  // (hex, corner) changed by the vertex being moved
     for (int sweep = 0; sweep < 40; ++sweep) {
         if (min_scaled_jacobian(m, hexes) > 0) return true;
         bool improved = false;
         for (size_t i = 0; i < movable.size(); ++i) {
-            auto& p = m.points[movable[i]];
-            double best = min_scaled_jacobian(m, vertex_hexes[i]);
+            const int x = movable[i];
+            auto& p = m.points[x];
+            moving.clear();
+            double fixed = 1;  // the smallest corner x does not change
+            for (int h : vertex_hexes[i]) {
+                const auto& hx = m.hexes[h];
+                const int at = static_cast<int>(std::find(hx.begin(), hx.end(), x) - hx.begin());
+                for (int c = 0; c < 8; ++c) {
+                    const auto& fr = kCornerFrame[c];
+                    if (c == at || fr[0] == at || fr[1] == at || fr[2] == at) moving.emplace_back(h, c);
+                    else fixed = std::min(fixed, corner_scaled_jacobian(m, h, c));
+                }
+            }
+            double best = fixed;
+            for (auto [h, c] : moving) best = std::min(best, corner_scaled_jacobian(m, h, c));
             if (best > 0.2) continue;
-            for (double step = 0.25 * scale; step > 1e-4 * scale; step /= 2) {
+            // Whether x's trial position beats best (then best is its minimum).
+            auto better = [&] {
+                const double bar = best + 1e-12;
+                if (fixed <= bar) return false;
+                double q = fixed;
+                for (auto [h, c] : moving) {
+                    q = std::min(q, corner_scaled_jacobian(m, h, c));
+                    if (q <= bar) return false;
+                }
+                best = q;
+                return true;
+            };
+            for (double step = 0.25 * scale; step > 1e-4 * scale && fixed > best + 1e-12; step /= 2) {
                 bool moved = true;
                 while (moved) {
                     moved = false;
@@ -485,9 +518,7 @@ bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std
                         for (double sgn : {1.0, -1.0}) {
                             const double old = p[axis];
                             p[axis] += sgn * step;
-                            const double q = min_scaled_jacobian(m, vertex_hexes[i]);
-                            if (q > best + 1e-12) {
-                                best = q;
+                            if (better()) {
                                 moved = improved = true;
                             } else {
                                 p[axis] = old;
