@@ -62,14 +62,19 @@ CertificateStream::CertificateStream(const std::string& path, int chunk, int chu
 CertificateStream::~CertificateStream() = default;
 
 void CertificateStream::record(const Triangulation& t, int kind, const std::vector<int>& cycle) {
+    if (t.n() > 255) throw std::logic_error("certificate stream: a planar code longer than 255 bytes");
+    thread_local std::string code;
+    code.clear();
+    append_planar_code(t, code);
+    record_code(code, kind, cycle);
+}
+
+void CertificateStream::record_code(std::string_view code, int kind, const std::vector<int>& cycle) {
+    if (code.size() > 255) throw std::logic_error("certificate stream: a planar code longer than 255 bytes");
     std::string& p = impl_->pending;
-    const size_t at = p.size();
     p.push_back('T');
-    p.push_back(0);
-    append_planar_code(t, p);
-    const size_t len = p.size() - at - 2;
-    if (len > 255 || t.n() > 255) throw std::logic_error("certificate stream: a planar code longer than 255 bytes");
-    p[at + 1] = static_cast<char>(len);
+    p.push_back(static_cast<char>(code.size()));
+    p.append(code);
     p.push_back(static_cast<char>(kind));
     if (kind == 1) {
         p.push_back(static_cast<char>(cycle.size()));

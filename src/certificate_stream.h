@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "triangulation.h"
@@ -55,6 +56,12 @@ public:
     void leaf(const Triangulation& t) { record(t, 0, {}); }
     void split(const Triangulation& t, const std::vector<int>& cycle) { record(t, 1, cycle); }
     void database(const Triangulation& t) { record(t, 2, {}); }
+    /// The same record from a binary planar code already made (n <= 255: n,
+    /// then each vertex's clockwise list, 1-based, 0-ended), as
+    /// GeneratedMap::append_planar_code writes it; kind 0 leaf, 1 split (with
+    /// the cycle), 2 database. Throws std::logic_error for a code longer
+    /// than 255 bytes.
+    void record_code(std::string_view code, int kind, const std::vector<int>& cycle);
     /// Write the chunk end, finish the frame, rename into place.
     void commit();
     long records() const { return records_; }

@@ -1,5 +1,9 @@
 #include "cycles.h"
 
+#include <cstdint>
+
+#include "generator.h"
+
 #include <algorithm>
 
 #include "error.h"
@@ -68,6 +72,46 @@ std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& 
     int a = 0, b = 0;
     for (int v = 0; v < n; ++v) a += side[v] == 1, b += side[v] == 2;
     return {a, b};
+}
+
+std::pair<int, int> cycle_sides(const GeneratedMap& m, const int* cycle, int k) {
+    auto bit = [](int v) { return uint64_t{1} << v; };
+    uint64_t on = 0;
+    for (int i = 0; i < k; ++i) on |= bit(cycle[i]);
+    // Seeds: at cycle vertex c, the neighbours strictly counter-clockwise
+    // from the next cycle vertex to the previous one are left (1), those
+    // from the previous to the next are right (2); a vertex seeded twice
+    // keeps its first side, as cycle_sides on the triangulation does.
+    uint64_t left = 0, right = 0;
+    for (int i = 0; i < k; ++i) {
+        const int c = cycle[i], nx = cycle[(i + 1) % k], pv = cycle[(i + k - 1) % k], d = m.deg[c];
+        const uint8_t* a = m.adj[c];
+        int at_nx = -1, at_pv = -1;
+        for (int j = 0; j < d; ++j) {
+            if (a[j] == nx) at_nx = j;
+            if (a[j] == pv) at_pv = j;
+        }
+        if (at_nx < 0 || at_pv < 0) return {-1, -1};
+        for (int j = (at_nx + 1) % d; j != at_pv; j = (j + 1) % d)
+            if (!((on | left | right) & bit(a[j]))) left |= bit(a[j]);
+        for (int j = (at_pv + 1) % d; j != at_nx; j = (j + 1) % d)
+            if (!((on | left | right) & bit(a[j]))) right |= bit(a[j]);
+    }
+    // Flood each side through the vertices off the cycle (a simple cycle of
+    // a sphere triangulation leaves the two sides apart).
+    const uint64_t all = m.n >= 64 ? ~uint64_t{0} : bit(m.n) - 1, off = all & ~on;
+    auto flood = [&](uint64_t side, uint64_t other) {
+        for (uint64_t front = side; front;) {
+            uint64_t next = 0;
+            for (uint64_t f = front; f; f &= f - 1) next |= m.nbr[__builtin_ctzll(f)];
+            front = next & off & ~side & ~other;
+            side |= front;
+        }
+        return side;
+    };
+    left = flood(left, right);
+    right = flood(right, left);
+    return {__builtin_popcountll(left), __builtin_popcountll(right)};
 }
 
 std::vector<int> normal_cycle(const std::vector<int>& c) {

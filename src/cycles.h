@@ -21,6 +21,17 @@ long for_each_simple_cycle(const Triangulation& t, int min_length, int max_lengt
 /// of the directed cycle (the interiors of D1 and D2). Cost O(n + E).
 std::pair<int, int> cycle_sides(const Triangulation& t, const std::vector<int>& cycle);
 
+struct GeneratedMap;
+
+/// The same sides for a generated map (generator.h), from its rotation
+/// lists adj[v] (in the order GeneratedMap::to_triangulation keeps, so the
+/// same left and right) and adjacency bit masks, without building the
+/// triangulation: the rotation intervals at each cycle vertex seed the two
+/// sides, which are then flooded bit-parallel. cycle holds k vertices of m,
+/// distinct. Returns {-1, -1} when two consecutive ones are not adjacent.
+/// No allocation. Cost O(k deg + n) word operations.
+std::pair<int, int> cycle_sides(const GeneratedMap& m, const int* cycle, int k);
+
 /// A split along a simple cycle is shrinking when both children have fewer
 /// vertices than t, i.e. both sides hold at least two vertices (a child has
 /// |side| + k + 1 vertices). Precondition: cycle is a simple cycle of t.

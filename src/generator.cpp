@@ -53,10 +53,15 @@ void GeneratedMap::to_triangulation(Triangulation& out) const {
 }
 
 void GeneratedMap::append_planar_code(std::string& out) const {
-    out += static_cast<char>(n);
+    size_t len = 1 + static_cast<size_t>(n);  // n, then per vertex its list and a 0
+    for (int v = 0; v < n; ++v) len += deg[v];
+    const size_t at = out.size();
+    out.resize(at + len);
+    char* p = out.data() + at;
+    *p++ = static_cast<char>(n);
     for (int v = 0; v < n; ++v) {
-        for (int i = deg[v] - 1; i >= 0; --i) out += static_cast<char>(adj[v][i] + 1);
-        out += '\0';
+        for (int i = deg[v] - 1; i >= 0; --i) *p++ = static_cast<char>(adj[v][i] + 1);
+        *p++ = '\0';
     }
 }
 

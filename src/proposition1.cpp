@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "cycles.h"
+#include "generator.h"
 
 namespace hexnode {
 
@@ -63,6 +64,56 @@ Prop1Result proposition1(const Triangulation& t) {
             }
     }
     return first;
+}
+
+bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle) {
+    const int n = m.n;
+    auto bit = [](int v) { return uint64_t{1} << v; };
+    int prev[kGeneratorMaxN], queue[kGeneratorMaxN];
+    for (int u = 0; u < n; ++u) {
+        const int d = m.deg[u];
+        if (d < 6) continue;
+        const uint8_t* link = m.adj[u];
+        const uint64_t umbrella = m.nbr[u] | bit(u);
+        for (int i = 0; i < d; ++i)
+            for (int j = i + 3; j < d; ++j) {
+                if (d - (j - i) < 3) continue;  // link distance min(j-i, d-(j-i)) >= 3
+                const int a = link[i], b = link[j];
+                // BFS from a to b avoiding u and the link except a, b.
+                const uint64_t blocked = umbrella & ~bit(a) & ~bit(b);
+                uint64_t seen = bit(a);
+                int tail = 0;
+                queue[tail++] = a;
+                prev[a] = a;
+                for (int q = 0; q < tail && !(seen & bit(b)); ++q) {
+                    const int v = queue[q];
+                    for (int x = 0; x < m.deg[v]; ++x) {
+                        const int w = m.adj[v][x];
+                        if ((blocked | seen) & bit(w)) continue;
+                        if (v == a && w == b) continue;  // handled below as a direct edge
+                        seen |= bit(w);
+                        prev[w] = v;
+                        queue[tail++] = w;
+                    }
+                }
+                cycle.clear();
+                cycle.push_back(u);
+                if (m.nbr[a] & bit(b)) {
+                    cycle.push_back(a);
+                    cycle.push_back(b);
+                } else if (seen & bit(b)) {
+                    for (int v = b; v != a; v = prev[v]) cycle.push_back(v);
+                    cycle.push_back(a);
+                    std::reverse(cycle.begin() + 1, cycle.end());
+                } else {
+                    continue;
+                }
+                auto [l, r] = cycle_sides(m, cycle.data(), static_cast<int>(cycle.size()));
+                if (l >= 2 && r >= 2) return true;
+            }
+    }
+    cycle.clear();
+    return false;
 }
 
 }  // namespace hexnode

@@ -30,4 +30,17 @@ struct Prop1Result {
 /// Never throws. Cost O(n * deg^2 * E).
 Prop1Result proposition1(const Triangulation& t);
 
+struct GeneratedMap;
+
+/// The same construction on a generated map (generator.h), for the theorem
+/// run: the rotation lists adj[v] are the triangulation's (as
+/// GeneratedMap::to_triangulation keeps them), so u, the pairs and the
+/// breadth-first search go in the same order, on fixed arrays and bit
+/// masks, and the sides are counted bit-parallel (cycles.h). Returns true
+/// with `cycle` = proposition1(m.to_triangulation()).cycle when that one is
+/// found (shrinking); false when it is not (no_path or found_not_shrinking:
+/// ask the triangulation which). Precondition: m is a valid map. No
+/// allocation once `cycle` has capacity n. Cost O(n deg^2 E) at worst.
+bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle);
+
 }  // namespace hexnode

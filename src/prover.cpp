@@ -1,7 +1,9 @@
 #include "prover.h"
 
+#include <cstdint>
 #include <cstdio>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -49,6 +51,22 @@ bool recheck(const Triangulation& t, const std::vector<int>& cycle) {
         if (t.find_dart(cycle[i], cycle[(i + 1) % k]) < 0) return false;
     auto [l, r] = cycle_sides(t, cycle);
     return l >= 2 && r >= 2 && l + r + k == t.n();
+}
+
+/// recheck on a generated map (its adjacency bit masks and rotation lists,
+/// cycles.h), without the triangulation. Cost O(k deg + n).
+bool recheck(const GeneratedMap& m, const std::vector<int>& cycle) {
+    const int k = static_cast<int>(cycle.size());
+    if (k < 3) return false;
+    uint64_t on = 0;
+    for (int c : cycle) {
+        if (c < 0 || c >= m.n || (on >> c & 1)) return false;
+        on |= uint64_t{1} << c;
+    }
+    for (int i = 0; i < k; ++i)
+        if (!(m.nbr[cycle[i]] >> cycle[(i + 1) % k] & 1)) return false;
+    auto [l, r] = cycle_sides(m, cycle.data(), k);
+    return l >= 2 && r >= 2 && l + r + k == m.n;
 }
 
 }  // namespace
@@ -110,6 +128,32 @@ ProveVerdict prove_one(const Triangulation& t) {
     });
     if (v.rule != Rule::shrinking) v.rule = Rule::exception;
     return v;
+}
+
+bool prove_fast(const GeneratedMap& m, ProveVerdict& v) {
+    int odd = 0, odd_degree[2] = {0, 0}, max_degree = 0;
+    for (int x = 0; x < m.n; ++x) {
+        const int d = m.deg[x];
+        max_degree = std::max(max_degree, d);
+        if (d == 4) continue;
+        if (odd < 2) odd_degree[odd] = d;
+        ++odd;
+    }
+    v.cycle.clear();
+    v.prop1 = Prop1Status::not_applicable;
+    if (odd == 0 || (odd == 2 && odd_degree[0] == odd_degree[1])) {  // classify: regular or a curve
+        v.rule = Rule::leaf;
+        return true;
+    }
+    if (max_degree <= 5) {  // no vertex for Proposition 1
+        v.rule = Rule::base;
+        return true;
+    }
+    if (!proposition1_shrinking(m, v.cycle)) return false;
+    if (!recheck(m, v.cycle)) throw std::logic_error("Proposition 1 split failed its re-check");
+    v.rule = Rule::prop1;
+    v.prop1 = Prop1Status::found;
+    return true;
 }
 
 namespace {
@@ -317,19 +361,26 @@ nlohmann::json prove(const ProveOptions& o) {
                     remove_stale_temporaries(certificate_chunk_path(o.certificates, k));
                     certs = std::make_unique<CertificateStream>(certificate_chunk_path(o.certificates, k), k, o.chunks, o.max_n, o.min_n);
                 }
-                Triangulation t;  // reused by every type of the chunk
+                Triangulation t;  // reused by every type of the chunk that prove_fast leaves
+                ProveVerdict v;
+                v.cycle.reserve(kGeneratorMaxN);
+                std::string code;
                 generate(g, [&](const GeneratedMap& m) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    m.to_triangulation(t);
-                    ProveVerdict v = prove_one(t);
-                    Row& r = rows[t.n()];
+                    if (!prove_fast(m, v)) {
+                        m.to_triangulation(t);
+                        v = prove_one(t);
+                    }
+                    Row& r = rows[m.n];
                     ++r.total;
                     if (v.prop1 == Prop1Status::no_path) ++r.no_path;
                     if (v.prop1 == Prop1Status::found_not_shrinking) ++r.not_shrinking;
                     if (certs) {
-                        if (v.rule == Rule::leaf) certs->leaf(t);
-                        else if (v.rule == Rule::prop1 || v.rule == Rule::shrinking) certs->split(t, v.cycle);
-                        else certs->database(t);  // base types and exceptions: certified in the database
+                        code.clear();
+                        m.append_planar_code(code);
+                        // Base types and exceptions are certified in the database.
+                        const int kind = v.rule == Rule::leaf ? 0 : v.rule == Rule::prop1 || v.rule == Rule::shrinking ? 1 : 2;
+                        certs->record_code(code, kind, v.cycle);  // the cycle is written for kind 1 only
                     }
                     switch (v.rule) {
                         case Rule::leaf: ++r.leaf; break;
@@ -339,7 +390,7 @@ nlohmann::json prove(const ProveOptions& o) {
                         case Rule::none: case Rule::fixpoint: throw std::logic_error("prove_one gave a rule of certify");
                         case Rule::exception:
                             ++r.exceptions;
-                            exc.push_back(resolve(t, o.slack, o.max_splits));
+                            exc.push_back(resolve(t, o.slack, o.max_splits));  // built: prove_fast decides no exception
                             break;
                     }
                     r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -43,6 +43,19 @@ struct ProveVerdict {
 /// cycles until one works.
 ProveVerdict prove_one(const Triangulation& t);
 
+struct GeneratedMap;
+
+/// prove_one for the types the theorem run meets most, decided on the
+/// generator's map (generator.h) without building a triangulation: leaves
+/// and base types by their degrees, and Proposition 1's shrinking cycle (the
+/// same cycle as on the triangulation: proposition1_shrinking), re-checked
+/// on the map. Returns false for the rest (Proposition 1 without a
+/// shrinking cycle), which prove_one decides; true sets v exactly as
+/// v = prove_one(m.to_triangulation()) would. A failed re-check throws
+/// std::logic_error. No allocation once v.cycle has capacity n. Cost: that
+/// of Proposition 1, on bit masks.
+bool prove_fast(const GeneratedMap& m, ProveVerdict& v);
+
 struct ProveOptions {
     int max_n = 12, min_n = 4;
     int chunks = 64;            ///< K, the number of chunks of the whole run

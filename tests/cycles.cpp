@@ -2,6 +2,7 @@
 
 #include "cycles.h"
 #include "fixtures.h"
+#include "generator.h"
 
 using namespace hexnode;
 
@@ -30,4 +31,34 @@ TEST_CASE("cycles: shrinking splits", "[cycles]") {
     auto ico = fixtures::from(fixtures::gyroelongated_bipyramid(5));
     // The antiprism's two 5-rings leave one apex each side: not shrinking.
     CHECK_FALSE(is_shrinking(ico, {2, 3, 4, 5, 6}));
+}
+
+TEST_CASE("cycles: sides on a generated map equal sides on its triangulation (every cycle, n <= 9)", "[cycles]") {
+    // Both directions of every simple cycle of every type with n <= 9
+    // (the map's count is bit-parallel, the triangulation's a search).
+    GeneratorOptions g;
+    g.max_n = 9;
+    long cycles = 0, mismatches = 0;
+    generate(g, [&](const GeneratedMap& m) {
+        const Triangulation t = m.to_triangulation();
+        for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
+            for (const auto& x : {c, std::vector<int>(c.rbegin(), c.rend())}) {
+                ++cycles;
+                mismatches += cycle_sides(m, x.data(), static_cast<int>(x.size())) != cycle_sides(t, x);
+            }
+            return true;
+        });
+    });
+    CHECK(mismatches == 0);
+    CHECK(cycles == 2 * 32887);  // 32,887 simple cycles over the 73 types
+    // Not a cycle: two consecutive vertices that are not adjacent.
+    GeneratedMap octahedron;
+    generate(GeneratorOptions{6, 6}, [&](const GeneratedMap& m) {
+        if (m.max_degree() == 4) octahedron = m;
+    });
+    int opposite = -1;
+    for (int v = 1; v < 6; ++v)
+        if (!(octahedron.nbr[0] >> v & 1)) opposite = v;
+    const int bad[3] = {0, opposite, octahedron.adj[0][0]};
+    CHECK(cycle_sides(octahedron, bad, 3) == std::pair(-1, -1));
 }

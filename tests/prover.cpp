@@ -51,6 +51,35 @@ TEST_CASE("prover: totals for n <= 10 and the rules", "[prover]") {
     CHECK(j["rows"][4]["prop1_no_path"] == 1);  // n = 8, the triakis tetrahedron
 }
 
+TEST_CASE("prover: prove_fast decides as prove_one on every type with n <= 12", "[prover]") {
+    // The theorem run decides most types on the generator's map; where it
+    // does, the verdict (rule, Proposition 1's status, the cycle) must be
+    // prove_one's on the triangulation, and where it does not, Proposition
+    // 1 must have found no shrinking cycle.
+    GeneratorOptions g;
+    g.max_n = 12;
+    std::map<std::string, long> decided, left;
+    long mismatches = 0;
+    ProveVerdict fast;
+    generate(g, [&](const GeneratedMap& m) {
+        const Triangulation t = m.to_triangulation();
+        const ProveVerdict slow = prove_one(t);
+        if (prove_fast(m, fast)) {
+            ++decided[name(fast.rule)];
+            mismatches += fast.rule != slow.rule || fast.prop1 != slow.prop1 || fast.cycle != slow.cycle;
+        } else {
+            ++left[name(slow.prop1)];
+            mismatches += slow.prop1 == Prop1Status::found;
+        }
+    });
+    CHECK(mismatches == 0);
+    // n <= 12: 9,150 types, as prove -N 12 counts them: 8 leaves, 8 base
+    // types, 9,132 by Proposition 1; the 2 without a path (one shrinking
+    // split, one exception) are left to prove_one.
+    CHECK(decided == std::map<std::string, long>{{"base", 8}, {"leaf", 8}, {"prop1", 9132}});
+    CHECK(left == std::map<std::string, long>{{"no_path", 2}});
+}
+
 TEST_CASE("prover: exceptions equal brute force over all cycles (n <= 9)", "[prover]") {
     std::set<std::string> brute;
     GeneratorOptions g;
