@@ -1,6 +1,7 @@
 #include "sphere.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -27,38 +28,53 @@ void positions(const Rotation& r, std::vector<int>& at) {
 }
 
 /// BFS code from root (v, i) in orientation dir (+1 ccw, -1 cw), bounded by
-/// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger.
-/// `at` is positions(r); r is a valid triangulation (check_sphere).
+/// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger
+/// (then `code` is partial). `at` is positions(r); r is a valid
+/// triangulation (check_sphere), so every code has n + darts entries.
 int bfs_code(const Rotation& r, const std::vector<int>& at, int v0, int i0, int dir, std::vector<uint8_t>& code,
              const std::vector<uint8_t>* best) {
     const int n = static_cast<int>(r.size());
-    // Scratch kept between calls: this runs once per dart and orientation.
-    thread_local std::vector<int> num, order, start;
-    num.assign(n, 0);
-    order.assign(1, v0);
-    start.assign(1, i0);
+    // Scratch kept between calls (this runs once per root and orientation),
+    // used through plain pointers: a thread_local is looked up per access.
+    thread_local std::vector<int> num_s, order_s, start_s;
+    num_s.assign(n, 0);
+    order_s.resize(n);
+    start_s.resize(n);
+    int *num = num_s.data(), *order = order_s.data(), *start = start_s.data();
+    size_t len = static_cast<size_t>(n);
+    for (auto& l : r) len += l.size();
+    code.resize(len);
+    uint8_t* out = code.data();
+    const uint8_t* b = best ? best->data() : nullptr;
+    if (best && best->size() != len) b = nullptr;  // not a code of this map: no bound
+    bool less = b == nullptr;
+    int seen = 1;
+    order[0] = v0;
+    start[0] = i0;
     num[v0] = 1;
-    code.clear();
-    bool less = best == nullptr;
-    for (size_t q = 0; q < order.size(); ++q) {
+    size_t p = 0;
+    for (int q = 0; q < seen; ++q) {
         const int v = order[q], d = static_cast<int>(r[v].size());
+        const int* rv = r[v].data();
         for (int t = 0, j = start[q]; t < d; ++t, j = dir > 0 ? (j + 1 == d ? 0 : j + 1) : (j == 0 ? d - 1 : j - 1)) {
-            const int w = r[v][j];
+            const int w = rv[j];
             if (!num[w]) {
-                num[w] = static_cast<int>(order.size()) + 1;
-                order.push_back(w);
-                start.push_back(at[static_cast<size_t>(w) * n + v]);
+                order[seen] = w;
+                start[seen] = at[static_cast<size_t>(w) * n + v];
+                num[w] = ++seen;
             }
-            code.push_back(static_cast<uint8_t>(num[w]));
+            out[p] = static_cast<uint8_t>(num[w]);
             if (!less) {
-                uint8_t b = (*best)[code.size() - 1];
-                if (code.back() > b) return 1;
-                if (code.back() < b) less = true;
+                if (out[p] > b[p]) return 1;
+                if (out[p] < b[p]) less = true;
             }
+            ++p;
         }
-        code.push_back(0);
-        if (!less && (*best)[code.size() - 1] != 0) less = true;
+        out[p] = 0;
+        if (!less && b[p] != 0) less = true;
+        ++p;
     }
+    code.resize(p);  // n + darts for a connected map
     return less ? -1 : 0;
 }
 }  // namespace
@@ -96,9 +112,10 @@ std::string check_sphere(const Rotation& r) {
         }
         darts += static_cast<long>(r[v].size());
     }
-    thread_local std::vector<int> at;  // at[v * n + w]: the index of w in r[v], or -1
-    positions(r, at);
-    auto pos = [&](int v, int w) { return at[static_cast<size_t>(v) * n + w]; };
+    thread_local std::vector<int> at_s;  // at[v * n + w]: the index of w in r[v], or -1
+    positions(r, at_s);
+    const int* at = at_s.data();  // plain pointers below: a thread_local is looked up per access
+    auto pos = [at, n](int v, int w) { return at[static_cast<size_t>(v) * n + w]; };
     for (int v = 0; v < n; ++v)
         for (size_t i = 0; i < r[v].size(); ++i) {
             const int w = r[v][i];
@@ -108,11 +125,13 @@ std::string check_sphere(const Rotation& r) {
     // Faces: the face left of v->w continues w->x, x preceding v around w.
     // Each face is walked once, from its first dart not yet walked (dart
     // (v, i) is number first[v] + i).
-    thread_local std::vector<int> first;
-    thread_local std::vector<char> walked;
-    first.assign(n + 1, 0);
+    thread_local std::vector<int> first_s;
+    thread_local std::vector<char> walked_s;
+    first_s.assign(n + 1, 0);
+    int* first = first_s.data();
     for (int v = 0; v < n; ++v) first[v + 1] = first[v] + static_cast<int>(r[v].size());
-    walked.assign(darts, 0);
+    walked_s.assign(darts, 0);
+    char* walked = walked_s.data();
     for (int v = 0; v < n; ++v) {
         const int d = static_cast<int>(r[v].size());
         for (int i = 0; i < d; ++i) {
@@ -132,9 +151,11 @@ std::string check_sphere(const Rotation& r) {
             if (len != 3) return "the face left of " + S(v) + "->" + S(r[v][i]) + " has " + S(len) + " sides";
         }
     }
-    thread_local std::vector<int> stack, seen;
+    thread_local std::vector<int> stack_s, seen_s;
+    std::vector<int>& stack = stack_s;
     stack.assign(1, 0);
-    seen.assign(n, 0);
+    seen_s.assign(n, 0);
+    int* seen = seen_s.data();
     seen[0] = 1;
     int reached = 1;
     while (!stack.empty()) {
@@ -325,19 +346,26 @@ void least_codes(const Rotation& r, std::vector<uint8_t> best[2], long count[2])
     for (auto& l : r) dmin = std::min(dmin, l.size());
     const int d = static_cast<int>(dmin);
     thread_local std::vector<int> at;
-    thread_local std::vector<uint8_t> cur, key, least;
+    thread_local std::vector<uint8_t> cur;
     thread_local std::vector<std::pair<int, int>> roots;
     positions(r, at);
+    // A root's key: the degrees of its d neighbours in order, one byte each,
+    // the first the most significant, so that comparing keys as numbers is
+    // comparing the sequences. d <= 5 in a sphere triangulation (Euler's
+    // formula: some degree is at most 5) and degrees < n <= 255 fit; for a
+    // larger d (no sphere) every dart at a vertex of degree d is a root,
+    // which still gives an isomorphism invariant.
+    const int keyed = d <= 8 ? d : 0;
     for (int o = 0; o < 2; ++o) {
         const int dir = o ? -1 : 1;
         roots.clear();
-        least.clear();
+        uint64_t least = ~uint64_t{0};
         for (int v = 0; v < n; ++v) {
             if (static_cast<int>(r[v].size()) != d) continue;
             for (int i = 0; i < d; ++i) {
-                key.clear();
-                for (int t = 0; t < d; ++t) key.push_back(static_cast<uint8_t>(r[r[v][((i + dir * t) % d + d) % d]].size()));
-                if (least.empty() || key < least) least = key, roots.clear();
+                uint64_t key = 0;
+                for (int t = 0; t < keyed; ++t) key = key << 8 | static_cast<uint8_t>(r[r[v][((i + dir * t) % d + d) % d]].size());
+                if (key < least) least = key, roots.clear();
                 if (key == least) roots.emplace_back(v, i);
             }
         }
