@@ -66,7 +66,7 @@ Prop1Result proposition1(const Triangulation& t) {
     return first;
 }
 
-bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle) {
+bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle, std::pair<int, int>& sides) {
     const int n = m.n;
     auto bit = [](int v) { return uint64_t{1} << v; };
     int prev[kGeneratorMaxN], queue[kGeneratorMaxN];
@@ -108,8 +108,8 @@ bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle) {
                 } else {
                     continue;
                 }
-                auto [l, r] = cycle_sides(m, cycle.data(), static_cast<int>(cycle.size()));
-                if (l >= 2 && r >= 2) return true;
+                sides = cycle_sides(m, cycle.data(), static_cast<int>(cycle.size()));
+                if (sides.first >= 2 && sides.second >= 2) return true;
             }
     }
     cycle.clear();

@@ -38,9 +38,10 @@ struct GeneratedMap;
 /// breadth-first search go in the same order, on fixed arrays and bit
 /// masks, and the sides are counted bit-parallel (cycles.h). Returns true
 /// with `cycle` = proposition1(m.to_triangulation()).cycle when that one is
-/// found (shrinking); false when it is not (no_path or found_not_shrinking:
-/// ask the triangulation which). Precondition: m is a valid map. No
-/// allocation once `cycle` has capacity n. Cost O(n deg^2 E) at worst.
-bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle);
+/// found (shrinking), and `sides` = its cycle_sides (cycles.h); false when
+/// it is not (no_path or found_not_shrinking: ask the triangulation which).
+/// Precondition: m is a valid map. No allocation once `cycle` has capacity
+/// n. Cost O(n deg^2 E) at worst.
+bool proposition1_shrinking(const GeneratedMap& m, std::vector<int>& cycle, std::pair<int, int>& sides);
 
 }  // namespace hexnode

@@ -53,9 +53,11 @@ bool recheck(const Triangulation& t, const std::vector<int>& cycle) {
     return l >= 2 && r >= 2 && l + r + k == t.n();
 }
 
-/// recheck on a generated map (its adjacency bit masks and rotation lists,
-/// cycles.h), without the triangulation. Cost O(k deg + n).
-bool recheck(const GeneratedMap& m, const std::vector<int>& cycle) {
+/// recheck on a generated map, given the cycle's sides as cycle_sides
+/// counted them (the same count twice is the same count): a simple cycle of
+/// m's edges, two or more vertices on each side, and the sides and the
+/// cycle together all n. Cost O(k).
+bool recheck(const GeneratedMap& m, const std::vector<int>& cycle, std::pair<int, int> sides) {
     const int k = static_cast<int>(cycle.size());
     if (k < 3) return false;
     uint64_t on = 0;
@@ -65,7 +67,7 @@ bool recheck(const GeneratedMap& m, const std::vector<int>& cycle) {
     }
     for (int i = 0; i < k; ++i)
         if (!(m.nbr[cycle[i]] >> cycle[(i + 1) % k] & 1)) return false;
-    auto [l, r] = cycle_sides(m, cycle.data(), k);
+    auto [l, r] = sides;
     return l >= 2 && r >= 2 && l + r + k == m.n;
 }
 
@@ -149,8 +151,9 @@ bool prove_fast(const GeneratedMap& m, ProveVerdict& v) {
         v.rule = Rule::base;
         return true;
     }
-    if (!proposition1_shrinking(m, v.cycle)) return false;
-    if (!recheck(m, v.cycle)) throw std::logic_error("Proposition 1 split failed its re-check");
+    std::pair<int, int> sides;
+    if (!proposition1_shrinking(m, v.cycle, sides)) return false;
+    if (!recheck(m, v.cycle, sides)) throw std::logic_error("Proposition 1 split failed its re-check");
     v.rule = Rule::prop1;
     v.prop1 = Prop1Status::found;
     return true;
