@@ -33,13 +33,36 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE HEXNODE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT HEXNODE_GIT_COMMIT)
-  set(HEXNODE_GIT_COMMIT "unknown")
+# The commit stamped into reports (prove's "commit", the database's runs
+# table, --version): written at every build, not only at configure time, to
+# build/generated/git_commit.h (rewritten only when it changes, so only its
+# three users recompile); "-dirty" when the sources differ from HEAD,
+# "unknown" outside a git checkout.
+file(WRITE ${CMAKE_BINARY_DIR}/git_commit.cmake [=[
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY "${SRC}"
+                OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT commit)
+  set(commit "unknown")
+else()
+  execute_process(COMMAND git diff --quiet HEAD -- src enumerate verify tests CMakeLists.txt WORKING_DIRECTORY "${SRC}"
+                  RESULT_VARIABLE dirty ERROR_QUIET)
+  if(dirty)
+    set(commit "${commit}-dirty")
+  endif()
 endif()
+set(text "#pragma once\n#define HEXNODE_GIT_COMMIT \"${commit}\"\n")
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()
+]=])
+add_custom_target(hexnode_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/git_commit.h -P ${CMAKE_BINARY_DIR}/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_commit.h
+  COMMENT "Stamping the git commit")
 
 # The library.
 add_library(hexnode_core STATIC
@@ -86,11 +109,12 @@ add_library(hexnode_core STATIC
   src/tutte_embedding.cpp
   src/vocabulary.cpp
 )
-target_include_directories(hexnode_core PUBLIC src)
+target_include_directories(hexnode_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(hexnode_core hexnode_git_commit)
 target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
 target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC PkgConfig::NLOPT PkgConfig::ZSTD)
 target_compile_definitions(hexnode_core PUBLIC
-  HEXNODE_VERSION="${PROJECT_VERSION}" HEXNODE_GIT_COMMIT="${HEXNODE_GIT_COMMIT}")
+  HEXNODE_VERSION="${PROJECT_VERSION}")
 
 # build/hexnode: the command-line front end.
 add_executable(hexnode

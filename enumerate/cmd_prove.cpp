@@ -9,6 +9,7 @@
 #include "atomic_file.h"
 #include "commands.h"
 #include "error.h"
+#include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
 #include "prover.h"
 
 namespace hexnode::cli {

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "error.h"
+#include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
 
 int main(int argc, char** argv) {
     CLI::App app{"hexnode: singular nodes of hex meshes as sphere triangulations, and their\n"

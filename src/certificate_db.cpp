@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
 #include "planar_code.h"
 
 namespace hexnode {

@@ -54,6 +54,27 @@ TEST_CASE("cli: info describes each triangulation", "[cli]") {
     std::system(("rm -rf " + dir).c_str());
 }
 
+TEST_CASE("cli: --version and prove's report name the commit the binary was built from", "[cli]") {
+    // The stamp is written at build time (CMakeLists.txt): the checkout's
+    // HEAD, or any commit with "-dirty" when the sources differed (they may
+    // have been committed since). A clean stamp of another commit is the
+    // stale configure-time stamp this guards against.
+    std::string out, head;
+    REQUIRE(fixtures::run(bin + " --version", out) == 0);
+    const std::string stamp = out.substr(out.find('(') + 1, out.find(')') - out.find('(') - 1);
+    const bool git = fixtures::run("git -C '" + std::string(HEXNODE_SOURCE_DIR) + "' rev-parse --short=12 HEAD 2>/dev/null", head) == 0;
+    if (!git) {
+        CHECK(stamp == "unknown");
+    } else {
+        head = head.substr(0, 12);
+        const bool dirty = stamp.size() > 6 && stamp.substr(stamp.size() - 6) == "-dirty";
+        INFO("stamp " << stamp << ", HEAD " << head);
+        CHECK((stamp == head || dirty));
+    }
+    REQUIRE(fixtures::run(bin + " prove -N 6 --json", out) == 0);
+    CHECK(nlohmann::json::parse(out)["commit"] == stamp);
+}
+
 TEST_CASE("cli: bad input exits with code 2 and names the problem", "[cli][errors]") {
     auto dir = fixtures::temp_dir();
     std::string out;
