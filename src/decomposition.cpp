@@ -325,13 +325,16 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     // Straight sheets first (every closure variant), then sheets
                     // that may turn where they would cross themselves.
                     GrownSheet grown;
+                    std::string straight;  // why the first straight sheet failed
                     for (bool turn : {false, true}) {
                         for (variant = 0; variant < static_cast<unsigned>(o.variants); ++variant) {
                             grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, turn, pass ? o.backtracks : 0);
+                            if (!turn && variant == 0 && !grown.ok) straight = grown.failure;
                             if (grown.ok || grown.closed_at.empty()) break;  // no closure to vary
                         }
                         if (grown.ok) break;
                     }
+                    if (!grown.ok && grown.failure != straight) grown.failure = "straight, " + straight + "; turning, " + grown.failure;
                     Inflated inf;
                     Scan next;
                     if (pass == 0) retry[i] = !grown.ok;
