@@ -76,7 +76,7 @@ void CertificateStream::record_code(std::string_view code, int kind, const std::
     p.push_back(static_cast<char>(code.size()));
     p.append(code);
     p.push_back(static_cast<char>(kind));
-    if (kind == 1) {
+    if (kind == kSplit) {
         p.push_back(static_cast<char>(cycle.size()));
         for (int v : cycle) p.push_back(static_cast<char>(v));
     }

@@ -53,14 +53,17 @@ public:
     CertificateStream(const CertificateStream&) = delete;
     CertificateStream& operator=(const CertificateStream&) = delete;
 
-    void leaf(const Triangulation& t) { record(t, 0, {}); }
-    void split(const Triangulation& t, const std::vector<int>& cycle) { record(t, 1, cycle); }
-    void database(const Triangulation& t) { record(t, 2, {}); }
+    /// The record kinds (the table above).
+    static constexpr int kLeaf = 0, kSplit = 1, kDatabase = 2;
+
+    void leaf(const Triangulation& t) { record(t, kLeaf, {}); }
+    void split(const Triangulation& t, const std::vector<int>& cycle) { record(t, kSplit, cycle); }
+    void database(const Triangulation& t) { record(t, kDatabase, {}); }
     /// The same record from a binary planar code already made (n <= 255: n,
     /// then each vertex's clockwise list, 1-based, 0-ended), as
-    /// GeneratedMap::append_planar_code writes it; kind 0 leaf, 1 split (with
-    /// the cycle), 2 database. Throws std::logic_error for a code longer
-    /// than 255 bytes.
+    /// GeneratedMap::append_planar_code writes it; the cycle is written for
+    /// kSplit only. Throws std::logic_error for a code longer than 255
+    /// bytes.
     void record_code(std::string_view code, int kind, const std::vector<int>& cycle);
     /// Write the chunk end, finish the frame, rename into place.
     void commit();

@@ -1,12 +1,10 @@
 #include "cycles.h"
 
+#include <algorithm>
 #include <cstdint>
 
-#include "generator.h"
-
-#include <algorithm>
-
 #include "error.h"
+#include "generator.h"
 
 namespace hexnode {
 

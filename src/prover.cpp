@@ -382,8 +382,10 @@ nlohmann::json prove(const ProveOptions& o) {
                         code.clear();
                         m.append_planar_code(code);
                         // Base types and exceptions are certified in the database.
-                        const int kind = v.rule == Rule::leaf ? 0 : v.rule == Rule::prop1 || v.rule == Rule::shrinking ? 1 : 2;
-                        certs->record_code(code, kind, v.cycle);  // the cycle is written for kind 1 only
+                        const int kind = v.rule == Rule::leaf                                   ? CertificateStream::kLeaf
+                                         : v.rule == Rule::prop1 || v.rule == Rule::shrinking ? CertificateStream::kSplit
+                                                                                                : CertificateStream::kDatabase;
+                        certs->record_code(code, kind, v.cycle);
                     }
                     switch (v.rule) {
                         case Rule::leaf: ++r.leaf; break;
