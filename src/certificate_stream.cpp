@@ -1,5 +1,7 @@
 #include "certificate_stream.h"
 
+#include <algorithm>
+
 #include <zstd.h>
 
 #include <filesystem>
@@ -66,15 +68,22 @@ void CertificateStream::record(const Triangulation& t, int kind, const std::vect
     thread_local std::string code;
     code.clear();
     append_planar_code(t, code);
-    record_code(code, kind, cycle);
+    std::copy(code.begin(), code.end(), begin_record(code.size()));
+    end_record(kind, cycle);
 }
 
-void CertificateStream::record_code(std::string_view code, int kind, const std::vector<int>& cycle) {
-    if (code.size() > 255) throw std::logic_error("certificate stream: a planar code longer than 255 bytes");
+char* CertificateStream::begin_record(size_t code_len) {
+    if (code_len > 255) throw std::logic_error("certificate stream: a planar code longer than 255 bytes");
     std::string& p = impl_->pending;
-    p.push_back('T');
-    p.push_back(static_cast<char>(code.size()));
-    p.append(code);
+    const size_t at = p.size();
+    p.resize(at + 2 + code_len);
+    p[at] = 'T';
+    p[at + 1] = static_cast<char>(code_len);
+    return p.data() + at + 2;
+}
+
+void CertificateStream::end_record(int kind, const std::vector<int>& cycle) {
+    std::string& p = impl_->pending;
     p.push_back(static_cast<char>(kind));
     if (kind == kSplit) {
         p.push_back(static_cast<char>(cycle.size()));

@@ -35,7 +35,6 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "triangulation.h"
@@ -59,12 +58,13 @@ public:
     void leaf(const Triangulation& t) { record(t, kLeaf, {}); }
     void split(const Triangulation& t, const std::vector<int>& cycle) { record(t, kSplit, cycle); }
     void database(const Triangulation& t) { record(t, kDatabase, {}); }
-    /// The same record from a binary planar code already made (n <= 255: n,
-    /// then each vertex's clockwise list, 1-based, 0-ended), as
-    /// GeneratedMap::append_planar_code writes it; the cycle is written for
-    /// kSplit only. Throws std::logic_error for a code longer than 255
-    /// bytes.
-    void record_code(std::string_view code, int kind, const std::vector<int>& cycle);
+    /// A record whose binary planar code (n <= 255: n, then each vertex's
+    /// clockwise list, 1-based, 0-ended; GeneratedMap::write_planar_code)
+    /// the caller writes in place: begin_record returns where to write
+    /// exactly code_len bytes (<= 255; else std::logic_error), valid until
+    /// end_record, which adds the kind and the cycle (kSplit only).
+    char* begin_record(size_t code_len);
+    void end_record(int kind, const std::vector<int>& cycle);
     /// Write the chunk end, finish the frame, rename into place.
     void commit();
     long records() const { return records_; }

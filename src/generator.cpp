@@ -52,17 +52,25 @@ void GeneratedMap::to_triangulation(Triangulation& out) const {
     out.assign_rotation(first, heads);
 }
 
-void GeneratedMap::append_planar_code(std::string& out) const {
+size_t GeneratedMap::planar_code_size() const {
     size_t len = 1 + static_cast<size_t>(n);  // n, then per vertex its list and a 0
     for (int v = 0; v < n; ++v) len += deg[v];
-    const size_t at = out.size();
-    out.resize(at + len);
-    char* p = out.data() + at;
+    return len;
+}
+
+char* GeneratedMap::write_planar_code(char* p) const {
     *p++ = static_cast<char>(n);
     for (int v = 0; v < n; ++v) {
         for (int i = deg[v] - 1; i >= 0; --i) *p++ = static_cast<char>(adj[v][i] + 1);
         *p++ = '\0';
     }
+    return p;
+}
+
+void GeneratedMap::append_planar_code(std::string& out) const {
+    const size_t at = out.size();
+    out.resize(at + planar_code_size());
+    write_planar_code(out.data() + at);
 }
 
 int euler_max_n(int max_degree) {

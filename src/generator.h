@@ -64,6 +64,10 @@ struct GeneratedMap {
     void to_triangulation(Triangulation& out) const;
     /// Append binary planar_code (clockwise lists, no header).
     void append_planar_code(std::string& out) const;
+    /// Its length in bytes (1 + n + darts), and the code written at out
+    /// (that many bytes; returns the end).
+    size_t planar_code_size() const;
+    char* write_planar_code(char* out) const;
 };
 
 struct GeneratorOptions {

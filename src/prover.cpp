@@ -367,7 +367,6 @@ nlohmann::json prove(const ProveOptions& o) {
                 Triangulation t;  // reused by every type of the chunk that prove_fast leaves
                 ProveVerdict v;
                 v.cycle.reserve(kGeneratorMaxN);
-                std::string code;
                 generate(g, [&](const GeneratedMap& m) {
                     const auto t0 = std::chrono::steady_clock::now();
                     if (!prove_fast(m, v)) {
@@ -379,13 +378,12 @@ nlohmann::json prove(const ProveOptions& o) {
                     if (v.prop1 == Prop1Status::no_path) ++r.no_path;
                     if (v.prop1 == Prop1Status::found_not_shrinking) ++r.not_shrinking;
                     if (certs) {
-                        code.clear();
-                        m.append_planar_code(code);
+                        m.write_planar_code(certs->begin_record(m.planar_code_size()));
                         // Base types and exceptions are certified in the database.
                         const int kind = v.rule == Rule::leaf                                   ? CertificateStream::kLeaf
                                          : v.rule == Rule::prop1 || v.rule == Rule::shrinking ? CertificateStream::kSplit
                                                                                                 : CertificateStream::kDatabase;
-                        certs->record_code(code, kind, v.cycle);
+                        certs->end_record(kind, v.cycle);
                     }
                     switch (v.rule) {
                         case Rule::leaf: ++r.leaf; break;
