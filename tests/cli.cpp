@@ -71,7 +71,7 @@ TEST_CASE("cli: --version and prove's report name the commit the binary was buil
         INFO("stamp " << stamp << ", HEAD " << head);
         CHECK((stamp == head || dirty));
     }
-    REQUIRE(fixtures::run(bin + " prove -N 6 --json", out) == 0);
+    REQUIRE(fixtures::run(bin + " prove -N 6 --db '" + std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite' --json", out) == 0);
     CHECK(nlohmann::json::parse(out)["commit"] == stamp);
 }
 
