@@ -5,12 +5,40 @@
 # paper's eight nodes (written to local/), and the meshes of ../shared/meshes
 # when that folder exists, $JOBS meshes at a time (default 2). Run from the
 # repository root after building (most of the time goes to knob and
-# lever_arm).
+# lever_arm). An interrupted or failed run puts the previous results back:
+# they are moved aside to $out/.previous first (the outputs name their own
+# paths, so they are written in place) and restored unless the run ends.
 set -uo pipefail
 out=results/decompose
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-rm -rf "$out/logs" "$out/decomposed" "$out/local" "$out"/*.json
+previous="$out/.previous"
+done_=0
+restore() {
+    if [ "$done_" = 1 ]; then
+        rm -rf "$previous"
+    elif [ -d "$previous" ]; then
+        # Stop the meshes still running first (each job's hexnode, then the
+        # job), or they would write over what is put back.
+        for j in $(jobs -p); do
+            pkill -TERM -P "$j" 2> /dev/null
+            kill "$j" 2> /dev/null
+        done
+        wait
+        rm -rf "$out/logs" "$out/decomposed" "$out/local" "$out/summary.md"
+        mv "$previous"/* "$out"/ 2> /dev/null
+        rmdir "$previous"
+        echo "run.sh: interrupted; the previous results are back in $out" >&2
+    fi
+    rm -rf "$tmp"
+}
+trap restore EXIT
+trap 'exit 130' INT TERM
+if [ -d "$previous" ]; then
+    echo "run.sh: $previous exists (an earlier run was cut off before it could restore it): put it back by hand first" >&2
+    exit 2
+fi
+mkdir "$previous"
+for x in logs decomposed local summary.md; do [ -e "$out/$x" ] && mv "$out/$x" "$previous/"; done
 mkdir -p "$out/logs" "$out/decomposed" "$out/local"
 H=build/hexnode
 JOBS=${JOBS:-2}
@@ -61,4 +89,5 @@ done
 wait
 for name in "${rows[@]}"; do cat "$tmp/$name.row" >> "$out/summary.md"; done
 [ -d "$shared" ] || echo "| (../shared/meshes is absent: its meshes were not run) | | | | | |" >> "$out/summary.md"
+done_=1
 echo "wrote $out/summary.md"
