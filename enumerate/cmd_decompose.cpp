@@ -18,11 +18,16 @@ namespace {
 
 nlohmann::json step_json(const DecomposeStep& s) {
     nlohmann::json passed = nlohmann::json::array();
-    for (auto& p : s.passed) passed.push_back({{"vertex", p.vertex}, {"before", p.before}, {"after", {p.after_first, p.after_second}}});
-    return {{"node", s.node},           {"signature", s.signature}, {"key", s.key},
-            {"split", s.split},         {"split_source", s.split_source}, {"sheet_faces", s.sheet_faces},
-            {"closed_at", s.closed_at}, {"nodes_passed", passed},   {"nodes_after", s.nodes_after},
-            {"potential_after", s.potential_after}, {"offset", s.offset}, {"backtracks", s.backtracks}, {"rejected", s.rejected}};
+    for (auto& p : s.passed) passed.push_back({{"vertex", p.vertex}, {"before", p.before}, {"after", p.after}});
+    nlohmann::json j{{"node", s.node},           {"signature", s.signature}, {"key", s.key},
+                     {"split", s.split},         {"split_source", s.split_source}, {"sheet_faces", s.sheet_faces},
+                     {"closed_at", s.closed_at}, {"nodes_passed", passed},   {"nodes_after", s.nodes_after},
+                     {"potential_after", s.potential_after}, {"offset", s.offset}, {"backtracks", s.backtracks}, {"rejected", s.rejected}};
+    if (s.crossing_edges) {  // only for sheets that cross themselves: the other logs stay as they were
+        j["crossing_edges"] = s.crossing_edges;
+        j["triple_points"] = s.triple_points;
+    }
+    return j;
 }
 
 }  // namespace
@@ -33,7 +38,7 @@ void add_decompose(CLI::App& app) {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
         int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2;
-        bool json = false, partial = false, strict = false;
+        bool json = false, partial = false, strict = false, no_crossing = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
@@ -45,6 +50,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
     cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
     cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
+    cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -67,6 +73,7 @@ void add_decompose(CLI::App& app) {
         d.variants = o->variants;
         d.backtracks = o->backtracks;
         d.restarts = o->restarts;
+        d.crossing = !o->no_crossing;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -109,8 +116,14 @@ void add_decompose(CLI::App& app) {
                           << s.sheet_faces << " faces";
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
+                if (s.crossing_edges)
+                    std::cout << ", crossing itself along " << s.crossing_edges << " edges" << (s.triple_points ? " with " + std::to_string(s.triple_points) + " triple points" : "");
                 std::cout << "; through " << s.passed.size() << " node" << (s.passed.size() == 1 ? "" : "s") << ":";
-                for (auto& p : s.passed) std::cout << " " << p.vertex << " " << p.before << " -> " << p.after_first << " + " << p.after_second << ";";
+                for (auto& p : s.passed) {
+                    std::cout << " " << p.vertex << " " << p.before << " ->";
+                    for (size_t k = 0; k < p.after.size(); ++k) std::cout << (k ? " + " : " ") << p.after[k];
+                    std::cout << ";";
+                }
                 std::cout << " " << s.nodes_after << " nodes left";
                 if (!s.rejected.empty()) std::cout << " (" << s.rejected.size() << " candidates rejected first)";
                 std::cout << "\n";

@@ -298,9 +298,11 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         bool done = false;
         // Pass 0 grows every sheet greedily. Only when no candidate works
         // does pass 1 retry, with backtracking over closures, the candidates
-        // whose sheet did not grow (the others would fail as before).
+        // whose sheet did not grow (the others would fail as before), and
+        // then pass 2 every candidate with sheets that may cross themselves.
         std::vector<char> retry;  // by candidate of pass 0, in order
-        for (int pass = 0; pass < (o.backtracks > 0 ? 2 : 1) && !done; ++pass) {
+        for (int pass = 0; pass < 3 && !done; ++pass) {
+            if ((pass == 1 && o.backtracks == 0) || (pass == 2 && !o.crossing)) continue;
             size_t index = 0;  // candidates of this pass, in order
             for (int ni : order) {
                 const Node& n = cur.nodes[ni];
@@ -312,7 +314,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     const size_t i = index++;
                     if (pass == 0) retry.push_back(1);
                     // Skipped: used before the search restarted here, or not to retry.
-                    if (position++ < resume || (pass == 1 && (i >= retry.size() || !retry[i]))) {
+                    if (position++ < resume || (pass == 1 && (i >= retry.size() || !retry[i])) || (pass == 2 && i >= retry.size())) {
                         if (ci + 1 == cands.size() && !others_added) {
                             others_added = true;
                             for (auto& x : other_candidates(n, costs, cands[0].cycle, o.max_candidates - 1)) cands.push_back(std::move(x));
@@ -320,21 +322,23 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                         continue;
                     }
                     ++res.candidates_tried;
-                    const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source + (pass ? ", backtracking" : "") + ")";
+                    const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source +
+                                             (pass == 1 ? ", backtracking" : pass == 2 ? ", crossing" : "") + ")";
                     auto reject = [&](const std::string& why) { rejected.push_back(what + ": " + why); };
                     // Straight sheets first (every closure variant), then sheets
                     // that may turn where they would cross themselves.
                     GrownSheet grown;
                     std::string straight;  // why the first straight sheet failed
-                    for (bool turn : {false, true}) {
+                    const auto growths = pass == 2 ? std::vector{SheetGrowth::cross} : std::vector{SheetGrowth::straight, SheetGrowth::turn};
+                    for (SheetGrowth growth : growths) {
                         for (variant = 0; variant < static_cast<unsigned>(o.variants); ++variant) {
-                            grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, turn, pass ? o.backtracks : 0);
-                            if (!turn && variant == 0 && !grown.ok) straight = grown.failure;
+                            grown = grow_sheet(topo, seed_faces(topo, n, c.cycle), score, growth, pass ? o.backtracks : 0);
+                            if (growth == SheetGrowth::straight && variant == 0 && !grown.ok) straight = grown.failure;
                             if (grown.ok || grown.closed_at.empty()) break;  // no closure to vary
                         }
                         if (grown.ok) break;
                     }
-                    if (!grown.ok && grown.failure != straight) grown.failure = "straight, " + straight + "; turning, " + grown.failure;
+                    if (!grown.ok && pass < 2 && grown.failure != straight) grown.failure = "straight, " + straight + "; turning, " + grown.failure;
                     Inflated inf;
                     Scan next;
                     if (pass == 0) retry[i] = !grown.ok;
@@ -358,12 +362,15 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                         st.closed_at = grown.closed_at;
                         st.offset = inf.offset;
                         st.backtracks = grown.backtracks;
+                        st.crossing_edges = static_cast<long>(grown.crossed_at.size());
+                        st.triple_points = inf.triple_hexes;
                         const SingularGraph after = singular_graph(inf.mesh);
-                        std::map<int, int> copy(inf.copies.begin(), inf.copies.end());
                         for (const Node& x : cur.nodes) {
-                            auto it = copy.find(x.v);
-                            if (it == copy.end()) continue;
-                            st.passed.push_back({x.v, x.signature, vertex_type(inf.mesh, after, x.v), vertex_type(inf.mesh, after, it->second)});
+                            auto it = std::lower_bound(inf.copies.begin(), inf.copies.end(), std::pair(x.v, -1));
+                            if (it == inf.copies.end() || it->first != x.v) continue;
+                            DecomposeStep::Passed p{x.v, x.signature, {vertex_type(inf.mesh, after, x.v)}};
+                            for (; it != inf.copies.end() && it->first == x.v; ++it) p.after.push_back(vertex_type(inf.mesh, after, it->second));
+                            st.passed.push_back(std::move(p));
                         }
                         st.nodes_after = static_cast<long>(next.nodes.size());
                         st.potential_after = next.potential;

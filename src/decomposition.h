@@ -15,7 +15,8 @@
 //      ending on the boundary (straight sheets first, then sheets that turn
 //      where they would cross themselves), and inflate_sheet pillows it;
 //      the growth is greedy, and only when no candidate of any node works
-//      are they all tried again with backtracking over the closures;
+//      are they all tried again with backtracking over the closures, and
+//      then with sheets that may cross themselves;
 //   4. the result must be a valid hex mesh (no face in three hexes, every
 //      interior vertex's hexes close into a sphere, no inverted hex touched)
 //      and must lower the potential: first the sum over the nodes of the
@@ -57,6 +58,10 @@ struct DecomposeOptions {
     /// candidate (the (0,0,12) local mesh needs one). The state with the
     /// lowest potential seen is returned when nodes are left.
     int restarts = 2;
+    /// When no sheet that does not cross itself works (with backtracking),
+    /// try every candidate again with sheets that may cross themselves
+    /// (sheet.h, SheetGrowth::cross).
+    bool crossing = true;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
 };
 
@@ -64,7 +69,10 @@ struct DecomposeStep {
     struct Passed {
         int vertex = -1;                  ///< a node the sheet passed through (before the step's numbering)
         std::string before;               ///< its signature
-        std::string after_first, after_second;  ///< the types of its two copies: a signature, "curve(k)" or "regular"
+        /// The types of its pieces (the vertex and its copies; two, or up to
+        /// eight where the sheet crosses itself there): a signature,
+        /// "curve(k)" or "regular".
+        std::vector<std::string> after;
     };
     int node = -1;                 ///< the node the sheet was made for
     std::string signature, key;    ///< its type
@@ -76,6 +84,8 @@ struct DecomposeStep {
     long nodes_after = 0, potential_after = 0;
     double offset = 0;             ///< the copies' offset (sheet.h)
     int backtracks = 0;            ///< other closures the sheet's growth tried (sheet.h; 0: the greedy growth)
+    long crossing_edges = 0;       ///< edges where the sheet crosses itself (SheetGrowth::cross; 0 otherwise)
+    long triple_points = 0;        ///< vertices where three of its layers cross
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 

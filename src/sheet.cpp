@@ -1,6 +1,8 @@
 #include "sheet.h"
 
+#include "error.h"
 #include "mesh_quality.h"
+#include "singular_graph.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,8 +46,13 @@ std::vector<int> faces_at(const HexTopology& t, int v) {
 /// w are dropped, since taking another path there leaves w as it was.
 class Grower {
 public:
-    Grower(const HexTopology& t, const ClosureScore& score, bool turn, int backtracks)
-        : t_(t), score_(score), turn_(turn), budget_(backtracks), near_(t.boundary_vertex.size(), 0) {
+    Grower(const HexTopology& t, const ClosureScore& score, SheetGrowth growth, int backtracks)
+        : t_(t),
+          score_(score),
+          turn_(growth == SheetGrowth::turn),
+          cross_(growth == SheetGrowth::cross),
+          budget_(backtracks),
+          near_(t.boundary_vertex.size(), 0) {
         s_.in.assign(t.faces.size(), 0);
         s_.count.assign(t.edges.size(), 0);
         s_.blocked.assign(t.edges.size(), 0);
@@ -56,10 +63,10 @@ public:
     GrownSheet run(const std::vector<int>& seed) {
         for (int f : seed)
             if (!add(f)) return result();
-        bool ok = grow();
+        bool ok = grow() && separates();
         if (!ok) {
             const GrownSheet first = s_.out;  // the failure reported when no other closure helps
-            while (!ok && backtrack()) ok = grow();
+            while (!ok && backtrack()) ok = grow() && separates();
             if (!ok) {
                 s_.out = first;
                 if (tried_) s_.out.failure += " (and after " + std::to_string(tried_) + " other closures)";
@@ -71,6 +78,76 @@ public:
     }
 
 private:
+    /// For a sheet that crosses itself, what inflation needs of the regions
+    /// it cuts the hexes at each of its vertices into (sheet.h): the four
+    /// sectors around a crossing edge are four regions; a region that does
+    /// not meet the boundary has 0 or 2 corners (sectors of crossing edges),
+    /// or 3 at a triple point (else its copy's hexes leave a hole that no
+    /// new hex fills); and at a boundary vertex each region meets the
+    /// boundary in one arc at most (else its copy would pinch the
+    /// boundary). Checked when the growth is done: a
+    /// later layer may still cut a region. False, naming the vertex, when
+    /// not. Cost O(hexes at the sheet's vertices).
+    bool separates() {
+        if (!cross_) return true;
+        std::vector<int> vs;
+        for (int f : s_.out.faces)
+            for (int v : t_.faces[f].v) vs.push_back(v);
+        std::sort(vs.begin(), vs.end());
+        vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+        std::map<int, int> reg;  // hex at v -> region
+        for (int v : vs) {
+            reg.clear();
+            int regions = 0;
+            for (int h0 : t_.vertex_hexes[v]) {
+                if (!reg.emplace(h0, regions).second) continue;
+                std::vector<int> q{h0};
+                while (!q.empty()) {
+                    const int h = q.back();
+                    q.pop_back();
+                    for (int f : t_.hex_faces[h]) {
+                        if (s_.in[f] || t_.faces[f].boundary()) continue;
+                        const auto& fv = t_.faces[f].v;
+                        if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
+                        const int o = t_.faces[f].hexes[0] == h ? t_.faces[f].hexes[1] : t_.faces[f].hexes[0];
+                        if (reg.emplace(o, regions).second) q.push_back(o);
+                    }
+                }
+                ++regions;
+            }
+            int cuts = 0, crossings = 0;     // boundary edges at v on the sheet; crossing edges at v
+            std::vector<int> corners(regions, 0);
+            for (int e : t_.vertex_edges[v]) {
+                if (t_.edges[e].boundary) cuts += s_.count[e] == 1;
+                if (s_.count[e] != 4) continue;
+                ++crossings;
+                std::vector<int> around;
+                for (int f : t_.edges[e].faces)
+                    for (int h : t_.faces[f].hexes) around.push_back(reg[h]);
+                std::sort(around.begin(), around.end());
+                around.erase(std::unique(around.begin(), around.end()), around.end());
+                if (around.size() != 4) return fail("the sheet touches itself at edge " + edge_name(t_, e) + " without crossing there", v);
+                for (int x : around) ++corners[x];
+            }
+            std::vector<char> touching(regions, 0);  // regions with a boundary face at v
+            for (int h : t_.vertex_hexes[v])
+                for (int f : t_.hex_faces[h]) {
+                    const auto& fv = t_.faces[f].v;
+                    if (t_.faces[f].boundary() && std::find(fv.begin(), fv.end(), v) != fv.end()) touching[reg[h]] = 1;
+                }
+            for (int x = 0; x < regions; ++x)
+                if (!touching[x] && corners[x] != 0 && corners[x] != 2 && !(corners[x] == 3 && crossings == 6))
+                    return fail("the sheet's layers cross at vertex " + std::to_string(v) + " in a way no hex fills (a region with " +
+                                    std::to_string(corners[x]) + " corners)",
+                                v);
+            if (!t_.boundary_vertex[v]) continue;
+            const long arcs = std::count(touching.begin(), touching.end(), 1);
+            if (arcs != std::max(cuts, 1))
+                return fail("the sheet meets boundary vertex " + std::to_string(v) + " more than once without crossing there", v);
+        }
+        return true;
+    }
+
     /// Everything a choice point restores.
     struct State {
         std::vector<char> in;              // faces in the sheet
@@ -93,7 +170,8 @@ private:
 
     const HexTopology& t_;
     const ClosureScore& score_;
-    bool turn_;
+    bool turn_;   // turn where the straight continuation would cross the sheet
+    bool cross_;  // cross there instead (SheetGrowth::cross)
     int budget_;       // backtracks left
     int tried_ = 0;    // backtracks taken
     State s_;
@@ -108,6 +186,12 @@ private:
         std::sort(r.faces.begin(), r.faces.end());
         std::sort(r.closed_at.begin(), r.closed_at.end());
         std::sort(r.turned_at.begin(), r.turned_at.end());
+        r.crossed_at.clear();
+        for (int f : r.faces)
+            for (int i = 0; i < 4; ++i)
+                if (const int e = t_.edge_between(t_.faces[f].v[i], t_.faces[f].v[(i + 1) % 4]); s_.count[e] == 4) r.crossed_at.push_back(e);
+        std::sort(r.crossed_at.begin(), r.crossed_at.end());
+        r.crossed_at.erase(std::unique(r.crossed_at.begin(), r.crossed_at.end()), r.crossed_at.end());
         return r;
     }
 
@@ -216,7 +300,8 @@ private:
         for (int i = 0; i < 4; ++i) {
             const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
             ++s_.count[e];
-            if (s_.count[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
+            if (!cross_ && s_.count[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
+            if (s_.count[e] > 4) return fail("edge " + edge_name(t_, e) + " has five sheet faces (more than two layers cross there)", q[i]);
             if (t_.edges[e].boundary && s_.count[e] > 1)
                 return fail("boundary edge " + edge_name(t_, e) + " has two sheet faces (the sheet pinches the boundary)", q[i]);
             s_.edges.push_back(e);
@@ -226,13 +311,13 @@ private:
     }
 
     /// Whether face f can join the sheet without an edge getting three
-    /// sheet faces (or a boundary edge two).
+    /// sheet faces (five when crossing), or a boundary edge two.
     bool fits(int f) const {
         if (s_.in[f] || t_.faces[f].boundary()) return false;
         const auto& q = t_.faces[f].v;
         for (int i = 0; i < 4; ++i) {
             const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
-            if (s_.count[e] >= 2 || (t_.edges[e].boundary && s_.count[e] >= 1)) return false;
+            if (s_.count[e] >= (cross_ ? 4 : 2) || (t_.edges[e].boundary && s_.count[e] >= 1)) return false;
         }
         return true;
     }
@@ -247,11 +332,23 @@ private:
     /// Across every regular edge with one sheet face, add the parallel face.
     /// Where that face would make the sheet cross itself, the edge is
     /// blocked instead: the sheet then turns there, closed at the edge's
-    /// ends like at a singular edge.
+    /// ends like at a singular edge. When crossing, the face is added, and
+    /// a regular edge with three sheet faces gets the fourth.
     bool propagate() {
         while (!s_.edges.empty()) {
             const int e = s_.edges.front();
             s_.edges.pop_front();
+            if (cross_) {
+                const int c = s_.count[e];
+                if ((c != 1 && c != 3) || !t_.regular(e)) continue;
+                int g = -1;
+                for (int x : t_.edges[e].faces)
+                    if (s_.in[x] == (c == 1)) g = x;  // c == 1: the sheet's face; c == 3: the free one
+                if (c == 1) g = t_.opposite_face(g, e);
+                if (g < 0) return fail("no face opposite the sheet at regular edge " + edge_name(t_, e), t_.edges[e].a);
+                if (!add(g)) return false;
+                continue;
+            }
             if (s_.count[e] != 1 || !t_.regular(e) || s_.blocked[e]) continue;
             int f = -1;
             for (int g : t_.edges[e].faces)
@@ -301,6 +398,18 @@ private:
         if (components == 0) return 0;
         const bool boundary = t_.boundary_vertex[v];
         const std::string at = "vertex " + std::to_string(v);
+        if (cross_) {
+            // Any number of layers: pair up the ends, an interior end with
+            // another end or (at a boundary vertex) a free boundary edge.
+            std::vector<int> odd;
+            for (int e : ve)
+                if (s_.count[e] % 2 == 1 && !t_.edges[e].boundary) odd.push_back(e);
+            if (odd.empty()) return 0;
+            std::vector<int> targets(odd.begin() + 1, odd.end());
+            for (int e : ve)
+                if (boundary && t_.edges[e].boundary && s_.count[e] == 0) targets.push_back(e);
+            return close_path(v, ve, local, fs, odd[0], targets);
+        }
         if (components > 1) return stuck("the sheet meets " + at + " more than once", v);
         if (!boundary) {
             if (ends.empty()) return 0;  // one cycle: manifold here
@@ -351,28 +460,50 @@ private:
     std::vector<std::vector<int>> closures(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs, int from,
                                            const std::vector<int>& to) {
         const int n = static_cast<int>(ve.size());
-        std::vector<std::vector<std::pair<int, int>>> adj(n);  // link vertex -> (link vertex, face)
-        for (int f : fs) {
-            if (!fits(f)) continue;
-            auto [a, b] = edges_at(t_, f, v);
-            adj[local[a]].push_back({local[b], f});
-            adj[local[b]].push_back({local[a], f});
-        }
         std::vector<char> goal(n, 0);
         for (int e : to) goal[local[e]] = 1;
+        // A step of a closing path: along a free face to a free link vertex
+        // or a goal; when crossing, on straight across regular edges that
+        // one straight layer of the sheet already passes (through the two
+        // free faces there), to the next free vertex or goal.
+        struct Step {
+            int y;
+            std::vector<int> faces, through;  // in order from the step's start; the crossed link vertices
+        };
+        std::vector<std::vector<Step>> adj(n);
+        auto other_end = [&](int f, int x) {
+            auto [p, r] = edges_at(t_, f, v);
+            return local[p] == x ? local[r] : local[p];
+        };
+        for (int f : fs) {
+            if (!fits(f)) continue;
+            auto [p, r] = edges_at(t_, f, v);
+            for (int x : {local[p], local[r]}) {
+                Step st{other_end(f, x), {f}, {}};
+                while (cross_ && !goal[st.y] && s_.count[ve[st.y]] == 2 && t_.regular(ve[st.y]) && st.through.size() < static_cast<size_t>(n)) {
+                    const int g = t_.opposite_face(st.faces.back(), ve[st.y]);
+                    if (g < 0 || !fits(g)) break;
+                    st.through.push_back(st.y);
+                    st.faces.push_back(g);
+                    st.y = other_end(g, st.y);
+                }
+                if (goal[st.y] || s_.count[ve[st.y]] == 0) adj[x].push_back(std::move(st));  // through free edges only
+            }
+        }
         const int a = local[from];
-        std::vector<int> prev(n, -2), via(n, -1);
+        std::vector<int> prev(n, -2);
+        std::vector<const Step*> via(n, nullptr);
         std::deque<int> q{a};
         prev[a] = -1;
         int hit = -1;
         while (!q.empty() && hit < 0) {
             const int x = q.front();
             q.pop_front();
-            for (auto [y, f] : adj[x]) {
+            for (const Step& st : adj[x]) {
+                const int y = st.y;
                 if (prev[y] != -2) continue;
-                if (!goal[y] && s_.count[ve[y]] != 0) continue;  // through free edges only
                 prev[y] = x;
-                via[y] = f;
+                via[y] = &st;
                 if (goal[y]) {
                     hit = y;
                     break;
@@ -381,8 +512,8 @@ private:
             }
         }
         if (hit < 0) return {};
-        std::vector<int> shortest;  // faces of the closing path
-        for (int y = hit; prev[y] >= 0; y = prev[y]) shortest.push_back(via[y]);
+        std::vector<int> shortest;  // faces of the closing path, from its end
+        for (int y = hit; prev[y] >= 0; y = prev[y]) shortest.insert(shortest.end(), via[y]->faces.rbegin(), via[y]->faces.rend());
         const bool scored = score_ && !t_.boundary_vertex[v] && to.size() == 1;
         if (!scored && budget_ <= 0) return {shortest};
         // The simple paths at most 3 longer than the shortest (at most 64).
@@ -396,11 +527,13 @@ private:
         std::vector<char> on(n, 0);
         on[a] = 1;
         std::function<void(int)> dfs = [&](int x) {
-            for (auto [y, f] : adj[x]) {
+            for (const Step& st : adj[x]) {
                 if (paths.size() >= 64) return;
-                if (on[y] || (!goal[y] && s_.count[ve[y]] != 0)) continue;
+                const int y = st.y;
+                if (on[y]) continue;
+                stack_v.insert(stack_v.end(), st.through.begin(), st.through.end());
                 stack_v.push_back(y);
-                stack_f.push_back(f);
+                stack_f.insert(stack_f.end(), st.faces.begin(), st.faces.end());
                 if (goal[y]) {
                     paths.push_back({stack_v, stack_f, 0});
                 } else if (stack_v.size() < limit) {
@@ -408,8 +541,8 @@ private:
                     dfs(y);
                     on[y] = 0;
                 }
-                stack_v.pop_back();
-                stack_f.pop_back();
+                stack_v.resize(stack_v.size() - st.faces.size());
+                stack_f.resize(stack_f.size() - st.faces.size());
             }
         };
         dfs(a);
@@ -444,6 +577,8 @@ private:
                 sheet_adj[local[x]].push_back(local[y]);
                 sheet_adj[local[y]].push_back(local[x]);
             }
+        for (const auto& x : sheet_adj)
+            if (x.size() > 2) return false;  // the sheet crosses itself at v: no single cycle to score
         std::vector<int> existing{a};
         for (int prev = -1, cur = a; cur != b;) {
             int next = -1;
@@ -541,8 +676,8 @@ std::array<double, 3> centroid(const HexMesh& m, int h) {
 
 }  // namespace
 
-GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score, bool turn, int backtracks) {
-    Grower g(t, score, turn, backtracks);
+GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const ClosureScore& score, SheetGrowth growth, int backtracks) {
+    Grower g(t, score, growth, backtracks);
     return g.run(seed);
 }
 
@@ -562,8 +697,17 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
             fedges[f][i] = t.edge_between(t.faces[f].v[i], t.faces[f].v[(i + 1) % 4]);
             ++count[fedges[f][i]];
         }
-    // 1. Orient: plus[f] = the hex on the sheet's second side.
+    std::vector<int> crossing_edges;  // four sheet faces: the sheet crosses itself there
+    for (int f : faces)
+        for (int e : fedges[f])
+            if (count[e] == 4) crossing_edges.push_back(e);
+    std::sort(crossing_edges.begin(), crossing_edges.end());
+    crossing_edges.erase(std::unique(crossing_edges.begin(), crossing_edges.end()), crossing_edges.end());
+    // 1. Orient: plus[f] = the hex on the sheet's second side. Across an
+    // edge with two sheet faces the side continues into the other face;
+    // across a crossing edge into the opposite face (the same layer).
     std::vector<int> plus(t.faces.size(), -1);
+    bool oriented = true;  // false: a one-sided sheet that crosses itself (sides from the faces' own order)
     for (int f0 : faces) {
         if (plus[f0] >= 0) continue;
         plus[f0] = t.faces[f0].hexes[1];
@@ -572,18 +716,16 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
             const int f = q.front();
             q.pop_front();
             for (int e : fedges[f]) {
-                if (count[e] != 2) continue;
-                int g = -1;
-                for (int x : t.edges[e].faces)
-                    if (in[x] && x != f) g = x;
-                // Walk around e from f's second side until g.
-                int hex = plus[f], came = f, gp = -1;
-                for (int guard = 0; guard < 64 && gp < 0; ++guard) {
+                if (count[e] != 2 && count[e] != 4) continue;
+                // Walk around e from f's second side to the layer's next face.
+                int hex = plus[f], came = f, g = -1, gp = -1, met = 0;
+                for (int guard = 0; guard < 64 && g < 0; ++guard) {
                     int next = -1;
                     for (int x : t.hex_faces[hex])
                         if (x != came && std::find(t.edges[e].faces.begin(), t.edges[e].faces.end(), x) != t.edges[e].faces.end()) next = x;
                     if (next < 0) return fail("the hexes around edge " + edge_name(t, e) + " do not close");
-                    if (next == g) {
+                    if (in[next] && ++met == count[e] / 2) {
+                        g = next;
                         gp = hex;
                         break;
                     }
@@ -591,82 +733,260 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
                     hex = t.faces[next].hexes[0] == hex ? t.faces[next].hexes[1] : t.faces[next].hexes[0];
                     came = next;
                 }
-                if (gp < 0) return fail("the hexes around edge " + edge_name(t, e) + " do not close");
+                if (g < 0 || g == f) return fail("the hexes around edge " + edge_name(t, e) + " do not close");
                 if (plus[g] < 0) {
                     plus[g] = gp;
                     q.push_back(g);
                 } else if (plus[g] != gp) {
-                    return fail("the sheet is one-sided (not orientable) at edge " + edge_name(t, e));
+                    if (crossing_edges.empty()) return fail("the sheet is one-sided (not orientable) at edge " + edge_name(t, e));
+                    oriented = false;
                 }
             }
         }
     }
-    // 2. The two sides at every sheet vertex.
+    auto first_side = [&](int f) { return oriented ? (t.faces[f].hexes[0] == plus[f] ? t.faces[f].hexes[1] : t.faces[f].hexes[0]) : t.faces[f].hexes[0]; };
+    // 2. The regions at every sheet vertex: its hexes, connected through
+    // faces at the vertex that are not in the sheet.
     std::vector<int> sheet_vertices;
     for (int f : faces)
         for (int v : t.faces[f].v) sheet_vertices.push_back(v);
     std::sort(sheet_vertices.begin(), sheet_vertices.end());
     sheet_vertices.erase(std::unique(sheet_vertices.begin(), sheet_vertices.end()), sheet_vertices.end());
-    std::vector<std::map<int, int>> side(sheet_vertices.size());  // hex -> +1 / -1
-    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
+    const int ns = static_cast<int>(sheet_vertices.size());
+    auto sheet_index = [&](int v) { return static_cast<int>(std::lower_bound(sheet_vertices.begin(), sheet_vertices.end(), v) - sheet_vertices.begin()); };
+    std::vector<std::vector<std::pair<int, int>>> region(ns);  // per sheet vertex: (hex, region), by hex
+    std::vector<std::vector<int>> copy_id(ns);                 // per sheet vertex and region: the vertex standing for it
+    const int nv = static_cast<int>(m.points.size());
+    int extra = 0;  // copies beyond the second side's
+    auto region_of = [&](int i, int h) { return std::lower_bound(region[i].begin(), region[i].end(), std::pair(h, -1))->second; };
+    for (int i = 0; i < ns; ++i) {
         const int v = sheet_vertices[i];
-        auto& s = side[i];
-        std::deque<int> q;
-        auto put = [&](int h, int sgn) {
-            auto it = s.find(h);
-            if (it == s.end()) {
-                s[h] = sgn;
-                q.push_back(h);
-                return true;
-            }
-            return it->second == sgn;
-        };
-        for (int f : faces_at(t, v))
-            if (in[f]) {
-                const int p = plus[f], mn = t.faces[f].hexes[0] == p ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
-                if (!put(p, 1) || !put(mn, -1)) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
-            }
-        while (!q.empty()) {
-            const int h = q.front();
-            q.pop_front();
-            for (int f : t.hex_faces[h]) {
-                if (in[f] || t.faces[f].boundary()) continue;
-                const auto& fv = t.faces[f].v;
-                if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
-                const int o = t.faces[f].hexes[0] == h ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
-                if (!put(o, s[h])) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
+        std::map<int, int> reg;  // hex -> region
+        int regions = 0;
+        for (int h0 : t.vertex_hexes[v]) {
+            if (reg.count(h0)) continue;
+            const int id = regions++;
+            reg[h0] = id;
+            std::deque<int> q{h0};
+            while (!q.empty()) {
+                const int h = q.front();
+                q.pop_front();
+                for (int f : t.hex_faces[h]) {
+                    if (in[f] || t.faces[f].boundary()) continue;
+                    const auto& fv = t.faces[f].v;
+                    if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
+                    const int o = t.faces[f].hexes[0] == h ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
+                    if (reg.emplace(o, id).second) q.push_back(o);
+                }
             }
         }
-        if (s.size() != t.vertex_hexes[v].size()) return fail("the hexes at vertex " + std::to_string(v) + " are not all reached from the sheet");
+        region[i].assign(reg.begin(), reg.end());
+        // The first sheet face's first side keeps v, its second side gets
+        // the copy nv + i, further regions the copies after all those.
+        int keep = -1, second = -1;
+        std::vector<char> met(regions, 0);
+        for (int f : faces_at(t, v)) {
+            if (!in[f]) continue;
+            const int a = reg[first_side(f)], b = reg[t.faces[f].hexes[0] == first_side(f) ? t.faces[f].hexes[1] : t.faces[f].hexes[0]];
+            if (a == b) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
+            if (keep < 0) keep = a, second = b;
+            if (regions == 2 && a != keep) return fail("the sheet does not separate the hexes at vertex " + std::to_string(v));
+            met[a] = met[b] = 1;
+        }
+        if (std::count(met.begin(), met.end(), 0)) return fail("the hexes at vertex " + std::to_string(v) + " are not all reached from the sheet");
+        copy_id[i].assign(regions, -1);
+        copy_id[i][keep] = v;
+        copy_id[i][second] = nv + i;
+        for (int& c : copy_id[i])
+            if (c < 0) c = nv + ns + extra++;
     }
-    // 3. Copies, new hexes, and positions (tried with shrinking offsets).
-    const int nv = static_cast<int>(m.points.size());
-    std::map<int, int> copy;  // sheet vertex -> its second-side copy
-    for (size_t i = 0; i < sheet_vertices.size(); ++i) copy[sheet_vertices[i]] = nv + static_cast<int>(i);
+    auto copy_of = [&](int v, int h) {
+        const int i = sheet_index(v);
+        return copy_id[i][region_of(i, h)];
+    };
+    // 3. Copies and new hexes.
     HexMesh out = m;
-    out.points.resize(nv + sheet_vertices.size());
-    for (size_t i = 0; i < sheet_vertices.size(); ++i)
-        for (auto [h, sgn] : side[i])
-            if (sgn > 0)
-                for (int& x : out.hexes[h])
-                    if (x == sheet_vertices[i]) x = copy[x];
+    out.points.resize(nv + ns + extra);
+    for (int i = 0; i < ns; ++i)
+        for (auto [h, reg] : region[i])
+            for (int& x : out.hexes[h])
+                if (x == sheet_vertices[i]) x = copy_id[i][reg];
     for (int f : faces) {
+        const int a = first_side(f), b = t.faces[f].hexes[0] == a ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
         auto q = t.faces[f].v;  // outward for hexes[0]
-        if (t.faces[f].hexes[0] == plus[f]) std::swap(q[1], q[3]);  // outward for the first-side hex
-        out.hexes.push_back({q[0], q[1], q[2], q[3], copy[q[0]], copy[q[1]], copy[q[2]], copy[q[3]]});
+        if (t.faces[f].hexes[0] != a) std::swap(q[1], q[3]);  // outward for the first side's hex
+        out.hexes.push_back({copy_of(q[0], a), copy_of(q[1], a), copy_of(q[2], a), copy_of(q[3], a), copy_of(q[0], b), copy_of(q[1], b),
+                             copy_of(q[2], b), copy_of(q[3], b)});
     }
-    std::vector<std::array<double, 3>> towards_minus(sheet_vertices.size()), towards_plus(sheet_vertices.size());
+    const size_t sheet_hexes_end = out.hexes.size();
+    // Along each crossing edge: the copies of its ends in its four sectors.
+    std::map<int, std::vector<std::array<int, 4>>> square_at;  // sheet vertex -> the squares of its copies around its crossing edges
+    for (int e : crossing_edges) {
+        const int f0 = [&] {
+            for (int f : t.edges[e].faces)
+                if (in[f]) return f;
+            return -1;
+        }();
+        std::vector<int> sector;  // a hex of each sector, in order around e
+        int hex = t.faces[f0].hexes[0], came = f0;
+        sector.push_back(hex);
+        for (int guard = 0; guard < 64; ++guard) {
+            int next = -1;
+            for (int x : t.hex_faces[hex])
+                if (x != came && std::find(t.edges[e].faces.begin(), t.edges[e].faces.end(), x) != t.edges[e].faces.end()) next = x;
+            if (next < 0 || next == f0) break;
+            hex = t.faces[next].hexes[0] == hex ? t.faces[next].hexes[1] : t.faces[next].hexes[0];
+            if (in[next]) sector.push_back(hex);
+            came = next;
+        }
+        if (sector.size() != 4) return fail("the hexes around crossing edge " + edge_name(t, e) + " do not close");
+        std::array<int, 4> u, w;
+        for (int k = 0; k < 4; ++k) u[k] = copy_of(t.edges[e].a, sector[k]), w[k] = copy_of(t.edges[e].b, sector[k]);
+        for (const auto& x : {u, w}) {
+            auto y = x;
+            std::sort(y.begin(), y.end());
+            if (std::adjacent_find(y.begin(), y.end()) != y.end())
+                return fail("the sheet touches itself at edge " + edge_name(t, e) + " without crossing there");
+        }
+        out.hexes.push_back({u[0], u[1], u[2], u[3], w[0], w[1], w[2], w[3]});
+        square_at[t.edges[e].a].push_back(u);
+        square_at[t.edges[e].b].push_back(w);
+        ++r.crossing_hexes;
+    }
+    // At each triple point (three layers, six crossing edges): the cube of
+    // its eight copies, bottom the square around one crossing edge, each
+    // corner's top the one neighbour it has outside that square.
+    for (auto& [v, squares] : square_at) {
+        if (squares.size() != 6) continue;
+        std::map<int, std::vector<int>> next_to;
+        for (const auto& sq : squares)
+            for (int k = 0; k < 4; ++k) {
+                next_to[sq[k]].push_back(sq[(k + 1) % 4]);
+                next_to[sq[(k + 1) % 4]].push_back(sq[k]);
+            }
+        const auto& bottom = squares[0];
+        std::array<int, 8> cube{bottom[0], bottom[1], bottom[2], bottom[3], -1, -1, -1, -1};
+        for (int k = 0; k < 4; ++k)
+            for (int x : next_to[bottom[k]])
+                if (std::find(bottom.begin(), bottom.end(), x) == bottom.end()) {
+                    if (cube[4 + k] >= 0 && cube[4 + k] != x) cube[4 + k] = -2;
+                    else if (cube[4 + k] == -1) cube[4 + k] = x;
+                }
+        auto sorted = cube;
+        std::sort(sorted.begin(), sorted.end());
+        if (next_to.size() != 8 || sorted[0] < 0 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+            return fail("the sheet meets vertex " + std::to_string(v) + " three times without its three layers crossing there");
+        out.hexes.push_back(cube);
+        ++r.triple_hexes;
+    }
+    // Orient each hex along a crossing edge or at a triple point like its
+    // neighbours: a face shared by two hexes is listed oppositely in them.
+    if (out.hexes.size() > sheet_hexes_end) {
+        std::map<std::array<int, 4>, std::array<int, 4>> outward;  // a new hex's face (sorted) -> as it lists it
+        auto faces_of = [&](size_t h) {
+            std::array<std::array<int, 4>, 6> fs;
+            for (int lf = 0; lf < 6; ++lf)
+                for (int k = 0; k < 4; ++k) fs[lf][k] = out.hexes[h][kHexFace[lf][k]];
+            return fs;
+        };
+        auto key = [](std::array<int, 4> q) {
+            std::sort(q.begin(), q.end());
+            return q;
+        };
+        for (size_t h = m.hexes.size(); h < sheet_hexes_end; ++h)
+            for (const auto& q : faces_of(h)) outward[key(q)] = q;
+        for (size_t h = sheet_hexes_end; h < out.hexes.size(); ++h) {
+            int verdict = 0;  // +1 as it is, -1 mirrored
+            for (const auto& q : faces_of(h)) {
+                auto it = outward.find(key(q));
+                if (it == outward.end()) continue;
+                const auto& o = it->second;
+                const int at = static_cast<int>(std::find(o.begin(), o.end(), q[0]) - o.begin());
+                verdict = o[(at + 1) % 4] == q[1] ? -1 : 1;  // listed the same way: mirrored
+                break;
+            }
+            if (verdict == 0) return fail("a hex along the sheet's crossings has no neighbour to orient it by");
+            auto& x = out.hexes[h];
+            if (verdict < 0) x = {x[4], x[5], x[6], x[7], x[0], x[1], x[2], x[3]};
+            for (const auto& q : faces_of(h)) outward[key(q)] = q;
+        }
+    }
+    // 4. A sheet that crosses itself: check what the construction gives
+    // (a plain sheet's pillowing is valid by construction).
+    if (!crossing_edges.empty() || extra > 0) {
+        for (size_t h = m.hexes.size(); h < out.hexes.size(); ++h) {
+            auto x = out.hexes[h];
+            std::sort(x.begin(), x.end());
+            if (std::adjacent_find(x.begin(), x.end()) != x.end()) return fail("a new hex repeats a corner (new hex " + std::to_string(h) + ")");
+        }
+        HexTopology ot;
+        try {
+            ot = hex_topology(out);
+        } catch (const InputError& e) {
+            return fail(std::string("the inflated hexes do not form a mesh: ") + e.what());
+        }
+        std::vector<int> check;  // the vertices of the new hexes
+        for (size_t h = m.hexes.size(); h < out.hexes.size(); ++h) check.insert(check.end(), out.hexes[h].begin(), out.hexes[h].end());
+        std::sort(check.begin(), check.end());
+        check.erase(std::unique(check.begin(), check.end()), check.end());
+        const SingularGraph g = singular_graph(out);
+        for (int x : check) {
+            if (!ot.boundary_vertex[x]) {
+                try {
+                    vertex_link(out, g, x);
+                } catch (const InputError& e) {
+                    return fail(std::string("the inflated hexes do not close around a vertex: ") + e.what());
+                }
+                continue;
+            }
+            // The boundary faces at x form one disk: each boundary edge at x
+            // is on two of them, and they are connected through those edges.
+            std::vector<int> bf;
+            for (int e : ot.vertex_edges[x]) {
+                if (!ot.edges[e].boundary) continue;
+                int k = 0;
+                for (int f : ot.edges[e].faces) k += ot.faces[f].boundary();
+                if (k != 2) return fail("the inflated boundary is not a surface at edge " + edge_name(ot, e));
+            }
+            for (int h : ot.vertex_hexes[x])
+                for (int f : ot.hex_faces[h])
+                    if (ot.faces[f].boundary() && std::find(ot.faces[f].v.begin(), ot.faces[f].v.end(), x) != ot.faces[f].v.end()) bf.push_back(f);
+            std::sort(bf.begin(), bf.end());
+            bf.erase(std::unique(bf.begin(), bf.end()), bf.end());
+            std::vector<int> reached{bf[0]};
+            for (size_t k = 0; k < reached.size(); ++k)
+                for (int y : bf)
+                    if (std::find(reached.begin(), reached.end(), y) == reached.end()) {
+                        int shared = 0;
+                        for (int a : ot.faces[reached[k]].v)
+                            for (int b : ot.faces[y].v) shared += a == b;
+                        if (shared == 2) {
+                            const auto& qa = ot.faces[reached[k]].v;
+                            const auto& qb = ot.faces[y].v;
+                            // sharing an edge at x: x and one more common corner, adjacent in both
+                            if (std::find(qa.begin(), qa.end(), x) != qa.end() && std::find(qb.begin(), qb.end(), x) != qb.end()) reached.push_back(y);
+                        }
+                    }
+            if (reached.size() != bf.size())
+                return fail("the inflated boundary pinches at vertex " + std::to_string(x) + " (its boundary faces do not form one disk)");
+        }
+    }
+    // 5. Positions: each copy (and v itself) moves towards its region.
     std::vector<int> touched;
-    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
-        std::array<double, 3> cm{0, 0, 0}, cp{0, 0, 0};
-        int nm = 0, np = 0;
-        for (auto [h, sgn] : side[i]) {
-            auto c = centroid(m, h);
-            for (int j = 0; j < 3; ++j) (sgn > 0 ? cp : cm)[j] += c[j];
-            (sgn > 0 ? np : nm)++;
+    std::vector<std::vector<std::array<double, 3>>> towards(ns);  // per sheet vertex and region: the centroid of its hexes
+    for (int i = 0; i < ns; ++i) {
+        const int regions = static_cast<int>(copy_id[i].size());
+        std::vector<std::array<double, 3>> c(regions, {0, 0, 0});
+        std::vector<int> k(regions, 0);
+        for (auto [h, reg] : region[i]) {
+            const auto p = centroid(m, h);
+            for (int j = 0; j < 3; ++j) c[reg][j] += p[j];
+            ++k[reg];
             touched.push_back(h);
         }
-        for (int j = 0; j < 3; ++j) towards_minus[i][j] = cm[j] / nm, towards_plus[i][j] = cp[j] / np;
+        for (int reg = 0; reg < regions; ++reg)
+            for (int j = 0; j < 3; ++j) c[reg][j] /= k[reg];
+        towards[i] = std::move(c);
     }
     for (size_t h = m.hexes.size(); h < out.hexes.size(); ++h) touched.push_back(static_cast<int>(h));
     std::sort(touched.begin(), touched.end());
@@ -699,18 +1019,21 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         }
     scale /= 4.0 * faces.size();
     const double s = 0.3;
-    for (size_t i = 0; i < sheet_vertices.size(); ++i) {
+    for (int i = 0; i < ns; ++i) {
         const auto& p = m.points[sheet_vertices[i]];
-        for (int j = 0; j < 3; ++j) {
-            out.points[sheet_vertices[i]][j] = p[j] + s * (towards_minus[i][j] - p[j]);
-            out.points[nv + i][j] = p[j] + s * (towards_plus[i][j] - p[j]);
-        }
+        for (size_t reg = 0; reg < copy_id[i].size(); ++reg)
+            for (int j = 0; j < 3; ++j) out.points[copy_id[i][reg]][j] = p[j] + s * (towards[i][reg][j] - p[j]);
     }
     if (min_scaled_jacobian(out, judged) > 0 || untangle(out, movable, at, judged, scale)) {
         r.ok = true;
         r.offset = s;
         r.mesh = std::move(out);
-        for (auto [v, c] : copy) r.copies.push_back({v, c});
+        for (int i = 0; i < ns; ++i) {
+            const int v = sheet_vertices[i];
+            r.copies.push_back({v, nv + i});
+            for (int c : copy_id[i])
+                if (c != v && c != nv + i) r.copies.push_back({v, c});
+        }
         return r;
     }
     int worst = -1;

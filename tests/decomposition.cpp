@@ -216,7 +216,7 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
     }
 }
 
-TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures (2.5 minutes)", "[decomposition][meshes][.slow]") {
+TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures, or greedily with crossing sheets (2 minutes)", "[decomposition][meshes][.slow]") {
     // Without backtracking (the greedy growth of every sheet), bone ends
     // with two (2,3,0,2) nodes: no sheet through them could be closed.
     const std::string dir = fixtures::shared_meshes_or_skip();
@@ -237,9 +237,21 @@ TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures (
     CHECK(backtracked >= 1);
     DecomposeOptions greedy;
     greedy.backtracks = 0;
+    greedy.crossing = false;
     const auto g = decompose(m, &db, greedy);
     CHECK_FALSE(g.complete);
     CHECK(g.nodes_left.size() == 2);
+    // Greedy growth with sheets that may cross themselves completes it.
+    greedy.crossing = true;
+    const auto x = decompose(m, &db, greedy);
+    CHECK(x.complete);
+    CHECK(x.steps.size() == 5);
+    long crossing = 0;
+    for (auto& s : x.steps) crossing += s.crossing_edges > 0;
+    CHECK(crossing == 2);
+    CHECK(x.mesh.hexes.size() == 2920);
+    CHECK(curves_per_valence(x.mesh) == std::map<int, int>{{3, 10}, {5, 4}});
+    CHECK(inverted_hexes(x.mesh).empty());
 }
 
 TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "[decomposition][meshes]") {

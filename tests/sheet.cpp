@@ -76,6 +76,96 @@ TEST_CASE("sheet: two seeds meeting along a line grow into one bent sheet", "[sh
     CHECK(valences == std::map<int, int>{{3, 3}, {5, 3}});
 }
 
+namespace {
+/// As valid as any input: faces, a sphere at every interior vertex, no
+/// inverted hex.
+void check_valid(const HexMesh& m) {
+    CHECK_NOTHROW(check_faces(m));
+    const auto g = singular_graph(m);
+    int not_spheres = 0;
+    for (int v = 0; v < static_cast<int>(m.points.size()); ++v) {
+        if (g.boundary_vertex[v] || g.vertex_hexes[v].empty()) continue;
+        try {
+            vertex_link(m, g, v);
+        } catch (const InputError&) {
+            ++not_spheres;
+        }
+    }
+    CHECK(not_spheres == 0);
+    std::vector<int> all(m.hexes.size());
+    std::iota(all.begin(), all.end(), 0);
+    CHECK(min_scaled_jacobian(m, all) > 0);
+}
+
+/// A crossing sheet's inflation of the 3 x 3 x 3 grid must be a finer grid:
+/// the hex and vertex counts, no singular edge, nothing inverted.
+void check_finer_grid(const Inflated& inf, size_t hexes, size_t points) {
+    REQUIRE(inf.ok);
+    CHECK(inf.mesh.hexes.size() == hexes);
+    CHECK(inf.mesh.points.size() == points);
+    CHECK_NOTHROW(check_faces(inf.mesh));
+    const auto g = singular_graph(inf.mesh);
+    for (auto& e : g.edges) CHECK_FALSE(e.singular());
+    CHECK(g.nodes.empty());
+    for (int v = 0; v < static_cast<int>(inf.mesh.points.size()); ++v)
+        if (!g.boundary_vertex[v]) CHECK(classify(vertex_link(inf.mesh, g, v)).kind == TypeClass::regular);
+    std::vector<int> all(inf.mesh.hexes.size());
+    std::iota(all.begin(), all.end(), 0);
+    CHECK(min_scaled_jacobian(inf.mesh, all) > 0.3);
+}
+}  // namespace
+
+TEST_CASE("sheet: two layers of a grid cross along a line and inflate to a finer grid", "[sheet]") {
+    const int n = 3;
+    const auto m = fixtures::grid(n, n, n);
+    const auto t = hex_topology(m);
+    // Faces of the planes z = 1 and x = 1, apart from each other.
+    const int z = t.face_at(at(n, 1, 1, 1), at(n, 2, 1, 1), at(n, 1, 2, 1));
+    const int x = t.face_at(at(n, 1, 1, 2), at(n, 1, 2, 2), at(n, 1, 1, 3));
+    REQUIRE(z >= 0);
+    REQUIRE(x >= 0);
+    const auto straight = grow_sheet(t, {z, x}, {}, SheetGrowth::straight);
+    CHECK_FALSE(straight.ok);
+    CHECK(straight.failure.find("has three sheet faces") != std::string::npos);
+    const auto s = grow_sheet(t, {z, x}, {}, SheetGrowth::cross);
+    REQUIRE(s.ok);
+    CHECK(s.faces.size() == 18);  // both planes, whole
+    REQUIRE(s.crossed_at.size() == 3);  // the line x = z = 1
+    for (int e : s.crossed_at)
+        for (int v : {t.edges[e].a, t.edges[e].b}) CHECK((m.points[v][0] == 1.0 && m.points[v][2] == 1.0));
+    const auto inf = inflate_sheet(m, t, s.faces);
+    // The 4 x 3 x 4 grid: 27 hexes, 18 on the sheet's faces, 3 along the crossing.
+    check_finer_grid(inf, 48, 100);
+    CHECK(inf.crossing_hexes == 3);
+    CHECK(inf.triple_hexes == 0);
+    // Every vertex on the crossing line has three copies, the others on the sheet one.
+    std::map<int, int> copies;
+    for (auto [v, c] : inf.copies) ++copies[v];
+    CHECK(copies.size() == 28);
+    CHECK(std::count_if(copies.begin(), copies.end(), [](auto& p) { return p.second == 3; }) == 4);
+}
+
+TEST_CASE("sheet: three layers of a grid cross at a triple point and inflate to a finer grid", "[sheet]") {
+    const int n = 3;
+    const auto m = fixtures::grid(n, n, n);
+    const auto t = hex_topology(m);
+    // Faces of the planes x = 1, y = 1 and z = 1, no two of them touching.
+    const int x = t.face_at(at(n, 1, 2, 2), at(n, 1, 3, 2), at(n, 1, 2, 3));
+    const int y = t.face_at(at(n, 2, 1, 0), at(n, 3, 1, 0), at(n, 2, 1, 1));
+    const int z = t.face_at(at(n, 0, 2, 1), at(n, 1, 2, 1), at(n, 0, 3, 1));
+    REQUIRE(std::min({x, y, z}) >= 0);
+    const auto s = grow_sheet(t, {x, y, z}, {}, SheetGrowth::cross);
+    REQUIRE(s.ok);
+    CHECK(s.faces.size() == 27);
+    CHECK(s.crossed_at.size() == 9);  // three lines of three edges
+    const auto inf = inflate_sheet(m, t, s.faces);
+    // The 4 x 4 x 4 grid: 27 + 27 + 9 hexes, and one at (1, 1, 1).
+    check_finer_grid(inf, 64, 125);
+    CHECK(inf.crossing_hexes == 9);
+    CHECK(inf.triple_hexes == 1);
+    CHECK(std::count_if(inf.copies.begin(), inf.copies.end(), [&](auto& p) { return p.first == at(n, 1, 1, 1); }) == 7);
+}
+
 TEST_CASE("sheet: three faces at one edge are not a manifold sheet", "[sheet][errors]") {
     const int n = 3;
     const auto m = fixtures::grid(n, n, n);
@@ -110,42 +200,37 @@ TEST_CASE("sheet: backtracking over closures grows the sheets the greedy growth 
     REQUIRE(g.nodes == std::vector<int>{0, 45});
     std::vector<int> ends;
     const auto link = vertex_link(m, g, 0, &ends);
-    int cycles = 0, greedy_failures = 0, fixed = 0, inflated = 0, most_backtracks = 0;
+    int cycles = 0, greedy_failures = 0, fixed = 0, inflated = 0, most_backtracks = 0, crossed = 0, crossing = 0, crossed_inflated = 0;
     std::string first_failure;
     for_each_simple_cycle(link, 3, link.n(), [&](const std::vector<int>& c) {
         if (is_vertex_link(link, c)) return true;
         ++cycles;
         std::vector<int> seed;
         for (size_t i = 0; i < c.size(); ++i) seed.push_back(t.face_at(0, ends[c[i]], ends[c[(i + 1) % c.size()]]));
-        const auto greedy = grow_sheet(t, seed, {}, false, 0);
+        const auto greedy = grow_sheet(t, seed, {}, SheetGrowth::straight, 0);
         CHECK(greedy.backtracks == 0);
         if (greedy.ok) return true;
         ++greedy_failures;
         if (first_failure.empty()) first_failure = greedy.failure;
-        const auto s = grow_sheet(t, seed, {}, false, 32);
+        // The same seed, greedily, with a sheet that may cross itself.
+        const auto x = grow_sheet(t, seed, {}, SheetGrowth::cross, 0);
+        if (x.ok) {
+            ++crossed;
+            crossing += !x.crossed_at.empty();
+            const auto xi = inflate_sheet(m, t, x.faces);
+            if (xi.ok) {
+                check_valid(xi.mesh);
+                ++crossed_inflated;
+            }
+        }
+        const auto s = grow_sheet(t, seed, {}, SheetGrowth::straight, 32);
         if (!s.ok) return true;
         ++fixed;
         most_backtracks = std::max(most_backtracks, s.backtracks);
         CHECK(s.backtracks >= 1);
         const auto inf = inflate_sheet(m, t, s.faces);
         if (inf.ok) {
-            // As valid as any input: faces, a sphere at every interior
-            // vertex, no inverted hex.
-            CHECK_NOTHROW(check_faces(inf.mesh));
-            const auto gi = singular_graph(inf.mesh);
-            int not_spheres = 0;
-            for (int v = 0; v < static_cast<int>(inf.mesh.points.size()); ++v) {
-                if (gi.boundary_vertex[v] || gi.vertex_hexes[v].empty()) continue;
-                try {
-                    vertex_link(inf.mesh, gi, v);
-                } catch (const InputError&) {
-                    ++not_spheres;
-                }
-            }
-            CHECK(not_spheres == 0);
-            std::vector<int> all(inf.mesh.hexes.size());
-            std::iota(all.begin(), all.end(), 0);
-            CHECK(min_scaled_jacobian(inf.mesh, all) > 0);
+            check_valid(inf.mesh);
             ++inflated;
         }
         return true;
@@ -156,4 +241,10 @@ TEST_CASE("sheet: backtracking over closures grows the sheets the greedy growth 
     CHECK(fixed == 179);  // every one
     CHECK(most_backtracks == 2);
     CHECK(inflated == 162);  // the other 17 sheets are manifold, but their copies cannot be placed without inverting a hex
+    // Where the greedy growth failed, a greedy sheet that may cross itself
+    // grows for 11 of the 179, each crossing itself, and each inflates to a
+    // valid mesh (hexes along its crossing edges).
+    CHECK(crossed == 11);
+    CHECK(crossing == 11);
+    CHECK(crossed_inflated == 11);
 }
