@@ -37,6 +37,33 @@ std::vector<int> faces_at(const HexTopology& t, int v) {
     return out;
 }
 
+/// The regions of the hexes at v that the sheet's faces (`in`, by face id)
+/// cut them into: connected through the faces at v that are neither in the
+/// sheet nor on the boundary. Fills `reg` with hex -> region, the regions
+/// numbered in the order of t.vertex_hexes[v]; returns their count. Cost
+/// O(hexes at v x log).
+int regions_at(const HexTopology& t, const std::vector<char>& in, int v, std::map<int, int>& reg) {
+    reg.clear();
+    int regions = 0;
+    for (int h0 : t.vertex_hexes[v]) {
+        if (!reg.emplace(h0, regions).second) continue;
+        std::vector<int> q{h0};
+        while (!q.empty()) {
+            const int h = q.back();
+            q.pop_back();
+            for (int f : t.hex_faces[h]) {
+                if (in[f] || t.faces[f].boundary()) continue;
+                const auto& fv = t.faces[f].v;
+                if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
+                const int o = t.faces[f].hexes[0] == h ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
+                if (reg.emplace(o, regions).second) q.push_back(o);
+            }
+        }
+        ++regions;
+    }
+    return regions;
+}
+
 /// The growth of one sheet, with chronological backtracking over the ways of
 /// closing it: each closure with more than one candidate path is a choice
 /// point (the state before it, the ranked paths, the next one to try). On a
@@ -97,24 +124,7 @@ private:
         vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
         std::map<int, int> reg;  // hex at v -> region
         for (int v : vs) {
-            reg.clear();
-            int regions = 0;
-            for (int h0 : t_.vertex_hexes[v]) {
-                if (!reg.emplace(h0, regions).second) continue;
-                std::vector<int> q{h0};
-                while (!q.empty()) {
-                    const int h = q.back();
-                    q.pop_back();
-                    for (int f : t_.hex_faces[h]) {
-                        if (s_.in[f] || t_.faces[f].boundary()) continue;
-                        const auto& fv = t_.faces[f].v;
-                        if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
-                        const int o = t_.faces[f].hexes[0] == h ? t_.faces[f].hexes[1] : t_.faces[f].hexes[0];
-                        if (reg.emplace(o, regions).second) q.push_back(o);
-                    }
-                }
-                ++regions;
-            }
+            const int regions = regions_at(t_, s_.in, v, reg);
             int cuts = 0, crossings = 0;     // boundary edges at v on the sheet; crossing edges at v
             std::vector<int> corners(regions, 0);
             for (int e : t_.vertex_edges[v]) {
@@ -762,24 +772,7 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
     for (int i = 0; i < ns; ++i) {
         const int v = sheet_vertices[i];
         std::map<int, int> reg;  // hex -> region
-        int regions = 0;
-        for (int h0 : t.vertex_hexes[v]) {
-            if (reg.count(h0)) continue;
-            const int id = regions++;
-            reg[h0] = id;
-            std::deque<int> q{h0};
-            while (!q.empty()) {
-                const int h = q.front();
-                q.pop_front();
-                for (int f : t.hex_faces[h]) {
-                    if (in[f] || t.faces[f].boundary()) continue;
-                    const auto& fv = t.faces[f].v;
-                    if (std::find(fv.begin(), fv.end(), v) == fv.end()) continue;
-                    const int o = t.faces[f].hexes[0] == h ? t.faces[f].hexes[1] : t.faces[f].hexes[0];
-                    if (reg.emplace(o, id).second) q.push_back(o);
-                }
-            }
-        }
+        const int regions = regions_at(t, in, v, reg);
         region[i].assign(reg.begin(), reg.end());
         // The first sheet face's first side keeps v, its second side gets
         // the copy nv + i, further regions the copies after all those.
