@@ -933,33 +933,26 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
                 continue;
             }
             // The boundary faces at x form one disk: each boundary edge at x
-            // is on two of them, and they are connected through those edges.
+            // is on two of them, and they are connected through those edges
+            // (every boundary face at x has two of them).
+            std::vector<std::array<int, 2>> joins;  // the two boundary faces of each boundary edge at x
             std::vector<int> bf;
             for (int e : ot.vertex_edges[x]) {
                 if (!ot.edges[e].boundary) continue;
-                int k = 0;
-                for (int f : ot.edges[e].faces) k += ot.faces[f].boundary();
-                if (k != 2) return fail("the inflated boundary is not a surface at edge " + edge_name(ot, e));
+                std::vector<int> two;
+                for (int f : ot.edges[e].faces)
+                    if (ot.faces[f].boundary()) two.push_back(f);
+                if (two.size() != 2) return fail("the inflated boundary is not a surface at edge " + edge_name(ot, e));
+                joins.push_back({two[0], two[1]});
+                bf.insert(bf.end(), two.begin(), two.end());
             }
-            for (int h : ot.vertex_hexes[x])
-                for (int f : ot.hex_faces[h])
-                    if (ot.faces[f].boundary() && std::find(ot.faces[f].v.begin(), ot.faces[f].v.end(), x) != ot.faces[f].v.end()) bf.push_back(f);
             std::sort(bf.begin(), bf.end());
             bf.erase(std::unique(bf.begin(), bf.end()), bf.end());
             std::vector<int> reached{bf[0]};
             for (size_t k = 0; k < reached.size(); ++k)
-                for (int y : bf)
-                    if (std::find(reached.begin(), reached.end(), y) == reached.end()) {
-                        int shared = 0;
-                        for (int a : ot.faces[reached[k]].v)
-                            for (int b : ot.faces[y].v) shared += a == b;
-                        if (shared == 2) {
-                            const auto& qa = ot.faces[reached[k]].v;
-                            const auto& qb = ot.faces[y].v;
-                            // sharing an edge at x: x and one more common corner, adjacent in both
-                            if (std::find(qa.begin(), qa.end(), x) != qa.end() && std::find(qb.begin(), qb.end(), x) != qb.end()) reached.push_back(y);
-                        }
-                    }
+                for (auto [a, b] : joins)
+                    if (const int o = a == reached[k] ? b : b == reached[k] ? a : -1; o >= 0 && std::find(reached.begin(), reached.end(), o) == reached.end())
+                        reached.push_back(o);
             if (reached.size() != bf.size())
                 return fail("the inflated boundary pinches at vertex " + std::to_string(x) + " (its boundary faces do not form one disk)");
         }
