@@ -69,63 +69,127 @@ std::string canonical_key_of_graph6(const std::string& g6) {
     return strip(ntog6(h.data(), m, n));
 }
 
-std::vector<uint16_t> map_code(const Triangulation& t, int root, bool mirror) {
-    const int n = t.n();
-    std::vector<int> num(n, 0);
-    std::vector<int> start;
-    start.reserve(n);
-    std::vector<uint16_t> code;
-    code.reserve(n + t.num_darts());
-    num[t.tail(root)] = 1;
-    start.push_back(root);
-    int next = 2;
-    for (size_t i = 0; i < start.size(); ++i) {
-        const int d0 = start[i];
-        int d = d0;
-        do {
-            int w = t.head(d);
-            if (!num[w]) {
-                num[w] = next++;
-                start.push_back(t.twin(d));
-            }
-            code.push_back(static_cast<uint16_t>(num[w]));
-            d = mirror ? t.prev_ccw(d) : t.next_ccw(d);
-        } while (d != d0);
-        code.push_back(0);
+namespace {
+
+/// Breadth-first map codes from many roots of one triangulation, on scratch
+/// arrays allocated once. compare() builds a code only as far as it agrees
+/// with a reference: most roots differ from the least code within the first
+/// few vertices, so ranking all 2E roots costs far less than 2E full codes.
+class MapCoder {
+public:
+    explicit MapCoder(const Triangulation& t) : t_(t), num_(t.n(), 0) { start_.reserve(t.n()); }
+
+    /// The full code from (root, mirror), as map_code() defines it.
+    void code(int root, bool mirror, std::vector<uint16_t>& out) {
+        out.clear();
+        out.reserve(t_.n() + t_.num_darts());
+        walk(root, mirror, [&](uint16_t c) {
+            out.push_back(c);
+            return true;
+        });
     }
+
+    /// Sign of code(root, mirror) - ref, lexicographically (every code of t
+    /// has the same length n + 2E); stops at the first difference.
+    int compare(int root, bool mirror, const std::vector<uint16_t>& ref) {
+        size_t i = 0;
+        int sign = 0;
+        walk(root, mirror, [&](uint16_t c) {
+            if (c != ref[i]) {
+                sign = c < ref[i] ? -1 : 1;
+                return false;
+            }
+            ++i;
+            return true;
+        });
+        return sign;
+    }
+
+private:
+    /// Emits the code's entries in order while emit returns true.
+    template <class Emit>
+    void walk(int root, bool mirror, Emit&& emit) {
+        std::fill(num_.begin(), num_.end(), 0);
+        start_.clear();
+        num_[t_.tail(root)] = 1;
+        start_.push_back(root);
+        int next = 2;
+        for (size_t i = 0; i < start_.size(); ++i) {
+            const int d0 = start_[i];
+            int d = d0;
+            do {
+                const int w = t_.head(d);
+                if (!num_[w]) {
+                    num_[w] = next++;
+                    start_.push_back(t_.twin(d));
+                }
+                if (!emit(static_cast<uint16_t>(num_[w]))) return;
+                d = mirror ? t_.prev_ccw(d) : t_.next_ccw(d);
+            } while (d != d0);
+            if (!emit(0)) return;
+        }
+    }
+
+    const Triangulation& t_;
+    std::vector<int> num_;
+    std::vector<int> start_;
+};
+
+/// The least code over all roots in one sense, and the roots attaining it.
+struct LeastCode {
+    std::vector<uint16_t> code;
+    std::vector<int> roots;
+};
+
+LeastCode least_code(MapCoder& coder, int num_darts, bool mirror) {
+    LeastCode best;
+    coder.code(0, mirror, best.code);
+    best.roots.push_back(0);
+    for (int d = 1; d < num_darts; ++d) {
+        const int c = coder.compare(d, mirror, best.code);
+        if (c < 0) {
+            coder.code(d, mirror, best.code);
+            best.roots.assign(1, d);
+        } else if (c == 0) {
+            best.roots.push_back(d);
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+std::vector<uint16_t> map_code(const Triangulation& t, int root, bool mirror) {
+    std::vector<uint16_t> code;
+    MapCoder(t).code(root, mirror, code);
     return code;
 }
 
 MapSymmetry map_symmetry(const Triangulation& t) {
     MapSymmetry s;
-    std::vector<std::vector<uint16_t>> codes[2];
-    for (int m = 0; m < 2; ++m)
-        for (int d = 0; d < t.num_darts(); ++d) codes[m].push_back(map_code(t, d, m == 1));
-    auto min0 = *std::min_element(codes[0].begin(), codes[0].end());
-    auto min1 = *std::min_element(codes[1].begin(), codes[1].end());
-    s.oriented_code = min0;
-    s.code = std::min(min0, min1);
-    s.rotations = std::count(codes[0].begin(), codes[0].end(), min0);
-    s.automorphisms = s.rotations;
-    if (min1 == min0) s.automorphisms += std::count(codes[1].begin(), codes[1].end(), min1);
+    MapCoder coder(t);
+    const LeastCode ccw = least_code(coder, t.num_darts(), false), cw = least_code(coder, t.num_darts(), true);
+    s.oriented_code = ccw.code;
+    s.code = std::min(ccw.code, cw.code);
+    s.rotations = static_cast<long>(ccw.roots.size());
+    s.automorphisms = s.rotations + (cw.code == ccw.code ? static_cast<long>(cw.roots.size()) : 0);
     s.chiral = s.automorphisms == s.rotations;
     return s;
 }
 
 std::vector<std::vector<int>> automorphisms(const Triangulation& t, bool oriented) {
-    // Codes from every root; roots with the minimal code map onto each other.
+    // Roots with the least code map onto each other.
     const int n = t.n();
+    MapCoder coder(t);
+    const LeastCode ccw = least_code(coder, t.num_darts(), false);
     std::vector<std::pair<int, bool>> best_roots;
-    std::vector<uint16_t> best;
-    for (int m = 0; m < (oriented ? 1 : 2); ++m)
-        for (int d = 0; d < t.num_darts(); ++d) {
-            auto c = map_code(t, d, m == 1);
-            if (best.empty() || c < best) {
-                best = c;
-                best_roots.clear();
-            }
-            if (c == best) best_roots.push_back({d, m == 1});
-        }
+    for (int d : ccw.roots) best_roots.push_back({d, false});
+    if (!oriented) {
+        const LeastCode cw = least_code(coder, t.num_darts(), true);
+        if (cw.code < ccw.code) best_roots.clear();
+        if (cw.code <= ccw.code)
+            for (int d : cw.roots) best_roots.push_back({d, true});
+    }
     // BFS order from a root: the vertex numbering the code uses.
     auto order = [&](int root, bool mirror) {
         std::vector<int> num(n, -1), ord;

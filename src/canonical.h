@@ -60,12 +60,15 @@ struct MapSymmetry {
     bool chiral = false;             ///< rotations == automorphisms
 };
 
-/// All map codes of t, and what they say about symmetry. Cost O(E^2).
+/// All map codes of t, and what they say about symmetry. Every root's code
+/// is compared with the least so far and built only as far as it agrees
+/// with it. Cost O(E^2) at worst (a highly symmetric t), close to O(E) x a
+/// few entries per root in practice.
 MapSymmetry map_symmetry(const Triangulation& t);
 
 /// Automorphisms of t as vertex permutations (perm[v] = image of v),
-/// reflections included unless `oriented`. From breadth-first map codes.
-/// Cost O(E^2).
+/// reflections included unless `oriented`. From breadth-first map codes,
+/// ranked as map_symmetry() does. Cost O(E^2) at worst.
 std::vector<std::vector<int>> automorphisms(const Triangulation& t, bool oriented = false);
 
 }  // namespace hexnode
