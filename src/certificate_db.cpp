@@ -102,6 +102,8 @@ struct Stmt {
     }
     long col_int(int i) { return sqlite3_column_int64(s, i); }
     double col_real(int i) { return sqlite3_column_double(s, i); }
+    /// Ready for the next row (the bindings are all set again by the caller).
+    void reset() { sqlite3_reset(s); }
 };
 
 /// The enum whose stored word is `text`; throws naming the column.
@@ -288,27 +290,53 @@ void CertificateDb::begin() { exec("BEGIN IMMEDIATE"); }
 void CertificateDb::commit() { exec("COMMIT"); }
 void CertificateDb::rollback() { exec("ROLLBACK"); }
 
-void CertificateDb::put_type(const TypeRow& t) {
-    Stmt q(db_, "INSERT OR REPLACE INTO types(key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, "
-                "prop1, tree_size, depth) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
+namespace {
+
+// The three inserts, each prepared once per batch by store().
+constexpr const char* kPutType =
+    "INSERT OR REPLACE INTO types(key, n, signature, max_valence, aut, chiral, class, planar_code, status, rule, "
+    "prop1, tree_size, depth) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)";
+constexpr const char* kPutSplit =
+    "INSERT OR REPLACE INTO splits(parent, cycle, k, child1, child2, map1, map2, tree_size, depth) "
+    "VALUES(?,?,?,?,?,?,?,?,?)";
+constexpr const char* kPutAnnotation = "INSERT OR REPLACE INTO annotations(key, quality_bound, optimum) VALUES(?,?,?)";
+
+void put(Stmt& q, const TypeRow& t) {
     q.text(1, t.key).integer(2, t.n).text(3, t.signature).integer(4, t.max_valence).integer(5, t.aut);
     q.integer(6, t.chiral).text(7, name(t.cls)).blob(8, t.planar_code).text(9, name(t.status)).text(10, name(t.rule));
     q.text(11, name(t.prop1)).integer(12, t.tree_size).integer(13, t.depth);
     q.step();
+    q.reset();
 }
 
-void CertificateDb::put_split(const SplitRow& s) {
-    Stmt q(db_, "INSERT OR REPLACE INTO splits(parent, cycle, k, child1, child2, map1, map2, tree_size, depth) "
-                "VALUES(?,?,?,?,?,?,?,?,?)");
+void put(Stmt& q, const SplitRow& s) {
     q.text(1, s.parent).text(2, join_ints(s.cycle)).integer(3, s.k).text(4, s.child1).text(5, s.child2);
     q.text(6, join_ints(s.map1)).text(7, join_ints(s.map2)).integer(8, s.tree_size).integer(9, s.depth);
     q.step();
+    q.reset();
+}
+
+void put(Stmt& q, const std::string& key, const TreeAnnotation& a) {
+    q.text(1, key).real(2, a.quality_bound).integer(3, a.optimum);
+    q.step();
+    q.reset();
+}
+
+}  // namespace
+
+void CertificateDb::put_type(const TypeRow& t) {
+    Stmt q(db_, kPutType);
+    put(q, t);
+}
+
+void CertificateDb::put_split(const SplitRow& s) {
+    Stmt q(db_, kPutSplit);
+    put(q, s);
 }
 
 void CertificateDb::put_annotation(const std::string& key, const TreeAnnotation& a) {
-    Stmt q(db_, "INSERT OR REPLACE INTO annotations(key, quality_bound, optimum) VALUES(?,?,?)");
-    q.text(1, key).real(2, a.quality_bound).integer(3, a.optimum);
-    q.step();
+    Stmt q(db_, kPutAnnotation);
+    put(q, key, a);
 }
 
 std::optional<TreeAnnotation> CertificateDb::annotation(const std::string& key) {
@@ -395,10 +423,11 @@ std::vector<CompletenessClaim> CertificateDb::claims() {
 void CertificateDb::store(const CertificateBatch& batch) {
     begin();
     try {
+        Stmt types(db_, kPutType), splits(db_, kPutSplit), annotations(db_, kPutAnnotation);
         for (const auto& c : batch.certificates) {
-            put_type(c.type);
-            if (c.split) put_split(*c.split);
-            if (c.annotation) put_annotation(c.type.key, *c.annotation);
+            put(types, c.type);
+            if (c.split) put(splits, *c.split);
+            if (c.annotation) put(annotations, c.type.key, *c.annotation);
         }
         for (const auto& c : batch.claims) claim_complete(c);
         commit();
