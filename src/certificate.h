@@ -73,6 +73,19 @@ struct Certificate {
     std::optional<TreeAnnotation> annotation;
 };
 
+/// What a resumed search keeps of a type an earlier run settled (a leaf, or
+/// a certified type whose split is stored): enough to use it as a child.
+struct SettledType {
+    std::string key;
+    int n = 0;
+    int max_valence = 0;
+    Rule rule = Rule::leaf;  ///< leaf, prop1, shrinking or fixpoint
+    Prop1Status prop1 = Prop1Status::not_applicable;
+    long tree_size = 0;
+    int depth = 0;
+    std::string signature;  ///< only for rule fixpoint (the report lists those), else empty
+};
+
 /// "The store holds all `count` types with n vertices (and maximum valence
 /// <= max_valence; 0 = unbounded)".
 struct CompletenessClaim {

@@ -437,16 +437,17 @@ void CertificateDb::store(const CertificateBatch& batch) {
     }
 }
 
-std::vector<Certificate> CertificateDb::settled_certificates() {
-    std::vector<Certificate> out;
-    for (auto& row : all_types()) {
+std::vector<SettledType> CertificateDb::settled_types() {
+    Stmt q(db_, (std::string("SELECT ") + kTypeCols +
+                 ", EXISTS(SELECT 1 FROM splits WHERE splits.parent = types.key) FROM types ORDER BY n, key")
+                    .c_str());
+    std::vector<SettledType> out;
+    while (q.step()) {
+        const TypeRow row = read_type(q, path_);
         if (row.status == TypeStatus::open) continue;
-        Certificate c{row, std::nullopt, std::nullopt};
-        if (row.status == TypeStatus::certified) {
-            c.split = split_of(row.key);
-            if (!c.split) continue;
-        }
-        out.push_back(std::move(c));
+        if (row.status == TypeStatus::certified && q.col_int(13) == 0) continue;  // no split stored: search again
+        out.push_back({row.key, row.n, row.max_valence, row.rule, row.prop1, row.tree_size, row.depth,
+                       row.rule == Rule::fixpoint ? row.signature : std::string()});
     }
     return out;
 }

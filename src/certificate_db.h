@@ -67,8 +67,9 @@ public:
     std::vector<TypeRow> types_with_signature(const std::string& signature);
     std::vector<TypeRow> all_types();
     /// Every leaf, and every certified type with its split (what a resumed
-    /// search may keep), in (n, key) order.
-    std::vector<Certificate> settled_certificates();
+    /// search may keep), in (n, key) order, without planar codes and splits:
+    /// about 100 bytes per type. Throws InputError for a malformed row.
+    std::vector<SettledType> settled_types();
     long count_types();
     long count_splits();
 

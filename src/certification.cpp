@@ -59,7 +59,7 @@ nlohmann::json certify_report_json(const CertifyReport& rep, const CertifyOption
 
 CertifyReport certify_database(CertificateDb& db, const CertifyOptions& o, bool resume, const std::string& command) {
     const std::string started = now_utc();
-    const std::vector<Certificate> settled = resume ? db.settled_certificates() : std::vector<Certificate>{};
+    const std::vector<SettledType> settled = resume ? db.settled_types() : std::vector<SettledType>{};
     auto rep = certify(o, settled, [&](const CertificateBatch& b) { db.store(b); });
     const std::string bounds = class_bounds(o);
     db.begin();

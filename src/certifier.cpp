@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
+#include <memory>
+#include <string_view>
 #include <mutex>
 #include <queue>
 #include <thread>
@@ -25,9 +28,19 @@ namespace {
 
 constexpr long kInfinity = 1L << 60;
 
+/// What a node holds while it may still be split or stored: its
+/// triangulation in canonical labels and its chosen split. The first order
+/// drops it once pass 1 has settled the node and the node is stored, so
+/// that memory holds about 200 bytes per settled type (certify -N 15).
+struct Body {
+    Triangulation t;
+    SplitRow split;
+};
+
 struct Node {
-    std::string key;
-    Triangulation t;  // canonical labels (empty for rows loaded on resume)
+    std::string key;  // never moves: nodes_ is a deque, and index_ views it
+    std::unique_ptr<Body> body;  // null until unpacked, once dropped, and for rows loaded on resume
+    std::string packed;          // a class type's rotation until unpacked (Generated::rotation)
     int n = 0;
     int max_deg = 0;
     bool in_class = false;
@@ -36,14 +49,45 @@ struct Node {
     int depth = 0;
     Rule rule = Rule::none;
     Prop1Status prop1 = Prop1Status::not_applicable;
-    SplitRow split;
     bool explored = false;  // pass 2: all splits listed
     bool dirty = false;     // to be written
     // Exhaustive orders:
     int explored_u = 0;     // children bound of the exploration (0: not explored)
     double quality = 0;     // quality bound of the stored tree
     long optimum = -1;      // fewest splits at that quality within the universe
+
+    const Triangulation& t() const { return body->t; }
 };
+
+/// A generated type, kept compactly until its turn: its key and its
+/// rotation system in canonical labels, one byte per entry (n <= 16): for
+/// each vertex its degree, then its neighbours counter-clockwise.
+struct Generated {
+    std::string key, rotation;
+    bool leaf = false;  ///< a curve or the octahedron, accepted as a leaf
+};
+
+std::string pack_rotation(const Triangulation& t) {
+    std::string out;
+    out.reserve(t.n() + t.num_darts());
+    for (int v = 0; v < t.n(); ++v) {
+        out += static_cast<char>(t.degree(v));
+        for (int w : t.neighbours(v)) out += static_cast<char>(w);
+    }
+    return out;
+}
+
+Triangulation unpack_rotation(const std::string& packed) {
+    std::vector<int> first{0}, heads;
+    for (size_t i = 0; i < packed.size();) {
+        const int d = static_cast<unsigned char>(packed[i++]);
+        for (int j = 0; j < d; ++j) heads.push_back(static_cast<unsigned char>(packed[i++]));
+        first.push_back(static_cast<int>(heads.size()));
+    }
+    Triangulation t;
+    t.assign_rotation(first, heads);
+    return t;
+}
 
 /// A split in the exhaustive orders: 20 bytes, the cycle in a shared pool.
 struct CompactEdge {
@@ -88,31 +132,21 @@ class Certifier {
 public:
     Certifier(const CertifyOptions& o, const CertificateSink& save) : save_(save), o_(o) {}
 
-    CertifyReport run(const std::vector<Certificate>& settled) {
+    CertifyReport run(const std::vector<SettledType>& settled) {
         const auto t0 = std::chrono::steady_clock::now();
         check_certify_options(o_);
         if (o_.order == TreeOrder::first) load_settled(settled);  // the exhaustive orders start afresh
-
-        // The class, grouped by n.
-        GeneratorOptions g;
-        g.max_n = o_.max_n;
-        g.max_degree = o_.max_valence;
-        g.threads = std::max(1, o_.threads);
-        std::vector<std::vector<Triangulation>> by_n(o_.max_n + 1);
-        std::mutex mu;
-        generate(g, [&](const GeneratedMap& m) {
-            auto t = m.to_triangulation();
-            std::lock_guard<std::mutex> lock(mu);
-            by_n[t.n()].push_back(std::move(t));
-        });
         CertifyReport rep;
         std::vector<int> exceptions;
-        for (int n = 4; n <= o_.max_n; ++n) {
-            // Sort by key for an order independent of threads.
+        // The whole class is generated at once (so that each type is stored
+        // as the generator gives it, whatever split meets it first), and
+        // kept packed: a type is unpacked when its turn comes (order first)
+        // or at once (the exhaustive orders, which explore every split).
+        for (auto& level : generate_class()) {
             std::vector<int> ids;
-            for (auto& t : by_n[n]) ids.push_back(intern(t, true));
-            std::sort(ids.begin(), ids.end(), [&](int a, int b) { return nodes_[a].key < nodes_[b].key; });
-            class_ids_.push_back(ids);
+            ids.reserve(level.size());
+            for (Generated& x : level) ids.push_back(intern_generated(std::move(x), o_.order != TreeOrder::first));
+            class_ids_.push_back(std::move(ids));
         }
         if (o_.order != TreeOrder::first) {
             run_exhaustive();
@@ -121,23 +155,33 @@ public:
         // pass 2 before the next level uses them.
         for (size_t level = 0; level < class_ids_.size(); ++level) {
             const auto tl = std::chrono::steady_clock::now();
+            const std::vector<int>& ids = class_ids_[level];
+            const int n = static_cast<int>(level) + 4;
             // Saved every commit_seconds within the level too: a kill costs
             // at most that much work. What pass 1 settled is final (its
             // children are smaller and settled); --resume loads it and goes on.
+            // At most kFlushTypes types are held unpacked between saves
+            // (with their splits), which bounds memory whatever the rate.
+            constexpr size_t kFlushTypes = 16384;
             auto last = tl;
-            for (int id : class_ids_[level]) {
-                settle(id);
-                if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() >= o_.commit_seconds) {
+            size_t since = 0;
+            for (size_t i = 0; i < ids.size(); ++i) {
+                settle(ids[i]);
+                if (++since == kFlushTypes ||
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() >= o_.commit_seconds) {
                     flush();
+                    since = 0;
                     last = std::chrono::steady_clock::now();
+                    if (o_.progress)
+                        o_.progress("certify: n = " + std::to_string(n) + ": " + std::to_string(i + 1) + " of " +
+                                    std::to_string(ids.size()) + " types");
                 }
             }
             fixpoint();
             flush();
             level_seconds_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - tl).count());
             if (o_.progress)
-                o_.progress("certify: n = " + std::to_string(level + 4) + " done (" +
-                            std::to_string(class_ids_[level].size()) + " types)");
+                o_.progress("certify: n = " + std::to_string(n) + " done (" + std::to_string(ids.size()) + " types)");
         }
         for (auto& ids : class_ids_) {
             CertifyRow r;
@@ -164,7 +208,8 @@ public:
                 if (nodes_[id].state != Node::settled || nodes_[id].rule == Rule::fixpoint) exceptions.push_back(id);
         for (int id : exceptions) {
             const Node& x = nodes_[id];
-            rep.exceptions.push_back({x.key, signature_of(x.t).str(), x.state == Node::settled ? x.rule : Rule::none, x.cost});
+            const std::string sig = x.body ? signature_of(x.t()).str() : loaded_signature_.at(x.key);
+            rep.exceptions.push_back({x.key, sig, x.state == Node::settled ? x.rule : Rule::none, x.cost});
         }
         // Claims and counts.
         CertificateBatch claims;
@@ -183,8 +228,9 @@ public:
 private:
     const CertificateSink& save_;
     const CertifyOptions& o_;
-    std::vector<Node> nodes_;
-    std::unordered_map<std::string, int> index_;
+    std::deque<Node> nodes_;                           // by id
+    std::unordered_map<std::string_view, int> index_;  // key (viewing the node's own) -> id
+    std::unordered_map<std::string, std::string> loaded_signature_;  // resumed fixpoint types: key -> signature
     std::vector<std::vector<int>> class_ids_;
     std::vector<double> level_seconds_;
     std::vector<Edge> edges_;
@@ -198,11 +244,9 @@ private:
         return c.kind == TypeClass::regular || c.valences.at(0) <= o_.max_leaf_valence;
     }
 
-    void load_settled(const std::vector<Certificate>& settled) {
-        for (auto& c : settled) {
-            const TypeRow& row = c.type;
-            if (row.status == TypeStatus::open || (row.status == TypeStatus::certified && !c.split)) continue;
-            Node x;
+    void load_settled(const std::vector<SettledType>& settled) {
+        for (auto& row : settled) {
+            Node& x = nodes_.emplace_back();
             x.key = row.key;
             x.n = row.n;
             x.max_deg = row.max_valence;
@@ -211,9 +255,74 @@ private:
             x.depth = row.depth;
             x.rule = row.rule;
             x.prop1 = row.prop1;
-            index_[x.key] = static_cast<int>(nodes_.size());
-            nodes_.push_back(std::move(x));
+            index_[x.key] = static_cast<int>(nodes_.size()) - 1;
+            if (row.rule == Rule::fixpoint) loaded_signature_[row.key] = row.signature;
         }
+    }
+
+    /// The class's types, by n from 4 (one entry per n up to max_n):
+    /// generated on all threads, each with its canonical form, and sorted
+    /// by key within each n (an order independent of the threads). Cost: one
+    /// enumeration and one canonical form per type; memory about 200 bytes
+    /// per type at n = 15.
+    std::vector<std::vector<Generated>> generate_class() const {
+        std::vector<std::vector<Generated>> by_n(o_.max_n - 3);
+        GeneratorOptions g;
+        g.max_n = o_.max_n;
+        g.max_degree = o_.max_valence;
+        g.threads = std::max(1, o_.threads);
+        std::mutex mu;
+        generate(g, [&](const GeneratedMap& m) {
+            const Triangulation t = m.to_triangulation();
+            const CanonicalForm cf = canonical_form(t);
+            Generated x{cf.key, pack_rotation(t.relabelled(cf.canon)), is_leaf(t) && leaf_allowed(t)};
+            std::lock_guard<std::mutex> lock(mu);
+            by_n[t.n() - 4].push_back(std::move(x));
+        });
+        for (auto& level : by_n)
+            std::sort(level.begin(), level.end(), [](const Generated& a, const Generated& b) { return a.key < b.key; });
+        return by_n;
+    }
+
+    /// The node of a generated class type, kept packed unless `unpack`; a
+    /// leaf is settled at once. Cost O(n).
+    int intern_generated(Generated&& g, bool unpack) {
+        auto it = index_.find(g.key);
+        if (it != index_.end()) {  // resumed
+            nodes_[it->second].in_class = true;
+            return it->second;
+        }
+        const int id = static_cast<int>(nodes_.size());
+        Node& x = nodes_.emplace_back();
+        x.key = std::move(g.key);
+        x.packed = std::move(g.rotation);
+        x.in_class = true;
+        for (size_t i = 0; i < x.packed.size(); i += 1 + static_cast<unsigned char>(x.packed[i])) {
+            ++x.n;
+            x.max_deg = std::max(x.max_deg, static_cast<int>(static_cast<unsigned char>(x.packed[i])));
+        }
+        if (unpack) body(x);
+        if (g.leaf) settle_leaf(x);
+        index_[x.key] = id;
+        return id;
+    }
+
+    /// x's body, unpacked from x.packed first if x has none (a class type
+    /// whose turn has come). Precondition: x has a body or a packed rotation.
+    Body& body(Node& x) {
+        if (!x.body) {
+            x.body = std::make_unique<Body>(Body{unpack_rotation(x.packed), {}});
+            std::string().swap(x.packed);
+        }
+        return *x.body;
+    }
+
+    static void settle_leaf(Node& x) {
+        x.state = Node::settled;
+        x.cost = 0;
+        x.depth = 0;
+        x.rule = Rule::leaf;
+        x.dirty = true;
     }
 
     /// The node of t's class (created if new). `canon_out` receives the
@@ -223,34 +332,37 @@ private:
         if (canon_out) *canon_out = cf.canon;
         auto it = index_.find(cf.key);
         if (it != index_.end()) {
-            Node& x = nodes_[it->second];
-            if (in_class) x.in_class = true;
-            if (x.t.n() == 0) x.t = t.relabelled(cf.canon);  // loaded on resume
+            if (in_class) nodes_[it->second].in_class = true;
             return it->second;
         }
-        Node x;
-        x.key = cf.key;
-        x.t = t.relabelled(cf.canon);
+        return intern_keyed(std::move(cf.key), t.relabelled(cf.canon), in_class);
+    }
+
+    /// intern() for a triangulation in canonical labels whose key is known.
+    /// A leaf is settled at once. A node that exists already keeps what it
+    /// has (its body may have been dropped: it is settled then).
+    int intern_keyed(std::string key, Triangulation&& t, bool in_class) {
+        auto it = index_.find(key);
+        if (it != index_.end()) {
+            if (in_class) nodes_[it->second].in_class = true;
+            return it->second;
+        }
+        const int id = static_cast<int>(nodes_.size());
+        Node& x = nodes_.emplace_back();
+        x.key = std::move(key);
         x.n = t.n();
         x.max_deg = t.max_degree();
         x.in_class = in_class;
-        if (is_leaf(x.t) && leaf_allowed(x.t)) {
-            x.state = Node::settled;
-            x.cost = 0;
-            x.depth = 0;
-            x.rule = Rule::leaf;
-            x.dirty = true;
-        }
-        const int id = static_cast<int>(nodes_.size());
+        x.body = std::make_unique<Body>(Body{std::move(t), {}});
+        if (is_leaf(x.t()) && leaf_allowed(x.t())) settle_leaf(x);
         index_[x.key] = id;
-        nodes_.push_back(std::move(x));
         return id;
     }
 
     /// Split node p along cycle (in p's labels): the edge with both children
     /// interned and the vertex maps.
     Edge make_edge(int p, const std::vector<int>& cycle) {
-        auto r = split(nodes_[p].t, cycle);
+        auto r = split(nodes_[p].t(), cycle);
         Edge e;
         e.parent = p;
         e.row.parent = nodes_[p].key;
@@ -270,9 +382,9 @@ private:
         x.cost = 1 + a.cost + b.cost;
         x.depth = 1 + std::max(a.depth, b.depth);
         x.rule = rule;
-        x.split = e.row;
-        x.split.tree_size = x.cost;
-        x.split.depth = x.depth;
+        x.body->split = e.row;
+        x.body->split.tree_size = x.cost;
+        x.body->split.depth = x.depth;
         x.dirty = true;
     }
 
@@ -282,7 +394,7 @@ private:
         if (nodes_[id].state != Node::fresh) return;
         nodes_[id].state = Node::pending;  // guards against re-entry
         nodes_[id].dirty = true;
-        const Triangulation t = nodes_[id].t;  // a copy: nodes_ grows below
+        const Triangulation& t = body(nodes_[id]).t;  // nodes_ grows below, but a deque keeps it in place
         auto p1 = proposition1(t);
         nodes_[id].prop1 = p1.status;
         auto try_cycle = [&](const std::vector<int>& c, Rule rule) {
@@ -326,7 +438,7 @@ private:
                 const int id = explore_queue_[q];
                 if (nodes_[id].explored) continue;
                 nodes_[id].explored = true;
-                const Triangulation t = nodes_[id].t;
+                const Triangulation& t = nodes_[id].t();
                 for_each_simple_cycle(t, 3, t.n(), [&](const std::vector<int>& c) {
                     if (is_vertex_link(t, c)) return true;
                     // Child sizes before splitting: interior + k + 1.
@@ -470,10 +582,10 @@ private:
             const size_t hi = std::min(ids.size(), lo + chunk);
             std::vector<Explored> res(hi - lo);
             std::vector<char> want(hi - lo);
-            for (size_t i = lo; i < hi; ++i) want[i - lo] = nodes_[ids[i]].explored_u == 0 && !is_leaf(nodes_[ids[i]].t);
+            for (size_t i = lo; i < hi; ++i) want[i - lo] = nodes_[ids[i]].explored_u == 0 && !is_leaf(nodes_[ids[i]].t());
             std::atomic<size_t> next{lo};
             auto work = [&] {
-                for (size_t i; (i = next++) < hi;) res[i - lo] = explore_one(nodes_[ids[i]].t, u, want[i - lo]);
+                for (size_t i; (i = next++) < hi;) res[i - lo] = explore_one(nodes_[ids[i]].t(), u, want[i - lo]);
             };
             std::vector<std::thread> pool;
             for (int i = 1; i < std::max(1, o_.threads); ++i) pool.emplace_back(work);
@@ -505,8 +617,8 @@ private:
     /// again (new types are few: each is met once).
     int intern_child(int p, const std::string& key, const std::vector<int>& cycle, int side, std::vector<int>& created) {
         auto it = index_.find(key);
-        if (it != index_.end() && nodes_[it->second].t.n() > 0) return it->second;
-        auto r = split(nodes_[p].t, cycle);
+        if (it != index_.end() && nodes_[it->second].body) return it->second;
+        auto r = split(nodes_[p].t(), cycle);
         const Triangulation& c = side == 1 ? r.t1 : r.t2;
         const size_t before = nodes_.size();
         const int id = intern_canonical(key, c.relabelled(canonical_form(c).canon));
@@ -519,23 +631,22 @@ private:
         auto it = index_.find(key);
         if (it != index_.end()) {
             Node& x = nodes_[it->second];
-            if (x.t.n() == 0) x.t = std::move(t);
+            if (!x.body) x.body = std::make_unique<Body>(Body{std::move(t), {}});
             return it->second;
         }
-        Node x;
+        const int id = static_cast<int>(nodes_.size());
+        Node& x = nodes_.emplace_back();
         x.key = key;
         x.n = t.n();
         x.max_deg = t.max_degree();
-        x.t = std::move(t);
-        const int id = static_cast<int>(nodes_.size());
+        x.body = std::make_unique<Body>(Body{std::move(t), {}});
         index_[x.key] = id;
-        nodes_.push_back(std::move(x));
         return id;
     }
 
     /// A leaf at quality threshold q.
     bool leaf_at(const Node& x, double q) const {
-        return is_leaf(x.t) && leaf_allowed(x.t) && leaf_quality(x.t) >= q - 1e-9;
+        return is_leaf(x.t()) && leaf_allowed(x.t()) && leaf_quality(x.t()) >= q - 1e-9;
     }
 
     struct Val {
@@ -594,7 +705,7 @@ private:
         if (o_.order != TreeOrder::best) return {0.0};
         std::vector<double> q;
         for (auto& x : nodes_)
-            if (x.t.n() > 0 && is_leaf(x.t) && leaf_allowed(x.t)) q.push_back(leaf_quality(x.t));
+            if (x.body && is_leaf(x.t()) && leaf_allowed(x.t())) q.push_back(leaf_quality(x.t()));
         std::sort(q.begin(), q.end(), std::greater<double>());
         std::vector<double> out;
         for (double v : q)
@@ -629,7 +740,7 @@ private:
     double tree_quality(const std::vector<Val>& val, int v) {
         Node& x = nodes_[v];
         if (x.quality > 0) return x.quality;
-        if (val[v].edge < 0) return x.quality = leaf_quality(x.t);
+        if (val[v].edge < 0) return x.quality = leaf_quality(x.t());
         const CompactEdge& e = xedges_[val[v].edge];
         return x.quality = std::min(tree_quality(val, e.c1), tree_quality(val, e.c2));
     }
@@ -670,7 +781,7 @@ private:
             }
             const CompactEdge& e = xedges_[val[v].edge];
             std::vector<int> cycle(cycle_pool_.begin() + e.cycle, cycle_pool_.begin() + e.cycle + e.k);
-            auto r = split(x.t, cycle);
+            auto r = split(x.t(), cycle);
             SplitRow row;
             row.parent = x.key;
             row.cycle = cycle;
@@ -681,45 +792,54 @@ private:
             row.child2 = nodes_[e.c2].key;
             row.tree_size = x.cost;
             row.depth = x.depth;
-            x.split = std::move(row);
+            x.body->split = std::move(row);
             x.rule = nodes_[e.c1].n < x.n && nodes_[e.c2].n < x.n ? Rule::shrinking : Rule::fixpoint;
         }
         flush();
     }
-    /// Hands every new or changed node to the store, as one batch.
+    /// Hands every new or changed node to the store, as one batch. In the
+    /// first order, a node that pass 1 has settled (leaf, prop1, shrinking)
+    /// is final once stored and drops its body; exceptions keep theirs for
+    /// the report.
     void flush() {
         CertificateBatch batch;
+        std::vector<Node*> written;
         for (auto& x : nodes_) {
-            if (!x.dirty || x.t.n() == 0) continue;
+            if (!x.dirty || (!x.body && x.packed.empty())) continue;
+            body(x);
             Certificate c;
             TypeRow& r = c.type;
             r.key = x.key;
             r.n = x.n;
-            r.signature = signature_of(x.t).str();
+            r.signature = signature_of(x.t()).str();
             r.max_valence = x.max_deg;
-            auto ms = map_symmetry(x.t);
+            auto ms = map_symmetry(x.t());
             r.aut = ms.automorphisms;
             r.chiral = ms.chiral;
-            r.cls = classify(x.t).kind;
-            append_planar_code(x.t, r.planar_code);
+            r.cls = classify(x.t()).kind;
+            append_planar_code(x.t(), r.planar_code);
             const bool settled = x.state == Node::settled;
             r.status = settled ? (x.rule == Rule::leaf ? TypeStatus::leaf : TypeStatus::certified) : TypeStatus::open;
             r.rule = settled ? x.rule : Rule::none;
             r.prop1 = x.prop1;
             r.tree_size = settled ? x.cost : -1;
             r.depth = settled ? x.depth : -1;
-            if (settled && x.rule != Rule::leaf) c.split = x.split;
+            if (settled && x.rule != Rule::leaf) c.split = x.body->split;
             if (settled && o_.order != TreeOrder::first) c.annotation = TreeAnnotation{x.quality, x.optimum};
             batch.certificates.push_back(std::move(c));
             x.dirty = false;
+            written.push_back(&x);
         }
         save_(batch);
+        if (o_.order == TreeOrder::first)
+            for (Node* x : written)
+                if (x->state == Node::settled && x->rule != Rule::fixpoint) x->body.reset();
     }
 };
 
 }  // namespace
 
-CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& settled, const CertificateSink& save) {
+CertifyReport certify(const CertifyOptions& o, const std::vector<SettledType>& settled, const CertificateSink& save) {
     Certifier c(o, save);
     return c.run(settled);
 }

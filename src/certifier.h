@@ -12,6 +12,12 @@
 // cheapest tree (fewest splits) over that split graph. What is still
 // unsettled after pass 2 is reported open.
 //
+// Memory, order first: the class is generated once and kept packed (key and
+// rotation, about 200 bytes per type at n = 15); a type is unpacked when its
+// turn comes, and once pass 1 has settled and stored it, it keeps only what
+// its parents need (key, cost, depth: about 200 bytes). At most 16,384
+// types are held unpacked between saves. certify -N 15 peaks at 1.15 GB.
+//
 // That is the `first` order. The exhaustive orders (tree_order.h: `best`,
 // the default, and `splits`) explore every split of every type instead,
 // children within n <= N + explore_slack (default 0: the class's size;
@@ -98,13 +104,14 @@ void check_certify_options(const CertifyOptions& o);
 /// the completeness claims. A store writes each batch atomically.
 using CertificateSink = std::function<void(const CertificateBatch&)>;
 
-/// Certify the class. `settled` holds certificates an earlier run stored
-/// (leaves, and certified types with their splits; empty for a fresh run):
-/// they are kept as they are and not handed to `save` again. Throws
+/// Certify the class. `settled` holds the types an earlier run settled
+/// (leaves, and certified types with their splits stored; empty for a fresh
+/// run; CertificateDb::settled_types): they are kept as they are and not
+/// handed to `save` again; the order first only. Throws
 /// InputError for bad bounds (the message names them); what `save` throws
 /// is passed on. Cost: the enumeration, one Proposition 1 construction and
 /// a cycle search per type, and in pass 2 every split of each exception.
-CertifyReport certify(const CertifyOptions& o, const std::vector<Certificate>& settled, const CertificateSink& save);
+CertifyReport certify(const CertifyOptions& o, const std::vector<SettledType>& settled, const CertificateSink& save);
 
 /// The text of a class's bounds, as stored in meta and runs:
 /// "n<=12 slack=2 order=best", "n<=9 valence<=6 slack=2 order=splits leaves<=5".

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     }
     if (ns.empty()) ns = {10, 11, 12};
     const std::string exe = std::string(HEXNODE_BINARY_DIR) + "/hexnode";
-    const long types[] = {0, 0, 0, 0, 1, 2, 4, 9, 23, 73, 306, 1555, 9150, 58716, 398438};
+    const long types[] = {0, 0, 0, 0, 1, 2, 4, 9, 23, 73, 306, 1555, 9150, 58716, 398438, 2805279};
     std::printf("certify --order %s --threads %s (%s)\n", order.c_str(), threads.c_str(), exe.c_str());
     std::printf("%4s %10s %10s %10s %12s %8s\n", "N", "types", "seconds", "peak MB", "bytes/type", "growth");
     double prev = 0;
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
             std::printf("%4d certify failed (status %d)\n", n, r.status);
             return 1;
         }
-        const long t = n < 15 ? types[n] : 0;
+        const long t = n < 16 ? types[n] : 0;
         std::printf("%4d %10ld %10.2f %10.1f %12.0f %8s\n", n, t, r.seconds, r.peak_kb / 1024.0,
                     t ? r.peak_kb * 1024.0 / t : 0.0, prev > 0 ? (std::to_string(r.seconds / prev).substr(0, 5) + "x").c_str() : "-");
         prev = r.seconds;

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <unistd.h>
@@ -10,7 +11,9 @@
 #include "certifier.h"
 #include "error.h"
 #include "fixtures.h"
+#include "generator.h"
 #include "minimal_tree.h"
+#include "planar_code.h"
 #include "tree_order.h"
 #include "signature.h"
 #include "split.h"
@@ -398,4 +401,54 @@ TEST_CASE("certifier: the committed icosahedron tree is the paper's, valence-5 o
         todo.push_back(sp->child2);
     }
     CHECK(leaves == 10);
+}
+
+TEST_CASE("certifier: class types are stored as the generator gives them, even where a split meets them first", "[certifier]") {
+    // The tetrahedron's fixpoint meets the bipyramids of n = 5 and 6 as
+    // children before their own level comes; each is still stored in the
+    // generator's orientation, so that databases do not depend on the order
+    // of the search.
+    CertificateSet store;
+    CertifyOptions o;
+    o.max_n = 8;
+    o.order = TreeOrder::first;
+    certify(o, {}, [&](const CertificateBatch& b) { store.add(b); });
+    GeneratorOptions g;
+    g.max_n = 8;
+    long checked = 0;
+    generate(g, [&](const GeneratedMap& m) {
+        const Triangulation t = m.to_triangulation();
+        const CanonicalForm cf = canonical_form(t);
+        std::string code;
+        append_planar_code(t.relabelled(cf.canon), code);
+        const Certificate* c = store.find(cf.key);
+        REQUIRE(c);
+        CHECK(c->type.planar_code == code);
+        ++checked;
+    });
+    CHECK(checked == 1 + 1 + 2 + 5 + 14);
+    const Certificate* bipyramid = store.find("D^{");
+    REQUIRE(bipyramid);
+    CHECK(bipyramid->type.planar_code == std::string("\x05\x04\x05\x03\x00\x05\x04\x03\x00\x05\x02\x04\x01\x00\x03\x02\x05\x01\x00\x04\x02\x03\x01\x00", 24));
+}
+
+TEST_CASE("certifier: a resumed run reports the exceptions it loaded, with their signatures", "[certifier]") {
+    auto dir = fixtures::temp_dir();
+    CertificateDb db(dir + "/x.sqlite", DbAccess::create);
+    CertifyOptions o;
+    o.max_n = 6;
+    o.order = TreeOrder::first;
+    certify_database(db, o, false, "test");
+    const auto settled = db.settled_types();
+    CHECK(settled.size() == 22);
+    o.max_n = 7;
+    auto rep = certify_database(db, o, true, "test --resume");
+    // (4,0,0) and (2,2,2) were loaded (n <= 6), the other two found now:
+    // the same list as a fresh run's.
+    std::vector<std::string> got;
+    for (auto& e : rep.exceptions) got.push_back(e.key + " " + e.signature + " " + resolution_name(e));
+    CHECK(got == std::vector<std::string>{"C~ (4,0,0) fixpoint", "ER~w (2,2,2) fixpoint", "FEl~w (3,0,3,1) fixpoint",
+                                          "FJz\\w (1,3,3) fixpoint"});
+    CHECK(rep.open == 0);
+    std::filesystem::remove_all(dir);
 }
