@@ -1,5 +1,7 @@
 #include "generator.h"
 
+#include <bit>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -578,10 +580,21 @@ private:
         uint64_t v3mask = 0;
         Reduction r4[2 * MAXN];
         int nr4 = 0;
+        // The four largest parent invariants of valid R3 vertices, largest
+        // first: an E3 child excludes at most three vertices (a, b, c), so
+        // the largest invariant among the others is one of these.
+        struct TopR3 {
+            uint32_t inv = 0;
+            int v = -1;
+        } top3[4];
         for (int v = 0; v < n; ++v) {
             if (g_.deg[v] == 3 && valid({uint8_t(v), 3, 0})) {
                 v3[nv3++] = static_cast<uint8_t>(v);
                 v3mask |= 1ULL << v;
+                const uint8_t* p = g_.adj[v];
+                TopR3 t{inv3(g_.deg[p[0]], g_.deg[p[1]], g_.deg[p[2]]), v};
+                for (auto& slot : top3)
+                    if (slot.v < 0 || t.inv > slot.inv) std::swap(slot, t);
             }
             if (g_.deg[v] == 4)
                 for (int j = 0; j < 2; ++j)
@@ -597,15 +610,24 @@ private:
                 if (sym && !minimal<K3>(sort3({uint8_t(a), uint8_t(b), uint8_t(c)}), aut, img_face)) continue;
                 // The child's degrees are the parent's, plus one at a, b, c. A
                 // valid R3 vertex of the parent other than a, b, c stays valid;
-                // if its invariant beats x's, the child is not canonical.
+                // if its invariant beats x's, the child is not canonical. Its
+                // invariant is its parent one if it has no neighbour among
+                // a, b, c, and only larger if it has: so the largest parent
+                // invariant away from a, b, c decides for the first kind, and
+                // only the vertices next to a, b or c are recomputed.
                 if (nv3) {
-                    auto cd = [&](int w) { return g_.deg[w] + (w == a || w == b || w == c); };
+                    const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
                     const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
                     bool beaten = false;
-                    for (int q = 0; q < nv3 && !beaten; ++q) {
-                        const int v = v3[q];
-                        if (v == a || v == b || v == c) continue;
-                        const uint8_t* p = g_.adj[v];
+                    for (const auto& t : top3) {
+                        if (t.v < 0) break;
+                        if (abc >> t.v & 1) continue;
+                        beaten = t.inv > inv_x;
+                        break;
+                    }
+                    auto cd = [&](int w) { return g_.deg[w] + static_cast<int>(abc >> w & 1); };
+                    for (uint64_t near = v3mask & (g_.nbr[a] | g_.nbr[b] | g_.nbr[c]) & ~abc; near && !beaten; near &= near - 1) {
+                        const uint8_t* p = g_.adj[std::countr_zero(near)];
                         beaten = inv3(cd(p[0]), cd(p[1]), cd(p[2])) > inv_x;
                     }
                     if (beaten) continue;
