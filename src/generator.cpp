@@ -156,31 +156,43 @@ private:
     uint8_t order_[MAXN], best_order_[MAXN];
 
     // ---- map mutation -------------------------------------------------
+    // The mutators return the position they changed in v's rotation, and the
+    // *_at forms take it: an expansion is undone at the positions it wrote
+    // (its children undo theirs exactly), without searching again.
     int pos(int v, int w) const {
         const uint8_t* a = g_.adj[v];
         int i = 0;
         while (a[i] != w) ++i;
         return i;
     }
-    void replace(int v, int old_w, int new_w) {
-        g_.adj[v][pos(v, old_w)] = static_cast<uint8_t>(new_w);
-        g_.nbr[v] = (g_.nbr[v] & ~(1ULL << old_w)) | (1ULL << new_w);
+    void replace_at(int v, int p, int new_w) {
+        g_.nbr[v] = (g_.nbr[v] & ~(1ULL << g_.adj[v][p])) | (1ULL << new_w);
+        g_.adj[v][p] = static_cast<uint8_t>(new_w);
     }
-    void insert_after(int v, int after, int w) {
-        int p = pos(v, after) + 1;
+    int replace(int v, int old_w, int new_w) {
+        const int p = pos(v, old_w);
+        replace_at(v, p, new_w);
+        return p;
+    }
+    void insert_at(int v, int p, int w) {
         uint8_t* a = g_.adj[v];
         for (int i = g_.deg[v]; i > p; --i) a[i] = a[i - 1];
         a[p] = static_cast<uint8_t>(w);
         ++g_.deg[v];
         g_.nbr[v] |= 1ULL << w;
     }
-    void remove(int v, int w) {
-        int p = pos(v, w);
+    int insert_after(int v, int after, int w) {
+        const int p = pos(v, after) + 1;
+        insert_at(v, p, w);
+        return p;
+    }
+    void remove_at(int v, int p) {
         uint8_t* a = g_.adj[v];
+        g_.nbr[v] &= ~(1ULL << a[p]);
         for (int i = p + 1; i < g_.deg[v]; ++i) a[i - 1] = a[i];
         --g_.deg[v];
-        g_.nbr[v] &= ~(1ULL << w);
     }
+    void remove(int v, int w) { remove_at(v, pos(v, w)); }
     void set_new_vertex(std::initializer_list<int> ccw) {
         int x = g_.n++;
         g_.deg[x] = 0;
@@ -632,15 +644,14 @@ private:
                     }
                     if (beaten) continue;
                 }
-                insert_after(a, b, x);
-                insert_after(b, c, x);
-                insert_after(c, a, x);
+                insert_at(a, i + 1, x);  // after b = adj[a][i]
+                const int pb = insert_after(b, c, x), pc = insert_after(c, a, x);
                 set_new_vertex({a, b, c});
                 if (canonical({uint8_t(x), 3, 0}, ca)) extend(child_aut);
                 --g_.n;
-                remove(a, x);
-                remove(b, x);
-                remove(c, x);
+                remove_at(a, i + 1);
+                remove_at(b, pb);
+                remove_at(c, pc);
             }
         }
         // E4: every edge a-c (a < c); b = next ccw after c at a, d = previous.
@@ -674,18 +685,16 @@ private:
                     }
                     if (beaten) continue;
                 }
-                replace(a, c, x);
-                replace(c, a, x);
-                insert_after(b, a, x);
-                insert_after(d, c, x);
+                replace_at(a, i, x);  // c = adj[a][i]
+                const int pca = replace(c, a, x), pb = insert_after(b, a, x), pd = insert_after(d, c, x);
                 set_new_vertex({a, d, c, b});
                 // Undoing: x's neighbours a d c b, diagonal a-c = p0-p2.
                 if (canonical({uint8_t(x), 4, 0}, ca)) extend(child_aut);
                 --g_.n;
-                remove(b, x);
-                remove(d, x);
-                replace(a, x, c);
-                replace(c, x, a);
+                remove_at(b, pb);
+                remove_at(d, pd);
+                replace_at(a, i, c);
+                replace_at(c, pca, a);
             }
         }
         // E5: at a (degree >= 4), consecutive neighbours c, dd; b before c,
@@ -722,20 +731,18 @@ private:
                 uint8_t saved[MAXN];
                 std::memcpy(saved, g_.adj[a], da);
                 const uint64_t saved_nbr = g_.nbr[a];
-                replace(a, c, x);
+                replace_at(a, i, x);  // c = adj[a][i]
                 remove(a, dd);
-                replace(c, a, x);
-                replace(dd, a, x);
-                insert_after(b, c, x);
-                insert_after(e, a, x);
+                const int pc = replace(c, a, x), pdd = replace(dd, a, x);
+                const int pb = insert_after(b, c, x), pe = insert_after(e, a, x);
                 set_new_vertex({a, b, c, dd, e});
                 // Undoing: x's neighbours a b c dd e, apex a = p0.
                 if (canonical({uint8_t(x), 5, 0}, ca)) extend(child_aut);
                 --g_.n;
-                remove(b, x);
-                remove(e, x);
-                replace(c, x, a);
-                replace(dd, x, a);
+                remove_at(b, pb);
+                remove_at(e, pe);
+                replace_at(c, pc, a);
+                replace_at(dd, pdd, a);
                 std::memcpy(g_.adj[a], saved, da);  // exactly as before (no rotation)
                 g_.deg[a] = static_cast<uint8_t>(da);
                 g_.nbr[a] = saved_nbr;
