@@ -16,7 +16,7 @@
 // rotation, about 200 bytes per type at n = 15); a type is unpacked when its
 // turn comes, and once pass 1 has settled and stored it, it keeps only what
 // its parents need (key, cost, depth: about 200 bytes). At most 16,384
-// types are held unpacked between saves. certify -N 15 peaks at 1.15 GB.
+// types are held unpacked between saves. certify -N 15 peaks at about 1.1 GB.
 //
 // That is the `first` order. The exhaustive orders (tree_order.h: `best`,
 // the default, and `splits`) explore every split of every type instead,
