@@ -529,13 +529,32 @@ private:
         if (n < opt_.min_n) return;
         const int md = g_.max_degree();
         if (opt_.max_degree && md > opt_.max_degree) return;
+        count(n, md);
+        if (*emit_) (*emit_)(g_);
+    }
+
+    void count(int n, int md) {
         ++counts.by_n[n];
         ++counts.by_n_degree[n][md];
         if (live && ++unpublished_ == 4096) {
             live->fetch_add(unpublished_, std::memory_order_relaxed);
             unpublished_ = 0;
         }
-        if (*emit_) (*emit_)(g_);
+    }
+
+    /// What extend() and report() do for a canonical child at the last
+    /// level, for a child that is counted without being built (nothing is
+    /// emitted): the split level's rule, the filters, the counts. md is the
+    /// child's maximum degree.
+    void count_unbuilt_child(int md) {
+        const int n = g_.n + 1;
+        if (n == split_level_) {
+            if (!(*take_)(split_index_++)) return;
+        } else if (n < split_level_ && !emit_below_split_) {
+            return;
+        }
+        if (n < opt_.min_n || (opt_.max_degree && md > opt_.max_degree)) return;
+        count(n, md);
     }
 
     /// Orbit-minimal under aut? key() gives a comparable tuple for an
@@ -599,7 +618,11 @@ private:
             uint32_t inv = 0;
             int v = -1;
         } top3[4];
+        uint64_t deg3mask = 0;
+        int max_deg = 0;
         for (int v = 0; v < n; ++v) {
+            max_deg = std::max<int>(max_deg, g_.deg[v]);
+            if (g_.deg[v] == 3) deg3mask |= 1ULL << v;
             if (g_.deg[v] == 3 && valid({uint8_t(v), 3, 0})) {
                 v3[nv3++] = static_cast<uint8_t>(v);
                 v3mask |= 1ULL << v;
@@ -612,6 +635,14 @@ private:
                 for (int j = 0; j < 2; ++j)
                     if (valid({uint8_t(v), 4, uint8_t(j)})) r4[nr4++] = {uint8_t(v), 4, uint8_t(j)};
         }
+
+        // At the last level with nothing to emit, an E3 child is only
+        // counted. Its degree-3 vertices are x and the parent's away from
+        // a, b, c, so canonical() can be read off the parent's degrees: the
+        // child is rejected when another valid R3 has a larger invariant
+        // than x's, and accepted when none ties with it (no code is
+        // compared then). Only ties are built and tested.
+        const bool count_only = n + 1 == last_n_ && !*emit_;
 
         // E3: every face (a, b, c), listed once from its smallest vertex.
         for (int a = 0; a < n; ++a) {
@@ -627,7 +658,7 @@ private:
                 // a, b, c, and only larger if it has: so the largest parent
                 // invariant away from a, b, c decides for the first kind, and
                 // only the vertices next to a, b or c are recomputed.
-                if (nv3) {
+                if (nv3 && !count_only) {  // count_only decides below, from every degree-3 vertex
                     const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
                     const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
                     bool beaten = false;
@@ -643,6 +674,25 @@ private:
                         beaten = inv3(cd(p[0]), cd(p[1]), cd(p[2])) > inv_x;
                     }
                     if (beaten) continue;
+                }
+                if (count_only) {
+                    const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
+                    const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
+                    auto cd = [&](int w) { return g_.deg[w] + static_cast<int>(abc >> w & 1); };
+                    bool beaten = false, tie = false;
+                    for (uint64_t m3 = deg3mask & ~abc; m3 && !beaten; m3 &= m3 - 1) {
+                        const uint8_t* p = g_.adj[std::countr_zero(m3)];
+                        const int c0 = cd(p[0]), c1 = cd(p[1]), c2 = cd(p[2]);
+                        if (c0 < 4 || c1 < 4 || c2 < 4) continue;  // not a valid R3 of the child
+                        const uint32_t inv = inv3(c0, c1, c2);
+                        beaten = inv > inv_x;
+                        tie = tie || inv == inv_x;
+                    }
+                    if (beaten) continue;
+                    if (!tie) {
+                        count_unbuilt_child(std::max({max_deg, g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1}));
+                        continue;
+                    }
                 }
                 insert_at(a, i + 1, x);  // after b = adj[a][i]
                 const int pb = insert_after(b, c, x), pc = insert_after(c, a, x);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -260,4 +261,38 @@ TEST_CASE("generator: the split level balances parts without replaying the run",
     CHECK(level(8, 4) == 7);   // 5 classes at n = 7: one subtree or more per part
     CHECK(level(12, 1000) == 11);
     CHECK(level(30, 64) == 14);  // N past the table of A000109 (n <= 23): the balance rule alone
+}
+
+TEST_CASE("generator: counting without a sink gives the counts of the emitted maps", "[generator]") {
+    // With nothing to emit, the last level's E3 children are counted from
+    // their parents' degrees without being built (only ties are built), so
+    // count-only runs follow another path than emitting ones. They must
+    // agree per n and maximum degree, for parts, threads and valence bounds.
+    struct Case {
+        int min_n, max_n, max_degree, part, parts, threads;
+    };
+    for (const Case& k : std::vector<Case>{{4, 13, 0, 0, 1, 1}, {13, 13, 0, 1, 3, 1}, {12, 13, 0, 0, 1, 2}, {13, 13, 6, 0, 1, 1},
+                                           {12, 12, 7, 2, 5, 2}, {4, 12, 5, 0, 1, 1}}) {
+        INFO("n = " << k.min_n << ".." << k.max_n << ", D = " << k.max_degree << ", part " << k.part + 1 << "/" << k.parts
+                    << ", threads " << k.threads);
+        auto o = opts(k.min_n, k.max_n);
+        o.max_degree = k.max_degree;
+        o.part = k.part;
+        o.parts = k.parts;
+        o.threads = k.threads;
+        std::map<std::pair<int, int>, uint64_t> emitted;
+        std::mutex mu;
+        generate(o, [&](const GeneratedMap& m) {
+            std::lock_guard<std::mutex> lock(mu);
+            ++emitted[{m.n, m.max_degree()}];
+        });
+        const GeneratorCounts counted = generate(o);
+        std::map<std::pair<int, int>, uint64_t> by_count;
+        for (int n = 0; n <= k.max_n; ++n)
+            for (size_t d = 0; d < counted.by_n_degree[n].size(); ++d)
+                if (counted.by_n_degree[n][d]) by_count[{n, static_cast<int>(d)}] = counted.by_n_degree[n][d];
+        CHECK(by_count == emitted);
+    }
+    // And the unbounded counts are A000109's (n = 13: 49,566).
+    CHECK(generate(opts(13, 13)).by_n[13] == 49566);
 }
