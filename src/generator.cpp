@@ -636,13 +636,15 @@ private:
                     if (valid({uint8_t(v), 4, uint8_t(j)})) r4[nr4++] = {uint8_t(v), 4, uint8_t(j)};
         }
 
-        // At the last level with nothing to emit, an E3 child is only
-        // counted. Its degree-3 vertices are x and the parent's away from
-        // a, b, c, so canonical() can be read off the parent's degrees: the
-        // child is rejected when another valid R3 has a larger invariant
-        // than x's, and accepted when none ties with it (no code is
-        // compared then). Only ties are built and tested.
-        const bool count_only = n + 1 == last_n_ && !*emit_;
+        // At the last level an E3 child needs no automorphisms, and its
+        // degree-3 vertices are x and the parent's away from a, b, c, so
+        // canonical() can be read off the parent's degrees: the child is
+        // rejected when another valid R3 has a larger invariant than x's,
+        // and accepted when none ties with it (no code is compared then).
+        // Only ties go to canonical(). With nothing to emit, an accepted
+        // child is counted without being built.
+        const bool last_level = n + 1 == last_n_;
+        const bool count_only = last_level && !*emit_;
 
         // E3: every face (a, b, c), listed once from its smallest vertex.
         for (int a = 0; a < n; ++a) {
@@ -658,7 +660,7 @@ private:
                 // a, b, c, and only larger if it has: so the largest parent
                 // invariant away from a, b, c decides for the first kind, and
                 // only the vertices next to a, b or c are recomputed.
-                if (nv3 && !count_only) {  // count_only decides below, from every degree-3 vertex
+                if (nv3 && !last_level) {  // the last level decides below, from every degree-3 vertex
                     const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
                     const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
                     bool beaten = false;
@@ -675,7 +677,8 @@ private:
                     }
                     if (beaten) continue;
                 }
-                if (count_only) {
+                bool accepted = false;  // canonical, decided from the parent
+                if (last_level) {
                     const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
                     const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
                     auto cd = [&](int w) { return g_.deg[w] + static_cast<int>(abc >> w & 1); };
@@ -689,15 +692,16 @@ private:
                         tie = tie || inv == inv_x;
                     }
                     if (beaten) continue;
-                    if (!tie) {
+                    if (!tie && count_only) {
                         count_unbuilt_child(std::max({max_deg, g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1}));
                         continue;
                     }
+                    accepted = !tie;
                 }
                 insert_at(a, i + 1, x);  // after b = adj[a][i]
                 const int pb = insert_after(b, c, x), pc = insert_after(c, a, x);
                 set_new_vertex({a, b, c});
-                if (canonical({uint8_t(x), 3, 0}, ca)) extend(child_aut);
+                if (accepted || canonical({uint8_t(x), 3, 0}, ca)) extend(child_aut);
                 --g_.n;
                 remove_at(a, i + 1);
                 remove_at(b, pb);

@@ -264,10 +264,11 @@ TEST_CASE("generator: the split level balances parts without replaying the run",
 }
 
 TEST_CASE("generator: counting without a sink gives the counts of the emitted maps", "[generator]") {
-    // With nothing to emit, the last level's E3 children are counted from
-    // their parents' degrees without being built (only ties are built), so
-    // count-only runs follow another path than emitting ones. They must
-    // agree per n and maximum degree, for parts, threads and valence bounds.
+    // The last level's E3 children are accepted from their parents' degrees
+    // (only ties are tested by canonical()); with nothing to emit they are
+    // counted without being built, so count-only runs follow another path
+    // than emitting ones. They must agree per n and maximum degree, for
+    // parts, threads and valence bounds.
     struct Case {
         int min_n, max_n, max_degree, part, parts, threads;
     };
