@@ -838,24 +838,32 @@ GeneratorCounts generate(const GeneratorOptions& o, const GeneratorSink& sink,
     check_options(o);
     const int T = o.threads;
     // Parts: subtrees at the split level with index k, k % parts == part.
-    // Threads: within a part, subtree j (j-th of this part) goes to thread
-    // j % T.
+    // Threads: within a part, the subtrees j = k / parts are handed out as
+    // tickets from one counter. A thread without a ticket draws the next one
+    // when it reaches a subtree, so a thread that finishes early takes more;
+    // the ticket it draws is never behind it (it drew every earlier one it
+    // held, and the counter only grows), so every subtree is taken once.
     const int split = split_level(o);
     GeneratorCounts total;
     init_counts(total, o.max_n);
     std::mutex mu;
     std::condition_variable cv;
     int finished = 0;
-    std::atomic<uint64_t> live{0};
+    std::atomic<uint64_t> live{0}, tickets{0};
     std::exception_ptr failure;
     auto work = [&](int t) {
         try {
             Engine e(o);
             if (progress) e.live = &live;
             init_counts(e.counts, o.max_n);
+            constexpr uint64_t kNone = UINT64_MAX;
+            uint64_t ticket = kNone;
             std::function<bool(uint64_t)> take = [&](uint64_t k) {
                 if (static_cast<int>(k % o.parts) != o.part) return false;
-                return static_cast<int>((k / o.parts) % T) == t;
+                if (ticket == kNone) ticket = tickets.fetch_add(1, std::memory_order_relaxed);
+                if (k / o.parts != ticket) return false;
+                ticket = kNone;
+                return true;
             };
             std::function<void(const GeneratedMap&)> emit;
             if (sink) emit = sink;
