@@ -297,3 +297,26 @@ TEST_CASE("generator: counting without a sink gives the counts of the emitted ma
     // And the unbounded counts are A000109's (n = 13: 49,566).
     CHECK(generate(opts(13, 13)).by_n[13] == 49566);
 }
+
+TEST_CASE("generator: threads drawing subtrees as tickets take each subtree once", "[generator]") {
+    // Which thread takes which subtree depends on timing; the counts must not.
+    const std::vector<uint64_t> expected{1, 1, 2, 5, 14, 50, 233, 1249, 7595, 49566};
+    for (int threads : {2, 3, 5}) {
+        INFO("threads = " << threads);
+        auto o = opts(4, 13);
+        o.threads = threads;
+        for (int rep = 0; rep < 3; ++rep) {
+            const GeneratorCounts c = generate(o);
+            for (int n = 4; n <= 13; ++n) CHECK(c.by_n[n] == expected[n - 4]);
+        }
+        uint64_t parts = 0;  // three parts, each on these threads, add up to n = 13's count
+        for (int i = 0; i < 3; ++i) {
+            auto p = opts(13, 13);
+            p.threads = threads;
+            p.part = i;
+            p.parts = 3;
+            parts += generate(p).by_n[13];
+        }
+        CHECK(parts == 49566);
+    }
+}
