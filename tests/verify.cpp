@@ -307,6 +307,44 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         CHECK(f.tamper("code", "UPDATE types SET planar_code = x'0402030400' WHERE key = " + quote(p), out) == 1);
         CHECK(out.find("type " + p + ": stored triangulation is invalid: ") != std::string::npos);
     }
+    SECTION("stored planar codes that are not sphere triangulations, each named by its fault") {
+        // Counter-clockwise rotations; the planar code lists them clockwise, 1-based.
+        using R = std::vector<std::vector<int>>;
+        auto code = [](const R& r) {
+            static const char* hex = "0123456789abcdef";
+            std::string bytes(1, static_cast<char>(r.size()));
+            for (auto& l : r) {
+                for (auto it = l.rbegin(); it != l.rend(); ++it) bytes += static_cast<char>(*it + 1);
+                bytes += '\0';
+            }
+            std::string x = "x'";
+            for (unsigned char c : bytes) x += hex[c >> 4], x += hex[c & 15];
+            return x + "'";
+        };
+        const R tetrahedron{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+        R torus(7), both = tetrahedron;  // Moebius' 7-vertex torus: faces (i, i+1, i+3) and (i, i+3, i+2)
+        for (int i = 0; i < 7; ++i)
+            for (int a : {1, 3, 2, 6, 4, 5}) torus[i].push_back((i + a) % 7);
+        for (auto& l : torus) {  // a sphere and a torus: all faces triangles, and V - E + F = 2 + 0
+            both.push_back(l);
+            for (int& w : both.back()) w += 4;
+        }
+        const std::vector<std::pair<R, std::string>> bad{
+            {{{1, 3}, {2, 0}, {3, 1}, {0, 2}}, "vertex 0 has degree 2 < 3"},
+            {{{1, 2, 1, 3}, {0, 3, 0, 2}, {0, 1, 3}, {0, 2, 1}}, "vertex 0 has degree 4 >= n = 4: an edge is doubled"},
+            {{{1, 2, 1, 3}, {0, 3, 0, 2}, {0, 1, 3}, {0, 2, 1}, {0, 1, 2}}, "double edge 0-1"},
+            {{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 1, 2}}, "the face left of 0->3 is not the triangle 0, 3, 1"},
+            {{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}, {0, 1, 2}}, "edge 4-0 is not listed at 0"},
+            {{{1, 2, 3, 4}, {0, 4, 2}, {0, 1, 3}, {0, 2, 4}, {0, 3, 1}}, "the face left of 1->4 is not the triangle 1, 4, 2"},  // a square pyramid
+            {torus, "Euler characteristic 0"},
+            {both, "not connected"},
+        };
+        for (auto& [r, why] : bad) {
+            INFO(why);
+            CHECK(f.tamper("code", "UPDATE types SET planar_code = " + code(r) + " WHERE key = " + quote(p), out) == 1);
+            CHECK(out.find("type " + p + ": stored triangulation is invalid: " + why) != std::string::npos);
+        }
+    }
     SECTION("a type row with a column of the wrong type") {
         CHECK(f.tamper("typecol", "UPDATE types SET n = 'eight' WHERE key = " + quote(p), out) == 1);
         CHECK(out.find("type " + p + ": row cannot be parsed (a column has the wrong type)") != std::string::npos);

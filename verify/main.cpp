@@ -454,8 +454,8 @@ void check_certified_split(State& st) {
 /// same number). Precondition: a checked leaf (at most one degree != 4).
 double leaf_quality(const Rotation& rot) {
     int k = 4;
-    for (auto& r : rot)
-        if (r.size() != 4) k = static_cast<int>(r.size());
+    for (size_t v = 0; v < rot.size(); ++v)
+        if (rot[v].size() != 4) k = static_cast<int>(rot[v].size());
     if (k == 4) return 1;
     return std::sin(2 * 3.14159265358979323846 / (k == 3 ? 6 : k));
 }
@@ -614,7 +614,8 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
     std::set<std::string> certified;
     for (auto& [k, t] : st.types)
         if (t.status == "leaf" || t.status == "certified") {
-            const auto c = verify::canonical_code(rotation_of(t));
+            std::vector<uint8_t> c;
+            verify::canonical_code(rotation_of(t), c);
             certified.insert(std::string(c.begin(), c.end()));
         }
     verify::TheoremReport rep;

@@ -14,8 +14,57 @@
 
 namespace verify {
 
-/// rot[v] = neighbours of v, counter-clockwise.
-using Rotation = std::vector<std::vector<int>>;
+/// A rotation system as flat arrays: the neighbours of vertex v,
+/// counter-clockwise, are nb[first[v]] .. nb[first[v + 1] - 1], and rot[v]
+/// views them (a read-only list: size(), [i], begin(), end(), data()).
+///
+///     first = 0       d0      d0+d1   ...     darts
+///     nb    = |-- v = 0 --|-- v = 1 --| ... |-- v = n-1 --|
+///
+/// It is built vertex by vertex: add_vertex() opens the next vertex's list
+/// and push_back(w) appends w to it (or add_vertex(d) gives the list to fill). clear() keeps the storage, so a
+/// Rotation reused from record to record allocates nothing.
+class Rotation {
+public:
+    struct List {
+        const int *b, *e;
+        size_t size() const { return static_cast<size_t>(e - b); }
+        const int& operator[](size_t i) const { return b[i]; }
+        const int* begin() const { return b; }
+        const int* end() const { return e; }
+        const int* data() const { return b; }
+    };
+    size_t size() const { return first_.size() - 1; }
+    bool empty() const { return size() == 0; }
+    List operator[](size_t v) const { return {nb_.data() + first_[v], nb_.data() + first_[v + 1]}; }
+    /// Number of darts (the sum of the degrees).
+    long darts() const { return static_cast<long>(nb_.size()); }
+    void clear() { first_.assign(1, 0), nb_.clear(), positioned_ = false; }
+    void add_vertex() { first_.push_back(first_.back()), positioned_ = false; }
+    /// Appends a vertex of degree d; returns its list, d entries to be written.
+    int* add_vertex(size_t d) {
+        first_.push_back(first_.back() + static_cast<int>(d)), nb_.resize(nb_.size() + d), positioned_ = false;
+        return nb_.data() + nb_.size() - d;
+    }
+    /// Appends w to the last vertex's list. Precondition: add_vertex() was called.
+    void push_back(int w) { nb_.push_back(w), ++first_.back(), positioned_ = false; }
+    /// Reverses the last vertex's list.
+    void reverse_last();
+
+    /// The positions table, for O(1) lookups: at[v * n + w] = the index of
+    /// w in rot[v], or kNoPosition (n^2 bytes). Built on the first call
+    /// after a change and kept, so a Rotation must not be shared between
+    /// threads before its first call. Precondition: every degree is below
+    /// kNoPosition (check_sphere checks that before its call); a neighbour
+    /// out of range is left out. Cost O(n^2) to build, then O(1).
+    static constexpr uint8_t kNoPosition = 255;
+    const uint8_t* positions() const;
+
+private:
+    std::vector<int> first_{0}, nb_;
+    mutable std::vector<uint8_t> at_;
+    mutable bool positioned_ = false;
+};
 
 /// Decode binary planar_code (1-based, clockwise lists, no header).
 /// Returns an empty string on success, else what is wrong.
@@ -37,13 +86,15 @@ std::string graph6(const Rotation& rot);
 
 /// "" and the two children if `cycle` is a simple cycle of rot, else the
 /// problem. Child numbering: kept vertices in increasing order, then the
-/// apex; child 1 lies left of the directed cycle.
+/// apex; child 1 lies left of the directed cycle. Precondition:
+/// check_sphere(rot) is "".
 std::string split(const Rotation& rot, const std::vector<int>& cycle, Rotation& left, Rotation& right);
 
 /// "" and the number of vertices strictly left and right of the directed
 /// cycle if `cycle` is a simple cycle of rot that separates it (as split(),
 /// without building the children, which have left + k + 1 and right + k + 1
-/// vertices), else the problem. Cost O(n + E).
+/// vertices), else the problem. Precondition: check_sphere(rot) is "".
+/// Cost O(n + E).
 std::string split_sides(const Rotation& rot, const std::vector<int>& cycle, int& left, int& right);
 
 /// Relabel by map (map[v] = new label); "" or the problem (not a permutation).
@@ -57,7 +108,8 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b);
 /// dart on, form the least sequence (sphere.cpp, least_codes): equal for
 /// two triangulations exactly when they are isomorphic as unoriented maps.
 /// Precondition: check_sphere(rot) is "". Cost O(n + E) per root tried.
-std::vector<uint8_t> canonical_code(const Rotation& rot);
+/// Writes into `code` (reusing its storage).
+void canonical_code(const Rotation& rot, std::vector<uint8_t>& code);
 /// Number of (dart, orientation) roots attaining the least codes: |Aut|
 /// with reflections; and whether the map is chiral. With `code`, also the
 /// canonical code (as canonical_code, from the same pass).

@@ -125,12 +125,13 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     auto fail = [&](const std::string& s) { out.failures.push_back(where(r) + ": " + s); };
     thread_local Rotation rot;  // its lists keep their storage from record to record
     thread_local std::vector<int> cycle;
+    thread_local std::vector<uint8_t> canon;
     std::string e = decode_planar_code(std::string_view(batch.bytes).substr(r.code_at, r.code_len), rot);
     if (e.empty()) e = check_sphere(rot);
     const long n = static_cast<long>(rot.size());
     if (e.empty() && (n < min_n || n > max_n)) e = "n = " + S(n) + " outside the run's " + S(min_n) + ".." + S(max_n);
     if (!e.empty()) return fail(e);
-    const auto canon = canonical_code(rot);
+    canonical_code(rot, canon);
     if (r.kind == 0) {
         ++out.leaves;
         const std::string c = type_class(rot);
