@@ -645,6 +645,26 @@ private:
         // child is counted without being built.
         const bool last_level = n + 1 == last_n_;
         const bool count_only = last_level && !*emit_;
+        // For that, each degree-3 vertex t of the parent, with its child
+        // invariant for each set of its neighbours among a, b, c (bit q:
+        // adj[t][q] is one of them, one degree higher in the child), or 0
+        // where t is not a valid R3 of the child (a neighbour of degree 3):
+        // eight sorts per vertex and parent instead of one per face.
+        struct Deg3 {
+            uint8_t v, p0, p1, p2;
+            uint32_t inv[8];
+        } d3[MAXN];
+        int nd3 = 0;
+        if (last_level)
+            for (uint64_t m3 = deg3mask; m3; m3 &= m3 - 1) {
+                Deg3& t = d3[nd3++];
+                t.v = static_cast<uint8_t>(std::countr_zero(m3));
+                t.p0 = g_.adj[t.v][0], t.p1 = g_.adj[t.v][1], t.p2 = g_.adj[t.v][2];
+                for (int raised = 0; raised < 8; ++raised) {
+                    const int c0 = g_.deg[t.p0] + (raised & 1), c1 = g_.deg[t.p1] + (raised >> 1 & 1), c2 = g_.deg[t.p2] + (raised >> 2);
+                    t.inv[raised] = c0 < 4 || c1 < 4 || c2 < 4 ? 0 : inv3(c0, c1, c2);
+                }
+            }
 
         // E3: every face (a, b, c), listed once from its smallest vertex.
         for (int a = 0; a < n; ++a) {
@@ -681,14 +701,12 @@ private:
                 if (last_level) {
                     const uint64_t abc = 1ULL << a | 1ULL << b | 1ULL << c;
                     const uint32_t inv_x = inv3(g_.deg[a] + 1, g_.deg[b] + 1, g_.deg[c] + 1);
-                    auto cd = [&](int w) { return g_.deg[w] + static_cast<int>(abc >> w & 1); };
                     bool beaten = false, tie = false;
-                    for (uint64_t m3 = deg3mask & ~abc; m3 && !beaten; m3 &= m3 - 1) {
-                        const uint8_t* p = g_.adj[std::countr_zero(m3)];
-                        const int c0 = cd(p[0]), c1 = cd(p[1]), c2 = cd(p[2]);
-                        if (c0 < 4 || c1 < 4 || c2 < 4) continue;  // not a valid R3 of the child
-                        const uint32_t inv = inv3(c0, c1, c2);
-                        beaten = inv > inv_x;
+                    for (int q = 0; q < nd3 && !beaten; ++q) {
+                        const Deg3& t = d3[q];
+                        if (abc >> t.v & 1) continue;  // degree 4 in the child
+                        const uint32_t inv = t.inv[(abc >> t.p0 & 1) | (abc >> t.p1 & 1) << 1 | (abc >> t.p2 & 1) << 2];
+                        beaten = inv > inv_x;  // inv_x > 0: an invalid R3 (0) neither beats nor ties
                         tie = tie || inv == inv_x;
                     }
                     if (beaten) continue;
