@@ -4,10 +4,14 @@
 //   build/bench_enumerate [n ...]          default n = 14 15 16
 //   PLANTRI=/path/to/plantri build/bench_enumerate
 //
-// For each n it prints hexnode's time and triangulations/s; when PLANTRI names
-// a plantri binary it also times `plantri -u n` in the same run and prints the
-// ratio hexnode/plantri. Each timing is the best of --repeat runs (default 1).
-#include <chrono>
+// For each n it prints hexnode's CPU time and triangulations/s; when PLANTRI
+// names a plantri binary it also times `plantri -u n` in the same run and
+// prints the CPU ratio hexnode/plantri. Each timing is the least of --repeat
+// runs (default 1), the two programs' runs alternating so that both meet the
+// same machine; hexnode's CPU is this process's, plantri's its child's.
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -17,19 +21,18 @@
 #include "generator.h"
 
 namespace {
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+/// CPU seconds of this process (every thread), or of its waited-for children.
+double cpu(int who) {
+    rusage u{};
+    getrusage(who, &u);
+    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
-/// The least wall time of `repeat` runs of f.
+/// The CPU seconds of one call of f, counted for `who`.
 template <class F>
-double best_of(int repeat, F f) {
-    double best = 1e30;
-    for (int r = 0; r < std::max(1, repeat); ++r) {
-        const double t0 = now();
-        f();
-        best = std::min(best, now() - t0);
-    }
-    return best;
+double cpu_of(int who, F f) {
+    const double t0 = cpu(who);
+    f();
+    return cpu(who) - t0;
 }
 }  // namespace
 
@@ -45,34 +48,35 @@ int main(int argc, char** argv) {
     const char* plantri = std::getenv("PLANTRI");
     std::printf("%4s %12s %10s %14s", "n", "count", "hexnode s", "hexnode tri/s");
     if (plantri) std::printf(" %10s %8s", "plantri s", "ratio");
-    std::printf("\n");
+    std::printf("   (CPU seconds, least of %d)\n", std::max(1, repeat));
     for (int n : ns) {
         hexnode::GeneratorOptions o;
         o.min_n = o.max_n = n;
         o.threads = 1;
         uint64_t count = 0;
-        const double best = best_of(repeat, [&] { count = hexnode::generate(o).total(); });
-        std::printf("%4d %12llu %10.3f %14.0f", n, static_cast<unsigned long long>(count), best, count / best);
-        if (plantri) {
-            double pbest = 1e30;
-            for (int r = 0; r < repeat; ++r) {
-                std::string cmd = std::string(plantri) + " -u " + std::to_string(n) + " 2>/dev/null";
-                double t0 = now();
-                if (std::system(cmd.c_str()) != 0) {
-                    std::fprintf(stderr, "bench_enumerate: '%s' failed\n", cmd.c_str());
-                    return 2;
-                }
-                pbest = std::min(pbest, now() - t0);
+        double best = 1e30, pbest = 1e30;
+        for (int r = 0; r < std::max(1, repeat); ++r) {
+            best = std::min(best, cpu_of(RUSAGE_SELF, [&] { count = hexnode::generate(o).total(); }));
+            if (!plantri) continue;
+            const std::string cmd = std::string(plantri) + " -u " + std::to_string(n) + " 2>/dev/null";
+            int rc = 0;
+            pbest = std::min(pbest, cpu_of(RUSAGE_CHILDREN, [&] { rc = std::system(cmd.c_str()); }));
+            if (rc != 0) {
+                std::fprintf(stderr, "bench_enumerate: '%s' failed\n", cmd.c_str());
+                return 2;
             }
-            std::printf(" %10.3f %8.2f", pbest, best / pbest);
         }
+        std::printf("%4d %12llu %10.3f %14.0f", n, static_cast<unsigned long long>(count), best, count / best);
+        if (plantri) std::printf(" %10.3f %8.2f", pbest, best / pbest);
         std::printf("\n");
         std::fflush(stdout);
         // The valence bounds against the unbounded run just measured.
         for (int d : {6, 7}) {
             o.max_degree = d;
             uint64_t bcount = 0;
-            const double bbest = best_of(repeat, [&] { bcount = hexnode::generate(o).total(); });
+            double bbest = 1e30;
+            for (int r = 0; r < std::max(1, repeat); ++r)
+                bbest = std::min(bbest, cpu_of(RUSAGE_SELF, [&] { bcount = hexnode::generate(o).total(); }));
             std::printf("%4d %12llu %10.3f   --max-valence %d: %.1f%% of the unbounded run\n", n, static_cast<unsigned long long>(bcount),
                         bbest, d, 100 * bbest / best);
         }

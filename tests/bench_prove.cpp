@@ -2,12 +2,14 @@
 // benchmark, not a test). For each N it times, in the same run:
 //   generate   enumeration of every type with n <= N (the floor: any method
 //              visits every type);
-//   prove      hexnode prove -N N with --certificates (deciding each type and
-//              writing its record);
+//   prove      hexnode prove -N N, deciding each type (the default run,
+//              without a certificate stream);
+//   + stream   the same with --certificates (deciding each type and writing
+//              its record: the zstd compression is most of the difference);
 //   verify     hexnode-verify --theorem on that stream (--threads 1; the
 //              database check before it is not counted);
-// and prints types per second and the ratios prove/generate and
-// verify/generate (the goals of issue 17: <= 3 each).
+// and prints types per second and the ratios prove/generate, with the
+// stream, and verify/generate (the goals of issue 17: <= 3 each).
 //
 //   build/bench_prove [N ...]        default N = 14 15
 #include <chrono>
@@ -54,8 +56,8 @@ int main(int argc, char** argv) {
     const std::string dir = std::filesystem::temp_directory_path() / ("bench_prove." + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     std::printf("one thread; types with 4 <= n <= N\n");
-    std::printf("%4s %10s %11s %10s %12s %10s %12s %13s %13s\n", "N", "types", "generate s", "prove s", "prove/gen", "verify s",
-                "verify/gen", "prove types/s", "verify types/s");
+    std::printf("%4s %10s %11s %8s %10s %10s %12s %9s %11s %13s %14s\n", "N", "types", "generate s", "prove s", "prove/gen",
+                "+stream s", "+stream/gen", "verify s", "verify/gen", "prove types/s", "verify types/s");
     for (int n : ns) {
         hexnode::GeneratorOptions g;
         g.min_n = 4;
@@ -67,14 +69,17 @@ int main(int argc, char** argv) {
         hexnode::ProveOptions o;
         o.max_n = n;
         o.threads = 1;
-        o.certificates = dir + "/n" + std::to_string(n) + ".zst";
         t0 = std::chrono::steady_clock::now();
         hexnode::prove(o);
         const double pr = seconds_since(t0);
+        o.certificates = dir + "/n" + std::to_string(n) + ".zst";
+        t0 = std::chrono::steady_clock::now();
+        hexnode::prove(o);
+        const double ps = seconds_since(t0);
         const double ver = verify_seconds(o.certificates);
         std::filesystem::remove(o.certificates);
-        std::printf("%4d %10llu %11.3f %10.3f %12.2f %10.3f %12.2f %13.0f %13.0f\n", n, static_cast<unsigned long long>(types), gen, pr,
-                    pr / gen, ver, ver / gen, types / pr, types / ver);
+        std::printf("%4d %10llu %11.3f %8.3f %10.2f %10.3f %12.2f %9.3f %11.2f %13.0f %14.0f\n", n, static_cast<unsigned long long>(types),
+                    gen, pr, pr / gen, ps, ps / gen, ver, ver / gen, types / pr, types / ver);
     }
     std::filesystem::remove_all(dir);
     return 0;
