@@ -71,11 +71,6 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
 }
 }  // namespace
 
-void Rotation::reverse_last() {
-    std::reverse(nb_.begin() + first_[first_.size() - 2], nb_.end());
-    positioned_ = false;
-}
-
 const uint8_t* Rotation::positions() const {
     if (positioned_) return at_.data();
     const int n = static_cast<int>(size());

@@ -22,8 +22,9 @@ namespace verify {
 ///     nb    = |-- v = 0 --|-- v = 1 --| ... |-- v = n-1 --|
 ///
 /// It is built vertex by vertex: add_vertex() opens the next vertex's list
-/// and push_back(w) appends w to it (or add_vertex(d) gives the list to fill). clear() keeps the storage, so a
-/// Rotation reused from record to record allocates nothing.
+/// and push_back(w) appends w to it, or add_vertex(d) gives a list of d
+/// entries to fill. clear() keeps the storage, so a Rotation reused from
+/// record to record allocates nothing.
 class Rotation {
 public:
     struct List {
@@ -48,8 +49,6 @@ public:
     }
     /// Appends w to the last vertex's list. Precondition: add_vertex() was called.
     void push_back(int w) { nb_.push_back(w), ++first_.back(), positioned_ = false; }
-    /// Reverses the last vertex's list.
-    void reverse_last();
 
     /// The positions table, for O(1) lookups: at[v * n + w] = the index of
     /// w in rot[v], or kNoPosition (n^2 bytes). Built on the first call
@@ -105,10 +104,10 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b);
 
 /// The least breadth-first code over both orientations, from the roots at
 /// vertices of least degree whose neighbours' degrees, read from the root
-/// dart on, form the least sequence (sphere.cpp, least_codes): equal for
-/// two triangulations exactly when they are isomorphic as unoriented maps.
-/// Precondition: check_sphere(rot) is "". Cost O(n + E) per root tried.
-/// Writes into `code` (reusing its storage).
+/// dart on, form the least sequence over both orientations (sphere.cpp,
+/// least_roots): equal for two triangulations exactly when they are
+/// isomorphic as unoriented maps. Precondition: check_sphere(rot) is "".
+/// Cost O(n + E) per root tried. Writes into `code` (reusing its storage).
 void canonical_code(const Rotation& rot, std::vector<uint8_t>& code);
 /// Number of (dart, orientation) roots attaining the least codes: |Aut|
 /// with reflections; and whether the map is chiral. With `code`, also the
