@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -318,5 +319,32 @@ TEST_CASE("generator: threads drawing subtrees as tickets take each subtree once
             parts += generate(p).by_n[13];
         }
         CHECK(parts == 49566);
+    }
+}
+
+TEST_CASE("generator: a map's planar_code is written as the triangulation's, for degrees 3 to 22", "[generator]") {
+    // Bipyramids over rings of 3..22 vertices: apexes of degree 3..22 and
+    // ring vertices of degree 4, with every row's unused entries set to
+    // 0xff, which must not reach the code.
+    for (int k = 3; k <= 22; ++k) {
+        INFO("ring of " << k);
+        const Triangulation t = fixtures::from(fixtures::bipyramid(k));
+        GeneratedMap m;
+        std::memset(m.adj, 0xff, sizeof m.adj);
+        m.n = t.n();
+        for (int v = 0; v < t.n(); ++v) {
+            m.deg[v] = static_cast<uint8_t>(t.neighbours(v).size());
+            m.nbr[v] = 0;
+            for (size_t i = 0; i < t.neighbours(v).size(); ++i) {
+                m.adj[v][i] = static_cast<uint8_t>(t.neighbours(v)[i]);
+                m.nbr[v] |= uint64_t{1} << t.neighbours(v)[i];
+            }
+        }
+        std::string expected, written;
+        append_planar_code(m.to_triangulation(), expected);
+        m.append_planar_code(written);
+        CHECK(written == expected);
+        CHECK(written.size() == m.planar_code_size());
+        CHECK(written.size() == static_cast<size_t>(1 + (k + 2) + 6 * k));  // n, a 0 per vertex, 2E = 2 * 3k
     }
 }
