@@ -107,6 +107,7 @@ add_library(hexnode_core STATIC
   src/split_orbits.cpp
   src/triangulation.cpp
   src/tutte_embedding.cpp
+  src/untangler.cpp
   src/vocabulary.cpp
 )
 target_include_directories(hexnode_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
@@ -181,6 +182,7 @@ add_executable(hexnode_tests
   tests/split_orbits.cpp
   tests/triangulation.cpp
   tests/tutte_embedding.cpp
+  tests/untangler.cpp
   tests/verify.cpp
   tests/certificate_stream.cpp
   tests/cluster.cpp

@@ -38,7 +38,7 @@ void add_decompose(CLI::App& app) {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
         int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2;
-        bool json = false, partial = false, strict = false, no_crossing = false;
+        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
@@ -51,6 +51,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
     cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
+    cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -74,6 +75,7 @@ void add_decompose(CLI::App& app) {
         d.backtracks = o->backtracks;
         d.restarts = o->restarts;
         d.crossing = !o->no_crossing;
+        d.minimise = o->minimise;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);

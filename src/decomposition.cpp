@@ -344,7 +344,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     if (pass == 0) retry[i] = !grown.ok;
                     if (!grown.ok) {
                         reject("sheet: " + grown.failure);
-                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces)).ok) {
+                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise)).ok) {
                         reject("inflation: " + inf.failure);
                     } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
                         reject("inflated mesh invalid: " + next.invalid);

@@ -62,6 +62,10 @@ struct DecomposeOptions {
     /// try every candidate again with sheets that may cross themselves
     /// (sheet.h, SheetGrowth::cross).
     bool crossing = true;
+    /// Where the pattern search leaves a sheet's placement inverted, try
+    /// again by minimisation (sheet.h, inflate_sheet's `minimise`): more
+    /// sheets can be placed, at seconds per try.
+    bool minimise = false;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
 };
 

@@ -3,6 +3,7 @@
 #include "error.h"
 #include "mesh_quality.h"
 #include "singular_graph.h"
+#include "untangler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -609,7 +610,7 @@ private:
     }
 };
 
-/// Untangle: move each of `movable` (a pattern search over the six axis
+/// Untangle by search: move each of `movable` (a pattern search over the six axis
 /// directions, the step halved on failure) to raise the smallest scaled
 /// Jacobian of its hexes, sweeping until every hex of `hexes` is valid or
 /// nothing improves. `vertex_hexes[i]` lists the hexes at movable[i].
@@ -620,7 +621,7 @@ private:
 /// a vertex whose fixed corners already bound it is left at once. The
 /// accepted moves, hence the result, are those of evaluating every corner
 /// of every trial (a minimum is exact in any order).
-bool untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
+bool search_untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
               const std::vector<int>& hexes, double scale) {
     std::vector<std::pair<int, int>> moving;  // (hex, corner) changed by the vertex being moved
     for (int sweep = 0; sweep < 40; ++sweep) {
@@ -691,7 +692,7 @@ GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const 
     return g.run(seed);
 }
 
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces) {
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise) {
     Inflated r;
     auto fail = [&](const std::string& why) {
         r.ok = false;
@@ -1010,7 +1011,7 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         for (size_t reg = 0; reg < copy_id[i].size(); ++reg)
             for (int j = 0; j < 3; ++j) out.points[copy_id[i][reg]][j] = p[j] + s * (towards[i][reg][j] - p[j]);
     }
-    if (min_scaled_jacobian(out, judged) > 0 || untangle(out, movable, at, judged, scale)) {
+    if (min_scaled_jacobian(out, judged) > 0 || search_untangle(out, movable, at, judged, scale) || (minimise && untangle(out, movable, judged).ok)) {
         r.ok = true;
         r.offset = s;
         r.mesh = std::move(out);

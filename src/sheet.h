@@ -111,8 +111,11 @@ struct Inflated {
 /// sheet face, along every crossing edge and at every triple point (see the
 /// top of this file). Each copy moves 0.3 of the way towards the centroid
 /// of its region's hexes; where a hex inverts, the sheet's vertices and
-/// copies are untangled (a pattern search raising the smallest scaled
-/// Jacobian of their hexes). Fails for a one-sided (non-orientable) sheet
+/// copies are untangled: a pattern search raising the smallest scaled
+/// Jacobian of their hexes, then, with `minimise` and where the search
+/// stalls, L-BFGS on their corner Jacobians (untangler.h; seconds per
+/// try, it placed 105 of the 284 sheets the search left inverted at knob's
+/// and lever_arm's dead ends). Fails for a one-sided (non-orientable) sheet
 /// that does not cross itself, a sheet that does not separate the hexes at
 /// a vertex, a crossing edge whose four sectors are not four regions at its
 /// ends, a result that is not a valid mesh (a face in three hexes, an
@@ -121,6 +124,6 @@ struct Inflated {
 /// leaves a hex inverted. For a sheet that does not cross itself (two
 /// regions at every vertex) this is the plain pillowing. Cost O(mesh size),
 /// plus the untangling's sweeps over the sheet's hexes.
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces);
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false);
 
 }  // namespace hexnode

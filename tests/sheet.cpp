@@ -52,6 +52,27 @@ TEST_CASE("sheet: one face of a grid grows into its whole layer, and inflates", 
     CHECK(g.nodes.empty());
 }
 
+TEST_CASE("sheet: where the pattern search cannot untangle a placement, minimisation can", "[sheet][untangler]") {
+    // The grid's vertex (1, 1, 2), next to the sheet z = 1, pushed 1.3 along
+    // x, through (2, 1, 2): corners of its hexes are turned fully inside out
+    // (scaled Jacobian -1, where the search on it has no slope).
+    const int n = 3;
+    auto m = fixtures::grid(n, n, n);
+    m.points[at(n, 1, 1, 2)][0] += 1.3;
+    const auto t = hex_topology(m);
+    auto s = grow_sheet(t, {t.face_at(at(n, 0, 0, 1), at(n, 1, 0, 1), at(n, 0, 1, 1))});
+    REQUIRE(s.ok);
+    CHECK(s.faces.size() == 9);
+    auto searched = inflate_sheet(m, t, s.faces);
+    CHECK_FALSE(searched.ok);
+    CHECK_THAT(searched.failure, Catch::StartsWith("the copies cannot be placed without inverting a hex"));
+    auto minimised = inflate_sheet(m, t, s.faces, true);
+    REQUIRE(minimised.ok);
+    CHECK(minimised.mesh.hexes.size() == 27 + 9);
+    CHECK(inverted_hexes(minimised.mesh).empty());
+    CHECK(singular_graph(minimised.mesh).nodes.empty());
+}
+
 TEST_CASE("sheet: two seeds meeting along a line grow into one bent sheet", "[sheet]") {
     const int n = 3;
     const auto m = fixtures::grid(n, n, n);
