@@ -324,4 +324,16 @@ void check_faces(const HexMesh& m) {
         }
 }
 
+std::vector<double> gather_positions(const HexMesh& m, const std::vector<int>& vertices) {
+    std::vector<double> x(3 * vertices.size());
+    for (size_t i = 0; i < vertices.size(); ++i)
+        for (int j = 0; j < 3; ++j) x[3 * i + j] = m.points[vertices[i]][j];
+    return x;
+}
+
+void scatter_positions(HexMesh& m, const std::vector<int>& vertices, const std::vector<double>& x) {
+    for (size_t i = 0; i < vertices.size(); ++i)
+        for (int j = 0; j < 3; ++j) m.points[vertices[i]][j] = x[3 * i + j];
+}
+
 }  // namespace hexnode

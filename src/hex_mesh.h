@@ -68,4 +68,11 @@ std::vector<int> inverted_hexes(const HexMesh& m);
 /// Throws InputError naming the faces shared by more than two hexes.
 void check_faces(const HexMesh& m);
 
+/// The coordinates of `vertices` (indices into m.points, assumed in range)
+/// as one flat vector, x[3 i + j] = coordinate j of vertices[i]: the
+/// variables of the optimisers. Cost O(vertices).
+std::vector<double> gather_positions(const HexMesh& m, const std::vector<int>& vertices);
+/// The inverse: put x (3 x vertices.size() values) back. Cost O(vertices).
+void scatter_positions(HexMesh& m, const std::vector<int>& vertices, const std::vector<double>& x);
+
 }  // namespace hexnode

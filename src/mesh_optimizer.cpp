@@ -70,16 +70,8 @@ public:
 
     int size() const { return static_cast<int>(vars_.size()) * 3; }
     const std::vector<int>& variables() const { return vars_; }
-    std::vector<double> x() const {
-        std::vector<double> x(size());
-        for (size_t i = 0; i < vars_.size(); ++i)
-            for (int j = 0; j < 3; ++j) x[3 * i + j] = m_.points[vars_[i]][j];
-        return x;
-    }
-    void set(const std::vector<double>& x) {
-        for (size_t i = 0; i < vars_.size(); ++i)
-            for (int j = 0; j < 3; ++j) m_.points[vars_[i]][j] = x[3 * i + j];
-    }
+    std::vector<double> x() const { return gather_positions(m_, vars_); }
+    void set(const std::vector<double>& x) { scatter_positions(m_, vars_, x); }
 
     /// The soft-min of every corner's scaled Jacobian minus the
     /// normalisation penalty, and its gradient.
@@ -223,9 +215,7 @@ double optimizer_objective(const HexMesh& reference, const HexMesh& at, double p
         throw InputError("optimizer_objective: the two meshes differ in connectivity");
     HexMesh m = reference;
     Problem pr(m, {});
-    std::vector<double> x(pr.size());
-    for (size_t i = 0; i < pr.variables().size(); ++i)
-        for (int j = 0; j < 3; ++j) x[3 * i + j] = at.points[pr.variables()[i]][j];
+    const std::vector<double> x = gather_positions(at, pr.variables());
     std::vector<double> g(x.size());
     const double f = pr.value(x, g, p);
     gradient.assign(3 * m.points.size(), 0.0);

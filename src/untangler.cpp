@@ -54,16 +54,8 @@ public:
 
     int size() const { return 3 * static_cast<int>(vars_.size()); }
     const std::vector<int>& variables() const { return vars_; }
-    std::vector<double> x() const {
-        std::vector<double> x(size());
-        for (size_t i = 0; i < vars_.size(); ++i)
-            for (int j = 0; j < 3; ++j) x[3 * i + j] = m_.points[vars_[i]][j];
-        return x;
-    }
-    void set(const std::vector<double>& x) {
-        for (size_t i = 0; i < vars_.size(); ++i)
-            for (int j = 0; j < 3; ++j) m_.points[vars_[i]][j] = x[3 * i + j];
-    }
+    std::vector<double> x() const { return gather_positions(m_, vars_); }
+    void set(const std::vector<double>& x) { scatter_positions(m_, vars_, x); }
 
     /// F at x and (when grad is not empty) its gradient by variable.
     double value(const std::vector<double>& x, std::vector<double>& grad) {
@@ -151,9 +143,8 @@ double untangling_objective(const HexMesh& reference, const HexMesh& at, const s
         throw InputError("untangling_objective: the two meshes differ in connectivity");
     HexMesh m = reference;
     Problem pr(m, movable, hexes, target);
-    std::vector<double> x(pr.size()), g(pr.size());
-    for (size_t i = 0; i < pr.variables().size(); ++i)
-        for (int j = 0; j < 3; ++j) x[3 * i + j] = at.points[pr.variables()[i]][j];
+    const std::vector<double> x = gather_positions(at, pr.variables());
+    std::vector<double> g(pr.size());
     m.points = at.points;  // the fixed vertices where `at` has them
     const double f = pr.value(x, g);
     gradient.assign(3 * m.points.size(), 0.0);

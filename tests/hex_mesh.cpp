@@ -44,3 +44,17 @@ TEST_CASE("hex_mesh: hostile counts and indices are refused before any arithmeti
     CHECK_THROWS_WITH(read_medit(p), Catch::Contains("the hexahedron count is negative (-3)"));
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("hex_mesh: positions gathered into a flat vector and scattered back", "[hex_mesh]") {
+    HexMesh g = fixtures::grid(1, 1, 1);  // the unit cube, vertex (i, j, k) at i + 2 j + 4 k
+    const std::vector<int> v{7, 1};
+    auto x = gather_positions(g, v);
+    CHECK(x == std::vector<double>{1, 1, 1, 1, 0, 0});
+    x[0] = 5;
+    x[5] = -2;
+    scatter_positions(g, v, x);
+    CHECK(g.points[7] == std::array<double, 3>{5, 1, 1});
+    CHECK(g.points[1] == std::array<double, 3>{1, 0, -2});
+    CHECK(g.points[0] == std::array<double, 3>{0, 0, 0});
+    CHECK(gather_positions(g, {}).empty());
+}
