@@ -68,6 +68,15 @@ std::vector<int> inverted_hexes(const HexMesh& m);
 /// Throws InputError naming the faces shared by more than two hexes.
 void check_faces(const HexMesh& m);
 
+/// Points and vectors of a mesh as 3-arrays, and the products the
+/// optimisers' gradients are written in.
+namespace vec3 {
+using V3 = std::array<double, 3>;
+inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+inline double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+}  // namespace vec3
+
 /// The coordinates of `vertices` (indices into m.points, assumed in range)
 /// as one flat vector, x[3 i + j] = coordinate j of vertices[i]: the
 /// variables of the optimisers. Cost O(vertices).

@@ -16,11 +16,8 @@ namespace hexnode {
 
 namespace {
 
-using V3 = std::array<double, 3>;
+using namespace vec3;
 
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 double length2(const V3& a, const V3& b) { return dot(sub(a, b), sub(a, b)); }
 
 // The collapse guard (see the header): edges may shrink to kShrink of their
