@@ -184,6 +184,7 @@ add_executable(hexnode_tests
   tests/tutte_embedding.cpp
   tests/untangler.cpp
   tests/verify.cpp
+  verify/sphere.cpp
   tests/certificate_stream.cpp
   tests/cluster.cpp
   tests/vocabulary.cpp

@@ -4,11 +4,17 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <numeric>
+#include <random>
 
+#include "../verify/sphere.h"
 #include "certificate_db.h"
 #include "certification.h"
 #include "fixtures.h"
+#include "planar_code.h"
+#include "split.h"
 
 using namespace hexnode;
 
@@ -431,4 +437,77 @@ TEST_CASE("verify: the per-row checks give the same verdict and failures, in row
     CHECK(one.rfind("NOT VERIFIED: 8843 failures\n", 0) == 0);
     CHECK(one == three);
     std::filesystem::remove_all(dir);
+}
+
+// The verifier's sphere code (verify/sphere.cpp, compiled into this test
+// binary as well) against the library, on maps larger than the databases
+// hold: its vertex sets use one 64-bit word up to n = 64 and four beyond.
+TEST_CASE("verify: the verifier's sphere checks, sides and codes agree with the library beyond 64 vertices", "[verify][property]") {
+    std::mt19937 rng(17);
+    auto decoded = [](const Triangulation& t) {
+        std::string code;
+        append_planar_code(t, code);
+        verify::Rotation r;
+        REQUIRE(verify::decode_planar_code(code, r) == "");
+        return r;
+    };
+    for (int n : {10, 40, 63, 64, 65, 100, 200, 250}) {
+        INFO("n = " << n);
+        const Triangulation t = fixtures::random_triangulation(n, 3 * n, rng);
+        const verify::Rotation r = decoded(t);
+        REQUIRE(r.size() == static_cast<size_t>(n));
+        CHECK(verify::check_sphere(r) == "");
+        for (int j = 0; j < 10; ++j) {
+            const auto c = fixtures::random_cycle(t, rng);
+            const auto s = split(t, c);
+            const int k = static_cast<int>(c.size());
+            int left = -1, right = -1;
+            CHECK(verify::split_sides(r, c, left, right) == "");
+            CHECK(left + k + 1 == s.t1.n());  // child 1 lies left of the directed cycle in both
+            CHECK(right + k + 1 == s.t2.n());
+        }
+        // The canonical code is the same for a relabelled copy and for the
+        // mirror image (every list reversed).
+        std::vector<uint8_t> code, other;
+        verify::canonical_code(r, code);
+        CHECK(code.size() == static_cast<size_t>(n + r.darts()));
+        std::vector<int> perm(n);
+        std::iota(perm.begin(), perm.end(), 0);
+        std::shuffle(perm.begin(), perm.end(), rng);
+        verify::Rotation relabelled, mirror;
+        REQUIRE(verify::relabel(r, perm, relabelled) == "");
+        CHECK(verify::check_sphere(relabelled) == "");
+        verify::canonical_code(relabelled, other);
+        CHECK(other == code);
+        for (int v = 0; v < n; ++v) {
+            mirror.add_vertex();
+            for (int i = static_cast<int>(r[v].size()); i-- > 0;) mirror.push_back(r[v][i]);
+        }
+        CHECK(verify::check_sphere(mirror) == "");
+        verify::canonical_code(mirror, other);
+        CHECK(other == code);
+        // A repeated cycle vertex above 64 is named.
+        const std::vector<int> bad{n - 1, r[n - 1][0], r[n - 1][1], n - 1};
+        int left = 0, right = 0;
+        CHECK(verify::split_sides(r, bad, left, right) == "cycle vertex " + std::to_string(n - 1) + " repeated");
+    }
+    // Two disjoint spheres of 40 vertices each: every face a triangle, but
+    // the second lies beyond the first word of the vertex sets.
+    const verify::Rotation a = decoded(fixtures::random_triangulation(40, 120, rng));
+    verify::Rotation both;
+    for (int copy = 0; copy < 2; ++copy)
+        for (size_t v = 0; v < a.size(); ++v) {
+            both.add_vertex();
+            for (int w : a[v]) both.push_back(w + 40 * copy);
+        }
+    CHECK(verify::check_sphere(both) == "not connected");
+    // A list naming a vertex twice, at vertex 70 of 100.
+    const verify::Rotation big = decoded(fixtures::random_triangulation(100, 300, rng));
+    verify::Rotation twice;
+    for (int v = 0; v < 100; ++v) {
+        twice.add_vertex();
+        for (int w : big[v]) twice.push_back(w);
+        if (v == 70) twice.push_back(big[v][0]);
+    }
+    CHECK(verify::check_sphere(twice).find("double edge 70-" + std::to_string(big[70][0])) != std::string::npos);
 }

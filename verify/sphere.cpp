@@ -19,6 +19,41 @@ int index_of(Rotation::List l, int w) {
 
 constexpr uint8_t kNone = Rotation::kNoPosition;
 
+/// The vertices reached from `from` along edges inside `inside`: `from`
+/// and every vertex of `inside` joined to it by a path whose vertices after
+/// the first lie in `inside`. adj: the neighbour sets of vertices 0..n-1.
+/// Cost O(n) set operations, on one word when n <= 64, else four.
+VertexSet reach(const VertexSet* adj, int n, const VertexSet& from, const VertexSet& inside) {
+    VertexSet seen = from, todo = from;
+    if (n <= 64) {
+        uint64_t s = seen.w[0], t = todo.w[0];
+        const uint64_t in = inside.w[0];
+        while (t) {
+            const int v = __builtin_ctzll(t);
+            const uint64_t fresh = adj[v].w[0] & in & ~s;
+            s |= fresh, t = (t & (t - 1)) | fresh;
+        }
+        seen.w[0] = s;
+        return seen;
+    }
+    for (int i = 0; i < 4;) {
+        if (todo.w[i] == 0) {
+            ++i;
+            continue;
+        }
+        const int v = 64 * i + __builtin_ctzll(todo.w[i]);
+        todo.w[i] &= todo.w[i] - 1;
+        int low = i;
+        for (int j = 0; j < 4; ++j) {
+            const uint64_t fresh = adj[v].w[j] & inside.w[j] & ~seen.w[j];
+            seen.w[j] |= fresh, todo.w[j] |= fresh;
+            if (fresh && j < low) low = j;
+        }
+        i = low;  // a vertex below the current word was found: go back to it
+    }
+    return seen;
+}
+
 /// BFS code from root (v, i) in orientation dir (+1 ccw, -1 cw), bounded by
 /// `best` (stops early when larger). Returns -1 smaller, 0 equal, 1 larger
 /// (then `code` is partial). r is a valid triangulation (check_sphere), so
@@ -71,39 +106,105 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
 }
 }  // namespace
 
+int VertexSet::count() const {
+    int c = 0;
+    for (uint64_t x : w)
+        if (x) c += __builtin_popcountll(x);  // skipped when 0: without -mpopcnt (not in Debian's baseline) this is a bit trick
+    return c;
+}
+
+VertexSet VertexSet::first(int n) {
+    VertexSet s;
+    for (int i = 0; i < 4; ++i) {
+        const int bits = std::clamp(n - 64 * i, 0, 64);
+        s.w[i] = bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
+    }
+    return s;
+}
+
 const uint8_t* Rotation::positions() const {
     if (positioned_) return at_.data();
     const int n = static_cast<int>(size());
     at_.assign(static_cast<size_t>(n) * n, kNoPosition);
+    adj_.assign(n, VertexSet());
+    simple_ = true;
     uint8_t* at = at_.data();  // locals: a byte store may alias anything, a local does not move
     const int* first = first_.data();
     const int* nb = nb_.data();
     for (int v = 0; v < n; ++v)
         for (int i = 0, d = first[v + 1] - first[v]; i < d; ++i) {
             const int w = nb[first[v] + i];
-            if (w >= 0 && w < n) at[v * n + w] = static_cast<uint8_t>(i);
+            const bool in = w >= 0 && w < n;
+            simple_ = simple_ && in && w != v && (!in || at[v * n + w] == kNoPosition);
+            if (in) at[v * n + w] = static_cast<uint8_t>(i), adj_[v].insert(w);
         }
     positioned_ = true;
     return at;
+}
+
+const VertexSet* Rotation::neighbours() const {
+    positions();
+    return adj_.data();
+}
+
+bool Rotation::lists_simple() const {
+    positions();
+    return simple_;
 }
 
 std::string decode_planar_code(std::string_view b, Rotation& out) {
     if (b.empty()) return "empty planar code";
     const int n = static_cast<unsigned char>(b[0]);
     if (n < 4) return "planar code with n = " + S(n);
-    out.clear();  // keeps its storage when out is reused
+    // Filled in place, with no call per vertex: out's arrays are sized
+    // once (nb to the bytes, an upper bound, trimmed at the end) and keep
+    // their storage from record to record.
+    out.positioned_ = false;
+    out.first_.resize(n + 1);
+    if (out.nb_.size() < b.size()) out.nb_.resize(b.size());
+    out.at_.assign(static_cast<size_t>(n) * n, kNone);
+    out.adj_.assign(n, VertexSet());
+    int* first = out.first_.data();
+    int* nb = out.nb_.data();
+    uint8_t* at = out.at_.data();
+    VertexSet* adj = out.adj_.data();
+    auto fail = [&out](std::string e) {
+        out.clear();  // no half-decoded map is left behind
+        return e;
+    };
     size_t p = 1;
+    int a = 0;  // darts so far
+    bool simple = true;
     for (int v = 0; v < n; ++v) {
         const size_t from = p;
         for (; p < b.size() && b[p] != 0; ++p)
             if (static_cast<unsigned char>(b[p]) > n)
-                return "planar code: neighbour " + S(static_cast<unsigned char>(b[p])) + " of vertex " + S(v + 1) + " > n = " + S(n);
-        if (p >= b.size()) return "planar code truncated at vertex " + S(v + 1);
-        int* l = out.add_vertex(p - from);
-        for (size_t q = p; q-- > from;) *l++ = static_cast<unsigned char>(b[q]) - 1;  // clockwise -> counter-clockwise
+                return fail("planar code: neighbour " + S(static_cast<unsigned char>(b[p])) + " of vertex " + S(v + 1) + " > n = " + S(n));
+        if (p >= b.size()) return fail("planar code truncated at vertex " + S(v + 1));
+        if (p - from >= kNone) return fail("planar code: vertex " + S(v + 1) + " has degree " + S(static_cast<long>(p - from)) + " >= 255");
+        first[v] = a;
+        uint8_t i = 0;
+        uint64_t low = 0;  // adj[v]'s first word, in a register: a store per entry would wait for the last
+        for (size_t q = p; q-- > from; ++i) {  // clockwise -> counter-clockwise
+            const int w = static_cast<unsigned char>(b[q]) - 1;
+            nb[a++] = w;
+            at[v * n + w] = i;  // the later index of a w listed twice, as positions() has it
+            if (w < 64) low |= uint64_t{1} << w;
+            else adj[v].insert(w);
+        }
+        adj[v].w[0] = low;
+        // Distinct entries other than v (all are in range) exactly when the
+        // set has as many members as the list. (Not by reading `at` before
+        // each write: those bytes were just cleared by wide stores, and a
+        // byte load from a store in flight stalls.)
+        simple = simple && !adj[v].contains(v) && adj[v].count() == static_cast<int>(p - from);
         ++p;  // the list's 0
     }
-    if (p != b.size()) return "planar code has " + S(static_cast<long>(b.size() - p)) + " trailing bytes";
+    first[n] = a;
+    if (p != b.size()) return fail("planar code has " + S(static_cast<long>(b.size() - p)) + " trailing bytes");
+    out.nb_.resize(a);
+    out.simple_ = simple;
+    out.positioned_ = true;
     return "";
 }
 
@@ -111,12 +212,17 @@ std::string check_sphere(const Rotation& r) {
     const int n = static_cast<int>(r.size());
     if (n < 4) return "fewer than 4 vertices";
     if (n > 255) return S(n) + " vertices (at most 255)";
+    const uint8_t* at = r.positions();  // at[v * n + w]: the index of w in r[v], or kNone
+    const VertexSet* adj = r.neighbours();
     for (int v = 0; v < n; ++v) {
         const long d = static_cast<long>(r[v].size());
         if (d < 3) return "vertex " + S(v) + " has degree " + S(d) + " < 3";
         if (d >= n) return "vertex " + S(v) + " has degree " + S(d) + " >= n = " + S(n) + ": an edge is doubled";
     }
-    const uint8_t* at = r.positions();  // at[v * n + w]: the index of w in r[v], or kNone
+    // When every list names distinct vertices in range other than its own
+    // (known from building the positions), the face loop below need not
+    // look for those three problems.
+    const bool lists_ok = r.lists_simple();
     auto pos = [at, n](int v, int w) { return at[v * n + w]; };
     // Faces. The face left of the dart v->w goes on with w->pred_w(v),
     // pred_w(v) being the neighbour before v around w. Rule, at each dart:
@@ -132,9 +238,11 @@ std::string check_sphere(const Rotation& r) {
         const int d = static_cast<int>(l.size());
         for (int i = 0; i < d; ++i) {
             const int w = l[i], x = l[i + 1 == d ? 0 : i + 1];
-            if (w < 0 || w >= n) return "vertex " + S(v) + " lists " + S(w) + ", out of range";
-            if (w == v) return "loop at vertex " + S(v);
-            if (pos(v, w) != i) return "double edge " + S(v) + "-" + S(w);  // w is listed again later
+            if (!lists_ok) {  // then the first problem in list order, as if looked for at every dart
+                if (w < 0 || w >= n) return "vertex " + S(v) + " lists " + S(w) + ", out of range";
+                if (w == v) return "loop at vertex " + S(v);
+                if (pos(v, w) != i) return "double edge " + S(v) + "-" + S(w);  // w is listed again later
+            }
             const int j = pos(w, v);
             if (j == kNone) return "edge " + S(v) + "-" + S(w) + " is not listed at " + S(w);
             const Rotation::List lw = r[w];
@@ -142,18 +250,9 @@ std::string check_sphere(const Rotation& r) {
                 return "the face left of " + S(v) + "->" + S(w) + " is not the triangle " + S(v) + ", " + S(w) + ", " + S(x);
         }
     }
-    thread_local std::vector<int> stack_s, seen_s;
-    seen_s.assign(n, 0);
-    stack_s.resize(n);
-    int *seen = seen_s.data(), *stack = stack_s.data();  // each vertex is pushed once
-    int top = 0, reached = 1;
-    stack[top++] = 0;
-    seen[0] = 1;
-    while (top > 0) {
-        const int v = stack[--top];
-        for (int w : r[v])
-            if (!seen[w]) seen[w] = 1, ++reached, stack[top++] = w;
-    }
+    VertexSet start;
+    start.insert(0);
+    const int reached = reach(adj, n, start, VertexSet::first(n)).count();
     if (reached != n) return "not connected";
     const long e = r.darts() / 2, f = r.darts() / 3;
     if (n - e + f != 2) return "Euler characteristic " + S(n - e + f);
@@ -204,68 +303,63 @@ std::string graph6(const Rotation& r) {
 }
 
 namespace {
-/// side[v] = 0 on the cycle c, 1 left of it, 2 right of it; "" or the
-/// problem (not a simple cycle of r, or it does not separate). pos[v] = the
-/// index of v in c, or -1. Precondition: check_sphere(r) is "".
-std::string label_sides(const Rotation& r, const std::vector<int>& c, std::vector<int>& pos, std::vector<int>& side) {
+/// The sides of the cycle c: `on` its vertices, `left` and `right` the
+/// vertices reached from its left and right wedges (at c_i, left runs ccw
+/// from c_{i+1} to c_{i-1}, right the other way) without crossing it; ""
+/// or the problem (not a simple cycle of r, or its two sides meet).
+/// Precondition: check_sphere(r) is "".
+std::string cycle_sides(const Rotation& r, const std::vector<int>& c, VertexSet& on, VertexSet& left, VertexSet& right) {
     const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
     if (k < 3) return "cycle of length " + S(k);
-    pos.assign(n, -1);
-    side.assign(n, -1);
+    on = VertexSet();
     for (int i = 0; i < k; ++i) {
         if (c[i] < 0 || c[i] >= n) return "cycle vertex " + S(c[i]) + " out of range";
-        if (pos[c[i]] >= 0) return "cycle vertex " + S(c[i]) + " repeated";
-        pos[c[i]] = i;
-        side[c[i]] = 0;
+        if (on.contains(c[i])) return "cycle vertex " + S(c[i]) + " repeated";
+        on.insert(c[i]);
     }
     const uint8_t* at = r.positions();
     for (int i = 0; i < k; ++i)
         if (at[c[i] * n + c[i + 1 == k ? 0 : i + 1]] == kNone) return "cycle edge " + S(c[i]) + "-" + S(c[i + 1 == k ? 0 : i + 1]) + " missing";
-    // Wedges: left of the cycle at c_i runs ccw from c_{i+1} to c_{i-1}.
-    thread_local std::vector<int> stack_s;
-    stack_s.resize(n);
-    int* stack = stack_s.data();  // each vertex is pushed once, when its side is set
-    int* sd = side.data();
-    int top = 0;
-    auto wedge = [&](int v, int from, int to, int s) {
+    VertexSet seeds[2];
+    for (int i = 0; i < k; ++i) {
+        const int v = c[i], next = c[i + 1 == k ? 0 : i + 1], prev = c[i == 0 ? k - 1 : i - 1];
         const Rotation::List l = r[v];
         const int d = static_cast<int>(l.size());
-        for (int j = at[v * n + from] + 1;; ++j) {
-            if (j == d) j = 0;
-            const int w = l[j];
-            if (w == to) break;
-            if (sd[w] == -1) sd[w] = s, stack[top++] = w;
-        }
-    };
-    for (int i = 0; i < k; ++i) {
-        const int next = c[i + 1 == k ? 0 : i + 1], prev = c[i == 0 ? k - 1 : i - 1];
-        wedge(c[i], next, prev, 1);
-        wedge(c[i], prev, next, 2);
-    }
-    while (top > 0) {
-        const int v = stack[--top];
-        for (int w : r[v]) {
-            if (sd[w] == -1) sd[w] = sd[v], stack[top++] = w;
-            else if (sd[w] > 0 && sd[w] != sd[v]) return "the cycle does not separate";
+        for (int s = 0; s < 2; ++s) {  // s = 0: ccw from next to prev (left); 1: from prev to next (right)
+            const int from = s == 0 ? next : prev, to = s == 0 ? prev : next;
+            for (int j = at[v * n + from] + 1;; ++j) {
+                if (j == d) j = 0;
+                const int w = l[j];
+                if (w == to) break;
+                if (!on.contains(w)) seeds[s].insert(w);
+            }
         }
     }
+    VertexSet inside = VertexSet::first(n);
+    for (int j = 0; j < 4; ++j) inside.w[j] &= ~on.w[j];
+    left = reach(r.neighbours(), n, seeds[0], inside);
+    right = reach(r.neighbours(), n, seeds[1], inside);
+    for (int j = 0; j < 4; ++j)
+        if (left.w[j] & right.w[j]) return "the cycle does not separate";
     return "";
 }
 }  // namespace
 
 std::string split_sides(const Rotation& r, const std::vector<int>& c, int& left, int& right) {
-    thread_local std::vector<int> pos, side;
-    std::string e = label_sides(r, c, pos, side);
-    left = right = 0;
-    for (int s : side) left += s == 1, right += s == 2;
+    VertexSet on, l, rt;
+    std::string e = cycle_sides(r, c, on, l, rt);
+    left = l.count(), right = rt.count();
     if (e.empty() && left + right + static_cast<int>(c.size()) != static_cast<int>(r.size())) e = "the cycle does not separate";
     return e;
 }
 
 std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, Rotation& right) {
     const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
-    std::vector<int> pos, side;
-    if (std::string e = label_sides(r, c, pos, side); !e.empty()) return e;
+    VertexSet on, sides[2];
+    if (std::string e = cycle_sides(r, c, on, sides[0], sides[1]); !e.empty()) return e;
+    std::vector<int> pos(n, -1), side(n, -1);  // side: 0 on the cycle, 1 left, 2 right
+    for (int i = 0; i < k; ++i) pos[c[i]] = i;
+    for (int v = 0; v < n; ++v) side[v] = on.contains(v) ? 0 : sides[0].contains(v) ? 1 : sides[1].contains(v) ? 2 : -1;
     for (int s = 1; s <= 2; ++s) {
         Rotation& out = s == 1 ? left : right;
         std::vector<int> map(n, -1);

@@ -14,6 +14,19 @@
 
 namespace verify {
 
+/// A set of vertices 0..255 (the verifier's bound on n), four 64-bit
+/// words: vertex v is bit v % 64 of word v / 64. The floods below (which
+/// vertices a set reaches) work on these a word at a time.
+struct VertexSet {
+    uint64_t w[4] = {0, 0, 0, 0};
+    void insert(int v) { w[v >> 6] |= uint64_t{1} << (v & 63); }
+    bool contains(int v) const { return w[v >> 6] >> (v & 63) & 1; }
+    bool empty() const { return (w[0] | w[1] | w[2] | w[3]) == 0; }
+    int count() const;
+    /// The vertices 0..n-1 (n <= 256).
+    static VertexSet first(int n);
+};
+
 /// A rotation system as flat arrays: the neighbours of vertex v,
 /// counter-clockwise, are nb[first[v]] .. nb[first[v + 1] - 1], and rot[v]
 /// views them (a read-only list: size(), [i], begin(), end(), data()).
@@ -58,15 +71,24 @@ public:
     /// out of range is left out. Cost O(n^2) to build, then O(1).
     static constexpr uint8_t kNoPosition = 255;
     const uint8_t* positions() const;
+    /// The neighbour sets: neighbours()[v] holds every w listed in rot[v]
+    /// (in range). Built and kept with positions(), at n * 32 bytes.
+    const VertexSet* neighbours() const;
+    /// Whether every list names distinct vertices in range other than its
+    /// own vertex (no loop, no double edge). Built and kept with positions().
+    bool lists_simple() const;
 
 private:
     std::vector<int> first_{0}, nb_;
     mutable std::vector<uint8_t> at_;
-    mutable bool positioned_ = false;
+    mutable std::vector<VertexSet> adj_;
+    mutable bool positioned_ = false, simple_ = false;
+    friend std::string decode_planar_code(std::string_view bytes, Rotation& out);
 };
 
-/// Decode binary planar_code (1-based, clockwise lists, no header).
-/// Returns an empty string on success, else what is wrong.
+/// Decode binary planar_code (1-based, clockwise lists, no header), with
+/// out's positions and neighbour sets (in the same pass). Returns an empty
+/// string on success, else what is wrong. Cost O(n^2 + darts).
 std::string decode_planar_code(std::string_view bytes, Rotation& out);
 
 /// "" if rot is a sphere triangulation with minimum degree 3 (simple,
