@@ -24,6 +24,13 @@ struct CertificateStream::Impl {
         if (!cctx) throw std::bad_alloc();
         ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
         ZSTD_CCtx_setParameter(cctx, ZSTD_c_checksumFlag, 1);
+        // Compress on a zstd worker thread, while the caller goes on
+        // deciding types (the same frame format; where the library was
+        // built without threads this fails and compression stays inline).
+        ZSTD_CCtx_setParameter(cctx, ZSTD_c_nbWorkers, 1);
+        // Jobs of 512 KB (zstd's least), so that the worker starts well
+        // before the chunk ends (a chunk is a few MB; the default job is 8).
+        ZSTD_CCtx_setParameter(cctx, ZSTD_c_jobSize, 512 * 1024);
         out.resize(ZSTD_CStreamOutSize());
     }
     ~Impl() { ZSTD_freeCCtx(cctx); }

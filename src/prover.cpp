@@ -367,8 +367,10 @@ nlohmann::json prove(const ProveOptions& o) {
                 Triangulation t;  // reused by every type of the chunk that prove_fast leaves
                 ProveVerdict v;
                 v.cycle.reserve(kGeneratorMaxN);
+                // Each type is charged the time from the previous type's end
+                // to its own (its generation included): one clock read per type.
+                auto last = std::chrono::steady_clock::now();
                 generate(g, [&](const GeneratedMap& m) {
-                    const auto t0 = std::chrono::steady_clock::now();
                     if (!prove_fast(m, v)) {
                         m.to_triangulation(t);
                         v = prove_one(t);
@@ -396,7 +398,9 @@ nlohmann::json prove(const ProveOptions& o) {
                             exc.push_back(resolve(t, o.slack, o.max_splits));  // built: prove_fast decides no exception
                             break;
                     }
-                    r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    const auto now = std::chrono::steady_clock::now();
+                    r.seconds += std::chrono::duration<double>(now - last).count();
+                    last = now;
                 });
                 nlohmann::json c{{"chunk", k}, {"rows", nlohmann::json::array()}, {"exceptions", exc}};
                 for (int n = o.min_n; n <= o.max_n; ++n) c["rows"].push_back(row_json(n, rows[n]));

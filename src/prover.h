@@ -75,7 +75,9 @@ struct ProveOptions {
 /// Run (or resume) the chunks of this part and return the report as JSON:
 /// {max_vertices, min_vertices, chunks, part, rows: [{n, total, leaf, base,
 /// prop1, shrinking, exceptions, unresolved, prop1_no_path,
-/// prop1_not_shrinking, seconds}], exceptions: [{key, signature, n,
+/// prop1_not_shrinking, seconds}] (seconds: the time charged to the types
+/// of that n, each from the previous type's end to its own, generation
+/// included), exceptions: [{key, signature, n,
 /// resolved, splits, recipe}], chunks_done: [k...]}; with certificates
 /// also certificates: {path, bytes, records, bytes_per_type}. Throws InputError for
 /// bad options or an unreadable/mismatched checkpoint.

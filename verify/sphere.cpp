@@ -107,9 +107,16 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
 }  // namespace
 
 int VertexSet::count() const {
+    // Bits summed in place (the classic SWAR count): __builtin_popcountll
+    // is a library call without -mpopcnt, which Debian's baseline lacks.
     int c = 0;
-    for (uint64_t x : w)
-        if (x) c += __builtin_popcountll(x);  // skipped when 0: without -mpopcnt (not in Debian's baseline) this is a bit trick
+    for (uint64_t x : w) {
+        if (x == 0) continue;  // the usual case above the first word
+        x -= x >> 1 & 0x5555555555555555ull;
+        x = (x & 0x3333333333333333ull) + (x >> 2 & 0x3333333333333333ull);
+        x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+        c += static_cast<int>(x * 0x0101010101010101ull >> 56);
+    }
     return c;
 }
 
