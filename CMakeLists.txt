@@ -201,6 +201,8 @@ catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skippe
 # Benchmarks (not tests): build/bench_enumerate.
 add_executable(bench_enumerate tests/bench_enumerate.cpp)
 target_link_libraries(bench_enumerate PRIVATE hexnode_core)
+target_compile_definitions(bench_enumerate PRIVATE HEXNODE_BINARY="$<TARGET_FILE:hexnode>")
+add_dependencies(bench_enumerate hexnode)
 set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # build/hexnode-verify: the independent checker. Its own sources only, plus

@@ -55,15 +55,40 @@ void GeneratedMap::to_triangulation(Triangulation& out) const {
 }
 
 size_t GeneratedMap::planar_code_size() const {
-    size_t len = 1 + static_cast<size_t>(n);  // n, then per vertex its list and a 0
-    for (int v = 0; v < n; ++v) len += deg[v];
-    return len;
+    // n, then per vertex its list and a 0: 1 + n + darts, and a sphere
+    // triangulation has 3n - 6 edges.
+    return static_cast<size_t>(7 * n - 11);
 }
 
 char* GeneratedMap::write_planar_code(char* p) const {
+    char* const end = p + planar_code_size();
     *p++ = static_cast<char>(n);
     for (int v = 0; v < n; ++v) {
-        for (int i = deg[v] - 1; i >= 0; --i) *p++ = static_cast<char>(adj[v][i] + 1);
+        const int d = deg[v];
+        // A list of d <= 16 entries, reversed and made 1-based a word at a
+        // time: the first 16 entries of the row, byte-swapped as a 128-bit
+        // number, shifted so that entry d-1 comes first, plus 1 in every
+        // byte (entries are < 64: no carry), stored as 16 bytes. The bytes
+        // past the list are overwritten by what follows; the last lists
+        // (where 16 bytes could run past the code) go byte by byte.
+        if constexpr (std::endian::native == std::endian::little) {
+            if (d <= 16 && end - p >= 16) {
+                uint64_t lo, hi;
+                std::memcpy(&lo, adj[v], 8);
+                std::memcpy(&hi, adj[v] + 8, 8);
+                // Reversed row: byte k holds adj[v][15 - k].
+                const unsigned __int128 r = static_cast<unsigned __int128>(__builtin_bswap64(lo)) << 64 | __builtin_bswap64(hi);
+                const unsigned __int128 list = r >> (8 * (16 - d));  // byte j holds adj[v][d - 1 - j]
+                const uint64_t ones = 0x0101010101010101ull;
+                const uint64_t out_lo = static_cast<uint64_t>(list) + ones, out_hi = static_cast<uint64_t>(list >> 64) + ones;
+                std::memcpy(p, &out_lo, 8);
+                std::memcpy(p + 8, &out_hi, 8);
+                p += d;
+                *p++ = '\0';
+                continue;
+            }
+        }
+        for (int i = d - 1; i >= 0; --i) *p++ = static_cast<char>(adj[v][i] + 1);
         *p++ = '\0';
     }
     return p;
@@ -953,11 +978,15 @@ GeneratorCounts generate_serialised(const GeneratorOptions& o,
             int64_t cur = -1;  // current slot of this thread
             auto flush = [&] {
                 if (cur < 0) return;
-                std::lock_guard<std::mutex> lock(mu);
-                slots[cur].data.swap(buf);
-                slots[cur].done = true;
+                const size_t capacity = buf.capacity();
+                {
+                    std::lock_guard<std::mutex> lock(mu);
+                    slots[cur].data.swap(buf);
+                    slots[cur].done = true;
+                    cv.notify_all();
+                }
                 buf.clear();
-                cv.notify_all();
+                buf.reserve(capacity);  // the next subtree's output grows without copying what it has
             };
             // Slot 0: the classes below the split level (part 0 only), from a
             // shallow pre-pass of thread 0. Slot s + 1: the s-th subtree of

@@ -1,7 +1,7 @@
 // bench_enumerate: generation speed, count only, one thread (a benchmark,
 // not a test: it asserts nothing about time).
 //
-//   build/bench_enumerate [n ...]          default n = 14 15 16
+//   build/bench_enumerate [--repeat R] [--write] [n ...]   default n = 14 15 16
 //   PLANTRI=/path/to/plantri build/bench_enumerate
 //
 // For each n it prints hexnode's CPU time and triangulations/s; when PLANTRI
@@ -9,11 +9,17 @@
 // prints the CPU ratio hexnode/plantri. Each timing is the least of --repeat
 // runs (default 1), the two programs' runs alternating so that both meet the
 // same machine; hexnode's CPU is this process's, plantri's its child's.
+// With --write it then times both writing planar_code to a file under
+// /tmp (`hexnode enumerate -N n -M n --threads 1 -o FILE` against
+// `plantri n FILE`, both as child processes, alternating), checks that
+// the files have the same size, and prints that ratio too.
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,9 +45,11 @@ double cpu_of(int who, F f) {
 int main(int argc, char** argv) {
     std::vector<int> ns;
     int repeat = 1;
+    bool write = false;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--repeat" && i + 1 < argc) repeat = std::atoi(argv[++i]);
+        else if (a == "--write") write = true;
         else ns.push_back(std::atoi(a.c_str()));
     }
     if (ns.empty()) ns = {14, 15, 16};
@@ -70,6 +78,30 @@ int main(int argc, char** argv) {
         if (plantri) std::printf(" %10.3f %8.2f", pbest, best / pbest);
         std::printf("\n");
         std::fflush(stdout);
+        if (write && plantri) {
+            // planar_code to a file, both programs as child processes.
+            const std::string dir = std::filesystem::temp_directory_path() / ("bench_enumerate." + std::to_string(getpid()));
+            std::filesystem::create_directories(dir);
+            const std::string hf = dir + "/hexnode.pc", pf = dir + "/plantri.pc";
+            const std::string hcmd = std::string(HEXNODE_BINARY) + " enumerate -N " + std::to_string(n) + " -M " + std::to_string(n) +
+                                     " --threads 1 -o " + hf + " 2>/dev/null";
+            const std::string pcmd = std::string(plantri) + " " + std::to_string(n) + " " + pf + " 2>/dev/null";
+            double hw = 1e30, pw = 1e30;
+            for (int r = 0; r < std::max(1, repeat); ++r) {
+                int rc = 0;
+                hw = std::min(hw, cpu_of(RUSAGE_CHILDREN, [&] { rc = std::system(hcmd.c_str()); }));
+                pw = std::min(pw, cpu_of(RUSAGE_CHILDREN, [&] { rc |= std::system(pcmd.c_str()); }));
+                if (rc != 0) {
+                    std::fprintf(stderr, "bench_enumerate: '%s' or '%s' failed\n", hcmd.c_str(), pcmd.c_str());
+                    return 2;
+                }
+            }
+            const auto hb = std::filesystem::file_size(hf), pb = std::filesystem::file_size(pf);
+            std::printf("%4d %12llu %10.3f %14s %10.3f %8.2f   planar_code to a file (%llu bytes%s)\n", n,
+                        static_cast<unsigned long long>(count), hw, "", pw, hw / pw, static_cast<unsigned long long>(hb),
+                        hb == pb ? ", as plantri's" : ", NOT plantri's size");
+            std::filesystem::remove_all(dir);
+        }
         // The valence bounds against the unbounded run just measured.
         for (int d : {6, 7}) {
             o.max_degree = d;
