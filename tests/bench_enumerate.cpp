@@ -2,10 +2,10 @@
 // not a test: it asserts nothing about time).
 //
 //   build/bench_enumerate [--repeat R] [--write] [n ...]   default n = 14 15 16
-//   PLANTRI=/path/to/plantri build/bench_enumerate
+//   PLANTRI=/path/to/plantri build/bench_enumerate   (else plantri on PATH, if any)
 //
 // For each n it prints hexnode's CPU time and triangulations/s; when PLANTRI
-// names a plantri binary it also times `plantri -u n` in the same run and
+// names a plantri binary (or one is on PATH) it also times `plantri -u n` in the same run and
 // prints the CPU ratio hexnode/plantri. Each timing is the least of --repeat
 // runs (default 1), the two programs' runs alternating so that both meet the
 // same machine; hexnode's CPU is this process's, plantri's its child's.
@@ -53,7 +53,19 @@ int main(int argc, char** argv) {
         else ns.push_back(std::atoi(a.c_str()));
     }
     if (ns.empty()) ns = {14, 15, 16};
-    const char* plantri = std::getenv("PLANTRI");
+    // plantri: $PLANTRI, else the first on PATH; without it, hexnode's own figures.
+    std::string plantri_path;
+    if (const char* p = std::getenv("PLANTRI")) plantri_path = p;
+    else if (FILE* f = popen("command -v plantri 2>/dev/null", "r")) {
+        char line[4096];
+        if (std::fgets(line, sizeof line, f)) plantri_path = line;
+        pclose(f);
+        while (!plantri_path.empty() && (plantri_path.back() == '\n' || plantri_path.back() == '\r')) plantri_path.pop_back();
+    }
+    const char* plantri = plantri_path.empty() ? nullptr : plantri_path.c_str();
+    if (!plantri) std::printf("plantri is missing (not on PATH, PLANTRI not set): hexnode's own figures only, no ratios\n");
+    else std::printf("plantri: %s\n", plantri);
+    if (write && !plantri) std::printf("--write compares with plantri: skipped\n");
     std::printf("%4s %12s %10s %14s", "n", "count", "hexnode s", "hexnode tri/s");
     if (plantri) std::printf(" %10s %8s", "plantri s", "ratio");
     std::printf("   (CPU seconds, least of %d)\n", std::max(1, repeat));
