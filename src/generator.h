@@ -64,8 +64,9 @@ struct GeneratedMap {
     void to_triangulation(Triangulation& out) const;
     /// Append binary planar_code (clockwise lists, no header).
     void append_planar_code(std::string& out) const;
-    /// Its length in bytes (1 + n + darts), and the code written at out
-    /// (that many bytes; returns the end).
+    /// Its length in bytes (1 + n + darts = 7n - 11, the map being a
+    /// sphere triangulation), and the code written at out (exactly that
+    /// many bytes, nothing past them; returns the end). Cost O(n).
     size_t planar_code_size() const;
     char* write_planar_code(char* out) const;
 };

@@ -142,7 +142,7 @@ const uint8_t* Rotation::positions() const {
         for (int i = 0, d = first[v + 1] - first[v]; i < d; ++i) {
             const int w = nb[first[v] + i];
             const bool in = w >= 0 && w < n;
-            simple_ = simple_ && in && w != v && (!in || at[v * n + w] == kNoPosition);
+            simple_ = simple_ && in && w != v && at[v * n + w] == kNoPosition;  // not yet listed at v
             if (in) at[v * n + w] = static_cast<uint8_t>(i), adj_[v].insert(w);
         }
     positioned_ = true;
