@@ -27,6 +27,7 @@ nlohmann::json step_json(const DecomposeStep& s) {
         j["crossing_edges"] = s.crossing_edges;
         j["triple_points"] = s.triple_points;
     }
+    if (s.escape) j["escape"] = true;  // only for escapes from dead ends (--escapes)
     return j;
 }
 
@@ -37,7 +38,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2;
+        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0;
         bool json = false, partial = false, strict = false, no_crossing = false, minimise = false;
     };
     auto o = std::make_shared<Opt>();
@@ -50,6 +51,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
     cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
     cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
+    cmd->add_option("--escapes", o->escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str();
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
@@ -74,6 +76,7 @@ void add_decompose(CLI::App& app) {
         d.variants = o->variants;
         d.backtracks = o->backtracks;
         d.restarts = o->restarts;
+        d.escapes = o->escapes;
         d.crossing = !o->no_crossing;
         d.minimise = o->minimise;
         const bool tty = stderr_is_terminal();
@@ -118,6 +121,7 @@ void add_decompose(CLI::App& app) {
                           << s.sheet_faces << " faces";
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
+                if (s.escape) std::cout << " [an escape from a dead end: the potential is now " << s.potential_after << "]";
                 if (s.crossing_edges)
                     std::cout << ", crossing itself along " << s.crossing_edges << " edges" << (s.triple_points ? " with " + std::to_string(s.triple_points) + " triple points" : "");
                 std::cout << "; through " << s.passed.size() << " node" << (s.passed.size() == 1 ? "" : "s") << ":";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -204,6 +205,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.variants < 1 || o.variants > 1000) throw InputError("--variants " + std::to_string(o.variants) + " outside 1..1000");
     if (o.backtracks < 0 || o.backtracks > 10000) throw InputError("--backtracks " + std::to_string(o.backtracks) + " outside 0..10000");
     if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
+    if (o.escapes < 0 || o.escapes > 1000) throw InputError("--escapes " + std::to_string(o.escapes) + " outside 0..1000");
     check_faces(input);
     Costs costs(db);
     DecomposeResult res;
@@ -244,6 +246,50 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         best.left.clear();
         for (const Node& n : cur.nodes) best.left.push_back(n.v);
     };
+    // The step that inflating candidate c of node n gives (inf: its
+    // inflation, valid), and taking it: the state before goes on the path.
+    auto make_step = [&](const Node& n, const Candidate& c, const GrownSheet& grown, const Inflated& inf) {
+        DecomposeStep st;
+        st.node = n.v;
+        st.signature = n.signature;
+        st.key = n.key;
+        st.split = c.split;
+        st.split_source = c.source;
+        st.sheet_faces = static_cast<long>(grown.faces.size());
+        st.closed_at = grown.closed_at;
+        st.offset = inf.offset;
+        st.backtracks = grown.backtracks;
+        st.crossing_edges = static_cast<long>(grown.crossed_at.size());
+        st.triple_points = inf.triple_hexes;
+        const SingularGraph after = singular_graph(inf.mesh);
+        for (const Node& x : cur.nodes) {
+            auto it = std::lower_bound(inf.copies.begin(), inf.copies.end(), std::pair(x.v, -1));
+            if (it == inf.copies.end() || it->first != x.v) continue;
+            DecomposeStep::Passed p{x.v, x.signature, {vertex_type(inf.mesh, after, x.v)}};
+            for (; it != inf.copies.end() && it->first == x.v; ++it) p.after.push_back(vertex_type(inf.mesh, after, it->second));
+            st.passed.push_back(std::move(p));
+        }
+        return st;
+    };
+    std::vector<std::string> rejected;  // this step's candidates that did not work, with the reason
+    auto take = [&](DecomposeStep st, HexMesh mesh, Scan next, long position) {
+        st.nodes_after = static_cast<long>(next.nodes.size());
+        st.potential_after = next.potential;
+        st.rejected = rejected;
+        path.push_back({std::move(res.mesh), std::move(cur), order, position});
+        res.steps.push_back(std::move(st));
+        res.mesh = std::move(mesh);
+        cur = std::move(next);
+        resume = 0;
+    };
+    // A dead end's way out once the restarts are used (options.escapes):
+    // the valid inflation of the step that raised the potential least.
+    struct Escape {
+        DecomposeStep step;
+        HexMesh mesh;
+        Scan scan;
+    };
+    int escapes_left = o.escapes;
     for (;;) {
         remember();
         if (cur.nodes.empty()) {
@@ -294,7 +340,8 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                 return kUnknownCost;
             }
         };
-        std::vector<std::string> rejected;
+        rejected.clear();
+        std::optional<Escape> escape;
         bool done = false;
         // Pass 0 grows every sheet greedily. Only when no candidate works
         // does pass 1 retry, with backtracking over closures, the candidates
@@ -351,35 +398,14 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     } else if (!next.lower_than(cur)) {
                         reject("no progress: potential " + std::to_string(cur.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
                                std::to_string(cur.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
-                    } else {
-                        DecomposeStep st;
-                        st.node = n.v;
-                        st.signature = n.signature;
-                        st.key = n.key;
-                        st.split = c.split;
-                        st.split_source = c.source;
-                        st.sheet_faces = static_cast<long>(grown.faces.size());
-                        st.closed_at = grown.closed_at;
-                        st.offset = inf.offset;
-                        st.backtracks = grown.backtracks;
-                        st.crossing_edges = static_cast<long>(grown.crossed_at.size());
-                        st.triple_points = inf.triple_hexes;
-                        const SingularGraph after = singular_graph(inf.mesh);
-                        for (const Node& x : cur.nodes) {
-                            auto it = std::lower_bound(inf.copies.begin(), inf.copies.end(), std::pair(x.v, -1));
-                            if (it == inf.copies.end() || it->first != x.v) continue;
-                            DecomposeStep::Passed p{x.v, x.signature, {vertex_type(inf.mesh, after, x.v)}};
-                            for (; it != inf.copies.end() && it->first == x.v; ++it) p.after.push_back(vertex_type(inf.mesh, after, it->second));
-                            st.passed.push_back(std::move(p));
+                        // Kept as this step's escape if no candidate makes progress.
+                        if ((restarts_left == 0 || path.empty()) && escapes_left > 0 && (!escape || next.lower_than(escape->scan))) {
+                            DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
+                            escape = Escape{std::move(st), std::move(inf.mesh), std::move(next)};
                         }
-                        st.nodes_after = static_cast<long>(next.nodes.size());
-                        st.potential_after = next.potential;
-                        st.rejected = rejected;
-                        path.push_back({std::move(res.mesh), std::move(cur), order, position});
-                        res.steps.push_back(std::move(st));
-                        res.mesh = std::move(inf.mesh);
-                        cur = std::move(next);
-                        resume = 0;
+                    } else {
+                        DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
+                        take(std::move(st), std::move(inf.mesh), std::move(next), position);
                         done = true;
                         break;
                     }
@@ -406,6 +432,15 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             resume = path.front().resume;
             path.clear();
             res.steps.clear();
+            continue;
+        }
+        if (!done && escape) {
+            // A dead end after the restarts: take the valid inflation that
+            // raised the potential least, and go on from there (at most
+            // o.escapes times).
+            --escapes_left;
+            escape->step.escape = true;
+            take(std::move(escape->step), std::move(escape->mesh), std::move(escape->scan), position);
             continue;
         }
         if (!done) {

@@ -26,6 +26,12 @@
 //      two splits each when its own tree has four). Both orders are
 //      well-founded and so is their lexicographic product: the loop ends.
 //
+// At a dead end (no candidate of any node lowers the potential) the search
+// restarts from the input with the first step's next candidate
+// (DecomposeOptions::restarts); once the restarts are used it may escape
+// (DecomposeOptions::escapes): take the valid inflation that raised the
+// potential least and go on from there.
+//
 // What did not work (sheet not manifold, inverted hexes, no progress) is
 // logged per candidate.
 #pragma once
@@ -58,6 +64,12 @@ struct DecomposeOptions {
     /// candidate (the (0,0,12) local mesh needs one). The state with the
     /// lowest potential seen is returned when nodes are left.
     int restarts = 2;
+    /// Escapes from dead ends (0..1000), once the restarts are used: when
+    /// no candidate lowers the potential, take the valid inflation that
+    /// raised it least (or kept it and made its multiset worse) and go on
+    /// from there. The loop still ends: at most this many are taken, and
+    /// between two of them the potential falls at every step.
+    int escapes = 0;
     /// When no sheet that does not cross itself works (with backtracking),
     /// try every candidate again with sheets that may cross themselves
     /// (sheet.h, SheetGrowth::cross).
@@ -90,6 +102,7 @@ struct DecomposeStep {
     int backtracks = 0;            ///< other closures the sheet's growth tried (sheet.h; 0: the greedy growth)
     long crossing_edges = 0;       ///< edges where the sheet crosses itself (SheetGrowth::cross; 0 otherwise)
     long triple_points = 0;        ///< vertices where three of its layers cross
+    bool escape = false;           ///< taken at a dead end although it did not lower the potential (DecomposeOptions::escapes)
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 

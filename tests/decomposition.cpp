@@ -88,6 +88,38 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     o.restarts = 0;
     o.backtracks = 10001;
     CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--backtracks 10001 outside 0..10000"));
+    o.backtracks = DecomposeOptions().backtracks;
+    o.escapes = 1001;
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--escapes 1001 outside 0..1000"));
+}
+
+TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mesh without restarts", "[decomposition]") {
+    // Where the run above stops (7 inflations, two (0,4,4) nodes whose every
+    // valid sheet adds a node or keeps the potential), an escape takes the
+    // sheet that raised the potential least; twice, and then the potential
+    // falls to 0.
+    CertificateDb db(db_path, DbAccess::read_only);
+    DecomposeOptions o;
+    o.restarts = 0;
+    o.escapes = 4;
+    auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
+    REQUIRE(r.complete);
+    CHECK(r.steps.size() == 12);
+    std::vector<size_t> escapes;
+    for (size_t i = 0; i < r.steps.size(); ++i)
+        if (r.steps[i].escape) escapes.push_back(i + 1);
+    CHECK(escapes == std::vector<size_t>{8, 10});
+    CHECK(r.steps[7].potential_after > r.steps[6].potential_after);  // 2 -> 3
+    CHECK(r.mesh.hexes.size() == 300);
+    CHECK(curves_per_valence(r.mesh) == std::map<int, int>{{3, 1}, {5, 7}});
+    CHECK(inverted_hexes(r.mesh).empty());
+    // With the restarts (the default), the restart comes first and no escape
+    // is needed: the 8 inflations of the local meshes' test.
+    o.restarts = DecomposeOptions().restarts;
+    auto d = decompose(generated_local_mesh("(0,0,12)"), &db, o);
+    REQUIRE(d.complete);
+    CHECK(d.steps.size() == 8);
+    for (auto& s : d.steps) CHECK_FALSE(s.escape);
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
