@@ -310,6 +310,28 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: decompose --escapes marks the escapes in the report and the log", "[cli][decomposition]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    REQUIRE(fixtures::run(bin + " local-mesh '(0,0,12)' -o " + dir + "/i.vtk", out) == 0);
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0";
+    CHECK(fixtures::run(cmd + " 2>&1", out) == 3);  // two nodes left
+    REQUIRE(fixtures::run(cmd + " --escapes 4 --json-log " + dir + "/log.json", out) == 0);
+    CHECK(out.find("  8. node 111 (0,4,4): (0,4,4) = (0,4,4,1) +4 (2,3,0) [other split]; sheet of 4 faces [an escape from a dead end: the potential is now 3]") !=
+          std::string::npos);
+    std::ifstream log(dir + "/log.json");
+    const auto j = nlohmann::json::parse(log);
+    CHECK(j["complete"] == true);
+    std::vector<int> escapes;
+    for (size_t i = 0; i < j["inflations"].size(); ++i)
+        if (j["inflations"][i].value("escape", false)) escapes.push_back(static_cast<int>(i) + 1);
+    CHECK(escapes == std::vector<int>{8, 10});
+    CHECK(fixtures::run(cmd + " --escapes 1001 2>&1", out) == 2);
+    CHECK(out.find("--escapes 1001 outside 0..1000") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
     auto dir = fixtures::temp_dir();
     std::string out;
