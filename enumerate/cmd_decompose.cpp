@@ -1,5 +1,6 @@
 // hexnode decompose: remove every singular node of a hex mesh by sheet
 // inflations (decomposition.h).
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -28,6 +29,10 @@ nlohmann::json step_json(const DecomposeStep& s) {
         j["triple_points"] = s.triple_points;
     }
     if (s.escape) j["escape"] = true;  // only for escapes from dead ends (--escapes)
+    if (s.relaxed)                     // only after a relaxation (--relax)
+        j["relaxed_before"] = {{"min_scaled_jacobian_before", s.relax_min_before},
+                               {"min_scaled_jacobian_after", s.relax_min_after},
+                               {"boundary_drift", s.relax_boundary_drift}};
     return j;
 }
 
@@ -39,7 +44,7 @@ void add_decompose(CLI::App& app) {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
         int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0;
-        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false;
+        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
@@ -52,6 +57,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
     cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
     cmd->add_option("--escapes", o->escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str();
+    cmd->add_flag("--relax", o->relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
@@ -77,6 +83,7 @@ void add_decompose(CLI::App& app) {
         d.backtracks = o->backtracks;
         d.restarts = o->restarts;
         d.escapes = o->escapes;
+        d.relax = o->relax;
         d.crossing = !o->no_crossing;
         d.minimise = o->minimise;
         const bool tty = stderr_is_terminal();
@@ -107,6 +114,7 @@ void add_decompose(CLI::App& app) {
                              {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
+            if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
             if (o->json) std::cout << j.dump(2) << "\n";
             if (log) {
                 log->stream() << j.dump(2) << "\n";
@@ -117,6 +125,12 @@ void add_decompose(CLI::App& app) {
             std::cout << "decompose " << o->in << ": " << r.nodes_before << " nodes (potential " << r.potential_before << " splits)\n";
             int i = 0;
             for (auto& s : r.steps) {
+                if (s.relaxed) {
+                    char buf[160];
+                    std::snprintf(buf, sizeof buf, "  (the mesh relaxed at a dead end: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal)\n",
+                                  s.relax_min_before, s.relax_min_after, 100 * s.relax_boundary_drift);
+                    std::cout << buf;
+                }
                 std::cout << "  " << ++i << ". node " << s.node << " " << s.signature << ": " << s.split << " [" << s.split_source << "]; sheet of "
                           << s.sheet_faces << " faces";
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <random>
@@ -12,6 +14,7 @@
 #include "cycles.h"
 #include "error.h"
 #include "hex_topology.h"
+#include "mesh_optimizer.h"
 #include "minimal_tree.h"
 #include "recipe_tree.h"
 #include "sheet.h"
@@ -191,6 +194,22 @@ std::vector<int> seed_faces(const HexTopology& t, const Node& n, const std::vect
 
 }  // namespace
 
+namespace {
+/// The largest distance a boundary vertex of t moved from a to b (same
+/// connectivity), as a fraction of a's bounding box diagonal.
+double boundary_drift(const HexMesh& a, const HexMesh& b, const HexTopology& t) {
+    std::array<double, 3> lo = a.points.front(), hi = lo;
+    for (auto& p : a.points)
+        for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+    const double diag = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    double most = 0;
+    for (size_t v = 0; v < a.points.size(); ++v)
+        if (t.boundary_vertex[v])
+            most = std::max(most, std::hypot(a.points[v][0] - b.points[v][0], a.points[v][1] - b.points[v][1], a.points[v][2] - b.points[v][2]));
+    return diag > 0 ? most / diag : 0;
+}
+}  // namespace
+
 NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
     Costs costs(db);
     auto s = scan(m, costs, false);
@@ -246,6 +265,13 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         best.left.clear();
         for (const Node& n : cur.nodes) best.left.push_back(n.v);
     };
+    // Relaxing (options.relax): at most once per state, recorded on the
+    // step that follows.
+    bool relaxed_here = false;
+    struct {
+        bool done = false;
+        double before = 0, after = 0, drift = 0;
+    } relaxation;
     // The step that inflating candidate c of node n gives (inf: its
     // inflation, valid), and taking it: the state before goes on the path.
     auto make_step = [&](const Node& n, const Candidate& c, const GrownSheet& grown, const Inflated& inf) {
@@ -277,10 +303,17 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         st.potential_after = next.potential;
         st.rejected = rejected;
         path.push_back({std::move(res.mesh), std::move(cur), order, position});
+        if (relaxation.done) {
+            st.relaxed = true;
+            st.relax_min_before = relaxation.before, st.relax_min_after = relaxation.after;
+            st.relax_boundary_drift = relaxation.drift;
+            relaxation.done = false;
+        }
         res.steps.push_back(std::move(st));
         res.mesh = std::move(mesh);
         cur = std::move(next);
         resume = 0;
+        relaxed_here = false;
     };
     // A dead end's way out once the restarts are used (options.escapes):
     // the valid inflation of the step that raised the potential least.
@@ -434,6 +467,21 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             res.steps.clear();
             continue;
         }
+        if (!done && o.relax && !relaxed_here && (restarts_left == 0 || path.empty())) {
+            // A dead end after the restarts: optimise the positions (free
+            // boundary) and try this step again.
+            relaxed_here = true;
+            const HexMesh before = res.mesh;
+            OptimizeOptions oo;
+            const OptimizeResult r = optimize_mesh(res.mesh, oo);
+            relaxation.done = true;
+            relaxation.before = r.before, relaxation.after = r.after;
+            relaxation.drift = boundary_drift(before, res.mesh, topo);
+            ++res.relaxations;
+            if (o.progress) o.progress("decompose: relaxed the mesh at a dead end (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
+            cur = scan(res.mesh, costs, true);
+            continue;
+        }
         if (!done && escape) {
             // A dead end after the restarts: take the valid inflation that
             // raised the potential least, and go on from there (at most
@@ -447,6 +495,12 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             res.stop_reason = "no split of any of the " + std::to_string(cur.nodes.size()) +
                               " remaining nodes gives a manifold sheet that lowers the potential (" + std::to_string(rejected.size()) +
                               " candidates tried)";
+            if (relaxation.done) {
+                char buf[160];
+                std::snprintf(buf, sizeof buf, ", after relaxing the mesh (minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal)",
+                              relaxation.before, relaxation.after, 100 * relaxation.drift);
+                res.stop_reason += buf;
+            }
             if (!rejected.empty()) res.stop_reason += "; first: " + rejected.front();
             res.rejected = rejected;
             break;

@@ -30,7 +30,9 @@
 // restarts from the input with the first step's next candidate
 // (DecomposeOptions::restarts); once the restarts are used it may escape
 // (DecomposeOptions::escapes): take the valid inflation that raised the
-// potential least and go on from there.
+// potential least and go on from there; before that, with
+// DecomposeOptions::relax, it optimises the mesh (free boundary) and tries
+// the step again.
 //
 // What did not work (sheet not manifold, inverted hexes, no progress) is
 // logged per candidate.
@@ -70,6 +72,12 @@ struct DecomposeOptions {
     /// from there. The loop still ends: at most this many are taken, and
     /// between two of them the potential falls at every step.
     int escapes = 0;
+    /// Relaxation at dead ends, once the restarts are used: before any
+    /// escape, optimise the whole mesh's minimum scaled Jacobian with a
+    /// free boundary (mesh_optimizer.h) and try the step again, at most
+    /// once per state. Sheets that could not be placed without inverting a
+    /// hex may fit then; the boundary moves (the step records how far).
+    bool relax = false;
     /// When no sheet that does not cross itself works (with backtracking),
     /// try every candidate again with sheets that may cross themselves
     /// (sheet.h, SheetGrowth::cross).
@@ -103,6 +111,12 @@ struct DecomposeStep {
     long crossing_edges = 0;       ///< edges where the sheet crosses itself (SheetGrowth::cross; 0 otherwise)
     long triple_points = 0;        ///< vertices where three of its layers cross
     bool escape = false;           ///< taken at a dead end although it did not lower the potential (DecomposeOptions::escapes)
+    /// The relaxation before this step (DecomposeOptions::relax), when
+    /// there was one: the minimum scaled Jacobian before and after, and the
+    /// largest distance a boundary vertex moved, as a fraction of the
+    /// bounding box's diagonal.
+    bool relaxed = false;
+    double relax_min_before = 0, relax_min_after = 0, relax_boundary_drift = 0;
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 
@@ -116,6 +130,7 @@ struct DecomposeResult {
     std::vector<std::string> rejected;  ///< when not complete: every candidate of the last step, with the reason
     long candidates_tried = 0;
     long restarts = 0;             ///< restarts at dead ends
+    long relaxations = 0;          ///< relaxations at dead ends (DecomposeOptions::relax)
 };
 
 /// Decompose m (a valid hex mesh: check_faces and every interior vertex's

@@ -93,7 +93,7 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--escapes 1001 outside 0..1000"));
 }
 
-TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mesh without restarts", "[decomposition]") {
+TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mesh without restarts, relaxed or not", "[decomposition]") {
     // Where the run above stops (7 inflations, two (0,4,4) nodes whose every
     // valid sheet adds a node or keeps the potential), an escape takes the
     // sheet that raised the potential least; twice, and then the potential
@@ -113,6 +113,27 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     CHECK(r.mesh.hexes.size() == 300);
     CHECK(curves_per_valence(r.mesh) == std::map<int, int>{{3, 1}, {5, 7}});
     CHECK(inverted_hexes(r.mesh).empty());
+    // Relaxing first (free boundary) does not open these dead ends (their
+    // sheets keep the potential): each is relaxed, then left by the same
+    // escape, and the step records the relaxation.
+    o.relax = true;
+    auto x = decompose(generated_local_mesh("(0,0,12)"), &db, o);
+    REQUIRE(x.complete);
+    CHECK(x.relaxations == 2);
+    CHECK(x.steps.size() == 12);
+    for (size_t i = 0; i < x.steps.size(); ++i) {
+        INFO(i + 1);
+        const DecomposeStep& s = x.steps[i];
+        CHECK(s.relaxed == (i + 1 == 8 || i + 1 == 10));
+        CHECK(s.escape == s.relaxed);
+        if (!s.relaxed) continue;
+        CHECK(s.relax_min_after > s.relax_min_before);
+        CHECK(s.relax_min_after >= 0.866);
+        CHECK(s.relax_boundary_drift > 0);
+    }
+    CHECK(x.mesh.hexes.size() == 300);
+    CHECK(inverted_hexes(x.mesh).empty());
+    o.relax = false;
     // With the restarts (the default), the restart comes first and no escape
     // is needed: the 8 inflations of the local meshes' test.
     o.restarts = DecomposeOptions().restarts;
