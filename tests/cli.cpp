@@ -310,7 +310,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("cli: decompose --escapes marks the escapes in the report and the log", "[cli][decomposition]") {
+TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxations in the report and the log", "[cli][decomposition]") {
     auto dir = fixtures::temp_dir();
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
@@ -327,8 +327,29 @@ TEST_CASE("cli: decompose --escapes marks the escapes in the report and the log"
     for (size_t i = 0; i < j["inflations"].size(); ++i)
         if (j["inflations"][i].value("escape", false)) escapes.push_back(static_cast<int>(i) + 1);
     CHECK(escapes == std::vector<int>{8, 10});
+    CHECK_FALSE(j.contains("relaxations"));  // only with --relax
     CHECK(fixtures::run(cmd + " --escapes 1001 2>&1", out) == 2);
     CHECK(out.find("--escapes 1001 outside 0..1000") != std::string::npos);
+    // --relax: each of the two dead ends is relaxed first (the report says
+    // by how much, and how far the boundary moved), then left by an escape.
+    REQUIRE(fixtures::run(cmd + " --escapes 4 --relax --json-log " + dir + "/relaxed.json", out) == 0);
+    size_t lines = 0;
+    for (size_t at = 0; (at = out.find("  (the mesh relaxed at a dead end: minimum scaled Jacobian ", at)) != std::string::npos; ++at) ++lines;
+    CHECK(lines == 2);
+    CHECK(out.find("of the diagonal)") != std::string::npos);
+    std::ifstream relaxed_log(dir + "/relaxed.json");
+    const auto k = nlohmann::json::parse(relaxed_log);
+    CHECK(k["complete"] == true);
+    CHECK(k["relaxations"] == 2);
+    std::vector<int> relaxed;
+    for (size_t i = 0; i < k["inflations"].size(); ++i)
+        if (k["inflations"][i].contains("relaxed_before")) {
+            relaxed.push_back(static_cast<int>(i) + 1);
+            const auto& r = k["inflations"][i]["relaxed_before"];
+            CHECK(r["min_scaled_jacobian_after"].get<double>() > r["min_scaled_jacobian_before"].get<double>());
+            CHECK(r["boundary_drift"].get<double>() > 0);
+        }
+    CHECK(relaxed == std::vector<int>{8, 10});
     std::filesystem::remove_all(dir);
 }
 
