@@ -42,15 +42,18 @@ void add_optimize(CLI::App& app) {
         if (o->json) {
             std::cout << nlohmann::json{{"input", o->in}, {"output", o->out}, {"hexes", m.hexes.size()}, {"fixed_boundary", o->fixed},
                                         {"min_sj_before", r.before}, {"min_sj_after", r.after}, {"evaluations", r.evaluations},
-                                        {"steps", r.steps}, {"shortest_edge_ratio", r.shortest_edge_ratio},
+                                        {"steps", r.steps}, {"shortest_edge_ratio", r.shortest_edge_ratio}, {"boundary_drift", r.boundary_drift},
                                         {"seconds", r.seconds}}
                              .dump(2)
                       << "\n";
             return;
         }
-        char line[400];
-        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length) -> %s\n",
-                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, o->out.c_str());
+        char moved[100] = "";
+        if (!o->fixed)
+            std::snprintf(moved, sizeof moved, "; the boundary moved up to %.2f%% of the diagonal", 100 * r.boundary_drift);
+        char line[600];
+        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s) -> %s\n",
+                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, moved, o->out.c_str());
         std::cout << line;
     });
 }

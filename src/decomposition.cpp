@@ -194,21 +194,6 @@ std::vector<int> seed_faces(const HexTopology& t, const Node& n, const std::vect
 
 }  // namespace
 
-namespace {
-/// The largest distance a boundary vertex of t moved from a to b (same
-/// connectivity), as a fraction of a's bounding box diagonal.
-double boundary_drift(const HexMesh& a, const HexMesh& b, const HexTopology& t) {
-    std::array<double, 3> lo = a.points.front(), hi = lo;
-    for (auto& p : a.points)
-        for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
-    const double diag = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
-    double most = 0;
-    for (size_t v = 0; v < a.points.size(); ++v)
-        if (t.boundary_vertex[v])
-            most = std::max(most, std::hypot(a.points[v][0] - b.points[v][0], a.points[v][1] - b.points[v][1], a.points[v][2] - b.points[v][2]));
-    return diag > 0 ? most / diag : 0;
-}
-}  // namespace
 
 NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
     Costs costs(db);
@@ -471,12 +456,10 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             // A dead end after the restarts: optimise the positions (free
             // boundary) and try this step again.
             relaxed_here = true;
-            const HexMesh before = res.mesh;
-            OptimizeOptions oo;
-            const OptimizeResult r = optimize_mesh(res.mesh, oo);
+            const OptimizeResult r = optimize_mesh(res.mesh, OptimizeOptions());
             relaxation.done = true;
             relaxation.before = r.before, relaxation.after = r.after;
-            relaxation.drift = boundary_drift(before, res.mesh, topo);
+            relaxation.drift = r.boundary_drift;
             ++res.relaxations;
             if (o.progress) o.progress("decompose: relaxed the mesh at a dead end (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
             cur = scan(res.mesh, costs, true);

@@ -36,6 +36,8 @@ public:
         const HexTopology topo = hex_topology(m);
         std::vector<char> fixed(nv, 0);
         if (o.fixed_boundary) fixed.assign(topo.boundary_vertex.begin(), topo.boundary_vertex.end());
+        boundary_ = topo.boundary_vertex;
+        start_ = m.points;
         // The collapse guard's thresholds: a quarter of the input length, or
         // of the mean input length when that is shorter.
         double mean = 0;
@@ -141,10 +143,25 @@ public:
         return r;
     }
 
+    /// The largest move of a boundary vertex from the input, over the
+    /// input's bounding box diagonal. Cost O(vertices).
+    double boundary_drift() const {
+        std::array<double, 3> lo = start_.front(), hi = lo;
+        for (auto& p : start_)
+            for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+        const double diag = std::sqrt(length2(lo, hi));
+        double most = 0;
+        for (size_t v = 0; v < start_.size(); ++v)
+            if (boundary_[v]) most = std::max(most, std::sqrt(length2(start_[v], m_.points[v])));
+        return diag > 0 ? most / diag : 0;
+    }
+
     long evaluations = 0;
 
 private:
     HexMesh& m_;
+    std::vector<char> boundary_;
+    std::vector<std::array<double, 3>> start_;  // the input positions
     std::vector<int> var_, vars_;
     std::vector<char> used_;
     long count_ = 0;
@@ -274,6 +291,7 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     }
     pr.set(best);
     r.shortest_edge_ratio = pr.shortest_edge_ratio();
+    r.boundary_drift = pr.boundary_drift();
     r.evaluations = pr.evaluations;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

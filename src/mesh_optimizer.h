@@ -46,6 +46,9 @@ struct OptimizeResult {
     long evaluations = 0;          ///< objective and gradient evaluations, all steps
     int steps = 0;                 ///< continuation steps run
     double shortest_edge_ratio = 1;  ///< min over edges of output length / input length
+    /// The largest distance a boundary vertex moved, as a fraction of the
+    /// input's bounding box diagonal (0 with a fixed boundary).
+    double boundary_drift = 0;
     double baseline_seconds = 0;     ///< one pass of the true minimum over the input (benchmarks' baseline)
     double seconds = 0;
 };

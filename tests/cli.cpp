@@ -353,6 +353,23 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimizer]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/t.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);
+    CHECK(out.find("10 hexes, minimum scaled Jacobian 0.3897 -> 0.8371 (") != std::string::npos);
+    CHECK(out.find("; the boundary moved up to 20.47% of the diagonal) -> " + dir + "/o.vtk") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/f.vtk --fixed-boundary", out) == 0);
+    CHECK(out.find("minimum scaled Jacobian 0.3897 -> 0.4220 (") != std::string::npos);
+    CHECK(out.find("boundary moved") == std::string::npos);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/j.vtk --json", out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    CHECK(j["boundary_drift"].get<double>() == Approx(0.2047).margin(1e-4));
+    CHECK(j["fixed_boundary"] == false);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
     auto dir = fixtures::temp_dir();
     std::string out;

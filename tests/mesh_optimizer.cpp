@@ -76,6 +76,18 @@ TEST_CASE("mesh_optimizer: a fixed boundary stays, and nothing gets worse", "[me
     for (size_t v = 0; v < g.points.size(); ++v)
         if (t.boundary_vertex[v]) CHECK(g.points[v] == before.points[v]);
     CHECK(g.points[21] != before.points[21]);
+    CHECK(r.boundary_drift == 0);
+    // A free boundary moves, and the result says how far: the largest move
+    // of a boundary vertex over the input's bounding box diagonal.
+    HexMesh f = before;
+    auto q = optimize_mesh(f, {});
+    double most = 0;
+    const double diag = std::sqrt(27.0);  // the box [0, 3]^3 (corner 0 moved inwards)
+    for (size_t v = 0; v < f.points.size(); ++v)
+        if (t.boundary_vertex[v])
+            most = std::max(most, std::hypot(f.points[v][0] - before.points[v][0], f.points[v][1] - before.points[v][1], f.points[v][2] - before.points[v][2]));
+    CHECK(most > 0.01);
+    CHECK(q.boundary_drift == Approx(most / diag));
     HexMesh empty;
     CHECK_THROWS_AS(optimize_mesh(empty, {}), InputError);
     o.max_iterations = 0;
