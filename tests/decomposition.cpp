@@ -329,3 +329,15 @@ TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "
     CHECK(both == 18);
     CHECK(one == 12);
 }
+
+TEST_CASE("decomposition: the committed knob without nodes (results/decompose/rescue) is a valid mesh with the curves its report gives", "[decomposition]") {
+    // rescue.sh's result: knob taken to 0 nodes by escapes, a free-boundary
+    // optimisation and one more sheet (rescue/knob.md).
+    const HexMesh m = read_hex_mesh(std::string(HEXNODE_SOURCE_DIR) + "/results/decompose/rescue/knob.vtk", true);
+    CHECK(m.hexes.size() == 5619);
+    const auto g = singular_graph(m);
+    CHECK(g.nodes.empty());
+    CHECK(curves_per_valence(m) == std::map<int, int>{{3, 30}, {5, 10}, {6, 6}, {7, 1}});
+    CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& c) { return c.closed; }) == 1);
+    CHECK(inverted_hexes(m).empty());
+}
