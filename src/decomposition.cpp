@@ -194,7 +194,6 @@ std::vector<int> seed_faces(const HexTopology& t, const Node& n, const std::vect
 
 }  // namespace
 
-
 NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
     Costs costs(db);
     auto s = scan(m, costs, false);

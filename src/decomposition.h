@@ -77,8 +77,8 @@ struct DecomposeOptions {
     /// free boundary (mesh_optimizer.h) and try the step again, at most
     /// once per state. Sheets that could not be placed without inverting a
     /// hex may fit then; the boundary moves (the step records how far).
-    /// Cost: one optimize run per relaxed state (about a minute for knob's
-    /// 4,000 hexes), besides the step's candidates tried again.
+    /// Cost: one optimize run per relaxed state (36-42 s for knob's 5,500
+    /// hexes), besides the step's candidates tried again.
     bool relax = false;
     /// When no sheet that does not cross itself works (with backtracking),
     /// try every candidate again with sheets that may cross themselves
