@@ -29,6 +29,7 @@ nlohmann::json step_json(const DecomposeStep& s) {
         j["triple_points"] = s.triple_points;
     }
     if (s.escape) j["escape"] = true;  // only for escapes from dead ends (--escapes)
+    if (s.rings > 1) j["untangled_rings"] = s.rings;  // only where a wider untangling placed it (--rings)
     if (s.relaxed)                     // only after a relaxation (--relax)
         j["relaxed_before"] = {{"min_scaled_jacobian_before", s.relax_min_before},
                                {"min_scaled_jacobian_after", s.relax_min_after},
@@ -43,7 +44,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0;
+        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0, rings = 1;
         bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false;
     };
     auto o = std::make_shared<Opt>();
@@ -60,6 +61,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_flag("--relax", o->relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
+    cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -86,6 +88,7 @@ void add_decompose(CLI::App& app) {
         d.relax = o->relax;
         d.crossing = !o->no_crossing;
         d.minimise = o->minimise;
+        d.rings = o->rings;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -135,6 +138,7 @@ void add_decompose(CLI::App& app) {
                           << s.sheet_faces << " faces";
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
+                if (s.rings > 1) std::cout << " (untangled over " << s.rings << " rings)";
                 if (s.escape) std::cout << " [an escape from a dead end: the potential is now " << s.potential_after << "]";
                 if (s.crossing_edges)
                     std::cout << ", crossing itself along " << s.crossing_edges << " edges" << (s.triple_points ? " with " + std::to_string(s.triple_points) + " triple points" : "");

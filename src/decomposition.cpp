@@ -209,6 +209,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.backtracks < 0 || o.backtracks > 10000) throw InputError("--backtracks " + std::to_string(o.backtracks) + " outside 0..10000");
     if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
     if (o.escapes < 0 || o.escapes > 1000) throw InputError("--escapes " + std::to_string(o.escapes) + " outside 0..1000");
+    if (o.rings < 1 || o.rings > 16) throw InputError("--rings " + std::to_string(o.rings) + " outside 1..16");
     check_faces(input);
     Costs costs(db);
     DecomposeResult res;
@@ -268,6 +269,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         st.sheet_faces = static_cast<long>(grown.faces.size());
         st.closed_at = grown.closed_at;
         st.offset = inf.offset;
+        st.rings = inf.rings;
         st.backtracks = grown.backtracks;
         st.crossing_edges = static_cast<long>(grown.crossed_at.size());
         st.triple_points = inf.triple_hexes;
@@ -408,7 +410,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                     if (pass == 0) retry[i] = !grown.ok;
                     if (!grown.ok) {
                         reject("sheet: " + grown.failure);
-                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise)).ok) {
+                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise, o.rings)).ok) {
                         reject("inflation: " + inf.failure);
                     } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
                         reject("inflated mesh invalid: " + next.invalid);

@@ -88,6 +88,11 @@ struct DecomposeOptions {
     /// again by minimisation (sheet.h, inflate_sheet's `minimise`): more
     /// sheets can be placed, at seconds per try.
     bool minimise = false;
+    /// Rings of vertices the untangling of a sheet's placement may move
+    /// (1..16; sheet.h, inflate_sheet's `rings`): where the sheet's own
+    /// hexes cannot be untangled, further rings of interior vertices move
+    /// too. 1 (the default) moves only the sheet's hexes.
+    int rings = 1;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
 };
 
@@ -109,6 +114,7 @@ struct DecomposeStep {
     std::vector<Passed> passed;    ///< every node on the sheet
     long nodes_after = 0, potential_after = 0;
     double offset = 0;             ///< the copies' offset (sheet.h)
+    int rings = 1;                 ///< the rings of vertices its untangling moved (sheet.h, DecomposeOptions::rings)
     int backtracks = 0;            ///< other closures the sheet's growth tried (sheet.h; 0: the greedy growth)
     long crossing_edges = 0;       ///< edges where the sheet crosses itself (SheetGrowth::cross; 0 otherwise)
     long triple_points = 0;        ///< vertices where three of its layers cross

@@ -692,7 +692,8 @@ GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const 
     return g.run(seed);
 }
 
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise) {
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise, int rings) {
+    if (rings < 1 || rings > 16) throw InputError("inflate_sheet: rings = " + std::to_string(rings) + " (1..16)");
     Inflated r;
     auto fail = [&](const std::string& why) {
         r.ok = false;
@@ -982,21 +983,27 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
     // where that inverts a hex, untangle the sheet's vertices and copies.
     // The untangling may move every vertex of the touched hexes (the sheet's
     // vertices, their copies and their neighbours); each is judged by all
-    // of its hexes.
+    // of its hexes. Where that fails, up to `rings` - 1 further rings of
+    // interior vertices (those of the hexes judged so far) may move too.
     std::vector<int> movable;
     for (int h : touched)
         for (int x : out.hexes[h]) movable.push_back(x);
-    std::sort(movable.begin(), movable.end());
-    movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
-    std::vector<std::vector<int>> at(movable.size());
-    for (size_t h = 0; h < out.hexes.size(); ++h)
-        for (int x : out.hexes[h])
-            if (auto it = std::lower_bound(movable.begin(), movable.end(), x); it != movable.end() && *it == x)
-                at[it - movable.begin()].push_back(static_cast<int>(h));
-    std::vector<int> judged;  // every hex at a movable vertex
-    for (auto& a : at) judged.insert(judged.end(), a.begin(), a.end());
-    std::sort(judged.begin(), judged.end());
-    judged.erase(std::unique(judged.begin(), judged.end()), judged.end());
+    std::vector<std::vector<int>> at;  // at[i]: the hexes at movable[i]
+    std::vector<int> judged;           // every hex at a movable vertex
+    auto index_movable = [&] {
+        std::sort(movable.begin(), movable.end());
+        movable.erase(std::unique(movable.begin(), movable.end()), movable.end());
+        at.assign(movable.size(), {});
+        for (size_t h = 0; h < out.hexes.size(); ++h)
+            for (int x : out.hexes[h])
+                if (auto it = std::lower_bound(movable.begin(), movable.end(), x); it != movable.end() && *it == x)
+                    at[it - movable.begin()].push_back(static_cast<int>(h));
+        judged.clear();
+        for (auto& a : at) judged.insert(judged.end(), a.begin(), a.end());
+        std::sort(judged.begin(), judged.end());
+        judged.erase(std::unique(judged.begin(), judged.end()), judged.end());
+    };
+    index_movable();
     double scale = 0;  // the mean edge length at the sheet, for the search's steps
     for (int f : faces)
         for (int k = 0; k < 4; ++k) {
@@ -1011,7 +1018,19 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         for (size_t reg = 0; reg < copy_id[i].size(); ++reg)
             for (int j = 0; j < 3; ++j) out.points[copy_id[i][reg]][j] = p[j] + s * (towards[i][reg][j] - p[j]);
     }
-    if (min_scaled_jacobian(out, judged) > 0 || search_untangle(out, movable, at, judged, scale) || (minimise && untangle(out, movable, judged).ok)) {
+    bool placed = min_scaled_jacobian(out, judged) > 0 || search_untangle(out, movable, at, judged, scale) ||
+                  (minimise && untangle(out, movable, judged).ok);
+    for (int ring = 1; !placed && ring < rings; ++ring) {
+        const size_t before = movable.size();
+        for (int h : judged)
+            for (int x : out.hexes[h])
+                if (x >= nv || !t.boundary_vertex[x]) movable.push_back(x);
+        index_movable();
+        if (movable.size() == before) break;  // nothing more may move
+        placed = search_untangle(out, movable, at, judged, scale) || (minimise && untangle(out, movable, judged).ok);
+        r.rings = ring + 1;
+    }
+    if (placed) {
         r.ok = true;
         r.offset = s;
         r.mesh = std::move(out);

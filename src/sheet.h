@@ -103,6 +103,7 @@ struct Inflated {
     int crossing_hexes = 0;      ///< hexes added along crossing edges
     int triple_hexes = 0;        ///< hexes added at triple points
     double offset = 0;           ///< the fraction of the way to the side centroids used
+    int rings = 1;               ///< the rings of vertices the untangling moved (see inflate_sheet)
 };
 
 /// Inflate a sheet (grow_sheet's faces): cut the hexes at each sheet vertex
@@ -122,8 +123,16 @@ struct Inflated {
 /// interior vertex whose hexes do not close into a sphere, a boundary
 /// vertex whose boundary faces do not form one disk), or when untangling
 /// leaves a hex inverted. For a sheet that does not cross itself (two
-/// regions at every vertex) this is the plain pillowing. Cost O(mesh size),
-/// plus the untangling's sweeps over the sheet's hexes.
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false);
+/// regions at every vertex) this is the plain pillowing.
+///
+/// `rings` (1..16, else InputError): where the untangling of the sheet's
+/// hexes (ring 1: the vertices of the hexes at the sheet and of the new
+/// ones) leaves a hex inverted, it is tried again with the interior
+/// vertices of every hex judged so far movable as well, up to `rings`
+/// rings in all; boundary vertices beyond ring 1 stay where they are.
+///
+/// Cost O(mesh size), plus the untangling's sweeps over the sheet's hexes
+/// (and over each further ring's, where one is needed).
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false, int rings = 1);
 
 }  // namespace hexnode

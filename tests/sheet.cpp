@@ -73,6 +73,38 @@ TEST_CASE("sheet: where the pattern search cannot untangle a placement, minimisa
     CHECK(singular_graph(minimised.mesh).nodes.empty());
 }
 
+
+TEST_CASE("sheet: where the sheet's own hexes cannot be untangled, a second ring of vertices can", "[sheet]") {
+    // The 4 x 4 x 4 grid's vertex (2, 2, 3), two layers above the sheet
+    // z = 1, pushed down 1.2, below the plane z = 2: its hexes of the layer
+    // 2 <= z <= 3 are inverted. Ring 1 (the vertices of the hexes at the
+    // sheet, z <= 2) cannot lift them over it; ring 2 moves the vertex back.
+    const int n = 4;
+    auto m = fixtures::grid(n, n, n);
+    m.points[at(n, 2, 2, 3)][2] -= 1.2;
+    const auto t = hex_topology(m);
+    auto s = grow_sheet(t, {t.face_at(at(n, 0, 0, 1), at(n, 1, 0, 1), at(n, 0, 1, 1))});
+    REQUIRE(s.ok);
+    CHECK(s.faces.size() == 16);
+    auto one = inflate_sheet(m, t, s.faces, false, 1);
+    CHECK_FALSE(one.ok);
+    CHECK_THAT(one.failure, Catch::StartsWith("the copies cannot be placed without inverting a hex"));
+    auto two = inflate_sheet(m, t, s.faces, false, 2);
+    REQUIRE(two.ok);
+    CHECK(two.rings == 2);
+    CHECK(two.mesh.hexes.size() == 64 + 16);
+    CHECK(two.mesh.points.size() == 125 + 25);
+    CHECK(inverted_hexes(two.mesh).empty());
+    CHECK(singular_graph(two.mesh).nodes.empty());
+    // Boundary vertices beyond ring 1 stay where they were.
+    for (int v = 0; v < static_cast<int>(m.points.size()); ++v)
+        if (m.points[v][2] >= 3 && t.boundary_vertex[v]) CHECK(two.mesh.points[v] == m.points[v]);
+    auto three = inflate_sheet(m, t, s.faces, false, 3);  // the second ring is enough: no third is tried
+    REQUIRE(three.ok);
+    CHECK(three.rings == 2);
+    CHECK_THROWS_AS(inflate_sheet(m, t, s.faces, false, 0), InputError);
+    CHECK_THROWS_AS(inflate_sheet(m, t, s.faces, false, 17), InputError);
+}
 TEST_CASE("sheet: two seeds meeting along a line grow into one bent sheet", "[sheet]") {
     const int n = 3;
     const auto m = fixtures::grid(n, n, n);
