@@ -330,6 +330,8 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     CHECK_FALSE(j.contains("relaxations"));  // only with --relax
     CHECK(fixtures::run(cmd + " --escapes 1001 2>&1", out) == 2);
     CHECK(out.find("--escapes 1001 outside 0..1000") != std::string::npos);
+    CHECK(fixtures::run(cmd + " --rings 17 2>&1", out) == 2);
+    CHECK(out.find("--rings 17 outside 1..16") != std::string::npos);
     // --relax: each of the two dead ends is relaxed first (the report says
     // by how much, and how far the boundary moved), then left by an escape.
     REQUIRE(fixtures::run(cmd + " --escapes 4 --relax --json-log " + dir + "/relaxed.json", out) == 0);

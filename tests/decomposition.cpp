@@ -91,6 +91,9 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     o.backtracks = DecomposeOptions().backtracks;
     o.escapes = 1001;
     CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--escapes 1001 outside 0..1000"));
+    o.escapes = 0;
+    o.rings = 0;
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--rings 0 outside 1..16"));
 }
 
 TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mesh without restarts, relaxed or not", "[decomposition]") {
