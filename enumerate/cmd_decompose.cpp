@@ -30,6 +30,10 @@ nlohmann::json step_json(const DecomposeStep& s) {
     }
     if (s.escape) j["escape"] = true;  // only for escapes from dead ends (--escapes)
     if (s.rings > 1) j["untangled_rings"] = s.rings;  // only where a wider untangling placed it (--rings)
+    if (s.placed_by_relaxation)  // only for placements by relaxation (--relax-placements)
+        j["placed_by_relaxation"] = {{"min_scaled_jacobian_before", s.placement_min_before},
+                                     {"min_scaled_jacobian_after", s.placement_min_after},
+                                     {"boundary_drift", s.placement_boundary_drift}};
     if (s.relaxed)                     // only after a relaxation (--relax)
         j["relaxed_before"] = {{"min_scaled_jacobian_before", s.relax_min_before},
                                {"min_scaled_jacobian_after", s.relax_min_after},
@@ -44,7 +48,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0, rings = 1;
+        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0, rings = 1, relax_placements = 0;
         bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false;
     };
     auto o = std::make_shared<Opt>();
@@ -61,6 +65,9 @@ void add_decompose(CLI::App& app) {
     cmd->add_flag("--relax", o->relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
+    cmd->add_option("--relax-placements", o->relax_placements,
+                    "at a dead end after the restarts, optimise (free boundary: it moves) up to this many inflations that would lower the potential but invert a hex, and take the first that untangles")
+        ->capture_default_str();
     cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
@@ -89,6 +96,7 @@ void add_decompose(CLI::App& app) {
         d.crossing = !o->no_crossing;
         d.minimise = o->minimise;
         d.rings = o->rings;
+        d.relax_placements = o->relax_placements;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -118,6 +126,7 @@ void add_decompose(CLI::App& app) {
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
             if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
+            if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only with --relax-placements
             if (o->json) std::cout << j.dump(2) << "\n";
             if (log) {
                 log->stream() << j.dump(2) << "\n";
@@ -139,6 +148,12 @@ void add_decompose(CLI::App& app) {
                 if (!s.closed_at.empty()) std::cout << ", closed at " << s.closed_at.size() << " singular vertices";
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
                 if (s.rings > 1) std::cout << " (untangled over " << s.rings << " rings)";
+                if (s.placed_by_relaxation) {
+                    char buf[200];
+                    std::snprintf(buf, sizeof buf, " [placed by relaxing the mesh: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal]",
+                                  s.placement_min_before, s.placement_min_after, 100 * s.placement_boundary_drift);
+                    std::cout << buf;
+                }
                 if (s.escape) std::cout << " [an escape from a dead end: the potential is now " << s.potential_after << "]";
                 if (s.crossing_edges)
                     std::cout << ", crossing itself along " << s.crossing_edges << " edges" << (s.triple_points ? " with " + std::to_string(s.triple_points) + " triple points" : "");

@@ -209,6 +209,8 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.backtracks < 0 || o.backtracks > 10000) throw InputError("--backtracks " + std::to_string(o.backtracks) + " outside 0..10000");
     if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
     if (o.escapes < 0 || o.escapes > 1000) throw InputError("--escapes " + std::to_string(o.escapes) + " outside 0..1000");
+    if (o.relax_placements < 0 || o.relax_placements > 100)
+        throw InputError("--relax-placements " + std::to_string(o.relax_placements) + " outside 0..100");
     if (o.rings < 1 || o.rings > 16) throw InputError("--rings " + std::to_string(o.rings) + " outside 1..16");
     check_faces(input);
     Costs costs(db);
@@ -361,6 +363,15 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         };
         rejected.clear();
         std::optional<Escape> escape;
+        // Candidates that would lower the potential but could not be
+        // placed (options.relax_placements), in the order tried.
+        struct Unplaced {
+            DecomposeStep step;
+            HexMesh mesh;
+            Scan scan;
+        };
+        std::vector<Unplaced> unplaced;
+        const bool at_dead_end_search = restarts_left == 0 || path.empty();  // no restart left to take instead
         bool done = false;
         // Pass 0 grows every sheet greedily. Only when no candidate works
         // does pass 1 retry, with backtracking over closures, the candidates
@@ -412,6 +423,11 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                         reject("sheet: " + grown.failure);
                     } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise, o.rings)).ok) {
                         reject("inflation: " + inf.failure);
+                        if (inf.unplaced && at_dead_end_search && static_cast<int>(unplaced.size()) < o.relax_placements)
+                            if (Scan s = scan(inf.mesh, costs, true); s.invalid.empty() && s.lower_than(cur)) {
+                                DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
+                                unplaced.push_back({std::move(st), std::move(inf.mesh), std::move(s)});
+                            }
                     } else if (next = scan(inf.mesh, costs, true); !next.invalid.empty()) {
                         reject("inflated mesh invalid: " + next.invalid);
                     } else if (!next.lower_than(cur)) {
@@ -452,6 +468,25 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             path.clear();
             res.steps.clear();
             continue;
+        }
+        if (!done && !unplaced.empty()) {
+            // A dead end after the restarts: optimise the candidates that
+            // would lower the potential but could not be placed, and take
+            // the first that untangles.
+            for (auto& u : unplaced) {
+                const OptimizeResult r = optimize_mesh(u.mesh, OptimizeOptions());
+                ++res.placement_relaxations;
+                if (o.progress)
+                    o.progress("decompose: a placement relaxed (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
+                if (r.after <= 0) continue;
+                u.step.placed_by_relaxation = true;
+                u.step.placement_min_before = r.before, u.step.placement_min_after = r.after;
+                u.step.placement_boundary_drift = r.boundary_drift;
+                take(std::move(u.step), std::move(u.mesh), std::move(u.scan), position);
+                done = true;
+                break;
+            }
+            if (done) continue;
         }
         if (!done && o.relax && !relaxed_here && (restarts_left == 0 || path.empty())) {
             // A dead end after the restarts: optimise the positions (free

@@ -88,6 +88,15 @@ struct DecomposeOptions {
     /// again by minimisation (sheet.h, inflate_sheet's `minimise`): more
     /// sheets can be placed, at seconds per try.
     bool minimise = false;
+    /// Placements by relaxation (0..100), once the restarts are used: at a
+    /// dead end, before any relaxation or escape, up to this many of the
+    /// step's candidates whose sheet grew and whose inflation would lower
+    /// the potential, but whose copies could not be placed without
+    /// inverting a hex, are optimised (the whole inflated mesh, free
+    /// boundary, as `optimize`) one by one, in the order tried; the first
+    /// with no inverted hex is taken. The boundary moves (the step records
+    /// how far). Cost: one optimize run per try (40-50 s for 4,000 hexes).
+    int relax_placements = 0;
     /// Rings of vertices the untangling of a sheet's placement may move
     /// (1..16; sheet.h, inflate_sheet's `rings`): where the sheet's own
     /// hexes cannot be untangled, further rings of interior vertices move
@@ -125,6 +134,11 @@ struct DecomposeStep {
     /// bounding box's diagonal.
     bool relaxed = false;
     double relax_min_before = 0, relax_min_after = 0, relax_boundary_drift = 0;
+    /// Placed by relaxation (DecomposeOptions::relax_placements): the
+    /// inflated mesh's minimum scaled Jacobian before (negative) and after
+    /// the optimisation, and how far the boundary moved (as above).
+    bool placed_by_relaxation = false;
+    double placement_min_before = 0, placement_min_after = 0, placement_boundary_drift = 0;
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 
@@ -139,6 +153,7 @@ struct DecomposeResult {
     long candidates_tried = 0;
     long restarts = 0;             ///< restarts at dead ends
     long relaxations = 0;          ///< relaxations at dead ends (DecomposeOptions::relax)
+    long placement_relaxations = 0;  ///< placements optimised at dead ends (DecomposeOptions::relax_placements), taken or not
 };
 
 /// Decompose m (a valid hex mesh: check_faces and every interior vertex's

@@ -1030,16 +1030,16 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         placed = search_untangle(out, movable, at, judged, scale) || (minimise && untangle(out, movable, judged).ok);
         r.rings = ring + 1;
     }
+    r.offset = s;
+    for (int i = 0; i < ns; ++i) {
+        const int v = sheet_vertices[i];
+        r.copies.push_back({v, nv + i});
+        for (int c : copy_id[i])
+            if (c != v && c != nv + i) r.copies.push_back({v, c});
+    }
     if (placed) {
         r.ok = true;
-        r.offset = s;
         r.mesh = std::move(out);
-        for (int i = 0; i < ns; ++i) {
-            const int v = sheet_vertices[i];
-            r.copies.push_back({v, nv + i});
-            for (int c : copy_id[i])
-                if (c != v && c != nv + i) r.copies.push_back({v, c});
-        }
         return r;
     }
     int worst = -1;
@@ -1048,8 +1048,12 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         if (double x = min_scaled_jacobian(out, {h}); x < q) q = x, worst = h;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f", q);
-    return fail("the copies cannot be placed without inverting a hex (after untangling, hex " + std::to_string(worst) +
-                (worst >= static_cast<int>(m.hexes.size()) ? " (new)" : "") + " has scaled Jacobian " + buf + ")");
+    r.unplaced = true;
+    r.mesh = std::move(out);
+    r.ok = false;
+    r.failure = "the copies cannot be placed without inverting a hex (after untangling, hex " + std::to_string(worst) +
+                (worst >= static_cast<int>(m.hexes.size()) ? " (new)" : "") + " has scaled Jacobian " + buf + ")";
+    return r;
 }
 
 }  // namespace hexnode

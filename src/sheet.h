@@ -104,6 +104,10 @@ struct Inflated {
     int triple_hexes = 0;        ///< hexes added at triple points
     double offset = 0;           ///< the fraction of the way to the side centroids used
     int rings = 1;               ///< the rings of vertices the untangling moved (see inflate_sheet)
+    /// Not ok only because the copies could not be placed: the inflated
+    /// connectivity is a valid mesh, and `mesh` holds it at the
+    /// untangling's last positions (some hex inverted), `copies` as above.
+    bool unplaced = false;
 };
 
 /// Inflate a sheet (grow_sheet's faces): cut the hexes at each sheet vertex
@@ -122,8 +126,10 @@ struct Inflated {
 /// ends, a result that is not a valid mesh (a face in three hexes, an
 /// interior vertex whose hexes do not close into a sphere, a boundary
 /// vertex whose boundary faces do not form one disk), or when untangling
-/// leaves a hex inverted. For a sheet that does not cross itself (two
-/// regions at every vertex) this is the plain pillowing.
+/// leaves a hex inverted (then only, `unplaced` is set and `mesh` and
+/// `copies` hold the inflated mesh as the untangling left it, so that a
+/// caller may place it otherwise). For a sheet that does not cross itself
+/// (two regions at every vertex) this is the plain pillowing.
 ///
 /// `rings` (1..16, else InputError): where the untangling of the sheet's
 /// hexes (ring 1: the vertices of the hexes at the sheet and of the new

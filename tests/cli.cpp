@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "face_list.h"
+#include "mesh_format.h"
 #include "fixtures.h"
 #include "planar_code.h"
 #include "tree_order.h"
@@ -352,6 +353,41 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
             CHECK(r["boundary_drift"].get<double>() > 0);
         }
     CHECK(relaxed == std::vector<int>{8, 10});
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("cli: decompose --relax-placements says which sheet was placed by relaxing and by how much", "[cli][decomposition]") {
+    // The mesh of the library's test: the (2,2,2) local mesh refined once,
+    // vertex 86 pushed so that no sheet's copies can be placed.
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    REQUIRE(fixtures::run(bin + " local-mesh '(2,2,2)' -o " + dir + "/l.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " refine " + dir + "/l.vtk -o " + dir + "/r.vtk", out) == 0);
+    hexnode::HexMesh m = hexnode::read_hex_mesh(dir + "/r.vtk");
+    REQUIRE(m.hexes.size() == 64);
+    m.points[86][0] -= 0.17, m.points[86][1] -= 0.03, m.points[86][2] += 0.61;
+    {
+        std::ofstream f(dir + "/p.vtk");
+        hexnode::write_hex_mesh(m, dir + "/p.vtk", f, "pushed");
+    }
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/p.vtk -o " + dir + "/d.vtk --restarts 0";
+    CHECK(fixtures::run(cmd + " 2>&1", out) == 3);
+    CHECK(out.find("the copies cannot be placed without inverting a hex") != std::string::npos);
+    REQUIRE(fixtures::run(cmd + " --relax-placements 1 --json-log " + dir + "/log.json", out) == 0);
+    CHECK(out.find("  1. node 0 (2,2,2): (2,2,2) = (2,3,0) +4 (0,5,2) [recipe (database)]; sheet of ") != std::string::npos);
+    CHECK(out.find(" [placed by relaxing the mesh: minimum scaled Jacobian -0.") != std::string::npos);
+    CHECK(out.find("0 nodes, 2 curves") != std::string::npos);
+    std::ifstream log(dir + "/log.json");
+    const auto j = nlohmann::json::parse(log);
+    CHECK(j["complete"] == true);
+    CHECK(j["placement_relaxations"] == 1);
+    const auto& p = j["inflations"][0]["placed_by_relaxation"];
+    CHECK(p["min_scaled_jacobian_before"].get<double>() < 0);
+    CHECK(p["min_scaled_jacobian_after"].get<double>() > 0.8);
+    CHECK(p["boundary_drift"].get<double>() > 0);
+    CHECK(fixtures::run(cmd + " --relax-placements 101 2>&1", out) == 2);
+    CHECK(out.find("--relax-placements 101 outside 0..100") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
 

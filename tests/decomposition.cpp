@@ -10,6 +10,7 @@
 #include "fixtures.h"
 #include "generator.h"
 #include "hex_mesh.h"
+#include "hex_refinement.h"
 #include "local_mesh.h"
 #include "mesh_format.h"
 #include "signature.h"
@@ -144,6 +145,42 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     REQUIRE(d.complete);
     CHECK(d.steps.size() == 8);
     for (auto& s : d.steps) CHECK_FALSE(s.escape);
+}
+
+TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by relaxing the inflated mesh", "[decomposition]") {
+    // The (2,2,2) local mesh refined once (64 hexes), its interior vertex 86
+    // pushed by (-0.17, -0.03, 0.61): every candidate's copies stay
+    // inverted after untangling, so the default stops with the node.
+    CertificateDb db(db_path, DbAccess::read_only);
+    HexMesh m = refine_hex_mesh(generated_local_mesh("(2,2,2)"), 1);
+    REQUIRE(m.hexes.size() == 64);
+    m.points[86][0] -= 0.17, m.points[86][1] -= 0.03, m.points[86][2] += 0.61;
+    DecomposeOptions o;
+    o.restarts = 0;
+    auto a = decompose(m, &db, o);
+    CHECK_FALSE(a.complete);
+    CHECK(a.nodes_left.size() == 1);
+    CHECK_THAT(a.stop_reason, Catch::Contains("the copies cannot be placed without inverting a hex"));
+    CHECK(a.placement_relaxations == 0);
+    // One relaxed placement (the whole inflated mesh optimised, free
+    // boundary) places the recipe's sheet, (2,2,2) = (2,3,0) +4 (0,5,2): a
+    // valence-3 and a valence-5 curve, as the plain local mesh gives.
+    o.relax_placements = 1;
+    auto b = decompose(m, &db, o);
+    REQUIRE(b.complete);
+    CHECK(b.placement_relaxations == 1);
+    REQUIRE(b.steps.size() == 1);
+    const DecomposeStep& s = b.steps[0];
+    CHECK(s.placed_by_relaxation);
+    CHECK(s.placement_min_before < 0);
+    CHECK(s.placement_min_after > 0.8);
+    CHECK(s.placement_boundary_drift > 0);
+    CHECK(s.split == "(2,2,2) = (2,3,0) +4 (0,5,2)");
+    CHECK(s.split_source == "recipe (database)");
+    CHECK(curves_per_valence(b.mesh) == std::map<int, int>{{3, 1}, {5, 1}});
+    CHECK(inverted_hexes(b.mesh).empty());
+    o.relax_placements = 101;
+    CHECK_THROWS_WITH(decompose(m, &db, o), Catch::Contains("--relax-placements 101 outside 0..100"));
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
