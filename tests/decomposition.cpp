@@ -381,3 +381,16 @@ TEST_CASE("decomposition: the committed knob without nodes (results/decompose/re
     CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& c) { return c.closed; }) == 1);
     CHECK(inverted_hexes(m).empty());
 }
+
+TEST_CASE("decomposition: the committed lever_arm without nodes (results/decompose/rescue) is a valid mesh with the curves its report gives", "[decomposition]") {
+    // rescue.sh's result: lever_arm's 4 nodes left by the default, taken to
+    // 0 by sheets placed by relaxing the inflated mesh, and escapes
+    // (rescue/lever_arm.md).
+    const HexMesh m = read_hex_mesh(std::string(HEXNODE_SOURCE_DIR) + "/results/decompose/rescue/lever_arm.vtk", true);
+    CHECK(m.hexes.size() == 5448);
+    const auto g = singular_graph(m);
+    CHECK(g.nodes.empty());
+    CHECK(curves_per_valence(m) == std::map<int, int>{{3, 18}, {5, 12}, {6, 4}});
+    CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& c) { return c.closed; }) == 6);
+    CHECK(inverted_hexes(m).empty());
+}
