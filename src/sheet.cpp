@@ -1048,9 +1048,8 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         if (double x = min_scaled_jacobian(out, {h}); x < q) q = x, worst = h;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f", q);
-    r.unplaced = true;
+    r.unplaced = true;  // not through fail(): that would copy the mesh
     r.mesh = std::move(out);
-    r.ok = false;
     r.failure = "the copies cannot be placed without inverting a hex (after untangling, hex " + std::to_string(worst) +
                 (worst >= static_cast<int>(m.hexes.size()) ? " (new)" : "") + " has scaled Jacobian " + buf + ")";
     return r;
