@@ -16,13 +16,14 @@ void add_optimize(CLI::App& app) {
     auto* cmd = app.add_subcommand("optimize", "Maximise the minimum scaled Jacobian over the vertex positions (free boundary by default)");
     struct Opt {
         std::string in, out;
-        bool fixed = false, json = false, strict = false;
+        bool fixed = false, sliding = false, json = false, strict = false;
         int max_iterations = 2000;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
     cmd->add_option("-o,--output", o->out, "the optimised mesh (.vtk or .mesh by extension), written atomically")->required();
     cmd->add_flag("--fixed-boundary", o->fixed, "keep the boundary vertices in place");
+    cmd->add_flag("--sliding-boundary", o->sliding, "boundary vertices slide in their tangent planes; corners and sharp edges (30 degrees) stay")->excludes("--fixed-boundary");
     cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");
@@ -31,6 +32,7 @@ void add_optimize(CLI::App& app) {
         HexMesh m = read_hex_mesh(o->in, o->strict);
         OptimizeOptions p;
         p.fixed_boundary = o->fixed;
+        p.sliding_boundary = o->sliding;
         p.max_iterations = o->max_iterations;
         const bool tty = stderr_is_terminal();
         if (tty) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
@@ -40,16 +42,26 @@ void add_optimize(CLI::App& app) {
         write_hex_mesh(m, o->out, f.stream(), "hexnode optimize of " + o->in);
         f.commit();
         if (o->json) {
-            std::cout << nlohmann::json{{"input", o->in}, {"output", o->out}, {"hexes", m.hexes.size()}, {"fixed_boundary", o->fixed},
-                                        {"min_sj_before", r.before}, {"min_sj_after", r.after}, {"evaluations", r.evaluations},
-                                        {"steps", r.steps}, {"shortest_edge_ratio", r.shortest_edge_ratio}, {"boundary_drift", r.boundary_drift},
-                                        {"seconds", r.seconds}}
-                             .dump(2)
-                      << "\n";
+            nlohmann::json j{{"input", o->in},
+                             {"output", o->out},
+                             {"hexes", m.hexes.size()},
+                             {"fixed_boundary", o->fixed},
+                             {"min_sj_before", r.before},
+                             {"min_sj_after", r.after},
+                             {"evaluations", r.evaluations},
+                             {"steps", r.steps},
+                             {"shortest_edge_ratio", r.shortest_edge_ratio},
+                             {"boundary_drift", r.boundary_drift},
+                             {"seconds", r.seconds}};
+            if (o->sliding) j["sliding_boundary"] = true, j["surface_distance"] = r.surface_distance, j["fixed_features"] = r.fixed_features;
+            std::cout << j.dump(2) << "\n";
             return;
         }
-        char moved[100] = "";
-        if (!o->fixed)
+        char moved[200] = "";
+        if (o->sliding)
+            std::snprintf(moved, sizeof moved, "; the boundary slid up to %.2f%% of the diagonal, %.3f%% off its surface (%ld corner and edge vertices fixed)",
+                          100 * r.boundary_drift, 100 * r.surface_distance, r.fixed_features);
+        else if (!o->fixed)
             std::snprintf(moved, sizeof moved, "; the boundary moved up to %.2f%% of the diagonal", 100 * r.boundary_drift);
         char line[600];
         std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s) -> %s\n",

@@ -24,6 +24,37 @@ double length2(const V3& a, const V3& b) { return dot(sub(a, b), sub(a, b)); }
 // reference length for free; below, each costs kGuard (log(l / t))^2.
 constexpr double kShrink = 0.25;
 constexpr double kGuard = 1.0;
+// The sliding boundary (see the header): the weight of a vertex's move off
+// its tangent plane, in mean edge lengths squared, and the angle between a
+// boundary face's normal and the vertex normal above which the vertex is
+// a feature (fixed).
+constexpr double kSlide = 100.0;
+constexpr double kFeatureCos = 0.8660254037844387;  // cos 30 degrees
+
+/// The distance from p to the triangle a, b, c (the closest point by the
+/// region of p's projection: inside, on an edge, or at a corner).
+double point_triangle_distance(const V3& p, const V3& a, const V3& b, const V3& c) {
+    const V3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+    auto dist = [&](const V3& q) { return std::sqrt(length2(p, q)); };
+    auto along = [](const V3& o, const V3& d, double t) { return V3{o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]}; };
+    if (d1 <= 0 && d2 <= 0) return dist(a);
+    const V3 bp = sub(p, b);
+    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return dist(b);
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return dist(along(a, ab, d1 / (d1 - d3)));
+    const V3 cp = sub(p, c);
+    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return dist(c);
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return dist(along(a, ac, d2 / (d2 - d6)));
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return dist(along(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+    const double den = 1 / (va + vb + vc);
+    const double v = vb * den, w = vc * den;
+    return dist(V3{a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w});
+}
 
 class Problem {
 public:
@@ -38,6 +69,42 @@ public:
         if (o.fixed_boundary) fixed.assign(topo.boundary_vertex.begin(), topo.boundary_vertex.end());
         boundary_ = topo.boundary_vertex;
         start_ = m.points;
+        if (o.sliding_boundary && !o.fixed_boundary) {
+            // Each boundary face's unit normal (the cross product of its
+            // diagonals), summed per vertex; then the features.
+            normal_.assign(nv, V3{0, 0, 0});
+            std::vector<std::vector<V3>> at(nv);
+            for (auto& f : topo.faces) {
+                if (!f.boundary()) continue;
+                const auto& q = f.v;
+                V3 n = cross(sub(m.points[q[2]], m.points[q[0]]), sub(m.points[q[3]], m.points[q[1]]));
+                const double l = std::sqrt(dot(n, n));
+                if (l <= 0) continue;
+                for (double& x : n) x /= l;
+                for (int v : q) at[v].push_back(n);
+                surface_.push_back({q[0], q[1], q[2]});
+                surface_.push_back({q[0], q[2], q[3]});
+            }
+            for (int v = 0; v < nv; ++v) {
+                if (!boundary_[v] || at[v].empty()) continue;
+                V3 n{0, 0, 0};
+                for (auto& x : at[v])
+                    for (int j = 0; j < 3; ++j) n[j] += x[j];
+                const double l = std::sqrt(dot(n, n));
+                bool feature = l <= 0;
+                if (!feature) {
+                    for (double& x : n) x /= l;
+                    for (auto& x : at[v]) feature = feature || dot(x, n) < kFeatureCos;
+                }
+                if (feature) {
+                    fixed[v] = 1;
+                    ++fixed_features;
+                } else {
+                    normal_[v] = n;
+                }
+            }
+            sliding_ = true;
+        }
         // The collapse guard's thresholds: a quarter of the input length, or
         // of the mean input length when that is shorter.
         double mean = 0;
@@ -65,6 +132,7 @@ public:
         r0_ = std::sqrt(r0_ / k);
         used_ = used;
         count_ = k;
+        mean_edge_ = mean;
     }
 
     int size() const { return static_cast<int>(vars_.size()) * 3; }
@@ -123,6 +191,19 @@ public:
                 if (vb >= 0) grad[3 * vb + j] -= dl * d[j] / l;
             }
         }
+        if (sliding_) {
+            // Sliding boundary: the move along each vertex normal costs.
+            const double h2 = mean_edge_ * mean_edge_;
+            for (size_t i = 0; i < vars_.size(); ++i) {
+                const int v = vars_[i];
+                if (!boundary_[v]) continue;
+                const V3& n = normal_[v];
+                const double off = dot(n, sub(m_.points[v], start_[v]));
+                f -= kSlide * off * off / h2;
+                if (want)
+                    for (int j = 0; j < 3; ++j) grad[3 * i + j] -= kSlide * 2 * off / h2 * n[j];
+            }
+        }
         if (want)
             for (size_t i = 0; i < vars_.size(); ++i) {
                 const V3& q = m_.points[vars_[i]];
@@ -156,7 +237,27 @@ public:
         return diag > 0 ? most / diag : 0;
     }
 
+    /// With a sliding boundary: the largest distance of a boundary vertex
+    /// from the input's boundary triangles, over the bounding box diagonal
+    /// (0 otherwise). Cost O(boundary vertices x boundary faces).
+    double surface_distance() const {
+        if (!sliding_) return 0;
+        std::array<double, 3> lo = start_.front(), hi = lo;
+        for (auto& p : start_)
+            for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+        const double diag = std::sqrt(length2(lo, hi));
+        double most = 0;
+        for (size_t v = 0; v < start_.size(); ++v) {
+            if (!boundary_[v] || length2(start_[v], m_.points[v]) == 0) continue;
+            double d = HUGE_VAL;
+            for (auto& t : surface_) d = std::min(d, point_triangle_distance(m_.points[v], start_[t[0]], start_[t[1]], start_[t[2]]));
+            most = std::max(most, d);
+        }
+        return diag > 0 ? most / diag : 0;
+    }
+
     long evaluations = 0;
+    long fixed_features = 0;  ///< boundary vertices fixed as corners or sharp edges (sliding boundary)
 
 private:
     HexMesh& m_;
@@ -173,6 +274,10 @@ private:
         double threshold, input;  ///< free above threshold; the input length
     };
     std::vector<Guard> guard_;
+    bool sliding_ = false;
+    std::vector<V3> normal_;                  // per boundary vertex (sliding boundary)
+    std::vector<std::array<int, 3>> surface_;  // the input's boundary triangles
+    double mean_edge_ = 1;
 
     /// Adds w * d SJ(h, c) / d x to grad.
     void corner_gradient(int h, int c, double w, std::vector<double>& grad) const {
@@ -292,6 +397,8 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     pr.set(best);
     r.shortest_edge_ratio = pr.shortest_edge_ratio();
     r.boundary_drift = pr.boundary_drift();
+    r.surface_distance = pr.surface_distance();
+    r.fixed_features = pr.fixed_features;
     r.evaluations = pr.evaluations;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

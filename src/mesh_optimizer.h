@@ -36,6 +36,13 @@ namespace hexnode {
 
 struct OptimizeOptions {
     bool fixed_boundary = false;  ///< keep boundary vertices where they are (default: free, as the paper)
+    /// Boundary vertices slide in the input's tangent plane at them (a
+    /// penalty, kSlide (n . (x - x0))^2 / h^2 with h the mean edge length,
+    /// on the move along the vertex normal n, the mean of its boundary
+    /// faces' normals); a vertex at a corner or a sharp edge of the
+    /// boundary (a face normal more than 30 degrees from that mean) stays
+    /// fixed. fixed_boundary takes precedence.
+    bool sliding_boundary = false;
     int max_iterations = 2000;    ///< L-BFGS evaluations per continuation step (1..1000000)
     double tolerance = 1e-9;      ///< relative change of the objective that ends a step
     std::function<void(const std::string&)> progress;  ///< one line per step (may be null)
@@ -49,6 +56,12 @@ struct OptimizeResult {
     /// The largest distance a boundary vertex moved, as a fraction of the
     /// input's bounding box diagonal (0 with a fixed boundary).
     double boundary_drift = 0;
+    /// With sliding_boundary: the largest distance of a boundary vertex
+    /// from the input's boundary surface (its quads cut into triangles),
+    /// over the same diagonal; and how many boundary vertices were fixed
+    /// as corners or sharp edges.
+    double surface_distance = 0;
+    long fixed_features = 0;
     double baseline_seconds = 0;     ///< one pass of the true minimum over the input (benchmarks' baseline)
     double seconds = 0;
 };

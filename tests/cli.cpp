@@ -405,6 +405,20 @@ TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimi
     const auto j = nlohmann::json::parse(out);
     CHECK(j["boundary_drift"].get<double>() == Approx(0.2047).margin(1e-4));
     CHECK(j["fixed_boundary"] == false);
+    CHECK_FALSE(j.contains("surface_distance"));  // only with --sliding-boundary
+    // Sliding: between the two, and the line says how far the boundary slid
+    // and how far off its surface it went.
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/s.vtk --sliding-boundary", out) == 0);
+    CHECK(out.find("minimum scaled Jacobian 0.3897 -> 0.5244 (") != std::string::npos);
+    CHECK(out.find("; the boundary slid up to 9.02% of the diagonal, 2.184% off its surface (28 corner and edge vertices fixed)) -> ") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/s.vtk --sliding-boundary --json", out) == 0);
+    const auto k = nlohmann::json::parse(out);
+    CHECK(k["sliding_boundary"] == true);
+    CHECK(k["surface_distance"].get<double>() == Approx(0.02184).margin(1e-5));
+    CHECK(k["fixed_features"] == 28);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/x.vtk --sliding-boundary --fixed-boundary 2>&1", out) == 2);
+    CHECK(out.find("--fixed-boundary excludes --sliding-boundary") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
     std::filesystem::remove_all(dir);
 }
 

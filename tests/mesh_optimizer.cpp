@@ -94,6 +94,53 @@ TEST_CASE("mesh_optimizer: a fixed boundary stays, and nothing gets worse", "[me
     CHECK_THROWS_WITH(optimize_mesh(g, o), Catch::Contains("--max-iterations 0 outside 1..1000000"));
 }
 
+TEST_CASE("mesh_optimizer: a sliding boundary stays on its surface, its corners and edges fixed", "[mesh_optimizer]") {
+    // The 3 x 3 x 3 grid with the boundary vertex (1, 1, 0), inside the face
+    // z = 0, moved 0.3 along x (in that face) and the interior vertex
+    // (1, 1, 1) moved 0.3 along y. Sliding, the face vertex goes back in
+    // its face; the 32 vertices on the cube's edges and corners (boundary
+    // faces 90 degrees apart) stay where they are.
+    HexMesh g = fixtures::grid(3, 3, 3);
+    const auto t = hex_topology(g);
+    const int face_vertex = 5, interior = 21;  // (1, 1, 0) and (1, 1, 1)
+    REQUIRE(t.boundary_vertex[face_vertex]);
+    REQUIRE_FALSE(t.boundary_vertex[interior]);
+    g.points[face_vertex][0] += 0.3;
+    g.points[interior][1] += 0.3;
+    const HexMesh before = g;
+    OptimizeOptions o;
+    o.sliding_boundary = true;
+    auto r = optimize_mesh(g, o);
+    CHECK(r.before < 0.9);
+    CHECK(r.after > 0.99);
+    CHECK(r.fixed_features == 32);
+    auto on_edge = [](const std::array<double, 3>& p) {  // two coordinates at 0 or 3
+        int at = 0;
+        for (double x : p) at += x == 0 || x == 3;
+        return at >= 2;
+    };
+    double off = 0;  // each boundary vertex's distance from the cube's surface
+    for (size_t v = 0; v < g.points.size(); ++v) {
+        if (!t.boundary_vertex[v]) continue;
+        if (on_edge(before.points[v])) CHECK(g.points[v] == before.points[v]);
+        double d = HUGE_VAL;
+        for (int j = 0; j < 3; ++j) d = std::min({d, std::abs(g.points[v][j]), std::abs(g.points[v][j] - 3)});
+        off = std::max(off, d);
+    }
+    CHECK(std::abs(g.points[face_vertex][2]) < 1e-3);     // still in its face
+    CHECK(std::abs(g.points[face_vertex][0] - 1) < 0.05);  // and back where it belongs
+    CHECK(r.surface_distance == Approx(off / std::sqrt(27.0)).margin(1e-12));
+    CHECK(r.surface_distance < 1e-3);
+    CHECK(r.boundary_drift > 0.2 / std::sqrt(27.0));  // the slide itself
+    // A fixed boundary takes precedence: nothing on it moves.
+    HexMesh f = before;
+    o.fixed_boundary = true;
+    auto q = optimize_mesh(f, o);
+    for (size_t v = 0; v < f.points.size(); ++v)
+        if (t.boundary_vertex[v]) CHECK(f.points[v] == before.points[v]);
+    CHECK(q.surface_distance == 0);
+}
+
 TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "[mesh_optimizer]") {
     HexMesh m = local_mesh(fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)));  // (2,2,2)
     std::mt19937 rng(3);
