@@ -227,10 +227,7 @@ public:
     /// The largest move of a boundary vertex from the input, over the
     /// input's bounding box diagonal. Cost O(vertices).
     double boundary_drift() const {
-        std::array<double, 3> lo = start_.front(), hi = lo;
-        for (auto& p : start_)
-            for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
-        const double diag = std::sqrt(length2(lo, hi));
+        const double diag = input_diagonal();
         double most = 0;
         for (size_t v = 0; v < start_.size(); ++v)
             if (boundary_[v]) most = std::max(most, std::sqrt(length2(start_[v], m_.points[v])));
@@ -242,10 +239,7 @@ public:
     /// (0 otherwise). Cost O(boundary vertices x boundary faces).
     double surface_distance() const {
         if (!sliding_) return 0;
-        std::array<double, 3> lo = start_.front(), hi = lo;
-        for (auto& p : start_)
-            for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
-        const double diag = std::sqrt(length2(lo, hi));
+        const double diag = input_diagonal();
         double most = 0;
         for (size_t v = 0; v < start_.size(); ++v) {
             if (!boundary_[v] || length2(start_[v], m_.points[v]) == 0) continue;
@@ -254,6 +248,14 @@ public:
             most = std::max(most, d);
         }
         return diag > 0 ? most / diag : 0;
+    }
+
+    /// The input's bounding box diagonal. Cost O(vertices).
+    double input_diagonal() const {
+        std::array<double, 3> lo = start_.front(), hi = lo;
+        for (auto& p : start_)
+            for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+        return std::sqrt(length2(lo, hi));
     }
 
     long evaluations = 0;
