@@ -505,7 +505,11 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             // A dead end after the restarts: take the valid inflation that
             // raised the potential least, and go on from there (at most
             // o.escapes times).
+            // An escape is a commitment: a later dead end must not restart
+            // from before it (the restart would find this step's candidates
+            // used and stop there), so no restart is left after one.
             --escapes_left;
+            restarts_left = 0;
             escape->step.escape = true;
             take(std::move(escape->step), std::move(escape->mesh), std::move(escape->scan), position);
             continue;

@@ -70,7 +70,9 @@ struct DecomposeOptions {
     /// no candidate lowers the potential, take the valid inflation that
     /// raised it least (or kept it and made its multiset worse) and go on
     /// from there. The loop still ends: at most this many are taken, and
-    /// between two of them the potential falls at every step.
+    /// between two of them the potential falls at every step. A dead end
+    /// on the first step (no restart possible) may take an escape too;
+    /// after any escape no restart is left, so none undoes it.
     int escapes = 0;
     /// Relaxation at dead ends, once the restarts are used: before any
     /// escape, optimise the whole mesh's minimum scaled Jacobian with a

@@ -145,6 +145,24 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     REQUIRE(d.complete);
     CHECK(d.steps.size() == 8);
     for (auto& s : d.steps) CHECK_FALSE(s.escape);
+    // From the 7-inflation dead end itself, with the restarts: its first
+    // step can only escape (there is nothing to restart to), and no later
+    // dead end restarts from before that escape (which would find the
+    // step's candidates used and stop): escapes at steps 1 and 3.
+    DecomposeOptions p;
+    p.restarts = 0;
+    const auto partial = decompose(generated_local_mesh("(0,0,12)"), &db, p);
+    REQUIRE(partial.nodes_left.size() == 2);
+    o.escapes = 4;
+    auto e = decompose(partial.mesh, &db, o);
+    REQUIRE(e.complete);
+    CHECK(e.restarts == 0);
+    REQUIRE(e.steps.size() == 5);
+    std::vector<size_t> at;
+    for (size_t i = 0; i < e.steps.size(); ++i)
+        if (e.steps[i].escape) at.push_back(i + 1);
+    CHECK(at == std::vector<size_t>{1, 3});
+    CHECK(inverted_hexes(e.mesh).empty());
 }
 
 TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by relaxing the inflated mesh", "[decomposition]") {
