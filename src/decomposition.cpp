@@ -482,6 +482,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
                 u.step.placed_by_relaxation = true;
                 u.step.placement_min_before = r.before, u.step.placement_min_after = r.after;
                 u.step.placement_boundary_drift = r.boundary_drift;
+                restarts_left = 0;  // a commitment, as an escape: no restart undoes it
                 take(std::move(u.step), std::move(u.mesh), std::move(u.scan), position);
                 done = true;
                 break;

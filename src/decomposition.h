@@ -97,7 +97,8 @@ struct DecomposeOptions {
     /// inverting a hex, are optimised (the whole inflated mesh, free
     /// boundary, as `optimize`) one by one, in the order tried; the first
     /// with no inverted hex is taken. The boundary moves (the step records
-    /// how far). Cost: one optimize run per try (40-50 s for 4,000 hexes).
+    /// how far). As after an escape, no restart is left after one. Cost:
+    /// one optimize run per try (40-50 s for 4,000 hexes).
     int relax_placements = 0;
     /// Rings of vertices the untangling of a sheet's placement may move
     /// (1..16; sheet.h, inflate_sheet's `rings`): where the sheet's own
