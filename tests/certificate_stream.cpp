@@ -2,6 +2,7 @@
 // hexnode-verify --theorem accepts it whole and rejects every damage, gap,
 // duplicate and forged record with a message naming it.
 #include <catch2/catch.hpp>
+#include <zstd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,28 @@ std::string read_all(const std::string& p) {
 }
 
 void write_all(const std::string& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+/// The decompressed bytes of a stream (all its frames), and back as one frame.
+std::string unzstd(const std::string& z) {
+    std::string raw;
+    ZSTD_DCtx* d = ZSTD_createDCtx();
+    ZSTD_inBuffer in{z.data(), z.size(), 0};
+    std::vector<char> buf(ZSTD_DStreamOutSize());
+    while (in.pos < in.size) {
+        ZSTD_outBuffer o{buf.data(), buf.size(), 0};
+        REQUIRE(!ZSTD_isError(ZSTD_decompressStream(d, &o, &in)));
+        raw.append(buf.data(), o.pos);
+    }
+    ZSTD_freeDCtx(d);
+    return raw;
+}
+std::string zstd(const std::string& raw) {
+    std::string z(ZSTD_compressBound(raw.size()), '\0');
+    const size_t k = ZSTD_compress(z.data(), z.size(), raw.data(), raw.size(), 3);
+    REQUIRE(!ZSTD_isError(k));
+    z.resize(k);
+    return z;
+}
 
 // n = 4..6: the tetrahedron (a base type), the bipyramid (a curve), the
 // octahedron (regular) and (2,2,2) (a base type).
@@ -186,4 +209,51 @@ TEST_CASE("certificate stream: a resumed run rewrites chunks whose frames are go
     std::string out;
     CHECK(verify({certs}, db, out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types", 0) == 0);
+}
+
+TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, naming it", "[certificate_stream][errors]") {
+    // The stream's bytes, decompressed: a chunk header ('C', chunk, chunks,
+    // N, M: 11 bytes), records ('T', code length, code, kind[, cycle
+    // length, cycle]) and the end record ('E', the count: 9 bytes).
+    Dir d;
+    const std::string db = make_db(d.path, 6);
+    const std::string good = d.path + "/good.zst";
+    {
+        CertificateStream s(certificate_chunk_path(good, 0), 0, 1, 6, 4);
+        s.database(tetrahedron()), s.leaf(bipyramid()), s.leaf(octahedron()), s.database(t222());
+        s.commit();
+    }
+    assemble_certificate_stream(good, {0});
+    const std::string raw = unzstd(read_all(good));
+    REQUIRE(raw[0] == 'C');
+    REQUIRE(raw[11] == 'T');
+    const size_t second = 11 + 3 + static_cast<unsigned char>(raw[12]);  // the second record's tag
+    REQUIRE(raw[second] == 'T');
+    const size_t end = raw.size() - 9, last_kind = end - 1;
+    REQUIRE(raw[end] == 'E');
+    auto check = [&](const std::string& name, const std::string& bytes, const std::string& message) {
+        write_all(d.path + "/" + name + ".zst", zstd(bytes));
+        std::string out;
+        CHECK(verify({d.path + "/" + name + ".zst"}, db, out) == 1);
+        CHECK(out.rfind("NOT VERIFIED", 0) == 0);
+        INFO(out);
+        CHECK(out.find(message) != std::string::npos);
+    };
+    {
+        std::string out;
+        write_all(d.path + "/again.zst", zstd(raw));
+        CHECK(verify({d.path + "/again.zst"}, db, out) == 0);  // recompressed as one frame, still the same stream
+    }
+    std::string tag = raw;
+    tag[second] = 'X';
+    check("tag", tag, "chunk 0: record 2 has tag 88 (expected 'T' or 'E')");
+    std::string count = raw;
+    count[end + 1] = 5;
+    check("count", count, "chunk 0: the end record counts 5 records, the chunk has 4");
+    check("cut", raw.substr(0, second + 5), "chunk 0, record 2: truncated");
+    std::string split = raw.substr(0, end);
+    split[last_kind] = 1;  // a split record whose cycle is missing
+    check("cycle", split, "chunk 0, record 4: truncated cycle");
+    check("open", raw.substr(0, end), "chunk 0: the chunk ends without its end record");
+    check("header", raw.substr(0, 7), "expected a chunk header");
 }
