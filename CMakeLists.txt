@@ -89,6 +89,8 @@ add_library(hexnode_core STATIC
   src/markup.cpp
   src/mesh_format.cpp
   src/mesh_optimizer.cpp
+  src/boundary_surface.cpp
+  src/boundary_pullback.cpp
   src/mesh_quality.cpp
   src/mesh_scan.cpp
   src/minimal_tree.cpp
@@ -166,6 +168,8 @@ add_executable(hexnode_tests
   tests/layout.cpp
   tests/mesh_format.cpp
   tests/mesh_optimizer.cpp
+  tests/boundary_surface.cpp
+  tests/boundary_pullback.cpp
   tests/mesh_quality.cpp
   tests/mesh_scan.cpp
   tests/paper_tables.cpp

@@ -8,28 +8,83 @@
 #include "commands.h"
 #include "error.h"
 #include "mesh_format.h"
+#include "boundary_pullback.h"
 #include "mesh_optimizer.h"
 
 namespace hexnode::cli {
 
+namespace {
+
+struct Opt {
+    std::string in, out, onto;
+    bool fixed = false, sliding = false, json = false, strict = false;
+    int max_iterations = 2000, stages = 10;
+};
+
+/// optimize --onto: the pull-back (boundary_pullback.h), its report, exit 3
+/// when it stopped early.
+void pull_back(const Opt& o, HexMesh& m) {
+    const BoundarySurface surface(read_hex_mesh(o.onto, o.strict));
+    PullbackOptions p;
+    p.stages = o.stages;
+    p.max_iterations = o.max_iterations;
+    const bool tty = stderr_is_terminal();
+    if (tty) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+    const PullbackResult r = pull_back_boundary(m, surface, p);
+    if (tty) std::cerr << "\r\033[K";
+    AtomicFile f(o.out);
+    write_hex_mesh(m, o.out, f.stream(), "hexnode optimize of " + o.in + " onto " + o.onto);
+    f.commit();
+    if (o.json) {
+        nlohmann::json j{{"input", o.in},          {"output", o.out},
+                         {"onto", o.onto},         {"hexes", m.hexes.size()},
+                         {"stages", o.stages},     {"stages_done", r.stages_done},
+                         {"complete", r.complete}, {"distance_before", r.distance_before},
+                         {"distance_after", r.distance_after}, {"min_sj_before", r.min_before},
+                         {"min_sj_after", r.min_after}, {"evaluations", r.evaluations},
+                         {"seconds", r.seconds}};
+        if (!r.complete) j["stopped"] = r.stopped;
+        std::cout << j.dump(2) << "\n";
+    } else {
+        const std::string how = r.complete ? "onto " + o.onto + "'s surface in " + std::to_string(o.stages) + " stages"
+                                           : "toward " + o.onto + "'s surface, " + std::to_string(r.stages_done) + " of " + std::to_string(o.stages) +
+                                                 " stages done (stopped: " + r.stopped + ")";
+        char line[1200];
+        std::snprintf(line, sizeof line,
+                      "%s: %zu hexes, the boundary pulled %s: farthest boundary vertex %.3f%% -> %.3f%% of the diagonal, "
+                      "minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.1f s) -> %s\n",
+                      o.in.c_str(), m.hexes.size(), how.c_str(), 100 * r.distance_before, 100 * r.distance_after, r.min_before, r.min_after, r.evaluations,
+                      r.seconds, o.out.c_str());
+        std::cout << line;
+    }
+    if (!r.complete) {
+        std::cerr << "hexnode: optimize --onto stopped: " << r.stopped << "\n";
+        throw ExitCode{kExitOpen};
+    }
+}
+
+}  // namespace
+
 void add_optimize(CLI::App& app) {
     auto* cmd = app.add_subcommand("optimize", "Maximise the minimum scaled Jacobian over the vertex positions (free boundary by default)");
-    struct Opt {
-        std::string in, out;
-        bool fixed = false, sliding = false, json = false, strict = false;
-        int max_iterations = 2000;
-    };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
     cmd->add_option("-o,--output", o->out, "the optimised mesh (.vtk or .mesh by extension), written atomically")->required();
     cmd->add_flag("--fixed-boundary", o->fixed, "keep the boundary vertices in place");
     cmd->add_flag("--sliding-boundary", o->sliding, "boundary vertices slide in their tangent planes; corners and sharp edges (30 degrees) stay")->excludes("--fixed-boundary");
+    cmd->add_option("--onto", o->onto,
+                    "pull the boundary back onto this mesh's boundary surface (the input's, after decompose moved it), in stages, each optimised "
+                    "with a sliding boundary; exit 3 when a stage cannot keep every hex valid (the mesh is written as far as it got)")
+        ->excludes("--fixed-boundary")
+        ->excludes("--sliding-boundary");
+    cmd->add_option("--stages", o->stages, "with --onto: the stages (1..100)")->capture_default_str();
     cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         if (!mesh_format_of(o->out)) throw InputError("-o " + o->out + ": unknown mesh format (" + mesh_extensions_text() + ")");
         HexMesh m = read_hex_mesh(o->in, o->strict);
+        if (!o->onto.empty()) return pull_back(*o, m);
         OptimizeOptions p;
         p.fixed_boundary = o->fixed;
         p.sliding_boundary = o->sliding;

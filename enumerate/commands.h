@@ -58,6 +58,7 @@ TablesWritten write_tables(const std::string& db, const std::string& prove, cons
 ///   1     a check answered no                       check-recipe; run (the database did not verify)
 ///   2     bad input or usage                        every command (InputError, CLI11's parse errors)
 ///   3     the search ended with open types          certify, minimal, prove, run
+///         (or the work with a part left undone)     decompose (nodes left), optimize --onto (off the surface)
 ///   4     internal error (a bug: please report it)  any
 constexpr int kExitOk = 0, kExitNo = 1, kExitBadInput = 2, kExitOpen = 3, kExitInternal = 4;
 

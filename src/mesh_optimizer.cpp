@@ -6,8 +6,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <vector>
 
+#include "boundary_surface.h"
 #include "error.h"
 #include "hex_topology.h"
 #include "mesh_quality.h"
@@ -30,31 +32,6 @@ constexpr double kGuard = 1.0;
 // a feature (fixed).
 constexpr double kSlide = 100.0;
 constexpr double kFeatureCos = 0.8660254037844387;  // cos 30 degrees
-
-/// The distance from p to the triangle a, b, c (the closest point by the
-/// region of p's projection: inside, on an edge, or at a corner).
-double point_triangle_distance(const V3& p, const V3& a, const V3& b, const V3& c) {
-    const V3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-    auto dist = [&](const V3& q) { return std::sqrt(length2(p, q)); };
-    auto along = [](const V3& o, const V3& d, double t) { return V3{o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]}; };
-    if (d1 <= 0 && d2 <= 0) return dist(a);
-    const V3 bp = sub(p, b);
-    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-    if (d3 >= 0 && d4 <= d3) return dist(b);
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return dist(along(a, ab, d1 / (d1 - d3)));
-    const V3 cp = sub(p, c);
-    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-    if (d6 >= 0 && d5 <= d6) return dist(c);
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return dist(along(a, ac, d2 / (d2 - d6)));
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return dist(along(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
-    const double den = 1 / (va + vb + vc);
-    const double v = vb * den, w = vc * den;
-    return dist(V3{a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w});
-}
 
 class Problem {
 public:
@@ -82,9 +59,8 @@ public:
                 if (l <= 0) continue;
                 for (double& x : n) x /= l;
                 for (int v : q) at[v].push_back(n);
-                surface_.push_back({q[0], q[1], q[2]});
-                surface_.push_back({q[0], q[2], q[3]});
             }
+            surface_ = std::make_unique<BoundarySurface>(m);
             for (int v = 0; v < nv; ++v) {
                 if (!boundary_[v] || at[v].empty()) continue;
                 V3 n{0, 0, 0};
@@ -243,9 +219,7 @@ public:
         double most = 0;
         for (size_t v = 0; v < start_.size(); ++v) {
             if (!boundary_[v] || length2(start_[v], m_.points[v]) == 0) continue;
-            double d = HUGE_VAL;
-            for (auto& t : surface_) d = std::min(d, point_triangle_distance(m_.points[v], start_[t[0]], start_[t[1]], start_[t[2]]));
-            most = std::max(most, d);
+            most = std::max(most, surface_->distance(m_.points[v]));
         }
         return diag > 0 ? most / diag : 0;
     }
@@ -278,7 +252,7 @@ private:
     std::vector<Guard> guard_;
     bool sliding_ = false;
     std::vector<V3> normal_;                  // per boundary vertex (sliding boundary)
-    std::vector<std::array<int, 3>> surface_;  // the input's boundary triangles
+    std::unique_ptr<BoundarySurface> surface_;  // the input's boundary (sliding boundary)
     double mean_edge_ = 1;
 
     /// Adds w * d SJ(h, c) / d x to grad.

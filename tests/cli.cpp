@@ -422,6 +422,39 @@ TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimi
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: optimize --onto pulls a moved boundary back onto the input's surface", "[cli][boundary_pullback]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/t.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);  // the boundary moves (20.47%)
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk", out) == 0);
+    CHECK(out.find("10 hexes, the boundary pulled onto " + dir + "/t.vtk's surface in 10 stages: farthest boundary vertex 6.738% -> 0.000% of the "
+                   "diagonal, minimum scaled Jacobian 0.8371 -> 0.2949 (") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk --json", out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    CHECK(j["complete"] == true);
+    CHECK(j["stages_done"] == 10);
+    CHECK(j["distance_after"].get<double>() < 1e-12);
+    CHECK_FALSE(j.contains("stopped"));
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/p.vtk", out) == 0);
+    CHECK(out.find("min 0.2949") != std::string::npos);
+    CHECK(out.find(", 0 inverted") != std::string::npos);
+    // A surface it cannot reach, (4,0,0)'s: exit 3, written as far as it got.
+    REQUIRE(fixtures::run(bin + " local-mesh '(4,0,0)' -o " + dir + "/s.vtk", out) == 0);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/s.vtk -o " + dir + "/q.vtk --stages 2 2>&1", out) == 3);
+    CHECK(out.find("the boundary pulled toward " + dir + "/s.vtk's surface, 2 of 2 stages done (stopped: the last stage's full move inverted a hex; "
+                   "half of it did not): farthest boundary vertex 20.914% -> 5.229% of the diagonal") != std::string::npos);
+    CHECK(out.find("hexnode: optimize --onto stopped: the last stage's full move inverted a hex") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/q.vtk", out) == 0);
+    CHECK(out.find(", 0 inverted") != std::string::npos);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/x.vtk --stages 0 2>&1", out) == 2);
+    CHECK(out.find("--stages 0 outside 1..100") != std::string::npos);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/x.vtk --fixed-boundary 2>&1", out) == 2);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/absent.vtk -o " + dir + "/x.vtk 2>&1", out) == 2);
+    CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: quality of a mesh", "[cli][mesh_quality]") {
     auto dir = fixtures::temp_dir();
     std::string out;
