@@ -23,13 +23,6 @@ double min_sj(const HexMesh& m) {
     return min_scaled_jacobian(m, all);
 }
 
-/// The farthest of `vertices` from the surface, over its diagonal.
-double farthest(const HexMesh& m, const std::vector<int>& vertices, const BoundarySurface& s) {
-    double d = 0;
-    for (int v : vertices) d = std::max(d, s.distance(m.points[v]));
-    return s.diagonal() > 0 ? d / s.diagonal() : 0;
-}
-
 std::string percent(double x) {
     char b[32];
     std::snprintf(b, sizeof b, "%.3f%%", 100 * x);
@@ -56,7 +49,7 @@ PullbackResult pull_back_boundary(HexMesh& m, const BoundarySurface& surface, co
     for (size_t v = 0; v < m.points.size(); ++v)
         if (used[v]) (t.boundary_vertex[v] ? boundary : interior).push_back(static_cast<int>(v));
     for (size_t h = 0; h < all_hexes.size(); ++h) all_hexes[h] = static_cast<int>(h);
-    r.distance_before = r.distance_after = farthest(m, boundary, surface);
+    r.distance_before = r.distance_after = surface.farthest(m);
     auto say = [&](const std::string& s) {
         if (o.progress) o.progress(s);
     };
@@ -88,7 +81,7 @@ PullbackResult pull_back_boundary(HexMesh& m, const BoundarySurface& surface, co
             done = true;
             if (attempt > 0 && s == o.stages) r.stopped = "the last stage's full move inverted a hex; half of it did not";
         }
-        r.distance_after = farthest(m, boundary, surface);
+        r.distance_after = surface.farthest(m);
         if (!done) {
             r.stopped = "stage " + std::to_string(s) + " inverted a hex, with its move halved " + std::to_string(o.halvings) + " times too; the boundary is " +
                         percent(r.distance_after) + " of the diagonal off the surface";

@@ -70,4 +70,13 @@ V3 BoundarySurface::closest(const V3& p) const {
 
 double BoundarySurface::distance(const V3& p) const { return std::sqrt(length2(closest(p), p)); }
 
+double BoundarySurface::farthest(const HexMesh& m) const {
+    if (m.hexes.empty()) return 0;
+    const HexTopology t = hex_topology(m);
+    double far = 0;
+    for (size_t v = 0; v < m.points.size(); ++v)
+        if (t.boundary_vertex[v]) far = std::max(far, distance(m.points[v]));
+    return diagonal_ > 0 ? far / diagonal_ : 0;
+}
+
 }  // namespace hexnode

@@ -31,6 +31,10 @@ public:
     vec3::V3 closest(const vec3::V3& p) const;
     /// The distance from p to the surface. Cost O(triangles).
     double distance(const vec3::V3& p) const;
+    /// The largest distance from the surface of a boundary vertex of m (a
+    /// vertex on a boundary face), over diagonal(); 0 for a mesh without
+    /// hexes. Cost O(hexes log hexes + boundary vertices x triangles).
+    double farthest(const HexMesh& m) const;
 
 private:
     std::vector<std::array<vec3::V3, 3>> tri_;

@@ -38,6 +38,13 @@ TEST_CASE("boundary_surface: the surface of a grid, and what it keeps", "[bounda
     CHECK(c[0] == Approx(0.5));
     CHECK(c[1] == Approx(1));
     CHECK(c[2] == Approx(4));
+    CHECK(s.farthest(g) == 0);
+    HexMesh lifted = g;  // the top raised by 1, the face vertex (1, 1, 0) pushed 0.5 down
+    for (auto& p : lifted.points)
+        if (p[2] == 4) p[2] = 5;
+    lifted.points[1 + 3 * 1][2] = -0.5;
+    CHECK(s.farthest(lifted) == Approx(1 / std::sqrt(29.0)));
+    CHECK(s.farthest(HexMesh{}) == 0);
     for (auto& p : g.points) p[2] += 10;  // the copy stays where the mesh was
     CHECK(s.distance({1, 1.5, 7}) == Approx(3));
     HexMesh none;
