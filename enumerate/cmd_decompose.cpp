@@ -33,7 +33,8 @@ nlohmann::json step_json(const DecomposeStep& s) {
     if (s.placed_by_relaxation)  // only for placements by relaxation (--relax-placements)
         j["placed_by_relaxation"] = {{"min_scaled_jacobian_before", s.placement_min_before},
                                      {"min_scaled_jacobian_after", s.placement_min_after},
-                                     {"boundary_drift", s.placement_boundary_drift}};
+                                     {"boundary_drift", s.placement_boundary_drift},
+                                     {"boundary_distance", s.placement_boundary_distance}};
     if (s.relaxed)                     // only after a relaxation (--relax)
         j["relaxed_before"] = {{"min_scaled_jacobian_before", s.relax_min_before},
                                {"min_scaled_jacobian_after", s.relax_min_after},
@@ -48,7 +49,8 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = "results/certificates-n12.sqlite", json_log;
         unsigned seed = 0;
-        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 0, rings = 1, relax_placements = 0;
+        double max_boundary_distance = 0.10;
+        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 6, rings = 1, relax_placements = 4;
         bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false;
     };
     auto o = std::make_shared<Opt>();
@@ -67,6 +69,9 @@ void add_decompose(CLI::App& app) {
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, untangle by L-BFGS on the corner Jacobians (slower)");
     cmd->add_option("--relax-placements", o->relax_placements,
                     "at a dead end after the restarts, optimise (free boundary: it moves) up to this many inflations that would lower the potential but invert a hex, and take the first that untangles")
+        ->capture_default_str();
+    cmd->add_option("--max-boundary-distance", o->max_boundary_distance,
+                    "take a relaxed placement only where the boundary stays this close to the input's surface (a fraction of its diagonal, 0..1)")
         ->capture_default_str();
     cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str();
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
@@ -97,6 +102,7 @@ void add_decompose(CLI::App& app) {
         d.minimise = o->minimise;
         d.rings = o->rings;
         d.relax_placements = o->relax_placements;
+        d.max_boundary_distance = o->max_boundary_distance;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -126,7 +132,9 @@ void add_decompose(CLI::App& app) {
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
             if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
-            if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only with --relax-placements
+            if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only where a dead end tried them
+            if (r.boundary_distance > 0) j["boundary_distance"] = r.boundary_distance;            // only where the boundary moved
+            if (r.placements_too_far) j["placements_too_far"] = r.placements_too_far;
             if (o->json) std::cout << j.dump(2) << "\n";
             if (log) {
                 log->stream() << j.dump(2) << "\n";
@@ -149,9 +157,11 @@ void add_decompose(CLI::App& app) {
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
                 if (s.rings > 1) std::cout << " (untangled over " << s.rings << " rings)";
                 if (s.placed_by_relaxation) {
-                    char buf[200];
-                    std::snprintf(buf, sizeof buf, " [placed by relaxing the mesh: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal]",
-                                  s.placement_min_before, s.placement_min_after, 100 * s.placement_boundary_drift);
+                    char buf[300];
+                    std::snprintf(buf, sizeof buf,
+                                  " [placed by relaxing the mesh: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal, "
+                                  "%.2f%% off the input's surface]",
+                                  s.placement_min_before, s.placement_min_after, 100 * s.placement_boundary_drift, 100 * s.placement_boundary_distance);
                     std::cout << buf;
                 }
                 if (s.escape) std::cout << " [an escape from a dead end: the potential is now " << s.potential_after << "]";
@@ -168,6 +178,14 @@ void add_decompose(CLI::App& app) {
                 std::cout << "\n";
             }
             if (r.restarts) std::cout << "  (" << r.restarts << " restarts at dead ends; " << r.candidates_tried << " candidates tried in all)\n";
+            if (r.boundary_distance > 0) {
+                char buf[300];
+                std::snprintf(buf, sizeof buf,
+                              "  (relaxing moved the boundary: its farthest vertex is %.2f%% of the diagonal off the input's surface; optimize --onto %s "
+                              "pulls it back)\n",
+                              100 * r.boundary_distance, o->in.c_str());
+                std::cout << buf;
+            }
             std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()
                       << " curves (" << result["summary"]["closed_curves"] << " closed); curves per valence:";
             for (auto& [k, v] : result["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <tuple>
 
+#include "boundary_surface.h"
 #include "canonical.h"
 #include "certificate_db.h"
 #include "cycles.h"
@@ -200,7 +202,20 @@ NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
     return {static_cast<long>(s.nodes.size()), s.potential};
 }
 
+namespace {
+DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o);
+}  // namespace
+
 DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o) {
+    DecomposeResult r = search(input, db, o);
+    bool moved = false;  // by a relaxation or a relaxed placement (free boundary)
+    for (const DecomposeStep& s : r.steps) moved = moved || s.relaxed || s.placed_by_relaxation;
+    if (moved) r.boundary_distance = BoundarySurface(input).farthest(r.mesh);
+    return r;
+}
+
+namespace {
+DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o) {
     if (o.max_inflations < 1 || o.max_inflations > 100000)
         throw InputError("--max-inflations " + std::to_string(o.max_inflations) + " outside 1..100000");
     if (o.max_candidates < 1 || o.max_candidates > 100000)
@@ -211,6 +226,8 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     if (o.escapes < 0 || o.escapes > 1000) throw InputError("--escapes " + std::to_string(o.escapes) + " outside 0..1000");
     if (o.relax_placements < 0 || o.relax_placements > 100)
         throw InputError("--relax-placements " + std::to_string(o.relax_placements) + " outside 0..100");
+    if (!(o.max_boundary_distance >= 0 && o.max_boundary_distance <= 1))
+        throw InputError("--max-boundary-distance " + std::to_string(o.max_boundary_distance) + " outside 0..1");
     if (o.rings < 1 || o.rings > 16) throw InputError("--rings " + std::to_string(o.rings) + " outside 1..16");
     check_faces(input);
     Costs costs(db);
@@ -234,6 +251,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     std::vector<int> order;
     long resume = 0;  // candidates of this step already used
     int restarts_left = o.restarts;
+    std::unique_ptr<BoundarySurface> input_surface;  // built at the first relaxed placement
     // The state with the lowest potential seen (then the fewest nodes),
     // returned when the search ends with nodes left.
     struct Best {
@@ -473,15 +491,24 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
             // A dead end after the restarts: optimise the candidates that
             // would lower the potential but could not be placed, and take
             // the first that untangles.
+            // (The input's surface, for the boundary's distance from it,
+            // built at the first such dead end.)
+            if (!input_surface) input_surface = std::make_unique<BoundarySurface>(input);
             for (auto& u : unplaced) {
                 const OptimizeResult r = optimize_mesh(u.mesh, OptimizeOptions());
                 ++res.placement_relaxations;
                 if (o.progress)
                     o.progress("decompose: a placement relaxed (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
                 if (r.after <= 0) continue;
+                const double off = input_surface->farthest(u.mesh);
+                if (off > o.max_boundary_distance) {
+                    ++res.placements_too_far;
+                    continue;
+                }
                 u.step.placed_by_relaxation = true;
                 u.step.placement_min_before = r.before, u.step.placement_min_after = r.after;
                 u.step.placement_boundary_drift = r.boundary_drift;
+                u.step.placement_boundary_distance = off;
                 restarts_left = 0;  // a commitment, as an escape: no restart undoes it
                 take(std::move(u.step), std::move(u.mesh), std::move(u.scan), position);
                 done = true;
@@ -543,5 +570,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     for (const Node& n : cur.nodes) res.nodes_left.push_back(n.v);
     return res;
 }
+
+}  // namespace
 
 }  // namespace hexnode

@@ -72,8 +72,11 @@ struct DecomposeOptions {
     /// from there. The loop still ends: at most this many are taken, and
     /// between two of them the potential falls at every step. A dead end
     /// on the first step (no restart possible) may take an escape too;
-    /// after any escape no restart is left, so none undoes it.
-    int escapes = 0;
+    /// after any escape no restart is left, so none undoes it. The default
+    /// (6), like relax_placements' (4), acts only where the run would
+    /// otherwise stop with nodes left: knob and lever_arm of
+    /// ../shared/meshes, which then end with none (results/decompose).
+    int escapes = 6;
     /// Relaxation at dead ends, once the restarts are used: before any
     /// escape, optimise the whole mesh's minimum scaled Jacobian with a
     /// free boundary (mesh_optimizer.h) and try the step again, at most
@@ -97,9 +100,17 @@ struct DecomposeOptions {
     /// inverting a hex, are optimised (the whole inflated mesh, free
     /// boundary, as `optimize`) one by one, in the order tried; the first
     /// with no inverted hex is taken. The boundary moves (the step records
-    /// how far). As after an escape, no restart is left after one. Cost:
-    /// one optimize run per try (40-50 s for 4,000 hexes).
-    int relax_placements = 0;
+    /// how far; DecomposeResult::boundary_distance the result's distance
+    /// from the input's surface). As after an escape, no restart is left
+    /// after one. Cost: one optimize run per try (40-50 s for 4,000 hexes).
+    int relax_placements = 4;
+    /// A relaxed placement is taken only where its mesh's boundary stays
+    /// within this distance of the input's boundary surface, as a fraction
+    /// of its bounding box diagonal (0..1; boundary_surface.h): a free
+    /// boundary may otherwise move far (measured: one of knob's left a part
+    /// 20 units below the 7-unit-tall input, 64% of the diagonal off its
+    /// surface).
+    double max_boundary_distance = 0.10;
     /// Rings of vertices the untangling of a sheet's placement may move
     /// (1..16; sheet.h, inflate_sheet's `rings`): where the sheet's own
     /// hexes cannot be untangled, further rings of interior vertices move
@@ -139,9 +150,11 @@ struct DecomposeStep {
     double relax_min_before = 0, relax_min_after = 0, relax_boundary_drift = 0;
     /// Placed by relaxation (DecomposeOptions::relax_placements): the
     /// inflated mesh's minimum scaled Jacobian before (negative) and after
-    /// the optimisation, and how far the boundary moved (as above).
+    /// the optimisation, how far the boundary moved (as above), and how
+    /// far the placed mesh's boundary is from the input's surface (over its
+    /// diagonal; DecomposeOptions::max_boundary_distance).
     bool placed_by_relaxation = false;
-    double placement_min_before = 0, placement_min_after = 0, placement_boundary_drift = 0;
+    double placement_min_before = 0, placement_min_after = 0, placement_boundary_drift = 0, placement_boundary_distance = 0;
     std::vector<std::string> rejected;  ///< candidates tried before this one, with the reason
 };
 
@@ -157,6 +170,12 @@ struct DecomposeResult {
     long restarts = 0;             ///< restarts at dead ends
     long relaxations = 0;          ///< relaxations at dead ends (DecomposeOptions::relax)
     long placement_relaxations = 0;  ///< placements optimised at dead ends (DecomposeOptions::relax_placements), taken or not
+    long placements_too_far = 0;     ///< of those, valid but left too far from the input's surface (DecomposeOptions::max_boundary_distance)
+    /// Where a relaxation or a relaxed placement moved the boundary: the
+    /// farthest boundary vertex of `mesh` from the input's boundary surface,
+    /// over its bounding box diagonal (boundary_surface.h; `optimize --onto`
+    /// pulls it back, boundary_pullback.h); else 0.
+    double boundary_distance = 0;
 };
 
 /// Decompose m (a valid hex mesh: check_faces and every interior vertex's

@@ -316,8 +316,8 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
     REQUIRE(fixtures::run(bin + " local-mesh '(0,0,12)' -o " + dir + "/i.vtk", out) == 0);
-    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0";
-    CHECK(fixtures::run(cmd + " 2>&1", out) == 3);  // two nodes left
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0 --relax-placements 0";
+    CHECK(fixtures::run(cmd + " --escapes 0 2>&1", out) == 3);  // two nodes left
     REQUIRE(fixtures::run(cmd + " --escapes 4 --json-log " + dir + "/log.json", out) == 0);
     CHECK(out.find("  8. node 111 (0,4,4): (0,4,4) = (0,4,4,1) +4 (2,3,0) [other split]; sheet of 4 faces [an escape from a dead end: the potential is now 3]") !=
           std::string::npos);
@@ -372,11 +372,12 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
         hexnode::write_hex_mesh(m, dir + "/p.vtk", f, "pushed");
     }
     const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/p.vtk -o " + dir + "/d.vtk --restarts 0";
-    CHECK(fixtures::run(cmd + " 2>&1", out) == 3);
+    CHECK(fixtures::run(cmd + " --relax-placements 0 --escapes 0 2>&1", out) == 3);
     CHECK(out.find("the copies cannot be placed without inverting a hex") != std::string::npos);
-    REQUIRE(fixtures::run(cmd + " --relax-placements 1 --json-log " + dir + "/log.json", out) == 0);
+    CHECK(fixtures::run(cmd + " --relax-placements 1 --escapes 0 2>&1", out) == 3);  // the placement leaves the boundary 10.76% off the surface: over 10%
+    REQUIRE(fixtures::run(cmd + " --relax-placements 1 --max-boundary-distance 0.2 --json-log " + dir + "/log.json", out) == 0);
     CHECK(out.find("  1. node 0 (2,2,2): (2,2,2) = (2,3,0) +4 (0,5,2) [recipe (database)]; sheet of ") != std::string::npos);
-    CHECK(out.find(" [placed by relaxing the mesh: minimum scaled Jacobian -0.") != std::string::npos);
+    CHECK(out.find(" [placed by relaxing the mesh: minimum scaled Jacobian -0.0883 -> 0.8660, the boundary moved up to 25.59% of the diagonal, 10.76% off the input's surface]") != std::string::npos);
     CHECK(out.find("0 nodes, 2 curves") != std::string::npos);
     std::ifstream log(dir + "/log.json");
     const auto j = nlohmann::json::parse(log);

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <random>
 
+#include "boundary_surface.h"
 #include "certificate_db.h"
 #include "decomposition.h"
 #include "fixtures.h"
@@ -78,6 +79,7 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     CertificateDb db(db_path, DbAccess::read_only);
     DecomposeOptions o;
     o.restarts = 0;
+    o.escapes = 0, o.relax_placements = 0;  // none of the dead-end rescues
     auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
     CHECK_FALSE(r.complete);
     CHECK(r.restarts == 0);
@@ -106,6 +108,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     DecomposeOptions o;
     o.restarts = 0;
     o.escapes = 4;
+    o.relax_placements = 0;  // escapes only
     auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
     REQUIRE(r.complete);
     CHECK(r.steps.size() == 12);
@@ -151,6 +154,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     // step's candidates used and stop): escapes at steps 1 and 3.
     DecomposeOptions p;
     p.restarts = 0;
+    p.escapes = 0, p.relax_placements = 0;
     const auto partial = decompose(generated_local_mesh("(0,0,12)"), &db, p);
     REQUIRE(partial.nodes_left.size() == 2);
     o.escapes = 4;
@@ -175,6 +179,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     m.points[86][0] -= 0.17, m.points[86][1] -= 0.03, m.points[86][2] += 0.61;
     DecomposeOptions o;
     o.restarts = 0;
+    o.escapes = 0, o.relax_placements = 0;
     auto a = decompose(m, &db, o);
     CHECK_FALSE(a.complete);
     CHECK(a.nodes_left.size() == 1);
@@ -184,6 +189,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     // boundary) places the recipe's sheet, (2,2,2) = (2,3,0) +4 (0,5,2): a
     // valence-3 and a valence-5 curve, as the plain local mesh gives.
     o.relax_placements = 1;
+    o.max_boundary_distance = 0.2;  // it leaves the boundary 10.76% off the input's surface, over the default's 10%
     auto b = decompose(m, &db, o);
     REQUIRE(b.complete);
     CHECK(b.placement_relaxations == 1);
@@ -197,6 +203,19 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     CHECK(s.split_source == "recipe (database)");
     CHECK(curves_per_valence(b.mesh) == std::map<int, int>{{3, 1}, {5, 1}});
     CHECK(inverted_hexes(b.mesh).empty());
+    CHECK(s.placement_boundary_distance == Approx(0.1076).margin(1e-4));
+    CHECK(b.boundary_distance == Approx(BoundarySurface(m).farthest(b.mesh)));
+    CHECK(b.placements_too_far == 0);
+    // The same placement is refused when its boundary may not leave the
+    // input's surface at all: the node stays.
+    DecomposeOptions tight = o;
+    tight.max_boundary_distance = 0;
+    auto c = decompose(m, &db, tight);
+    CHECK_FALSE(c.complete);
+    CHECK(c.placements_too_far == 1);
+    CHECK(c.boundary_distance == 0);
+    tight.max_boundary_distance = 1.5;
+    CHECK_THROWS_WITH(decompose(m, &db, tight), Catch::Contains("--max-boundary-distance 1.500000 outside 0..1"));
     o.relax_placements = 101;
     CHECK_THROWS_WITH(decompose(m, &db, o), Catch::Contains("--relax-placements 101 outside 0..100"));
 }
@@ -349,6 +368,7 @@ TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures, 
     DecomposeOptions greedy;
     greedy.backtracks = 0;
     greedy.crossing = false;
+    greedy.escapes = 0, greedy.relax_placements = 0;  // the growth alone
     const auto g = decompose(m, &db, greedy);
     CHECK_FALSE(g.complete);
     CHECK(g.nodes_left.size() == 2);
@@ -386,6 +406,52 @@ TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "
     }
     CHECK(both == 18);
     CHECK(one == 12);
+}
+
+TEST_CASE("decomposition: the committed default decompositions of knob and lever_arm (results/decompose/decomposed) have no node", "[decomposition]") {
+    // run.sh's default decompose, past the dead ends where earlier defaults
+    // stopped (2 and 4 nodes) by relaxed placements and escapes.
+    struct Case {
+        std::string name;
+        size_t hexes;
+        std::map<int, int> curves;
+        long closed;
+    };
+    for (const Case& c : {Case{"knob", 4655, {{3, 27}, {5, 13}, {6, 3}, {7, 1}}, 1}, Case{"lever_arm", 5448, {{3, 18}, {5, 12}, {6, 4}}, 6}}) {
+        INFO(c.name);
+        const HexMesh m = read_hex_mesh(std::string(HEXNODE_SOURCE_DIR) + "/results/decompose/decomposed/" + c.name + ".vtk", true);
+        CHECK(m.hexes.size() == c.hexes);
+        const auto g = singular_graph(m);
+        CHECK(g.nodes.empty());
+        CHECK(curves_per_valence(m) == c.curves);
+        CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& x) { return x.closed; }) == c.closed);
+        CHECK(inverted_hexes(m).empty());
+    }
+}
+
+TEST_CASE("decomposition: knob and lever_arm decompose by default, past their dead ends (40 minutes)", "[decomposition][meshes][.slow]") {
+    const std::string dir = fixtures::shared_meshes_or_skip();
+    if (dir.empty()) return;
+    CertificateDb db(db_path, DbAccess::read_only);
+    struct Case {
+        std::string file;
+        size_t inflations, hexes;
+        std::map<int, int> curves;
+    };
+    for (const Case& c : {Case{"knob.mesh", 23, 4655, {{3, 27}, {5, 13}, {6, 3}, {7, 1}}}, Case{"lever_arm.mesh", 20, 5448, {{3, 18}, {5, 12}, {6, 4}}}}) {
+        INFO(c.file);
+        const auto r = decompose(read_hex_mesh(dir + "/" + c.file), &db, {});
+        REQUIRE(r.complete);
+        CHECK(r.steps.size() == c.inflations);
+        CHECK(r.mesh.hexes.size() == c.hexes);
+        CHECK(curves_per_valence(r.mesh) == c.curves);
+        CHECK(inverted_hexes(r.mesh).empty());
+        long relaxed = 0;
+        for (auto& s : r.steps) relaxed += s.placed_by_relaxation;
+        CHECK(relaxed >= 1);
+        CHECK(r.boundary_distance > 0);  // the relaxed placements moved the boundary
+        CHECK(r.boundary_distance <= DecomposeOptions().max_boundary_distance);
+    }
 }
 
 TEST_CASE("decomposition: the committed knob without nodes (results/decompose/rescue) is a valid mesh with the curves its report gives", "[decomposition]") {
