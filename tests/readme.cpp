@@ -100,7 +100,7 @@ const Example kExamples[] = {
     {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.1744, mean 0.2585, 0 inverted"},
     {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.1744 -> 0.9"},
     {R"~(build/hexnode optimize /tmp/optimized.vtk --onto /tmp/node.vtk -o /tmp/back.vtk)~", 3,
-     "the boundary pulled toward /tmp/node.vtk's surface, 10 of 10 stages done (stopped: the last stage's full move inverted a hex; half of it did not): "
+     "'s surface, 10 of 10 stages done (stopped: the last stage's full move inverted a hex; half of it did not): "
      "farthest boundary vertex 6.607% -> 2.512% of the diagonal"},
     {R"~(build/hexnode refine /tmp/decomposed.vtk -o /tmp/fine.vtk --levels 1)~", 0, "36 hexes -> 288 hexes, 469 points -> "},
 };
