@@ -10,6 +10,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "canonical.h"
@@ -52,6 +53,18 @@ void GeneratedMap::to_triangulation(Triangulation& out) const {
         first.push_back(static_cast<int>(heads.size()));
     }
     out.assign_rotation(first, heads);
+}
+
+void GeneratedMap::assign(const Triangulation& t) {
+    if (t.n() > kGeneratorMaxN)
+        throw std::logic_error("GeneratedMap: " + std::to_string(t.n()) + " vertices, more than " + std::to_string(kGeneratorMaxN));
+    n = t.n();
+    for (int v = 0; v < n; ++v) {
+        const auto l = t.neighbours(v);
+        deg[v] = static_cast<uint8_t>(l.size());
+        nbr[v] = 0;
+        for (size_t i = 0; i < l.size(); ++i) adj[v][i] = static_cast<uint8_t>(l[i]), nbr[v] |= uint64_t{1} << l[i];
+    }
 }
 
 size_t GeneratedMap::planar_code_size() const {

@@ -62,6 +62,10 @@ struct GeneratedMap {
     Triangulation to_triangulation() const;
     /// The same into `out`, reusing its storage (no allocation once warm).
     void to_triangulation(Triangulation& out) const;
+    /// The other way: t's rotation (same labels, same list order) into this
+    /// map. Throws std::logic_error when t has more than kGeneratorMaxN
+    /// vertices. Cost O(n + darts).
+    void assign(const Triangulation& t);
     /// Append binary planar_code (clockwise lists, no header).
     void append_planar_code(std::string& out) const;
     /// Its length in bytes (1 + n + darts = 7n - 11, the map being a

@@ -380,12 +380,11 @@ nlohmann::json prove(const ProveOptions& o) {
                     if (v.prop1 == Prop1Status::no_path) ++r.no_path;
                     if (v.prop1 == Prop1Status::found_not_shrinking) ++r.not_shrinking;
                     if (certs) {
-                        m.write_planar_code(certs->begin_record(m.planar_code_size()));
                         // Base types and exceptions are certified in the database.
                         const int kind = v.rule == Rule::leaf                                   ? CertificateStream::kLeaf
                                          : v.rule == Rule::prop1 || v.rule == Rule::shrinking ? CertificateStream::kSplit
                                                                                                 : CertificateStream::kDatabase;
-                        certs->end_record(kind, v.cycle);
+                        certs->record(m, kind, v.cycle);
                     }
                     switch (v.rule) {
                         case Rule::leaf: ++r.leaf; break;

@@ -6,6 +6,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "../verify/sphere.h"
+#include "canonical.h"
+#include "generator.h"
+#include "planar_code.h"
 
 #include "certificate_db.h"
 #include "certificate_stream.h"
@@ -48,7 +56,7 @@ nlohmann::json prove_with(const std::string& certs, int max_n, int part, int par
     return prove(o);
 }
 
-int verify(const std::vector<std::string>& streams, const std::string& db, std::string& out) {
+int verify_streams(const std::vector<std::string>& streams, const std::string& db, std::string& out) {
     std::string cmd = verifier;
     for (auto& s : streams) cmd += " --theorem '" + s + "'";
     return fixtures::run(cmd + " --db '" + db + "' 2>&1", out);
@@ -90,6 +98,35 @@ Triangulation bipyramid() { return fixtures::from(fixtures::bipyramid(3)); }
 Triangulation octahedron() { return fixtures::from(fixtures::bipyramid(4)); }
 Triangulation t222() { return fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)); }
 
+/// The record's code (certificate_stream.h) of a breadth-first code (lists
+/// of 1-based numbers, each ended by 0): what a prover labelling the map
+/// by that code would write. Written here on its own, from the format's
+/// description, not by the prover's function.
+std::string record_of_code(int n, const std::vector<uint16_t>& code) {
+    std::string b(1, static_cast<char>(n));
+    int seen = 1;
+    for (size_t i = 0, q = 0; i < code.size(); ++q, ++i) {
+        if (q > 0) ++i;  // the entry of the vertex it was reached from
+        for (; code[i] != 0; ++i) {
+            const int w = code[i] - 1;
+            b += static_cast<char>(w == seen ? 0 : seen - w);
+            if (w == seen) ++seen;
+        }
+        b += static_cast<char>(255);
+    }
+    return b;
+}
+
+std::string canonical_record(const Triangulation& t, std::vector<uint8_t>* label = nullptr) {
+    GeneratedMap m;
+    m.assign(t);
+    std::string b(record_code_size(t.n()), '\0');
+    uint8_t l[kGeneratorMaxN];
+    canonical_record_code(m, b.data(), l);
+    if (label) label->assign(l, l + t.n());
+    return b;
+}
+
 }  // namespace
 
 TEST_CASE("certificate stream: prove writes it, the verifier accepts it (n <= 8, whole and in parts)", "[certificate_stream]") {
@@ -100,26 +137,26 @@ TEST_CASE("certificate stream: prove writes it, the verifier accepts it (n <= 8,
     CHECK(j["certificates"]["bytes"].get<long>() == static_cast<long>(std::filesystem::file_size(d.path + "/all.zst")));
     for (int k = 0; k < 4; ++k) CHECK_FALSE(std::filesystem::exists(certificate_chunk_path(d.path + "/all.zst", k)));
     std::string out;
-    CHECK(verify({d.path + "/all.zst"}, db, out) == 0);
+    CHECK(verify_streams({d.path + "/all.zst"}, db, out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types, each decomposable", 0) == 0);
 
     prove_with(d.path + "/p1.zst", 8, 0, 2);  // chunks 0 and 2
     prove_with(d.path + "/p2.zst", 8, 1, 2);  // chunks 1 and 3
-    CHECK(verify({d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 0);
+    CHECK(verify_streams({d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types", 0) == 0);
 
-    CHECK(verify({d.path + "/p1.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/p1.zst"}, db, out) == 1);
     CHECK(out.find("chunk 1 of 4 is missing") != std::string::npos);
     CHECK(out.find("chunk 3 of 4 is missing") != std::string::npos);
     CHECK(out.find("(OEIS A000109)") != std::string::npos);
 
-    CHECK(verify({d.path + "/p1.zst", d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/p1.zst", d.path + "/p2.zst", d.path + "/p1.zst"}, db, out) == 1);
     CHECK(out.find("chunk 0: occurs twice") != std::string::npos);
     CHECK(out.find("two records are the same type") != std::string::npos);
 
     // The database must verify too: a stream's base types point into it.
     const std::string small = make_db(d.path, 5);  // the tetrahedron and the bipyramid
-    CHECK(verify({d.path + "/all.zst"}, small, out) == 1);
+    CHECK(verify_streams({d.path + "/all.zst"}, small, out) == 1);
     CHECK(out.find("(2,2,2) is not a leaf or certified type of the database") != std::string::npos);
 }
 
@@ -132,15 +169,15 @@ TEST_CASE("certificate stream: damaged files are rejected", "[certificate_stream
     std::string flipped = good;
     flipped[flipped.size() / 2] = static_cast<char>(flipped[flipped.size() / 2] ^ 0x10);
     write_all(d.path + "/flipped.zst", flipped);
-    CHECK(verify({d.path + "/flipped.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/flipped.zst"}, db, out) == 1);
     CHECK(out.find("zstd: ") != std::string::npos);
     write_all(d.path + "/short.zst", good.substr(0, good.size() - 7));
-    CHECK(verify({d.path + "/short.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/short.zst"}, db, out) == 1);
     CHECK(out.find("NOT VERIFIED") == 0);
     write_all(d.path + "/empty.zst", "");
-    CHECK(verify({d.path + "/empty.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/empty.zst"}, db, out) == 1);
     CHECK(out.find("the stream holds no chunk") != std::string::npos);
-    CHECK(verify({d.path + "/absent.zst"}, db, out) == 1);
+    CHECK(verify_streams({d.path + "/absent.zst"}, db, out) == 1);
     CHECK(out.find("absent.zst: cannot be opened") != std::string::npos);
     CHECK(fixtures::run(verifier + " --theorem '" + d.path + "/all.zst' 2>&1", out) == 2);  // no --db
 }
@@ -176,24 +213,24 @@ TEST_CASE("certificate stream: forged records are rejected, each by its own chec
     REQUIRE(v3 >= 0);
     const std::vector<int> link(t.neighbours(v3).begin(), t.neighbours(v3).end());
     std::string out;
-    CHECK(verify({write("good", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 0);
+    CHECK(verify_streams({write("good", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 6: 4 distinct types", 0) == 0);
 
-    CHECK(verify({write("leaf", {{tetrahedron(), 0, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
+    CHECK(verify_streams({write("leaf", {{tetrahedron(), 0, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
     CHECK(out.find("record 1: a leaf record of class node (4,0,0)") != std::string::npos);
 
-    CHECK(verify({write("grow", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 1, link}})}, db, out) == 1);
+    CHECK(verify_streams({write("grow", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 1, link}})}, db, out) == 1);
     CHECK(out.find("record 4: the split's children have") != std::string::npos);
     CHECK(out.find("not both fewer than 6") != std::string::npos);
 
-    CHECK(verify({write("twice", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {octahedron(), 0, {}}})}, db, out) == 1);
+    CHECK(verify_streams({write("twice", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {octahedron(), 0, {}}})}, db, out) == 1);
     CHECK(out.find("n = 6: two records are the same type") != std::string::npos);
 
-    CHECK(verify({write("lost", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
+    CHECK(verify_streams({write("lost", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {t, 2, {}}})}, db, out) == 1);
     CHECK(out.find("n = 6: 1 types, but there are 2 (OEIS A000109)") != std::string::npos);
 
     const std::string tiny = make_db(d.path, 5);
-    CHECK(verify({write("nodb", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, tiny, out) == 1);
+    CHECK(verify_streams({write("nodb", {{tetrahedron(), 2, {}}, {bipyramid(), 0, {}}, {octahedron(), 0, {}}, {t, 2, {}}})}, tiny, out) == 1);
     CHECK(out.find("record 4: (2,2,2) is not a leaf or certified type of the database") != std::string::npos);
 }
 
@@ -207,12 +244,12 @@ TEST_CASE("certificate stream: a resumed run rewrites chunks whose frames are go
     set_warning_handler({});
     CHECK(warnings.size() == 4);
     std::string out;
-    CHECK(verify({certs}, db, out) == 0);
+    CHECK(verify_streams({certs}, db, out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 8: 23 distinct types", 0) == 0);
 }
 
 TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, naming it", "[certificate_stream][errors]") {
-    // The stream's bytes, decompressed: a chunk header ('C', chunk, chunks,
+    // The stream's bytes, decompressed: a chunk header ('H', chunk, chunks,
     // N, M: 11 bytes), records ('T', code length, code, kind[, cycle
     // length, cycle]) and the end record ('E', the count: 9 bytes).
     Dir d;
@@ -225,7 +262,7 @@ TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, na
     }
     assemble_certificate_stream(good, {0});
     const std::string raw = unzstd(read_all(good));
-    REQUIRE(raw[0] == 'C');
+    REQUIRE(raw[0] == 'H');
     REQUIRE(raw[11] == 'T');
     const size_t second = 11 + 3 + static_cast<unsigned char>(raw[12]);  // the second record's tag
     REQUIRE(raw[second] == 'T');
@@ -234,7 +271,7 @@ TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, na
     auto check = [&](const std::string& name, const std::string& bytes, const std::string& message) {
         write_all(d.path + "/" + name + ".zst", zstd(bytes));
         std::string out;
-        CHECK(verify({d.path + "/" + name + ".zst"}, db, out) == 1);
+        CHECK(verify_streams({d.path + "/" + name + ".zst"}, db, out) == 1);
         CHECK(out.rfind("NOT VERIFIED", 0) == 0);
         INFO(out);
         CHECK(out.find(message) != std::string::npos);
@@ -242,7 +279,7 @@ TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, na
     {
         std::string out;
         write_all(d.path + "/again.zst", zstd(raw));
-        CHECK(verify({d.path + "/again.zst"}, db, out) == 0);  // recompressed as one frame, still the same stream
+        CHECK(verify_streams({d.path + "/again.zst"}, db, out) == 0);  // recompressed as one frame, still the same stream
     }
     std::string tag = raw;
     tag[second] = 'X';
@@ -256,4 +293,121 @@ TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, na
     check("cycle", split, "chunk 0, record 4: truncated cycle");
     check("open", raw.substr(0, end), "chunk 0: the chunk ends without its end record");
     check("header", raw.substr(0, 7), "expected a chunk header");
+    std::string old_format = raw;
+    old_format[0] = 'C';
+    check("format1", old_format, "a chunk header of the first stream format ('C'), whose records are not in canonical labelling");
+    // Record 4, (2,2,2), relabelled breadth-first from a degree-4 root: a
+    // valid record of the same type, but not its canonical labelling.
+    const size_t fourth = last_kind - record_code_size(6) - 2;  // its 'T', L, the code, then its kind
+    REQUIRE(raw[fourth] == 'T');
+    REQUIRE(static_cast<unsigned char>(raw[fourth + 1]) == record_code_size(6));
+    const Triangulation t = t222();
+    int root = -1;
+    for (int dart = 0; dart < t.num_darts() && root < 0; ++dart)
+        if (t.degree(t.tail(dart)) == 4) root = dart;
+    const std::string code = record_of_code(6, map_code(t, root, false));
+    REQUIRE(code.size() == record_code_size(6));
+    std::string relabelled = raw;
+    relabelled.replace(fourth + 2, code.size(), code);
+    check("noncanonical", relabelled, "chunk 0, record 4: vertex ");
+    check("noncanonical2", relabelled, "has a smaller degree than the root, vertex 0");
+}
+
+
+TEST_CASE("certificate stream: a record is its type's canonical labelling, whatever the labelling given, and the verifier accepts only that", "[certificate_stream][property]") {
+    // The tetrahedron by hand (certificate_stream.h): root 1 -> 2, lists
+    // from the dart each vertex was reached by, counter-clockwise: 2 3 4 |
+    // 1 4 3 | 1 2 4 | 1 3 2, written 0 0 0 | 1 2 | 3 1 | 2 3.
+    CHECK(canonical_record(tetrahedron()) == std::string("\x04\x00\x00\x00\xff\x01\x02\xff\x03\x01\xff\x02\x03\xff", 14));
+    std::mt19937 rng(5);
+    std::vector<Triangulation> types;
+    GeneratorOptions g;
+    g.min_n = 4, g.max_n = 9;
+    generate(g, [&](const GeneratedMap& m) { types.push_back(m.to_triangulation()); });
+    REQUIRE(types.size() == 73);  // 1 + 1 + 2 + 5 + 14 + 50 (OEIS A000109)
+    for (int n : {20, 40, 64}) types.push_back(fixtures::random_triangulation(n, 3 * n, rng));
+    std::set<std::string> distinct;
+    long accepted = 0, automorphisms = 0, roots = 0;
+    long refused = 0;
+    for (const Triangulation& t : types) {
+        const int n = t.n();
+        INFO("n = " << n);
+        std::vector<uint8_t> label;
+        const std::string b = canonical_record(t, &label);
+        distinct.insert(b);
+        verify::Rotation r, given, relabelled;
+        std::string code;
+        append_planar_code(t, code);
+        REQUIRE(verify::decode_planar_code(code, given) == "");
+        std::vector<uint8_t> canon;
+        verify::canonical_code(given, canon);  // the verifier's own canonical code of t
+        CHECK(b == record_of_code(n, std::vector<uint16_t>(canon.begin(), canon.end())));
+        REQUIRE(verify::decode_breadth_first(b, r) == "");
+        REQUIRE(verify::check_sphere(r) == "");
+        CHECK(verify::check_canonical_labelling(r) == "");
+        CHECK(verify::check_least_root(r) == "");
+        // Its canonical code is its own lists (1-based, 0-ended).
+        std::vector<uint8_t> own, own_canon;
+        for (size_t v = 0; v < r.size(); ++v) {
+            for (int w : r[v]) own.push_back(static_cast<uint8_t>(w + 1));
+            own.push_back(0);
+        }
+        verify::canonical_code(r, own_canon);
+        CHECK(own_canon == own);
+        CHECK(own == canon);
+        // The labels map t onto the record (or onto its mirror image).
+        REQUIRE(verify::relabel(given, std::vector<int>(label.begin(), label.end()), relabelled) == "");
+        CHECK(verify::same_map_up_to_reversal(relabelled, r));
+        // Any labelling of t, and its mirror image, give the same record.
+        std::vector<int> perm(n);
+        std::iota(perm.begin(), perm.end(), 0);
+        std::shuffle(perm.begin(), perm.end(), rng);
+        verify::Rotation shuffled, mirror;
+        REQUIRE(verify::relabel(given, perm, shuffled) == "");
+        for (size_t v = 0; v < given.size(); ++v) {
+            mirror.add_vertex();
+            for (size_t i = given[v].size(); i-- > 0;) mirror.push_back(given[v][i]);
+        }
+        for (const verify::Rotation* x : {&shuffled, &mirror}) {
+            std::vector<std::vector<int>> ccw(n);
+            for (int v = 0; v < n; ++v) ccw[v].assign((*x)[v].begin(), (*x)[v].end());
+            CHECK(canonical_record(Triangulation::from_rotation(ccw)) == b);
+        }
+        if (n > 9) continue;
+        // Every root's breadth-first labelling of t is a valid record of
+        // t; the verifier takes exactly those that are its bytes: as many
+        // as t has automorphisms (reflections included).
+        long aut = 0;
+        bool chiral = false;
+        verify::symmetry(r, aut, chiral);
+        automorphisms += aut;
+        for (int root = 0; root < t.num_darts(); ++root)
+            for (bool m : {false, true}) {
+                ++roots;
+                const std::string rb = record_of_code(n, map_code(t, root, m));
+                verify::Rotation x;
+                REQUIRE(verify::decode_breadth_first(rb, x) == "");
+                REQUIRE(verify::check_sphere(x, true) == "");
+                const std::string e = verify::check_least_root(x);
+                CHECK(verify::check_canonical_labelling(x) == e);
+                CHECK(e.empty() == (rb == b));
+                if (e.empty()) ++accepted;
+                else {
+                    ++refused;
+                    CHECK((e.find("(not the canonical labelling)") != std::string::npos || e.find("has a smaller degree than the root") != std::string::npos));
+                }
+            }
+    }
+    CHECK(distinct.size() == types.size());
+    CHECK(accepted == automorphisms);
+    CHECK(roots == 2 * 6 * (1 * 4 + 1 * 5 + 2 * 6 + 5 * 7 + 14 * 8 + 50 * 9 - 2 * 73));  // 2 x darts (6n - 12) per type
+    CHECK(accepted + refused == roots);
+    // A labelling that is not breadth-first: labels 1 and 2 swapped.
+    verify::Rotation r, swapped;
+    REQUIRE(verify::decode_breadth_first(canonical_record(t222()), r) == "");
+    std::vector<int> swap(r.size());
+    std::iota(swap.begin(), swap.end(), 0);
+    std::swap(swap[1], swap[2]);
+    REQUIRE(verify::relabel(r, swap, swapped) == "");
+    CHECK(verify::check_canonical_labelling(swapped).find("(not labelled breadth-first)") != std::string::npos);
 }

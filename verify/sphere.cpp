@@ -106,20 +106,6 @@ int bfs_code(const Rotation& r, int v0, int i0, int dir, std::vector<uint8_t>& c
 }
 }  // namespace
 
-int VertexSet::count() const {
-    // Bits summed in place (the classic SWAR count): __builtin_popcountll
-    // is a library call without -mpopcnt, which Debian's baseline lacks.
-    int c = 0;
-    for (uint64_t x : w) {
-        if (x == 0) continue;  // the usual case above the first word
-        x -= x >> 1 & 0x5555555555555555ull;
-        x = (x & 0x3333333333333333ull) + (x >> 2 & 0x3333333333333333ull);
-        x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
-        c += static_cast<int>(x * 0x0101010101010101ull >> 56);
-    }
-    return c;
-}
-
 VertexSet VertexSet::first(int n) {
     VertexSet s;
     for (int i = 0; i < 4; ++i) {
@@ -133,20 +119,27 @@ const uint8_t* Rotation::positions() const {
     if (positioned_) return at_.data();
     const int n = static_cast<int>(size());
     at_.assign(static_cast<size_t>(n) * n, kNoPosition);
+    before_.assign(static_cast<size_t>(n) * n, kNoPosition);
     adj_.assign(n, VertexSet());
     simple_ = true;
     uint8_t* at = at_.data();  // locals: a byte store may alias anything, a local does not move
+    uint8_t* before = before_.data();
     const int* first = first_.data();
     const int* nb = nb_.data();
     for (int v = 0; v < n; ++v)
         for (int i = 0, d = first[v + 1] - first[v]; i < d; ++i) {
-            const int w = nb[first[v] + i];
+            const int w = nb[first[v] + i], u = nb[first[v] + (i == 0 ? d - 1 : i - 1)];
             const bool in = w >= 0 && w < n;
             simple_ = simple_ && in && w != v && at[v * n + w] == kNoPosition;  // not yet listed at v
-            if (in) at[v * n + w] = static_cast<uint8_t>(i), adj_[v].insert(w);
+            if (in) at[v * n + w] = static_cast<uint8_t>(i), before[v * n + w] = static_cast<uint8_t>(u >= 0 && u < n ? u : kNoPosition), adj_[v].insert(w);
         }
     positioned_ = true;
     return at;
+}
+
+const uint8_t* Rotation::predecessors() const {
+    positions();
+    return before_.data();
 }
 
 const VertexSet* Rotation::neighbours() const {
@@ -170,10 +163,12 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
     out.first_.resize(n + 1);
     if (out.nb_.size() < b.size()) out.nb_.resize(b.size());
     out.at_.assign(static_cast<size_t>(n) * n, kNone);
+    out.before_.assign(static_cast<size_t>(n) * n, kNone);
     out.adj_.assign(n, VertexSet());
     int* first = out.first_.data();
     int* nb = out.nb_.data();
     uint8_t* at = out.at_.data();
+    uint8_t* before = out.before_.data();
     VertexSet* adj = out.adj_.data();
     auto fail = [&out](std::string e) {
         out.clear();  // no half-decoded map is left behind
@@ -192,10 +187,13 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
         first[v] = a;
         uint8_t i = 0;
         uint64_t low = 0;  // adj[v]'s first word, in a register: a store per entry would wait for the last
+        int u = static_cast<unsigned char>(b[from]) - 1;  // the entry before, cyclically: first the list's last
         for (size_t q = p; q-- > from; ++i) {  // clockwise -> counter-clockwise
             const int w = static_cast<unsigned char>(b[q]) - 1;
             nb[a++] = w;
             at[v * n + w] = i;  // the later index of a w listed twice, as positions() has it
+            before[v * n + w] = static_cast<uint8_t>(u);
+            u = w;
             if (w < 64) low |= uint64_t{1} << w;
             else adj[v].insert(w);
         }
@@ -215,12 +213,107 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
     return "";
 }
 
-std::string check_sphere(const Rotation& r) {
+std::string decode_breadth_first(std::string_view b, Rotation& out) {
+    if (b.empty()) return "empty record code";
+    const int n = static_cast<unsigned char>(b[0]);
+    if (n < 4 || n > 254) return "record code with n = " + S(n);
+    const unsigned char* c = reinterpret_cast<const unsigned char*>(b.data());
+    const size_t size = b.size();
+    // Every list ends with 255, so a scan for the end of a list stops
+    // inside the code once the last byte is one.
+    if (c[size - 1] != 255) return "record code truncated (its last byte is not a list end)";
+    // As decode_planar_code: arrays sized once, kept from record to record
+    // (nb: one entry per byte, plus each list's first, an upper bound);
+    // each neighbour set is written whole once its list is read.
+    out.positioned_ = false;
+    out.first_.resize(n + 1);
+    if (out.nb_.size() < size + n) out.nb_.resize(size + n);
+    out.at_.assign(static_cast<size_t>(n) * n, kNone);
+    out.before_.assign(static_cast<size_t>(n) * n, kNone);
+    out.adj_.resize(n);
+    int* first = out.first_.data();
+    int* nb = out.nb_.data();
+    uint8_t* at = out.at_.data();
+    uint8_t* before = out.before_.data();
+    VertexSet* adj = out.adj_.data();
+    auto fail = [&out](std::string e) {
+        out.clear();
+        return e;
+    };
+    int by[256];  // by[w]: the vertex whose list reached w (its list starts there)
+    size_t p = 1;
+    int a = 0, seen = 1;  // darts so far; vertices labelled so far
+    bool simple = true;
+    for (int q = 0; q < n; ++q) {
+        if (q >= seen) return fail("record code: vertex " + S(q) + " is not reached before its list");
+        if (p >= size) return fail("record code truncated at vertex " + S(q));
+        first[q] = a;
+        // q's neighbour set, word by word in locals, stored once at the end
+        // (a copy of a whole VertexSet just after a word of it is written
+        // waits for that store: a wide load cannot take a narrow store's
+        // value on its way).
+        uint64_t low = 0, high[3] = {0, 0, 0};
+        uint8_t *row = at + q * n, *prev = before + q * n;
+        int i = 0, last = 0, head = 0;  // last: the entry before (the first entry's is set at the list's end)
+        auto put = [&](int w) {
+            prev[w] = static_cast<uint8_t>(last);
+            if (i == 0) head = w;
+            last = w;
+            nb[a++] = w;
+            row[w] = static_cast<uint8_t>(i++);  // wraps past degree 255, which fails below
+            if (w < 64) low |= uint64_t{1} << w;
+            else high[(w >> 6) - 1] |= uint64_t{1} << (w & 63);
+        };
+        if (q > 0) put(by[q]);
+        for (; c[p] != 255; ++p) {
+            const int x = c[p];
+            const bool fresh = x == 0;
+            const int w = fresh ? seen : seen - x;
+            // One test for both faults: x > seen (w < 0) and a new vertex
+            // beyond n (w = n).
+            if (static_cast<unsigned>(w) >= static_cast<unsigned>(n))
+                return fail(fresh ? "record code: vertex " + S(q) + " meets a new vertex beyond n = " + S(n)
+                                  : "record code: vertex " + S(q) + " refers " + S(x) + " back, past vertex 0");
+            by[fresh ? w : 255] = q;  // slot 255: a write that does nothing, instead of a branch
+            seen += fresh;
+            put(w);
+        }
+        ++p;  // the list's 255
+        if (i >= kNone) return fail("record code: vertex " + S(q) + " has degree " + S(i) + " >= 255");
+        prev[head] = static_cast<uint8_t>(last);
+        VertexSet& set = adj[q];
+        set.w[0] = low, set.w[1] = high[0], set.w[2] = high[1], set.w[3] = high[2];
+        const int members = (high[0] | high[1] | high[2]) == 0 ? VertexSet::count_word(low) : set.count();
+        simple = simple && !(q < 64 ? low >> q & 1 : high[(q >> 6) - 1] >> (q & 63) & 1) && members == i;
+    }
+    first[n] = a;
+    if (p != size) return fail("record code has " + S(static_cast<long>(size - p)) + " trailing bytes");
+    out.nb_.resize(a);
+    out.simple_ = simple;
+    out.positioned_ = true;
+    return "";
+}
+
+namespace {
+/// The end of check_sphere, once every face is a triangle.
+std::string euler_and_connectivity(const Rotation& r, bool connected) {
+    const int n = static_cast<int>(r.size());
+    if (!connected) {
+        VertexSet start;
+        start.insert(0);
+        if (reach(r.neighbours(), n, start, VertexSet::first(n)).count() != n) return "not connected";
+    }
+    const long e = r.darts() / 2, f = r.darts() / 3;
+    if (n - e + f != 2) return "Euler characteristic " + S(n - e + f);
+    return "";
+}
+}  // namespace
+
+std::string check_sphere(const Rotation& r, bool connected) {
     const int n = static_cast<int>(r.size());
     if (n < 4) return "fewer than 4 vertices";
     if (n > 255) return S(n) + " vertices (at most 255)";
     const uint8_t* at = r.positions();  // at[v * n + w]: the index of w in r[v], or kNone
-    const VertexSet* adj = r.neighbours();
     for (int v = 0; v < n; ++v) {
         const long d = static_cast<long>(r[v].size());
         if (d < 3) return "vertex " + S(v) + " has degree " + S(d) + " < 3";
@@ -230,6 +323,18 @@ std::string check_sphere(const Rotation& r) {
     // (known from building the positions), the face loop below need not
     // look for those three problems.
     const bool lists_ok = r.lists_simple();
+    // The face rule (below) first over the predecessors table, one byte per
+    // dart; only if it fails somewhere, again dart by dart for the message.
+    if (lists_ok) {
+        const uint8_t* before = r.predecessors();
+        bool faces = true;
+        for (int v = 0; v < n; ++v) {
+            const Rotation::List l = r[v];
+            const int d = static_cast<int>(l.size());
+            for (int i = 0; i < d; ++i) faces &= before[l[i] * n + v] == l[i + 1 == d ? 0 : i + 1];
+        }
+        if (faces) return euler_and_connectivity(r, connected);
+    }
     auto pos = [at, n](int v, int w) { return at[v * n + w]; };
     // Faces. The face left of the dart v->w goes on with w->pred_w(v),
     // pred_w(v) being the neighbour before v around w. Rule, at each dart:
@@ -257,13 +362,7 @@ std::string check_sphere(const Rotation& r) {
                 return "the face left of " + S(v) + "->" + S(w) + " is not the triangle " + S(v) + ", " + S(w) + ", " + S(x);
         }
     }
-    VertexSet start;
-    start.insert(0);
-    const int reached = reach(adj, n, start, VertexSet::first(n)).count();
-    if (reached != n) return "not connected";
-    const long e = r.darts() / 2, f = r.darts() / 3;
-    if (n - e + f != 2) return "Euler characteristic " + S(n - e + f);
-    return "";
+    return euler_and_connectivity(r, connected);
 }
 
 int max_degree(const Rotation& r) {
@@ -318,32 +417,45 @@ namespace {
 std::string cycle_sides(const Rotation& r, const std::vector<int>& c, VertexSet& on, VertexSet& left, VertexSet& right) {
     const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
     if (k < 3) return "cycle of length " + S(k);
-    on = VertexSet();
+    VertexSet cycle;  // a local, and its first word in a register: see the seeds below
+    uint64_t low = 0;
     for (int i = 0; i < k; ++i) {
-        if (c[i] < 0 || c[i] >= n) return "cycle vertex " + S(c[i]) + " out of range";
-        if (on.contains(c[i])) return "cycle vertex " + S(c[i]) + " repeated";
-        on.insert(c[i]);
+        const int v = c[i];
+        if (v < 0 || v >= n) return "cycle vertex " + S(v) + " out of range";
+        const bool repeated = v < 64 ? low >> v & 1 : cycle.contains(v);
+        if (repeated) return "cycle vertex " + S(v) + " repeated";
+        if (v < 64) low |= uint64_t{1} << v;
+        else cycle.insert(v);
     }
+    cycle.w[0] = low;
+    on = cycle;
     const uint8_t* at = r.positions();
     for (int i = 0; i < k; ++i)
         if (at[c[i] * n + c[i + 1 == k ? 0 : i + 1]] == kNone) return "cycle edge " + S(c[i]) + "-" + S(c[i + 1 == k ? 0 : i + 1]) + " missing";
+    // One walk around each cycle vertex v, counter-clockwise from the
+    // cycle's next vertex: the neighbours before the previous one are left
+    // of the cycle, those after it right (chords, on the cycle, are taken
+    // out after).
     VertexSet seeds[2];
     for (int i = 0; i < k; ++i) {
         const int v = c[i], next = c[i + 1 == k ? 0 : i + 1], prev = c[i == 0 ? k - 1 : i - 1];
         const Rotation::List l = r[v];
         const int d = static_cast<int>(l.size());
-        for (int s = 0; s < 2; ++s) {  // s = 0: ccw from next to prev (left); 1: from prev to next (right)
-            const int from = s == 0 ? next : prev, to = s == 0 ? prev : next;
-            for (int j = at[v * n + from] + 1;; ++j) {
-                if (j == d) j = 0;
-                const int w = l[j];
-                if (w == to) break;
-                if (!on.contains(w)) seeds[s].insert(w);
-            }
+        int side = 0;
+        // Up to 64 vertices the two seed words stay in registers (a set
+        // word updated in memory, entry after entry, waits on itself).
+        uint64_t in_left = 0, in_right = 0;
+        for (int t = 1, j = at[v * n + next]; t < d; ++t) {
+            j = j + 1 == d ? 0 : j + 1;
+            const int w = l[j];
+            if (w == prev) side = 1;
+            else if (w >= 64) seeds[side].insert(w);
+            else (side ? in_right : in_left) |= uint64_t{1} << w;
         }
+        seeds[0].w[0] |= in_left, seeds[1].w[0] |= in_right;
     }
     VertexSet inside = VertexSet::first(n);
-    for (int j = 0; j < 4; ++j) inside.w[j] &= ~on.w[j];
+    for (int j = 0; j < 4; ++j) inside.w[j] &= ~on.w[j], seeds[0].w[j] &= ~on.w[j], seeds[1].w[j] &= ~on.w[j];
     left = reach(r.neighbours(), n, seeds[0], inside);
     right = reach(r.neighbours(), n, seeds[1], inside);
     for (int j = 0; j < 4; ++j)
@@ -516,19 +628,125 @@ void symmetry(const Rotation& r, long& aut, bool& chiral, std::vector<uint8_t>* 
     if (code) *code = key[0] != key[1] ? best[key[0] < key[1] ? 0 : 1] : std::min(best[0], best[1]);
 }
 
-uint64_t code_hash(const std::vector<uint8_t>& c) {
+namespace {
+/// Compares bfs_code(r, v0, i0, dir) with r's own code (its lists in label
+/// order, 1-based, each ended by 0), building the former only while the two
+/// agree: -1 smaller, 0 equal, 1 larger. The own code's list of vertex q is
+/// r[q] itself, so nothing is built for it. r is a sphere triangulation
+/// (check_sphere).
+int compare_with_own_code(const Rotation& r, int v0, int i0, int dir) {
+    const int n = static_cast<int>(r.size());  // <= 255 (check_sphere)
+    uint8_t num[256], order[256], start[256];
+    std::memset(num, 0, static_cast<size_t>(n));
+    const uint8_t* at = r.positions();
+    int seen = 1;
+    order[0] = static_cast<uint8_t>(v0), start[0] = static_cast<uint8_t>(i0), num[v0] = 1;
+    for (int q = 0; q < seen; ++q) {
+        const int v = order[q];
+        const Rotation::List l = r[v], own = r[q];
+        const int d = static_cast<int>(l.size()), od = static_cast<int>(own.size());
+        for (int t = 0, j = start[q]; t < d; ++t, j = dir > 0 ? (j + 1 == d ? 0 : j + 1) : (j == 0 ? d - 1 : j - 1)) {
+            const int w = l[j];
+            if (!num[w]) order[seen] = static_cast<uint8_t>(w), start[seen] = at[w * n + v], num[w] = static_cast<uint8_t>(++seen);
+            if (t == od) return 1;  // the own list ends (its 0) where this one goes on
+            if (num[w] != own[t] + 1) return num[w] < own[t] + 1 ? -1 : 1;
+        }
+        if (d < od) return -1;  // this list ends first: its 0 is the smaller entry
+    }
+    return 0;  // both codes list every vertex: one map, seen from two roots
+}
+
+/// The keys of the roots at v (least_roots), for a vertex of degree d
+/// <= 8: key(v, i, ccw) and key(v, i, cw) are rotations of two numbers,
+/// the degrees of v's neighbours read from r[v][0] counter-clockwise and
+/// clockwise, a byte each, the first the most significant.
+struct RootKeys {
+    uint64_t ccw = 0, cw = 0, mask = 0;
+    int bits = 0;
+    RootKeys(const Rotation& r, int v, int d) : bits(8 * d) {
+        const Rotation::List l = r[v];
+        for (int t = 0; t < d; ++t) ccw = ccw << 8 | static_cast<uint8_t>(r[l[t]].size());
+        for (int t = 0; t < d; ++t) cw = cw << 8 | static_cast<uint8_t>(r[l[t == 0 ? 0 : d - t]].size());
+        mask = bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
+    }
+    static uint64_t rotate(uint64_t x, int s, int bits, uint64_t mask) { return s == 0 ? x : ((x << s) | (x >> (bits - s))) & mask; }
+    /// The key from r[v][i]: counter-clockwise, the sequence from entry i
+    /// on; clockwise, the reversed sequence from its entry (d - i) % d on.
+    uint64_t at(int i, int dir) const {
+        const int d = bits / 8;
+        return dir > 0 ? rotate(ccw, 8 * i, bits, mask) : rotate(cw, 8 * ((d - i) % d), bits, mask);
+    }
+};
+}  // namespace
+
+std::string check_canonical_labelling(const Rotation& r) {
+    const int n = static_cast<int>(r.size());
+    // The own code is bfs_code(r, 0, 0, +1) exactly when a breadth-first
+    // search from dart (0, 0) numbers every vertex by its own label and
+    // enters each vertex's list at its first entry: the new vertices are
+    // met in label order (a new one is the next label, `seen`), and the
+    // list of q > 0 starts with the vertex that reached it.
+    thread_local std::vector<int> by_s;
+    by_s.assign(n, -1);
+    int* by = by_s.data();  // by[w]: the vertex whose list reached w
+    int seen = 1;
+    for (int q = 0; q < n; ++q) {
+        const Rotation::List l = r[q];
+        if (q >= seen) return "vertex " + S(q) + " is not reached before its list (not labelled breadth-first)";
+        if (q > 0 && l[0] != by[q])
+            return "the list of vertex " + S(q) + " starts at " + S(l[0]) + ", not at " + S(by[q]) + ", which reached it (not labelled breadth-first)";
+        for (int w : l) {
+            if (w < seen) continue;
+            if (w != seen) return "vertex " + S(q) + " reaches " + S(w) + " before " + S(seen) + " (not labelled breadth-first)";
+            by[w] = q, ++seen;
+        }
+    }
+    return check_least_root(r);
+}
+
+std::string check_least_root(const Rotation& r) {
+    const int n = static_cast<int>(r.size());
+    // The least key: vertex 0 has the least degree d, and its key from
+    // dart 0 counter-clockwise is the least over every dart at a vertex of
+    // degree d, in both directions. Roots of the same key compete on their
+    // codes (canonical_code takes the least).
+    // (A degree above 8 has no key: every root there competes, as in
+    // least_roots; a sphere has a degree <= 5.)
+    const int d = static_cast<int>(r[0].size());
+    for (int v = 1; v < n; ++v)
+        if (static_cast<int>(r[v].size()) < d) return "vertex " + S(v) + " has a smaller degree than the root, vertex 0";
+    const uint64_t least = d <= 8 ? RootKeys(r, 0, d).at(0, +1) : 0;
+    for (int v = 0; v < n; ++v) {
+        if (static_cast<int>(r[v].size()) != d) continue;
+        const RootKeys keys = d <= 8 ? RootKeys(r, v, d) : RootKeys(r, v, 0);
+        for (int i = 0; i < d; ++i)
+            for (int dir = 1; dir >= -1; dir -= 2) {
+                if (v == 0 && i == 0 && dir > 0) continue;  // the root itself
+                const uint64_t k = d <= 8 ? keys.at(i, dir) : 0;
+                if (k > least) continue;
+                if (k < least || compare_with_own_code(r, v, i, dir) < 0)
+                    return "the root " + S(v) + "->" + S(r[v][i]) + (dir > 0 ? "" : " (mirrored)") +
+                           " gives a smaller code than vertex 0's (not the canonical labelling)";
+            }
+    }
+    return "";
+}
+
+uint64_t code_hash(const std::vector<uint8_t>& c) { return code_hash(c.data(), c.size()); }
+
+uint64_t code_hash(const uint8_t* c, size_t size) {
     // 8 bytes at a time (the last word padded with zeros, the length mixed
     // in), each word multiplied in; then a final mix.
-    uint64_t h = 1469598103934665603ull ^ c.size();
+    uint64_t h = 1469598103934665603ull ^ size;
     size_t i = 0;
-    for (; i + 8 <= c.size(); i += 8) {
+    for (; i + 8 <= size; i += 8) {
         uint64_t w;
-        std::memcpy(&w, c.data() + i, 8);
+        std::memcpy(&w, c + i, 8);
         h = (h ^ w) * 0x9e3779b97f4a7c15ull;
         h ^= h >> 29;
     }
     uint64_t w = 0;
-    if (i < c.size()) std::memcpy(&w, c.data() + i, c.size() - i);
+    if (i < size) std::memcpy(&w, c + i, size - i);
     h = (h ^ w) * 0x9e3779b97f4a7c15ull;
     h ^= h >> 33;
     h *= 0xff51afd7ed558ccdull;

@@ -22,7 +22,18 @@ struct VertexSet {
     void insert(int v) { w[v >> 6] |= uint64_t{1} << (v & 63); }
     bool contains(int v) const { return w[v >> 6] >> (v & 63) & 1; }
     bool empty() const { return (w[0] | w[1] | w[2] | w[3]) == 0; }
-    int count() const;
+    int count() const {
+        return (w[1] | w[2] | w[3]) == 0 ? count_word(w[0]) : count_word(w[0]) + count_word(w[1]) + count_word(w[2]) + count_word(w[3]);
+    }
+    /// Bits set in x, summed in place (the classic SWAR count):
+    /// __builtin_popcountll is a library call without -mpopcnt, which
+    /// Debian's baseline lacks.
+    static int count_word(uint64_t x) {
+        x -= x >> 1 & 0x5555555555555555ull;
+        x = (x & 0x3333333333333333ull) + (x >> 2 & 0x3333333333333333ull);
+        x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+        return static_cast<int>(x * 0x0101010101010101ull >> 56);
+    }
     /// The vertices 0..n-1 (n <= 256).
     static VertexSet first(int n);
 };
@@ -71,6 +82,12 @@ public:
     /// out of range is left out. Cost O(n^2) to build, then O(1).
     static constexpr uint8_t kNoPosition = 255;
     const uint8_t* positions() const;
+    /// The predecessors table: before[v * n + w] = the neighbour listed
+    /// just before w in rot[v] (cyclically), or kNoPosition where w is not
+    /// listed; meaningful where lists_simple() (a w listed twice may have
+    /// either entry's). Built and kept with positions(), n^2 bytes. The
+    /// face rule of check_sphere reads it: one byte per dart.
+    const uint8_t* predecessors() const;
     /// The neighbour sets: neighbours()[v] holds every w listed in rot[v]
     /// (in range). Built and kept with positions(), at n * 32 bytes.
     const VertexSet* neighbours() const;
@@ -80,10 +97,11 @@ public:
 
 private:
     std::vector<int> first_{0}, nb_;
-    mutable std::vector<uint8_t> at_;
+    mutable std::vector<uint8_t> at_, before_;
     mutable std::vector<VertexSet> adj_;
     mutable bool positioned_ = false, simple_ = false;
     friend std::string decode_planar_code(std::string_view bytes, Rotation& out);
+    friend std::string decode_breadth_first(std::string_view bytes, Rotation& out);
 };
 
 /// Decode binary planar_code (1-based, clockwise lists, no header), with
@@ -91,10 +109,25 @@ private:
 /// string on success, else what is wrong. Cost O(n^2 + darts).
 std::string decode_planar_code(std::string_view bytes, Rotation& out);
 
+/// Decode a theorem-stream record's code (src/certificate_stream.h): n
+/// (4..254), then, for each vertex in turn, its counter-clockwise list
+/// from the dart by which a breadth-first search from dart (0, 0) reached
+/// it, without that dart's entry (vertex 0: its whole list), each entry 0
+/// for a vertex not met before (it takes the next label) or seen - w for
+/// an earlier vertex w (seen: the vertices labelled so far), each list
+/// ended by 255. With out's positions and neighbour sets, as
+/// decode_planar_code. A rotation decoded so is connected and labelled
+/// breadth-first from dart (0, 0) counter-clockwise: its own code (its
+/// lists, 1-based, each ended by 0) is that root's bfs code. Returns an
+/// empty string on success, else what is wrong. Cost O(n^2 + darts).
+std::string decode_breadth_first(std::string_view bytes, Rotation& out);
+
 /// "" if rot is a sphere triangulation with minimum degree 3 (simple,
 /// connected, all faces triangles, Euler characteristic 2, links are
-/// cycles), else the first problem found.
-std::string check_sphere(const Rotation& rot);
+/// cycles), else the first problem found. With `connected` (rot came
+/// from decode_breadth_first, which reaches every vertex), connectivity
+/// is not looked for again.
+std::string check_sphere(const Rotation& rot, bool connected = false);
 
 /// Counts by degree from 3, at least three entries: "(0,2,8,1)".
 std::string signature(const Rotation& rot);
@@ -136,9 +169,29 @@ void canonical_code(const Rotation& rot, std::vector<uint8_t>& code);
 /// canonical code (as canonical_code, from the same pass).
 void symmetry(const Rotation& rot, long& aut, bool& chiral, std::vector<uint8_t>* code = nullptr);
 
+/// "" if rot is labelled by its own canonical code, else the problem: if
+/// canonical_code(rot) is rot's own code, rot's counter-clockwise lists in
+/// label order, 1-based, each ended by 0. Then vertex 0 is the root, each
+/// vertex's list starts at the dart by which the breadth-first search
+/// reached it, the vertices are numbered in the order reached, and no
+/// other root (of least key, in either orientation) gives a smaller code.
+/// The theorem stream's records are labelled so (certificate_stream.h),
+/// which makes checking a record's canonical code cheap: its own code is
+/// read off, and every other root's code is built only while it agrees
+/// with it (a few entries each). Precondition: check_sphere(rot) is "".
+/// Cost O(n + E), plus a bounded code per other root of least key.
+std::string check_canonical_labelling(const Rotation& rot);
+/// The second half of check_canonical_labelling, for a rotation labelled
+/// breadth-first from dart (0, 0) counter-clockwise (decode_breadth_first
+/// gives one): "" if no other root of least key gives a smaller code than
+/// that root's, else the problem. Precondition: check_sphere(rot) is "".
+std::string check_least_root(const Rotation& rot);
+
 /// A 64-bit hash of a canonical code (FNV-1a, then a final mix). Equal
 /// types have equal hashes; the duplicate checks report equal hashes as a
 /// duplicate, so a collision can only raise a false alarm.
 uint64_t code_hash(const std::vector<uint8_t>& code);
+/// The same hash of any bytes (code_hash(c) is code_hash(c.data(), c.size())).
+uint64_t code_hash(const uint8_t* bytes, size_t size);
 
 }  // namespace verify

@@ -128,12 +128,15 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     thread_local Rotation rot;  // its lists keep their storage from record to record
     thread_local std::vector<int> cycle;
     thread_local std::vector<uint8_t> canon;
-    std::string e = decode_planar_code(std::string_view(batch.bytes).substr(r.code_at, r.code_len), rot);
-    if (e.empty()) e = check_sphere(rot);
+    std::string e = decode_breadth_first(std::string_view(batch.bytes).substr(r.code_at, r.code_len), rot);
+    if (e.empty()) e = check_sphere(rot, true);  // the decoder reached every vertex
     const long n = static_cast<long>(rot.size());
     if (e.empty() && (n < min_n || n > max_n)) e = "n = " + S(n) + " outside the run's " + S(min_n) + ".." + S(max_n);
+    // The record is its canonical code (certificate_stream.h): labelled
+    // breadth-first by the decoding, and no other root of least key gives
+    // a smaller code. Then its bytes identify its type.
+    if (e.empty()) e = check_least_root(rot);
     if (!e.empty()) return fail(e);
-    canonical_code(rot, canon);
     if (r.kind == 0) {
         ++out.leaves;
         const std::string c = type_class(rot);
@@ -147,19 +150,20 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
         // every other edge lies on one side or on the cycle, so none is
         // doubled), with side + k + 1 vertices.
         int left = 0, right = 0;
-        cycle.clear();
-        for (size_t i = 0; i < r.cycle_len; ++i) cycle.push_back(static_cast<unsigned char>(batch.bytes[r.cycle_at + i]));
+        const unsigned char* c = reinterpret_cast<const unsigned char*>(batch.bytes.data() + r.cycle_at);
+        cycle.assign(c, c + r.cycle_len);
         const long k = static_cast<long>(cycle.size());
         if (std::string se = split_sides(rot, cycle, left, right); !se.empty()) fail(se);
         else if (left + k + 1 >= n || right + k + 1 >= n)
             fail("the split's children have " + S(left + k + 1) + " and " + S(right + k + 1) + " vertices, not both fewer than " + S(n));
     } else if (r.kind == 2) {
         ++out.database;
+        canonical_code(rot, canon);  // the database's key (the same code, rebuilt in its own form)
         if (!certified.count(std::string(canon.begin(), canon.end()))) fail(signature(rot) + " is not a leaf or certified type of the database");
     } else {
         return fail("unknown kind " + S(r.kind));
     }
-    out.hashes[n].push_back(code_hash(canon));
+    out.hashes[n].push_back(code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len));
     ++out.per_n[n];
 }
 
@@ -198,6 +202,10 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     std::mutex mu;
     std::condition_variable ready, space;
     std::deque<Batch> queue;
+    // Batches the workers are done with, for the reader to fill again: their
+    // buffers keep their storage (a fresh 400 KB buffer per batch would be
+    // fresh pages, each a page fault).
+    std::vector<Batch> spare;
     bool finished = false;
     int header_n = 20;  // hashes are indexed up to the largest N allowed
     std::vector<Findings> found(std::max(1, threads));
@@ -215,6 +223,9 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
             }
             space.notify_one();
             for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
+            batch.bytes.clear(), batch.records.clear();
+            std::lock_guard<std::mutex> lock(mu);
+            spare.push_back(std::move(batch));
         }
     };
     std::vector<std::thread> pool;
@@ -225,6 +236,7 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
         space.wait(lock, [&] { return queue.size() < 4 * found.size(); });
         queue.push_back(std::move(batch));
         batch = Batch();
+        if (!spare.empty()) batch = std::move(spare.back()), spare.pop_back();
         ready.notify_one();
     };
     std::map<long, std::string> seen_chunks;  // chunk -> file
@@ -240,8 +252,12 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
         const unsigned char* b;  // the bytes just taken
         while (!rd.at_end()) {
             // A chunk: header, records, end.
-            if (!(b = rd.take(11)) || b[0] != 'C') {
-                fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
+            if (!(b = rd.take(11)) || b[0] != 'H') {
+                if (b && b[0] == 'C')
+                    fail(file + ": a chunk header of the first stream format ('C'), whose records are not in canonical labelling; "
+                                "this verifier reads the second ('H'): write the stream again with this version's hexnode prove --certificates");
+                else
+                    fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
                 break;
             }
             const long k = static_cast<long>(le(b, 1, 4)), K = static_cast<long>(le(b, 5, 4));
