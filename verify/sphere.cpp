@@ -8,6 +8,9 @@
 
 namespace verify {
 
+// The checks return "" for "no problem" as `return {}`: an empty string
+// made from the literal "" would cost a strlen per call, per record.
+
 namespace {
 std::string S(long x) { return std::to_string(x); }
 
@@ -23,19 +26,23 @@ constexpr uint8_t kNone = Rotation::kNoPosition;
 /// and every vertex of `inside` joined to it by a path whose vertices after
 /// the first lie in `inside`. adj: the neighbour sets of vertices 0..n-1.
 /// Cost O(n) set operations, on one word when n <= 64, else four.
-VertexSet reach(const VertexSet* adj, int n, const VertexSet& from, const VertexSet& inside) {
-    VertexSet seen = from, todo = from;
+/// Written into `seen` word by word (a VertexSet returned whole, just after
+/// its words were stored, would be read back by wide loads that wait for
+/// those stores).
+void reach(const VertexSet* adj, int n, const VertexSet& from, const VertexSet& inside, VertexSet& seen) {
     if (n <= 64) {
-        uint64_t s = seen.w[0], t = todo.w[0];
+        uint64_t s = from.w[0], t = from.w[0];
         const uint64_t in = inside.w[0];
         while (t) {
             const int v = __builtin_ctzll(t);
             const uint64_t fresh = adj[v].w[0] & in & ~s;
             s |= fresh, t = (t & (t - 1)) | fresh;
         }
-        seen.w[0] = s;
-        return seen;
+        seen.w[0] = s, seen.w[1] = seen.w[2] = seen.w[3] = 0;
+        return;
     }
+    VertexSet todo = from;
+    seen = from;
     for (int i = 0; i < 4;) {
         if (todo.w[i] == 0) {
             ++i;
@@ -51,7 +58,6 @@ VertexSet reach(const VertexSet* adj, int n, const VertexSet& from, const Vertex
         }
         i = low;  // a vertex below the current word was found: go back to it
     }
-    return seen;
 }
 
 /// BFS code from root (v, i) in orientation dir (+1 ccw, -1 cw), bounded by
@@ -120,15 +126,18 @@ const uint8_t* Rotation::positions() const {
     const int n = static_cast<int>(size());
     at_.assign(static_cast<size_t>(n) * n, kNoPosition);
     before_.assign(static_cast<size_t>(n) * n, kNoPosition);
+    tails_.resize(nb_.size()), after_.resize(nb_.size());
     adj_.assign(n, VertexSet());
     simple_ = true;
     uint8_t* at = at_.data();  // locals: a byte store may alias anything, a local does not move
     uint8_t* before = before_.data();
     const int* first = first_.data();
     const int* nb = nb_.data();
+    auto byte = [n](int w) { return static_cast<uint8_t>(w >= 0 && w < n ? w : kNoPosition); };
     for (int v = 0; v < n; ++v)
         for (int i = 0, d = first[v + 1] - first[v]; i < d; ++i) {
             const int w = nb[first[v] + i], u = nb[first[v] + (i == 0 ? d - 1 : i - 1)];
+            tails_[first[v] + i] = static_cast<uint8_t>(v), after_[first[v] + i] = byte(nb[first[v] + (i + 1 == d ? 0 : i + 1)]);
             const bool in = w >= 0 && w < n;
             simple_ = simple_ && in && w != v && at[v * n + w] == kNoPosition;  // not yet listed at v
             if (in) at[v * n + w] = static_cast<uint8_t>(i), before[v * n + w] = static_cast<uint8_t>(u >= 0 && u < n ? u : kNoPosition), adj_[v].insert(w);
@@ -140,6 +149,16 @@ const uint8_t* Rotation::positions() const {
 const uint8_t* Rotation::predecessors() const {
     positions();
     return before_.data();
+}
+
+const uint8_t* Rotation::dart_tails() const {
+    positions();
+    return tails_.data();
+}
+
+const uint8_t* Rotation::dart_after() const {
+    positions();
+    return after_.data();
 }
 
 const VertexSet* Rotation::neighbours() const {
@@ -164,11 +183,13 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
     if (out.nb_.size() < b.size()) out.nb_.resize(b.size());
     out.at_.assign(static_cast<size_t>(n) * n, kNone);
     out.before_.assign(static_cast<size_t>(n) * n, kNone);
+    if (out.tails_.size() < b.size()) out.tails_.resize(b.size()), out.after_.resize(b.size());
     out.adj_.assign(n, VertexSet());
     int* first = out.first_.data();
     int* nb = out.nb_.data();
     uint8_t* at = out.at_.data();
     uint8_t* before = out.before_.data();
+    uint8_t *tails = out.tails_.data(), *after = out.after_.data();
     VertexSet* adj = out.adj_.data();
     auto fail = [&out](std::string e) {
         out.clear();  // no half-decoded map is left behind
@@ -190,6 +211,8 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
         int u = static_cast<unsigned char>(b[from]) - 1;  // the entry before, cyclically: first the list's last
         for (size_t q = p; q-- > from; ++i) {  // clockwise -> counter-clockwise
             const int w = static_cast<unsigned char>(b[q]) - 1;
+            tails[a] = static_cast<uint8_t>(v);
+            if (i > 0) after[a - 1] = static_cast<uint8_t>(w);
             nb[a++] = w;
             at[v * n + w] = i;  // the later index of a w listed twice, as positions() has it
             before[v * n + w] = static_cast<uint8_t>(u);
@@ -197,6 +220,7 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
             if (w < 64) low |= uint64_t{1} << w;
             else adj[v].insert(w);
         }
+        if (i > 0) after[a - 1] = static_cast<uint8_t>(nb[first[v]]);
         adj[v].w[0] = low;
         // Distinct entries other than v (all are in range) exactly when the
         // set has as many members as the list. (Not by reading `at` before
@@ -210,7 +234,7 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
     out.nb_.resize(a);
     out.simple_ = simple;
     out.positioned_ = true;
-    return "";
+    return {};
 }
 
 std::string decode_breadth_first(std::string_view b, Rotation& out) {
@@ -231,6 +255,8 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
     out.at_.assign(static_cast<size_t>(n) * n, kNone);
     out.before_.assign(static_cast<size_t>(n) * n, kNone);
     out.adj_.resize(n);
+    if (out.tails_.size() < size + n) out.tails_.resize(size + n), out.after_.resize(size + n);
+    uint8_t *tails = out.tails_.data(), *after = out.after_.data();
     int* first = out.first_.data();
     int* nb = out.nb_.data();
     uint8_t* at = out.at_.data();
@@ -257,7 +283,9 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
         int i = 0, last = 0, head = 0;  // last: the entry before (the first entry's is set at the list's end)
         auto put = [&](int w) {
             prev[w] = static_cast<uint8_t>(last);
+            tails[a] = static_cast<uint8_t>(q);
             if (i == 0) head = w;
+            else after[a - 1] = static_cast<uint8_t>(w);
             last = w;
             nb[a++] = w;
             row[w] = static_cast<uint8_t>(i++);  // wraps past degree 255, which fails below
@@ -281,6 +309,7 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
         ++p;  // the list's 255
         if (i >= kNone) return fail("record code: vertex " + S(q) + " has degree " + S(i) + " >= 255");
         prev[head] = static_cast<uint8_t>(last);
+        if (i > 0) after[a - 1] = static_cast<uint8_t>(head);
         VertexSet& set = adj[q];
         set.w[0] = low, set.w[1] = high[0], set.w[2] = high[1], set.w[3] = high[2];
         const int members = (high[0] | high[1] | high[2]) == 0 ? VertexSet::count_word(low) : set.count();
@@ -291,7 +320,7 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
     out.nb_.resize(a);
     out.simple_ = simple;
     out.positioned_ = true;
-    return "";
+    return {};
 }
 
 namespace {
@@ -301,11 +330,13 @@ std::string euler_and_connectivity(const Rotation& r, bool connected) {
     if (!connected) {
         VertexSet start;
         start.insert(0);
-        if (reach(r.neighbours(), n, start, VertexSet::first(n)).count() != n) return "not connected";
+        VertexSet reached;
+        reach(r.neighbours(), n, start, VertexSet::first(n), reached);
+        if (reached.count() != n) return "not connected";
     }
     const long e = r.darts() / 2, f = r.darts() / 3;
     if (n - e + f != 2) return "Euler characteristic " + S(n - e + f);
-    return "";
+    return {};
 }
 }  // namespace
 
@@ -328,11 +359,11 @@ std::string check_sphere(const Rotation& r, bool connected) {
     if (lists_ok) {
         const uint8_t* before = r.predecessors();
         bool faces = true;
-        for (int v = 0; v < n; ++v) {
-            const Rotation::List l = r[v];
-            const int d = static_cast<int>(l.size());
-            for (int i = 0; i < d; ++i) faces &= before[l[i] * n + v] == l[i + 1 == d ? 0 : i + 1];
-        }
+        // All darts in one loop: dart a is v -> w with v = tails[a], w =
+        // nb[a] and x = after[a], and the rule asks pred_w(v) = x.
+        const uint8_t *tails = r.dart_tails(), *after = r.dart_after();
+        const int* nb = r.darts() ? r[0].data() : nullptr;
+        for (long a = 0, e = r.darts(); a < e; ++a) faces &= before[nb[a] * n + tails[a]] == after[a];
         if (faces) return euler_and_connectivity(r, connected);
     }
     auto pos = [at, n](int v, int w) { return at[v * n + w]; };
@@ -427,8 +458,7 @@ std::string cycle_sides(const Rotation& r, const std::vector<int>& c, VertexSet&
         if (v < 64) low |= uint64_t{1} << v;
         else cycle.insert(v);
     }
-    cycle.w[0] = low;
-    on = cycle;
+    on.w[0] = low, on.w[1] = cycle.w[1], on.w[2] = cycle.w[2], on.w[3] = cycle.w[3];  // word by word: see reach
     const uint8_t* at = r.positions();
     for (int i = 0; i < k; ++i)
         if (at[c[i] * n + c[i + 1 == k ? 0 : i + 1]] == kNone) return "cycle edge " + S(c[i]) + "-" + S(c[i + 1 == k ? 0 : i + 1]) + " missing";
@@ -456,11 +486,11 @@ std::string cycle_sides(const Rotation& r, const std::vector<int>& c, VertexSet&
     }
     VertexSet inside = VertexSet::first(n);
     for (int j = 0; j < 4; ++j) inside.w[j] &= ~on.w[j], seeds[0].w[j] &= ~on.w[j], seeds[1].w[j] &= ~on.w[j];
-    left = reach(r.neighbours(), n, seeds[0], inside);
-    right = reach(r.neighbours(), n, seeds[1], inside);
+    reach(r.neighbours(), n, seeds[0], inside, left);
+    reach(r.neighbours(), n, seeds[1], inside, right);
     for (int j = 0; j < 4; ++j)
         if (left.w[j] & right.w[j]) return "the cycle does not separate";
-    return "";
+    return {};
 }
 }  // namespace
 
@@ -506,7 +536,7 @@ std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, 
         out.add_vertex();
         for (int i = 0; i < k; ++i) out.push_back(map[c[s == 1 ? k - 1 - i : i]]);
     }
-    return "";
+    return {};
 }
 
 std::string relabel(const Rotation& r, const std::vector<int>& map, Rotation& out) {
@@ -522,7 +552,7 @@ std::string relabel(const Rotation& r, const std::vector<int>& map, Rotation& ou
         out.add_vertex();
         for (int w : r[from[u]]) out.push_back(map[w]);
     }
-    return "";
+    return {};
 }
 
 bool same_map_up_to_reversal(const Rotation& a, const Rotation& b) {
@@ -659,20 +689,23 @@ int compare_with_own_code(const Rotation& r, int v0, int i0, int dir) {
 /// The keys of the roots at v (least_roots), for a vertex of degree d
 /// <= 8: key(v, i, ccw) and key(v, i, cw) are rotations of two numbers,
 /// the degrees of v's neighbours read from r[v][0] counter-clockwise and
-/// clockwise, a byte each, the first the most significant.
+/// clockwise, a byte each, the first the most significant. Built with d =
+/// 0 (a degree above 8, where least_roots keys nothing), every key is 0.
 struct RootKeys {
     uint64_t ccw = 0, cw = 0, mask = 0;
     int bits = 0;
     RootKeys(const Rotation& r, int v, int d) : bits(8 * d) {
         const Rotation::List l = r[v];
-        for (int t = 0; t < d; ++t) ccw = ccw << 8 | static_cast<uint8_t>(r[l[t]].size());
-        for (int t = 0; t < d; ++t) cw = cw << 8 | static_cast<uint8_t>(r[l[t == 0 ? 0 : d - t]].size());
+        uint8_t g[8];
+        for (int t = 0; t < d; ++t) g[t] = static_cast<uint8_t>(r[l[t]].size());
+        for (int t = 0; t < d; ++t) ccw = ccw << 8 | g[t], cw = cw << 8 | g[t == 0 ? 0 : d - t];
         mask = bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
     }
     static uint64_t rotate(uint64_t x, int s, int bits, uint64_t mask) { return s == 0 ? x : ((x << s) | (x >> (bits - s))) & mask; }
     /// The key from r[v][i]: counter-clockwise, the sequence from entry i
     /// on; clockwise, the reversed sequence from its entry (d - i) % d on.
     uint64_t at(int i, int dir) const {
+        if (bits == 0) return 0;
         const int d = bits / 8;
         return dir > 0 ? rotate(ccw, 8 * i, bits, mask) : rotate(cw, 8 * ((d - i) % d), bits, mask);
     }
@@ -712,24 +745,41 @@ std::string check_least_root(const Rotation& r) {
     // codes (canonical_code takes the least).
     // (A degree above 8 has no key: every root there competes, as in
     // least_roots; a sphere has a degree <= 5.)
+    // The vertices of degree d as a set, built without a branch per vertex
+    // (which vertices they are is data: a branch would mispredict), then
+    // visited in order.
     const int d = static_cast<int>(r[0].size());
-    for (int v = 1; v < n; ++v)
-        if (static_cast<int>(r[v].size()) < d) return "vertex " + S(v) + " has a smaller degree than the root, vertex 0";
-    const uint64_t least = d <= 8 ? RootKeys(r, 0, d).at(0, +1) : 0;
-    for (int v = 0; v < n; ++v) {
-        if (static_cast<int>(r[v].size()) != d) continue;
-        const RootKeys keys = d <= 8 ? RootKeys(r, v, d) : RootKeys(r, v, 0);
-        for (int i = 0; i < d; ++i)
-            for (int dir = 1; dir >= -1; dir -= 2) {
-                if (v == 0 && i == 0 && dir > 0) continue;  // the root itself
-                const uint64_t k = d <= 8 ? keys.at(i, dir) : 0;
-                if (k > least) continue;
-                if (k < least || compare_with_own_code(r, v, i, dir) < 0)
-                    return "the root " + S(v) + "->" + S(r[v][i]) + (dir > 0 ? "" : " (mirrored)") +
-                           " gives a smaller code than vertex 0's (not the canonical labelling)";
-            }
+    VertexSet of_least;
+    bool smaller = false;
+    for (int base = 0; base < n; base += 64) {
+        uint64_t word = 0;
+        for (int v = base; v < std::min(n, base + 64); ++v) {
+            const int dv = static_cast<int>(r[v].size());
+            smaller |= dv < d;
+            word |= static_cast<uint64_t>(dv == d) << (v - base);
+        }
+        of_least.w[base / 64] = word;
     }
-    return "";
+    if (smaller)
+        for (int v = 1; v < n; ++v)
+            if (static_cast<int>(r[v].size()) < d) return "vertex " + S(v) + " has a smaller degree than the root, vertex 0";
+    const int keyed = d <= 8 ? d : 0;
+    const uint64_t least = RootKeys(r, 0, keyed).at(0, +1);
+    for (int word = 0; word < 4; ++word)
+        for (uint64_t bits = of_least.w[word]; bits; bits &= bits - 1) {
+            const int v = 64 * word + __builtin_ctzll(bits);
+            const RootKeys keys(r, v, keyed);
+            for (int i = 0; i < d; ++i)
+                for (int dir = 1; dir >= -1; dir -= 2) {
+                    if (v == 0 && i == 0 && dir > 0) continue;  // the root itself
+                    const uint64_t k = keys.at(i, dir);
+                    if (k > least) continue;
+                    if (k < least || compare_with_own_code(r, v, i, dir) < 0)
+                        return "the root " + S(v) + "->" + S(r[v][i]) + (dir > 0 ? "" : " (mirrored)") +
+                               " gives a smaller code than vertex 0's (not the canonical labelling)";
+                }
+        }
+    return {};
 }
 
 uint64_t code_hash(const std::vector<uint8_t>& c) { return code_hash(c.data(), c.size()); }

@@ -88,6 +88,17 @@ public:
     /// either entry's). Built and kept with positions(), n^2 bytes. The
     /// face rule of check_sphere reads it: one byte per dart.
     const uint8_t* predecessors() const;
+    /// The darts as flat arrays, for loops over all darts at once (a loop
+    /// per vertex mispredicts its end at every vertex): dart a, 0 <= a <
+    /// darts(), is the entry nb[a] of the list of tails[a], and after[a] is
+    /// the entry after it in that list, cyclically. Built and kept with
+    /// positions(), a byte each (kNoPosition for an entry out of range).
+    ///
+    ///     nb     = | w0 w1 w2 | x0 x1 x2 x3 | ...
+    ///     tails  = | 0  0  0  | 1  1  1  1  | ...
+    ///     after  = | w1 w2 w0 | x1 x2 x3 x0 | ...
+    const uint8_t* dart_tails() const;
+    const uint8_t* dart_after() const;
     /// The neighbour sets: neighbours()[v] holds every w listed in rot[v]
     /// (in range). Built and kept with positions(), at n * 32 bytes.
     const VertexSet* neighbours() const;
@@ -97,7 +108,7 @@ public:
 
 private:
     std::vector<int> first_{0}, nb_;
-    mutable std::vector<uint8_t> at_, before_;
+    mutable std::vector<uint8_t> at_, before_, tails_, after_;
     mutable std::vector<VertexSet> adj_;
     mutable bool positioned_ = false, simple_ = false;
     friend std::string decode_planar_code(std::string_view bytes, Rotation& out);
