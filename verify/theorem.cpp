@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <deque>
 #include <memory>
+#include <new>
 #include <mutex>
 #include <thread>
 
@@ -112,8 +113,10 @@ struct Batch {
 };
 
 /// What the workers found: hashes per n and counts, merged at the end.
+/// A batch's hashes collect in `batch_hashes` and then go to the shared
+/// arrays (SharedHashes); those that do not fit there stay in `hashes`.
 struct Findings {
-    std::vector<std::vector<uint64_t>> hashes;
+    std::vector<std::vector<uint64_t>> hashes, batch_hashes;
     std::vector<long> per_n;
     long leaves = 0, splits = 0, database = 0;
     std::vector<std::string> failures;
@@ -163,9 +166,31 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     } else {
         return fail("unknown kind " + S(r.kind));
     }
-    out.hashes[n].push_back(code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len));
+    out.batch_hashes[n].push_back(code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len));
     ++out.per_n[n];
 }
+
+/// The hashes of one n from every worker, in one array of A000109(n)
+/// entries allocated when the stream's N is known (its pages are touched
+/// only as hashes arrive, so it costs 8 bytes per record, as the README's
+/// estimates say, with no vector doubling its capacity past that). Each
+/// batch's hashes take the next free range (`used`, atomic); what would
+/// run past the end (a stream with too many records, or an allocation
+/// that failed) stays with its worker.
+struct SharedHashes {
+    std::unique_ptr<uint64_t[]> data;
+    size_t capacity = 0;
+    std::atomic<size_t> used{0};
+    /// Moves `from` into the next free range, or what of it fits; the rest
+    /// is appended to `overflow`. `from` is left empty.
+    void take(std::vector<uint64_t>& from, std::vector<uint64_t>& overflow) {
+        const size_t k = from.size(), at = used.fetch_add(k), fits = at >= capacity ? 0 : std::min(k, capacity - at);
+        if (fits) std::memcpy(data.get() + at, from.data(), fits * sizeof(uint64_t));
+        overflow.insert(overflow.end(), from.begin() + static_cast<long>(fits), from.end());
+        from.clear();
+    }
+    size_t size() const { return std::min(used.load(), capacity); }
+};
 
 /// Sorts a[0..n) in place: an in-place radix sort (American flag sort) on
 /// the byte at `shift`, then on each bucket by the next byte, down to
@@ -209,7 +234,8 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     bool finished = false;
     int header_n = 20;  // hashes are indexed up to the largest N allowed
     std::vector<Findings> found(std::max(1, threads));
-    for (auto& f : found) f.hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
+    for (auto& f : found) f.hashes.assign(header_n + 1, {}), f.batch_hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
+    std::vector<SharedHashes> shared(header_n + 1);
     std::atomic<int> min_n{4}, max_n{20};
     auto worker = [&](Findings& out) {
         for (;;) {
@@ -223,6 +249,8 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
             }
             space.notify_one();
             for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
+            for (int n = 0; n <= header_n; ++n)
+                if (!out.batch_hashes[n].empty()) shared[n].take(out.batch_hashes[n], out.hashes[n]);
             batch.bytes.clear(), batch.records.clear();
             std::lock_guard<std::mutex> lock(mu);
             spare.push_back(std::move(batch));
@@ -270,6 +298,13 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
                     fail(where + ": N = " + S(N) + ", M = " + S(M) + ", K = " + S(K) + " (the theorem needs M = 4, 4 <= N <= 20, K >= 1)");
                 min_n = M;
                 max_n = std::min(N, header_n);
+                // Before any record is handed to a worker.
+                for (int n = M; n <= max_n; ++n) try {
+                        shared[n].data.reset(new uint64_t[static_cast<size_t>(a000109(n))]);
+                        shared[n].capacity = static_cast<size_t>(a000109(n));
+                    } catch (const std::bad_alloc&) {
+                        shared[n].capacity = 0;  // too large here: the workers keep the hashes of this n
+                    }
             } else if (K != rep.chunks || N != rep.max_n || M != rep.min_n) {
                 fail(where + ": N, M, K = " + S(N) + ", " + S(M) + ", " + S(K) + " differ from the first chunk's " + S(rep.max_n) + ", " +
                      S(rep.min_n) + ", " + S(rep.chunks));
@@ -344,22 +379,25 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     for (long k = 0; k < rep.chunks; ++k)
         if (!seen_chunks.count(k)) fail("chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
     for (long n = 4; n <= std::min(rep.max_n, header_n); ++n) {
-        // Each worker's hashes sorted in place, then one merged pass over
-        // them all (no copy: the hashes are the verifier's largest memory).
-        std::vector<std::vector<uint64_t>*> lists;
-        for (auto& f : found) {
-            sort_hashes(f.hashes[n].data(), f.hashes[n].size());
-            lists.push_back(&f.hashes[n]);
-        }
+        // The shared array and each worker's overflow sorted in place, then
+        // one merged pass over them all (no copy: the hashes are the
+        // verifier's largest memory).
+        struct Span {
+            uint64_t* data;
+            size_t size;
+        };
+        std::vector<Span> lists{{shared[n].data.get(), shared[n].size()}};
+        for (auto& f : found) lists.push_back({f.hashes[n].data(), f.hashes[n].size()});
+        for (const Span& l : lists) sort_hashes(l.data, l.size);
         std::vector<size_t> at(lists.size(), 0);
         bool duplicate = false, first = true;
         uint64_t last = 0;
         for (;;) {
             int pick = -1;
             for (size_t i = 0; i < lists.size(); ++i)
-                if (at[i] < lists[i]->size() && (pick < 0 || (*lists[i])[at[i]] < (*lists[pick])[at[pick]])) pick = static_cast<int>(i);
+                if (at[i] < lists[i].size && (pick < 0 || lists[i].data[at[i]] < lists[pick].data[at[pick]])) pick = static_cast<int>(i);
             if (pick < 0) break;
-            const uint64_t h = (*lists[pick])[at[pick]++];
+            const uint64_t h = lists[pick].data[at[pick]++];
             if (!first && h == last) duplicate = true;
             first = false;
             last = h;
@@ -367,7 +405,8 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
         if (duplicate) fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
         if (rep.per_n[n] != a000109(n))
             fail("n = " + S(n) + ": " + S(rep.per_n[n]) + " types, but there are " + S(a000109(n)) + " (OEIS A000109)");
-        for (auto* l : lists) std::vector<uint64_t>().swap(*l);
+        shared[n].data.reset();
+        for (auto& f : found) std::vector<uint64_t>().swap(f.hashes[n]);
     }
     rep.per_n.resize(std::max(rep.max_n, 4) + 1);
     if (!header_known) fail("the stream holds no chunk");
