@@ -411,3 +411,54 @@ TEST_CASE("certificate stream: a record is its type's canonical labelling, whate
     REQUIRE(verify::relabel(r, swap, swapped) == "");
     CHECK(verify::check_canonical_labelling(swapped).find("(not labelled breadth-first)") != std::string::npos);
 }
+
+TEST_CASE("certificate stream: a mutated record's code is refused with a message, or is the canonical code of a sphere", "[certificate_stream][property]") {
+    // Every record of n <= 9, each mutated many times (a byte changed, a
+    // small entry or a list end put in, bytes cut or inserted): the
+    // verifier's decoder and checks either name a problem, or the record is
+    // a sphere triangulation (connectivity looked for again) labelled by its
+    // canonical code; and a split along any vertex sequence is answered.
+    std::vector<std::string> records;
+    GeneratorOptions g;
+    g.min_n = 4, g.max_n = 9;
+    generate(g, [&](const GeneratedMap& m) { records.push_back(canonical_record(m.to_triangulation())); });
+    std::mt19937 rng(29);
+    long accepted = 0, refused = 0, wrong = 0;
+    verify::Rotation r;
+    std::vector<uint8_t> canon, own;
+    for (int it = 0; it < 40000; ++it) {
+        std::string m = records[rng() % records.size()];
+        switch (rng() % 4) {
+            case 0: m[rng() % m.size()] = static_cast<char>(rng() % 256); break;
+            case 1: m[rng() % m.size()] = static_cast<char>(rng() % 12); break;
+            case 2: m.erase(rng() % m.size(), 1 + rng() % 3); break;
+            default: m.insert(rng() % (m.size() + 1), 1, static_cast<char>(rng() % 12)); break;
+        }
+        if (rng() % 2 && !m.empty()) m[rng() % m.size()] = static_cast<char>(255);
+        std::string e = verify::decode_breadth_first(m, r);
+        if (e.empty()) e = verify::check_sphere(r, true);
+        if (e.empty()) e = verify::check_least_root(r);
+        if (!e.empty()) {
+            ++refused;
+            continue;
+        }
+        ++accepted;
+        wrong += !verify::check_sphere(r, false).empty();
+        verify::canonical_code(r, canon);
+        own.clear();
+        for (size_t v = 0; v < r.size(); ++v) {
+            for (int w : r[v]) own.push_back(static_cast<uint8_t>(w + 1));
+            own.push_back(0);
+        }
+        wrong += canon != own;
+        std::vector<int> cycle;
+        for (int i = 0, k = 3 + static_cast<int>(rng() % 4); i < k; ++i) cycle.push_back(static_cast<int>(rng() % (r.size() + 2)) - 1);
+        int left = 0, right = 0;
+        const std::string s = verify::split_sides(r, cycle, left, right);
+        if (s.empty()) wrong += left + right + static_cast<int>(cycle.size()) != static_cast<int>(r.size());
+    }
+    CHECK(wrong == 0);
+    CHECK(accepted > 0);
+    CHECK(refused > 30000);
+    CHECK(accepted + refused == 40000);
+}
