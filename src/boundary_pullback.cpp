@@ -17,12 +17,6 @@ using namespace vec3;
 
 namespace {
 
-double min_sj(const HexMesh& m) {
-    std::vector<int> all(m.hexes.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-    return min_scaled_jacobian(m, all);
-}
-
 std::string percent(double x) {
     char b[32];
     std::snprintf(b, sizeof b, "%.3f%%", 100 * x);
@@ -39,7 +33,7 @@ PullbackResult pull_back_boundary(HexMesh& m, const BoundarySurface& surface, co
     if (m.hexes.empty()) throw InputError("the mesh has no hexes");
     const auto t0 = std::chrono::steady_clock::now();
     PullbackResult r;
-    r.min_before = r.min_after = min_sj(m);
+    r.min_before = r.min_after = min_scaled_jacobian(m);
     if (!(r.min_before > 0)) throw InputError("the mesh has an inverted hex (minimum scaled Jacobian " + std::to_string(r.min_before) + "): untangle it first");
     const HexTopology t = hex_topology(m);
     std::vector<int> boundary, interior, all_hexes(m.hexes.size());

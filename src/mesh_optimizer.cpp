@@ -297,11 +297,6 @@ double objective(const std::vector<double>& x, std::vector<double>& grad, void* 
     return c->problem->value(x, grad, c->p);
 }
 
-double true_min(const HexMesh& m) {
-    std::vector<int> all(m.hexes.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-    return min_scaled_jacobian(m, all);
-}
 
 }  // namespace
 
@@ -328,7 +323,7 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     if (!(o.tolerance > 0 && o.tolerance < 1)) throw InputError("--tolerance must lie in (0, 1)");
     const auto t0 = std::chrono::steady_clock::now();
     OptimizeResult r;
-    r.before = r.after = true_min(m);
+    r.before = r.after = min_scaled_jacobian(m);
     r.baseline_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Problem pr(m, o);
     if (pr.size() == 0) return r;
@@ -363,7 +358,7 @@ OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
         }
         ++r.steps;
         pr.set(x);
-        const double q = true_min(m);
+        const double q = min_scaled_jacobian(m);
         if (q > r.after) {
             r.after = q;
             best = x;

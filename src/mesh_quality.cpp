@@ -38,6 +38,12 @@ double min_scaled_jacobian(const HexMesh& m, const std::vector<int>& hexes) {
     return q;
 }
 
+double min_scaled_jacobian(const HexMesh& m) {
+    double q = 1;
+    for (int h = 0; h < static_cast<int>(m.hexes.size()); ++h) q = std::min(q, hex_scaled_jacobian(m, h));
+    return q;
+}
+
 namespace {
 
 double centre_jacobian(const HexMesh& m, int h) {

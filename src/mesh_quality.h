@@ -29,6 +29,8 @@ double hex_scaled_jacobian(const HexMesh& m, int h);
 
 /// The smallest over the listed hexes (1 for an empty list). Cost O(list).
 double min_scaled_jacobian(const HexMesh& m, const std::vector<int>& hexes);
+/// The smallest over all of m's hexes (1 for none). Cost O(hexes).
+double min_scaled_jacobian(const HexMesh& m);
 
 enum class QualityMetric {
     corners,  ///< the 8 corners (the paper's and HexaLab's scaled Jacobian)

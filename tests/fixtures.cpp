@@ -208,12 +208,6 @@ hexnode::HexMesh pad(const hexnode::HexMesh& m) {
     return out;
 }
 
-double min_sj(const hexnode::HexMesh& m) {
-    std::vector<int> all(m.hexes.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-    return hexnode::min_scaled_jacobian(m, all);
-}
-
 hexnode::HexMesh grid(int nx, int ny, int nz) {
     hexnode::HexMesh m;
     auto id = [&](int i, int j, int k) { return (k * (ny + 1) + j) * (nx + 1) + i; };

@@ -50,8 +50,6 @@ std::vector<int> random_cycle(const hexnode::Triangulation& t, std::mt19937& rng
 /// scaled by 2 from the origin; the meshes here are star-shaped around it).
 hexnode::HexMesh pad(const hexnode::HexMesh& m);
 
-/// The minimum scaled Jacobian (8 corners) over all hexes of m.
-double min_sj(const hexnode::HexMesh& m);
 
 /// The nx x ny x nz grid of unit cubes, corner (0,0,0), VTK corner order.
 hexnode::HexMesh grid(int nx, int ny, int nz);

@@ -9,6 +9,7 @@
 #include "hex_mesh.h"
 #include "hex_refinement.h"
 #include "local_mesh.h"
+#include "mesh_quality.h"
 #include "signature.h"
 #include "singular_graph.h"
 
@@ -27,7 +28,7 @@ TEST_CASE("hex_refinement: a cube into eight, a grid into its double", "[hex_ref
     const HexMesh r = refine_hex_mesh(cube);
     CHECK(r.hexes.size() == 8);
     CHECK(r.points.size() == 27);
-    CHECK(fixtures::min_sj(r) == Approx(1.0));
+    CHECK(min_scaled_jacobian(r) == Approx(1.0));
     CHECK(inverted_hexes(r).empty());
     check_faces(r);
     // Old points keep their indices; every coordinate is on the half-grid.
@@ -43,7 +44,7 @@ TEST_CASE("hex_refinement: a cube into eight, a grid into its double", "[hex_ref
     const HexMesh g = refine_hex_mesh(fixtures::grid(2, 2, 2), 2);
     CHECK(g.hexes.size() == 512);
     CHECK(g.points.size() == 9 * 9 * 9);
-    CHECK(fixtures::min_sj(g) == Approx(1.0));
+    CHECK(min_scaled_jacobian(g) == Approx(1.0));
     CHECK(refine_hex_mesh(cube, 0).hexes == cube.hexes);
     CHECK_THROWS_WITH(refine_hex_mesh(cube, 5), Catch::Contains("levels must be 0..4, not 5"));
     CHECK_THROWS_AS(refine_hex_mesh(cube, -1), InputError);

@@ -9,6 +9,7 @@
 #include "hex_topology.h"
 #include "local_mesh.h"
 #include "mesh_optimizer.h"
+#include "mesh_quality.h"
 
 using namespace hexnode;
 
@@ -37,7 +38,7 @@ TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[me
     auto r = optimize_mesh(tet, {});
     CHECK(r.after == Approx(b400).margin(0.001));
     CHECK(r.after <= b400 + 1e-9);
-    CHECK(fixtures::min_sj(tet) == Approx(r.after));
+    CHECK(min_scaled_jacobian(tet) == Approx(r.after));
     HexMesh ico = local_mesh(fixtures::from(fixtures::gyroelongated_bipyramid(5)));
     auto q = optimize_mesh(ico, {});
     CHECK(q.after == Approx(0.7608).margin(0.001));
@@ -47,7 +48,7 @@ TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[me
 TEST_CASE("mesh_optimizer: regular meshes go back to cubes", "[mesh_optimizer]") {
     // The octahedron's eight cubes, as local_mesh places them (min SJ 0.29).
     HexMesh oct = local_mesh(fixtures::from(fixtures::bipyramid(4)));
-    const double before = fixtures::min_sj(oct);
+    const double before = min_scaled_jacobian(oct);
     CHECK(before < 0.5);
     auto r = optimize_mesh(oct, {});
     CHECK(r.before == Approx(before));

@@ -31,6 +31,16 @@ TEST_CASE("mesh_quality: a cube, a sheared hex, a mirrored hex", "[mesh_quality]
     auto& h = mir.hexes[0];
     h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
     CHECK(hex_quality(mir, 0, QualityMetric::corners) == Approx(-1.0));
+    // The minimum over all hexes: a 2 x 1 x 1 grid whose second hex has its
+    // far top edge moved by 1 along y (the first stays a cube); no hexes at
+    // all give 1.
+    HexMesh two = fixtures::grid(2, 1, 1);
+    for (int c = 4; c < 8; ++c)
+        if (two.points[two.hexes[1][c]][0] > 1.5) two.points[two.hexes[1][c]][1] += 1;
+    CHECK(min_scaled_jacobian(two) == Approx(min_scaled_jacobian(two, {0, 1})));
+    CHECK(min_scaled_jacobian(two) == Approx(hex_scaled_jacobian(two, 1)));
+    CHECK(min_scaled_jacobian(two) < 0.99);
+    CHECK(min_scaled_jacobian(HexMesh{}) == 1.0);
 }
 
 TEST_CASE("mesh_quality: the report, and a mesh inverted as a whole", "[mesh_quality]") {

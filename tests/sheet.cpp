@@ -43,9 +43,7 @@ TEST_CASE("sheet: one face of a grid grows into its whole layer, and inflates", 
     CHECK(inf.mesh.hexes.size() == 27 + 9);
     CHECK(inf.mesh.points.size() == 64 + 16);
     CHECK(inf.copies.size() == 16);
-    std::vector<int> all(inf.mesh.hexes.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-    CHECK(min_scaled_jacobian(inf.mesh, all) > 0.5);
+    CHECK(min_scaled_jacobian(inf.mesh) > 0.5);
     // Still a grid: no singular edge, every interior link an octahedron.
     auto g = singular_graph(inf.mesh);
     for (auto& e : g.edges) CHECK_FALSE(e.singular());
@@ -145,9 +143,7 @@ void check_valid(const HexMesh& m) {
         }
     }
     CHECK(not_spheres == 0);
-    std::vector<int> all(m.hexes.size());
-    std::iota(all.begin(), all.end(), 0);
-    CHECK(min_scaled_jacobian(m, all) > 0);
+    CHECK(min_scaled_jacobian(m) > 0);
 }
 
 /// A crossing sheet's inflation of the 3 x 3 x 3 grid must be a finer grid:
@@ -162,9 +158,7 @@ void check_finer_grid(const Inflated& inf, size_t hexes, size_t points) {
     CHECK(g.nodes.empty());
     for (int v = 0; v < static_cast<int>(inf.mesh.points.size()); ++v)
         if (!g.boundary_vertex[v]) CHECK(classify(vertex_link(inf.mesh, g, v)).kind == TypeClass::regular);
-    std::vector<int> all(inf.mesh.hexes.size());
-    std::iota(all.begin(), all.end(), 0);
-    CHECK(min_scaled_jacobian(inf.mesh, all) > 0.3);
+    CHECK(min_scaled_jacobian(inf.mesh) > 0.3);
 }
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "fixtures.h"
+#include "mesh_quality.h"
 #include "untangler.h"
 
 using namespace hexnode;
@@ -25,12 +26,12 @@ TEST_CASE("untangler: a vertex pushed through its neighbour comes back, the rest
     HexMesh g = fixtures::grid(3, 3, 3);
     g.points[21][0] += 1.3;
     const HexMesh before = g;
-    const double start = fixtures::min_sj(g);
+    const double start = min_scaled_jacobian(g);
     CHECK(start == Approx(-1));
     auto r = untangle(g, {21}, all_hexes(g));
     CHECK(r.ok);
     CHECK(r.before == Approx(start));
-    CHECK(r.after == Approx(fixtures::min_sj(g)));
+    CHECK(r.after == Approx(min_scaled_jacobian(g)));
     CHECK(r.after > 0);
     CHECK(r.evaluations > 1);
     for (size_t v = 0; v < g.points.size(); ++v)
