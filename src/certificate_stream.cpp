@@ -77,7 +77,7 @@ namespace {
 /// past the list (stale bytes of the row) all come after it.
 int index_in(const GeneratedMap& m, int w, int v) {
     using Bytes = uint8_t __attribute__((vector_size(16)));
-    for (int base = 0;; base += 16) {
+    for (int base = 0; base < kGeneratorMaxN; base += 16) {
         Bytes row;
         std::memcpy(&row, m.adj[w] + base, 16);
         const Bytes eq = row == static_cast<uint8_t>(v);
@@ -86,6 +86,7 @@ int index_in(const GeneratedMap& m, int w, int v) {
         if (half[0]) return base + (__builtin_ctzll(half[0]) >> 3);
         if (half[1]) return base + 8 + (__builtin_ctzll(half[1]) >> 3);
     }
+    throw std::logic_error("canonical_record_code: " + std::to_string(v) + " is not listed at " + std::to_string(w));
 }
 
 /// The record's code of m (without its first byte, n) from root (v0, i0)

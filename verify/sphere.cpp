@@ -308,8 +308,7 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
         }
         ++p;  // the list's 255
         if (i >= kNone) return fail("record code: vertex " + S(q) + " has degree " + S(i) + " >= 255");
-        prev[head] = static_cast<uint8_t>(last);
-        if (i > 0) after[a - 1] = static_cast<uint8_t>(head);
+        if (i > 0) prev[head] = static_cast<uint8_t>(last), after[a - 1] = static_cast<uint8_t>(head);  // the cycle closes
         VertexSet& set = adj[q];
         set.w[0] = low, set.w[1] = high[0], set.w[2] = high[1], set.w[3] = high[2];
         const int members = (high[0] | high[1] | high[2]) == 0 ? VertexSet::count_word(low) : set.count();
