@@ -146,6 +146,16 @@ const uint8_t* Rotation::positions() const {
     return at;
 }
 
+void Rotation::prepare(int n, size_t darts) {
+    positioned_ = false;
+    first_.resize(n + 1);
+    if (nb_.size() < darts) nb_.resize(darts);
+    if (tails_.size() < darts) tails_.resize(darts), after_.resize(darts);
+    at_.assign(static_cast<size_t>(n) * n, kNoPosition);
+    before_.assign(static_cast<size_t>(n) * n, kNoPosition);
+    adj_.resize(n);
+}
+
 const uint8_t* Rotation::predecessors() const {
     positions();
     return before_.data();
@@ -178,12 +188,7 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
     // Filled in place, with no call per vertex: out's arrays are sized
     // once (nb to the bytes, an upper bound, trimmed at the end) and keep
     // their storage from record to record.
-    out.positioned_ = false;
-    out.first_.resize(n + 1);
-    if (out.nb_.size() < b.size()) out.nb_.resize(b.size());
-    out.at_.assign(static_cast<size_t>(n) * n, kNone);
-    out.before_.assign(static_cast<size_t>(n) * n, kNone);
-    if (out.tails_.size() < b.size()) out.tails_.resize(b.size()), out.after_.resize(b.size());
+    out.prepare(n, b.size());
     out.adj_.assign(n, VertexSet());
     int* first = out.first_.data();
     int* nb = out.nb_.data();
@@ -249,13 +254,7 @@ std::string decode_breadth_first(std::string_view b, Rotation& out) {
     // As decode_planar_code: arrays sized once, kept from record to record
     // (nb: one entry per byte, plus each list's first, an upper bound);
     // each neighbour set is written whole once its list is read.
-    out.positioned_ = false;
-    out.first_.resize(n + 1);
-    if (out.nb_.size() < size + n) out.nb_.resize(size + n);
-    out.at_.assign(static_cast<size_t>(n) * n, kNone);
-    out.before_.assign(static_cast<size_t>(n) * n, kNone);
-    out.adj_.resize(n);
-    if (out.tails_.size() < size + n) out.tails_.resize(size + n), out.after_.resize(size + n);
+    out.prepare(n, size + n);
     uint8_t *tails = out.tails_.data(), *after = out.after_.data();
     int* first = out.first_.data();
     int* nb = out.nb_.data();
@@ -573,6 +572,31 @@ bool same_map_up_to_reversal(const Rotation& a, const Rotation& b) {
 }
 
 namespace {
+/// The keys of the roots at v (least_roots), for a vertex of degree d
+/// <= 8: key(v, i, ccw) and key(v, i, cw) are rotations of two numbers,
+/// the degrees of v's neighbours read from r[v][0] counter-clockwise and
+/// clockwise, a byte each, the first the most significant. Built with d =
+/// 0 (a degree above 8, where least_roots keys nothing), every key is 0.
+struct RootKeys {
+    uint64_t ccw = 0, cw = 0, mask = 0;
+    int bits = 0;
+    RootKeys(const Rotation& r, int v, int d) : bits(8 * d) {
+        const Rotation::List l = r[v];
+        uint8_t g[8];
+        for (int t = 0; t < d; ++t) g[t] = static_cast<uint8_t>(r[l[t]].size());
+        for (int t = 0; t < d; ++t) ccw = ccw << 8 | g[t], cw = cw << 8 | g[t == 0 ? 0 : d - t];
+        mask = bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
+    }
+    static uint64_t rotate(uint64_t x, int s, int bits, uint64_t mask) { return s == 0 ? x : ((x << s) | (x >> (bits - s))) & mask; }
+    /// The key from r[v][i]: counter-clockwise, the sequence from entry i
+    /// on; clockwise, the reversed sequence from its entry (d - i) % d on.
+    uint64_t at(int i, int dir) const {
+        if (bits == 0) return 0;
+        const int d = bits / 8;
+        return dir > 0 ? rotate(ccw, 8 * i, bits, mask) : rotate(cw, 8 * ((d - i) % d), bits, mask);
+    }
+};
+
 /// The roots of the canonical code in each orientation o (0: ccw, 1: cw):
 /// the darts (v, i) such that v has the least degree d and the degrees of
 /// v's d neighbours, read from r[v][i] in direction o, form the least
@@ -590,20 +614,14 @@ void least_roots(const Rotation& r, uint64_t key[2], std::vector<std::pair<int, 
     const int d = static_cast<int>(dmin), keyed = d <= 8 ? d : 0;
     for (int o = 0; o < 2; ++o) key[o] = ~uint64_t{0}, roots[o].clear();
     for (int v = 0; v < n; ++v) {
-        const Rotation::List l = r[v];
-        if (static_cast<int>(l.size()) != d) continue;
-        uint8_t deg[8];
-        for (int t = 0; t < keyed; ++t) deg[t] = static_cast<uint8_t>(r[l[t]].size());
-        for (int i = 0; i < d; ++i) {
-            uint64_t ccw = 0, cw = 0;
-            for (int t = 0, j = i, jj = i; t < keyed; ++t, j = j + 1 == d ? 0 : j + 1, jj = jj == 0 ? d - 1 : jj - 1)
-                ccw = ccw << 8 | deg[j], cw = cw << 8 | deg[jj];
+        if (static_cast<int>(r[v].size()) != d) continue;
+        const RootKeys keys(r, v, keyed);
+        for (int i = 0; i < d; ++i)
             for (int o = 0; o < 2; ++o) {
-                const uint64_t k = o ? cw : ccw;
+                const uint64_t k = keys.at(i, o ? -1 : +1);
                 if (k < key[o]) key[o] = k, roots[o].clear();
                 if (k == key[o]) roots[o].emplace_back(v, i);
             }
-        }
     }
 }
 
@@ -685,30 +703,6 @@ int compare_with_own_code(const Rotation& r, int v0, int i0, int dir) {
     return 0;  // both codes list every vertex: one map, seen from two roots
 }
 
-/// The keys of the roots at v (least_roots), for a vertex of degree d
-/// <= 8: key(v, i, ccw) and key(v, i, cw) are rotations of two numbers,
-/// the degrees of v's neighbours read from r[v][0] counter-clockwise and
-/// clockwise, a byte each, the first the most significant. Built with d =
-/// 0 (a degree above 8, where least_roots keys nothing), every key is 0.
-struct RootKeys {
-    uint64_t ccw = 0, cw = 0, mask = 0;
-    int bits = 0;
-    RootKeys(const Rotation& r, int v, int d) : bits(8 * d) {
-        const Rotation::List l = r[v];
-        uint8_t g[8];
-        for (int t = 0; t < d; ++t) g[t] = static_cast<uint8_t>(r[l[t]].size());
-        for (int t = 0; t < d; ++t) ccw = ccw << 8 | g[t], cw = cw << 8 | g[t == 0 ? 0 : d - t];
-        mask = bits == 64 ? ~uint64_t{0} : (uint64_t{1} << bits) - 1;
-    }
-    static uint64_t rotate(uint64_t x, int s, int bits, uint64_t mask) { return s == 0 ? x : ((x << s) | (x >> (bits - s))) & mask; }
-    /// The key from r[v][i]: counter-clockwise, the sequence from entry i
-    /// on; clockwise, the reversed sequence from its entry (d - i) % d on.
-    uint64_t at(int i, int dir) const {
-        if (bits == 0) return 0;
-        const int d = bits / 8;
-        return dir > 0 ? rotate(ccw, 8 * i, bits, mask) : rotate(cw, 8 * ((d - i) % d), bits, mask);
-    }
-};
 }  // namespace
 
 std::string check_canonical_labelling(const Rotation& r) {

@@ -111,6 +111,11 @@ private:
     mutable std::vector<uint8_t> at_, before_, tails_, after_;
     mutable std::vector<VertexSet> adj_;
     mutable bool positioned_ = false, simple_ = false;
+    /// For the decoders: n + 1 list starts, at least `darts` entries in nb
+    /// and the dart arrays (kept from record to record), and the position
+    /// and predecessor tables cleared. The neighbour sets are sized, not
+    /// cleared: each decoder writes them its own way.
+    void prepare(int n, size_t darts);
     friend std::string decode_planar_code(std::string_view bytes, Rotation& out);
     friend std::string decode_breadth_first(std::string_view bytes, Rotation& out);
 };
