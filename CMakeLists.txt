@@ -90,6 +90,10 @@ add_library(hexnode_core STATIC
   src/mesh_format.cpp
   src/mesh_optimizer.cpp
   src/boundary_surface.cpp
+  src/boundary_features.cpp
+  src/vertex_search.cpp
+  src/shape_optimizer.cpp
+  src/shape_comparison.cpp
   src/boundary_pullback.cpp
   src/mesh_quality.cpp
   src/mesh_scan.cpp
@@ -131,6 +135,7 @@ add_executable(hexnode
   enumerate/cmd_refine.cpp
   enumerate/cmd_prove.cpp
   enumerate/cmd_quality.cpp
+  enumerate/cmd_compare.cpp
   enumerate/cmd_split.cpp
   enumerate/cmd_tables.cpp
   enumerate/cmd_run.cpp
@@ -169,6 +174,10 @@ add_executable(hexnode_tests
   tests/mesh_format.cpp
   tests/mesh_optimizer.cpp
   tests/boundary_surface.cpp
+  tests/boundary_features.cpp
+  tests/shape_comparison.cpp
+  tests/shape_optimizer.cpp
+  tests/vertex_search.cpp
   tests/boundary_pullback.cpp
   tests/mesh_quality.cpp
   tests/mesh_scan.cpp

@@ -51,7 +51,9 @@ void add_decompose(CLI::App& app) {
         unsigned seed = 0;
         double max_boundary_distance = 0.10;
         int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 6, rings = 1, relax_placements = 4;
-        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false;
+        double feature_angle = 30;
+        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false, free_boundary = false,
+             no_optimize = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
@@ -74,6 +76,12 @@ void add_decompose(CLI::App& app) {
                     "take a relaxed placement only where the boundary stays this close to the input's surface (a fraction of its diagonal, 0..1)")
         ->capture_default_str();
     cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str();
+    cmd->add_flag("--free-boundary", o->free_boundary,
+                  "let the boundary move: sheets' boundary copies placed freely, relaxations with a free boundary, no shape optimisation (the paper's protocol)");
+    cmd->add_flag("--no-optimize", o->no_optimize, "skip the last stage, the optimisation with the boundary kept on the input's shape");
+    cmd->add_option("--feature-angle", o->feature_angle, "feature curves: boundary edges whose quads meet at this angle or more (degrees), kept as curves")
+        ->capture_default_str()
+        ->check(CLI::Range(0.001, 179.999));
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -103,6 +111,9 @@ void add_decompose(CLI::App& app) {
         d.rings = o->rings;
         d.relax_placements = o->relax_placements;
         d.max_boundary_distance = o->max_boundary_distance;
+        d.keep_shape = !o->free_boundary;
+        d.optimize = !o->no_optimize;
+        d.feature_angle = o->feature_angle;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);
@@ -131,6 +142,19 @@ void add_decompose(CLI::App& app) {
                              {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
                                          {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
             for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
+            j["stages"] = nlohmann::json::array();
+            for (auto& s : r.stages)
+                j["stages"].push_back({{"stage", s.name},
+                                       {"nodes", s.nodes},
+                                       {"hexes", s.hexes},
+                                       {"inverted", s.inverted},
+                                       {"min_scaled_jacobian", s.min_sj},
+                                       {"boundary_to_input", s.to_input},
+                                       {"input_to_boundary", s.from_input},
+                                       {"input_features", s.features},
+                                       {"input_features_kept", s.features_kept},
+                                       {"seconds", s.seconds}});
+            j["keep_shape"] = d.keep_shape;
             if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
             if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only where a dead end tried them
             if (r.boundary_distance > 0) j["boundary_distance"] = r.boundary_distance;            // only where the boundary moved
@@ -184,6 +208,15 @@ void add_decompose(CLI::App& app) {
                               "  (relaxing moved the boundary: its farthest vertex is %.2f%% of the diagonal off the input's surface; optimize --onto %s "
                               "pulls it back)\n",
                               100 * r.boundary_distance, o->in.c_str());
+                std::cout << buf;
+            }
+            for (auto& s : r.stages) {
+                char buf[400];
+                std::snprintf(buf, sizeof buf,
+                              "  stage %-18s %ld nodes, %ld hexes, %ld inverted, min SJ %.4f, boundary %.3f%% / %.3f%% off (to / from the input), "
+                              "features %ld of %ld kept, %.1f s\n",
+                              (s.name + ":").c_str(), s.nodes, s.hexes, s.inverted, s.min_sj, 100 * s.to_input, 100 * s.from_input, s.features_kept,
+                              s.features, s.seconds);
                 std::cout << buf;
             }
             std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()

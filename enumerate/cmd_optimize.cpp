@@ -10,6 +10,8 @@
 #include "mesh_format.h"
 #include "boundary_pullback.h"
 #include "mesh_optimizer.h"
+#include "shape_comparison.h"
+#include "shape_optimizer.h"
 
 namespace hexnode::cli {
 
@@ -17,7 +19,8 @@ namespace {
 
 struct Opt {
     std::string in, out, onto;
-    bool fixed = false, sliding = false, json = false, strict = false;
+    bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false;
+    double feature_angle = 30;
     int max_iterations = 2000, stages = 10;
 };
 
@@ -63,6 +66,50 @@ void pull_back(const Opt& o, HexMesh& m) {
     }
 }
 
+/// optimize --keep-shape: the mesh's own features kept (shape_optimizer.h).
+void keep_shape(const Opt& o, HexMesh& m) {
+    if (m.hexes.empty()) throw InputError(o.in + ": the mesh has no hexes");
+    const HexMesh input = m;
+    const BoundaryFeatures features(m, o.feature_angle);
+    features.label(m);
+    ShapeOptimizeOptions so;
+    const bool tty = stderr_is_terminal();
+    if (tty) so.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+    const ShapeOptimizeResult r = optimize_keeping_shape(m, features, so);
+    if (tty) std::cerr << "\r\033[K";
+    const ShapeComparison c = compare_shapes(input, m, o.feature_angle);
+    AtomicFile f(o.out);
+    write_hex_mesh(m, o.out, f.stream(), "hexnode optimize --keep-shape of " + o.in);
+    f.commit();
+    if (o.json) {
+        std::cout << nlohmann::json{{"input", o.in},
+                                    {"output", o.out},
+                                    {"hexes", m.hexes.size()},
+                                    {"keep_shape", true},
+                                    {"min_sj_before", r.before},
+                                    {"min_sj_after", r.after},
+                                    {"rounds", r.rounds},
+                                    {"corners", r.corners_fixed},
+                                    {"curve_vertices", r.curve_vertices},
+                                    {"surface_vertices", r.surface_vertices},
+                                    {"boundary_to_input", c.b_to_a},
+                                    {"input_to_boundary", c.a_to_b},
+                                    {"input_features", c.a_features},
+                                    {"input_features_kept", c.a_features_kept},
+                                    {"seconds", r.seconds}}
+                         .dump(2)
+                  << "\n";
+        return;
+    }
+    char line[900];
+    std::snprintf(line, sizeof line,
+                  "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f with its shape kept (%d rounds, %.2f s; %ld corners fixed, %ld vertices on "
+                  "curves, %ld on patches; boundary %.3f%% / %.3f%% off, features %ld of %ld kept) -> %s\n",
+                  o.in.c_str(), m.hexes.size(), r.before, r.after, r.rounds, r.seconds, r.corners_fixed, r.curve_vertices, r.surface_vertices, 100 * c.b_to_a,
+                  100 * c.a_to_b, c.a_features_kept, c.a_features, o.out.c_str());
+    std::cout << line;
+}
+
 }  // namespace
 
 void add_optimize(CLI::App& app) {
@@ -77,6 +124,15 @@ void add_optimize(CLI::App& app) {
                     "with a sliding boundary; exit 3 when a stage cannot keep every hex valid (the mesh is written as far as it got)")
         ->excludes("--fixed-boundary")
         ->excludes("--sliding-boundary");
+    cmd->add_flag("--keep-shape", o->keep_shape,
+                  "keep the mesh's own shape: boundary vertices slide on its patches and feature curves, corners stay (shape_optimizer.h; the "
+                  "baseline decompose is measured against)")
+        ->excludes("--fixed-boundary")
+        ->excludes("--sliding-boundary")
+        ->excludes("--onto");
+    cmd->add_option("--feature-angle", o->feature_angle, "with --keep-shape: feature edges meet at this angle or more (degrees)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.001, 179.999));
     cmd->add_option("--stages", o->stages, "with --onto: the stages (1..100)")->capture_default_str();
     cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
@@ -85,6 +141,7 @@ void add_optimize(CLI::App& app) {
         if (!mesh_format_of(o->out)) throw InputError("-o " + o->out + ": unknown mesh format (" + mesh_extensions_text() + ")");
         HexMesh m = read_hex_mesh(o->in, o->strict);
         if (!o->onto.empty()) return pull_back(*o, m);
+        if (o->keep_shape) return keep_shape(*o, m);
         OptimizeOptions p;
         p.fixed_boundary = o->fixed;
         p.sliding_boundary = o->sliding;

@@ -34,6 +34,7 @@ void add_draw_recipe(CLI::App& app);
 void add_atlas(CLI::App& app);
 void add_decompose(CLI::App& app);
 void add_quality(CLI::App& app);
+void add_compare(CLI::App& app);
 void add_optimize(CLI::App& app);
 void add_refine(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     hexnode::cli::add_local_mesh(app);
     hexnode::cli::add_decompose(app);
     hexnode::cli::add_quality(app);
+    hexnode::cli::add_compare(app);
     hexnode::cli::add_optimize(app);
     hexnode::cli::add_refine(app);
     hexnode::cli::add_draw(app);

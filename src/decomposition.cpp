@@ -10,6 +10,7 @@
 #include <random>
 #include <tuple>
 
+#include "boundary_features.h"
 #include "boundary_surface.h"
 #include "canonical.h"
 #include "certificate_db.h"
@@ -17,8 +18,11 @@
 #include "error.h"
 #include "hex_topology.h"
 #include "mesh_optimizer.h"
+#include "mesh_quality.h"
 #include "minimal_tree.h"
 #include "recipe_tree.h"
+#include "shape_comparison.h"
+#include "shape_optimizer.h"
 #include "sheet.h"
 #include "signature.h"
 #include "singular_graph.h"
@@ -203,19 +207,62 @@ NodePotential node_potential(const HexMesh& m, CertificateDb* db) {
 }
 
 namespace {
-DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o);
+
+DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o, const BoundaryFeatures* features);
+
+/// What the pipeline's stage `name` left: m measured against the input.
+DecomposeStage measure(const std::string& name, const HexMesh& input, const HexMesh& m, CertificateDb* db, double angle, double seconds) {
+    DecomposeStage s;
+    s.name = name;
+    s.nodes = node_potential(m, db).nodes;
+    s.hexes = static_cast<long>(m.hexes.size());
+    s.inverted = static_cast<long>(inverted_hexes(m).size());
+    s.min_sj = min_scaled_jacobian(m);
+    const ShapeComparison c = compare_shapes(input, m, angle);
+    s.to_input = c.b_to_a, s.from_input = c.a_to_b;
+    s.features = c.a_features, s.features_kept = c.a_features_kept;
+    s.seconds = seconds;
+    return s;
+}
+
+double since(std::chrono::steady_clock::time_point t0) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+
 }  // namespace
 
 DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o) {
-    DecomposeResult r = search(input, db, o);
+    if (!(o.feature_angle > 0 && o.feature_angle < 180))
+        throw InputError("the feature angle " + std::to_string(o.feature_angle) + " is outside (0, 180) degrees");
+    auto t0 = std::chrono::steady_clock::now();
+    std::unique_ptr<BoundaryFeatures> features;
+    if (o.keep_shape && !input.hexes.empty()) {
+        check_faces(input);
+        features = std::make_unique<BoundaryFeatures>(input, o.feature_angle);
+    }
+    const bool staged = !input.hexes.empty();
+    DecomposeResult r;
+    if (staged) r.stages.push_back(measure("input", input, input, db, o.feature_angle, since(t0)));
+    t0 = std::chrono::steady_clock::now();
+    {
+        DecomposeResult found = search(input, db, o, features.get());
+        std::swap(found.stages, r.stages);
+        r = std::move(found);
+    }
+    if (staged) r.stages.push_back(measure("inflations", input, r.mesh, db, o.feature_angle, since(t0)));
+    if (features && o.optimize && staged) {
+        t0 = std::chrono::steady_clock::now();
+        ShapeOptimizeOptions so;
+        if (o.progress) so.progress = o.progress;
+        optimize_keeping_shape(r.mesh, *features, so);
+        r.stages.push_back(measure("shape optimisation", input, r.mesh, db, o.feature_angle, since(t0)));
+    }
     bool moved = false;  // by a relaxation or a relaxed placement (free boundary)
     for (const DecomposeStep& s : r.steps) moved = moved || s.relaxed || s.placed_by_relaxation;
-    if (moved) r.boundary_distance = BoundarySurface(input).farthest(r.mesh);
+    if (moved && !features) r.boundary_distance = BoundarySurface(input).farthest(r.mesh);
     return r;
 }
 
 namespace {
-DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o) {
+DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeOptions& o, const BoundaryFeatures* features) {
     if (o.max_inflations < 1 || o.max_inflations > 100000)
         throw InputError("--max-inflations " + std::to_string(o.max_inflations) + " outside 1..100000");
     if (o.max_candidates < 1 || o.max_candidates > 100000)
@@ -233,6 +280,17 @@ DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeO
     Costs costs(db);
     DecomposeResult res;
     res.mesh = input;
+    if (features) features->label(res.mesh);
+    // A relaxation: the whole mesh optimised, its boundary on the input's
+    // shape (features) or free; returns (before, after, boundary drift).
+    auto relax_mesh = [&](HexMesh& m) {
+        if (features) {
+            const ShapeOptimizeResult r = optimize_keeping_shape(m, *features);
+            return std::tuple(r.before, r.after, 0.0);
+        }
+        const OptimizeResult r = optimize_mesh(m, OptimizeOptions());
+        return std::tuple(r.before, r.after, r.boundary_drift);
+    };
     Scan cur = scan(input, costs, true);
     if (!cur.invalid.empty()) throw InputError("the input mesh is not valid: " + cur.invalid);
     res.nodes_before = static_cast<long>(cur.nodes.size());
@@ -439,7 +497,7 @@ DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeO
                     if (pass == 0) retry[i] = !grown.ok;
                     if (!grown.ok) {
                         reject("sheet: " + grown.failure);
-                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise, o.rings)).ok) {
+                    } else if (!(inf = inflate_sheet(res.mesh, topo, grown.faces, o.minimise, o.rings, features)).ok) {
                         reject("inflation: " + inf.failure);
                         if (inf.unplaced && at_dead_end_search && static_cast<int>(unplaced.size()) < o.relax_placements)
                             if (Scan s = scan(inf.mesh, costs, true); s.invalid.empty() && s.lower_than(cur)) {
@@ -495,19 +553,19 @@ DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeO
             // built at the first such dead end.)
             if (!input_surface) input_surface = std::make_unique<BoundarySurface>(input);
             for (auto& u : unplaced) {
-                const OptimizeResult r = optimize_mesh(u.mesh, OptimizeOptions());
+                const auto [before, after, drift] = relax_mesh(u.mesh);
                 ++res.placement_relaxations;
                 if (o.progress)
-                    o.progress("decompose: a placement relaxed (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
-                if (r.after <= 0) continue;
+                    o.progress("decompose: a placement relaxed (minimum scaled Jacobian " + std::to_string(before) + " -> " + std::to_string(after) + ")");
+                if (after <= 0) continue;
                 const double off = input_surface->farthest(u.mesh);
                 if (off > o.max_boundary_distance) {
                     ++res.placements_too_far;
                     continue;
                 }
                 u.step.placed_by_relaxation = true;
-                u.step.placement_min_before = r.before, u.step.placement_min_after = r.after;
-                u.step.placement_boundary_drift = r.boundary_drift;
+                u.step.placement_min_before = before, u.step.placement_min_after = after;
+                u.step.placement_boundary_drift = drift;
                 u.step.placement_boundary_distance = off;
                 restarts_left = 0;  // a commitment, as an escape: no restart undoes it
                 take(std::move(u.step), std::move(u.mesh), std::move(u.scan), position);
@@ -520,12 +578,12 @@ DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeO
             // A dead end after the restarts: optimise the positions (free
             // boundary) and try this step again.
             relaxed_here = true;
-            const OptimizeResult r = optimize_mesh(res.mesh, OptimizeOptions());
+            const auto [before, after, drift] = relax_mesh(res.mesh);
             relaxation.done = true;
-            relaxation.before = r.before, relaxation.after = r.after;
-            relaxation.drift = r.boundary_drift;
+            relaxation.before = before, relaxation.after = after;
+            relaxation.drift = drift;
             ++res.relaxations;
-            if (o.progress) o.progress("decompose: relaxed the mesh at a dead end (minimum scaled Jacobian " + std::to_string(r.before) + " -> " + std::to_string(r.after) + ")");
+            if (o.progress) o.progress("decompose: relaxed the mesh at a dead end (minimum scaled Jacobian " + std::to_string(before) + " -> " + std::to_string(after) + ")");
             cur = scan(res.mesh, costs, true);
             continue;
         }
@@ -553,6 +611,7 @@ DecomposeResult search(const HexMesh& input, CertificateDb* db, const DecomposeO
                 res.stop_reason += buf;
             }
             if (!rejected.empty()) res.stop_reason += "; first: " + rejected.front();
+            if (features) res.stop_reason += " (the boundary was held on the input's shape; --free-boundary lets it move)";
             res.rejected = rejected;
             break;
         }

@@ -116,7 +116,32 @@ struct DecomposeOptions {
     /// hexes cannot be untangled, further rings of interior vertices move
     /// too. 1 (the default) moves only the sheet's hexes.
     int rings = 1;
+    /// Keep the input's shape (boundary_features.h): every inflation puts
+    /// its boundary copies on the input's patches, feature curves and
+    /// corners, and every relaxation (relax, relax_placements) optimises
+    /// with the boundary held there (shape_optimizer.h) instead of free.
+    /// false: the boundary is free to move, as before (--free-boundary).
+    bool keep_shape = true;
+    /// Feature edges: boundary edges whose quads meet at this angle or more
+    /// (degrees, in (0, 180)).
+    double feature_angle = 30;
+    /// With keep_shape, the last stage: optimise the decomposed mesh with
+    /// its boundary on the input's shape (shape_optimizer.h).
+    bool optimize = true;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
+};
+
+/// A stage of the pipeline, as measured at its end.
+struct DecomposeStage {
+    std::string name;               ///< "input", "inflations", "shape optimisation"
+    long nodes = 0, hexes = 0, inverted = 0;
+    double min_sj = 0;              ///< minimum scaled Jacobian (8 corners)
+    /// The boundary's distance from the input's and the input's from it
+    /// (shape_comparison.h, over the input's diagonal), and the input's
+    /// feature-edge samples within 0.5% of a feature edge of the stage's.
+    double to_input = 0, from_input = 0;
+    long features = 0, features_kept = 0;
+    double seconds = 0;             ///< the stage's own time
 };
 
 struct DecomposeStep {
@@ -176,6 +201,7 @@ struct DecomposeResult {
     /// over its bounding box diagonal (boundary_surface.h; `optimize --onto`
     /// pulls it back, boundary_pullback.h); else 0.
     double boundary_distance = 0;
+    std::vector<DecomposeStage> stages;  ///< the input, after the inflations, after the shape optimisation (with keep_shape)
 };
 
 /// Decompose m (a valid hex mesh: check_faces and every interior vertex's

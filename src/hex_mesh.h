@@ -37,6 +37,12 @@ struct HexMesh {
     /// vertices as the file does.
     int first_index = 0;
     std::vector<std::string> warnings;
+    /// The boundary patch of each hex's faces (by local face, kHexFace's
+    /// order; -1 for an interior face), or empty: the labels through which
+    /// a decomposition keeps the input's shape (boundary_features.h). Set
+    /// by BoundaryFeatures::label, extended by inflate_sheet; no reader or
+    /// writer touches it.
+    std::vector<std::array<int, 6>> face_patch;
 };
 
 /// The frame table above: kCornerFrame[i] = the corners joined to corner i.

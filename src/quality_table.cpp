@@ -74,7 +74,11 @@ void decompose_row(QualityRow& r, Pending& p, CertificateDb* db, const std::func
     r.hexes = static_cast<long>(p.original.hexes.size());
     r.original_bound = min_sj_upper_bound(p.original);
     const auto t0 = std::chrono::steady_clock::now();
-    DecomposeResult d = decompose(p.original, db, {});
+    // The paper's protocol: the boundary free throughout (Table 1 optimises
+    // both meshes with a free boundary), so no shape is kept here.
+    DecomposeOptions paper;
+    paper.keep_shape = false;
+    DecomposeResult d = decompose(p.original, db, paper);
     r.decompose_seconds = seconds_since(t0);
     r.nodes = d.nodes_before;
     r.nodes_left = static_cast<long>(d.nodes_left.size());

@@ -1,9 +1,11 @@
 #include "sheet.h"
 
+#include "boundary_features.h"
 #include "error.h"
 #include "mesh_quality.h"
 #include "singular_graph.h"
 #include "untangler.h"
+#include "vertex_search.h"
 
 #include <algorithm>
 #include <cmath>
@@ -610,74 +612,6 @@ private:
     }
 };
 
-/// Untangle by search: move each of `movable` (a pattern search over the six axis
-/// directions, the step halved on failure) to raise the smallest scaled
-/// Jacobian of its hexes, sweeping until every hex of `hexes` is valid or
-/// nothing improves. `vertex_hexes[i]` lists the hexes at movable[i].
-///
-/// A trial position of x changes only the corners that x is at or joined
-/// to (4 of each hex's 8); the others bound what x can reach. A trial is
-/// rejected at the first moving corner no better than the best so far, and
-/// a vertex whose fixed corners already bound it is left at once. The
-/// accepted moves, hence the result, are those of evaluating every corner
-/// of every trial (a minimum is exact in any order).
-bool search_untangle(HexMesh& m, const std::vector<int>& movable, const std::vector<std::vector<int>>& vertex_hexes,
-              const std::vector<int>& hexes, double scale) {
-    std::vector<std::pair<int, int>> moving;  // (hex, corner) changed by the vertex being moved
-    for (int sweep = 0; sweep < 40; ++sweep) {
-        if (min_scaled_jacobian(m, hexes) > 0) return true;
-        bool improved = false;
-        for (size_t i = 0; i < movable.size(); ++i) {
-            const int x = movable[i];
-            auto& p = m.points[x];
-            moving.clear();
-            double fixed = 1;  // the smallest corner x does not change
-            for (int h : vertex_hexes[i]) {
-                const auto& hx = m.hexes[h];
-                const int at = static_cast<int>(std::find(hx.begin(), hx.end(), x) - hx.begin());
-                for (int c = 0; c < 8; ++c) {
-                    const auto& fr = kCornerFrame[c];
-                    if (c == at || fr[0] == at || fr[1] == at || fr[2] == at) moving.emplace_back(h, c);
-                    else fixed = std::min(fixed, corner_scaled_jacobian(m, h, c));
-                }
-            }
-            double best = fixed;
-            for (auto [h, c] : moving) best = std::min(best, corner_scaled_jacobian(m, h, c));
-            if (best > 0.2) continue;
-            // Whether x's trial position beats best (then best is its minimum).
-            auto better = [&] {
-                const double bar = best + 1e-12;
-                if (fixed <= bar) return false;
-                double q = fixed;
-                for (auto [h, c] : moving) {
-                    q = std::min(q, corner_scaled_jacobian(m, h, c));
-                    if (q <= bar) return false;
-                }
-                best = q;
-                return true;
-            };
-            for (double step = 0.25 * scale; step > 1e-4 * scale && fixed > best + 1e-12; step /= 2) {
-                bool moved = true;
-                while (moved) {
-                    moved = false;
-                    for (int axis = 0; axis < 3; ++axis)
-                        for (double sgn : {1.0, -1.0}) {
-                            const double old = p[axis];
-                            p[axis] += sgn * step;
-                            if (better()) {
-                                moved = improved = true;
-                            } else {
-                                p[axis] = old;
-                            }
-                        }
-                }
-            }
-        }
-        if (!improved) break;
-    }
-    return min_scaled_jacobian(m, hexes) > 0;
-}
-
 std::array<double, 3> centroid(const HexMesh& m, int h) {
     std::array<double, 3> c{0, 0, 0};
     for (int v : m.hexes[h])
@@ -692,7 +626,8 @@ GrownSheet grow_sheet(const HexTopology& t, const std::vector<int>& seed, const 
     return g.run(seed);
 }
 
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise, int rings) {
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise, int rings,
+                       const BoundaryFeatures* features) {
     if (rings < 1 || rings > 16) throw InputError("inflate_sheet: rings = " + std::to_string(rings) + " (1..16)");
     Inflated r;
     auto fail = [&](const std::string& why) {
@@ -959,6 +894,40 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
                 return fail("the inflated boundary pinches at vertex " + std::to_string(x) + " (its boundary faces do not form one disk)");
         }
     }
+    // Keeping the shape: the new hexes' boundary faces take their
+    // neighbours' patches, and each boundary vertex goes where its
+    // constraint says (boundary_features.h).
+    std::vector<VertexConstraint> constraint;
+    std::vector<std::vector<int>> patches_at;  // each vertex's patches
+    if (features) {
+        if (m.face_patch.size() != m.hexes.size()) throw InputError("inflate_sheet: the mesh's boundary faces carry no patch labels");
+        const HexTopology ot = hex_topology(out);
+        inherit_face_patches(out, ot, nv, static_cast<int>(m.hexes.size()));
+        // Creases and corners are recognised where each copy came from.
+        std::vector<vec3::V3> from = out.points;
+        for (int i = 0; i < ns; ++i)
+            for (int x : copy_id[i]) from[x] = m.points[sheet_vertices[i]];
+        constraint = features->constraints(out, ot, &from, &patches_at);
+        // Where the sheet meets the boundary along a crease, only the first
+        // side's vertex stays on it (as a curve's strip takes the first
+        // side's patch): the other copies keep to the surface.
+        for (int f : faces)
+            for (int k = 0; k < 4; ++k) {
+                const int e = fedges[f][k];
+                if (!t.edges[e].boundary) continue;
+                const auto& a = m.points[t.edges[e].a];
+                const auto& b = m.points[t.edges[e].b];
+                const vec3::V3 mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+                for (int end : {t.edges[e].a, t.edges[e].b})
+                    for (int x : copy_id[sheet_index(end)]) {
+                        auto& c = constraint[x];
+                        if (x != end && c.kind == VertexConstraint::Kind::curve && c.a == c.b && features->on_crease(c.a, mid))
+                            c.kind = VertexConstraint::Kind::surface, c.b = -1;
+                    }
+            }
+    }
+    auto constrained = [&](int x) { return features && constraint[x].kind != VertexConstraint::Kind::free; };
+    auto pinned = [&](int x) { return features && constraint[x].kind == VertexConstraint::Kind::corner; };
     // 5. Positions: each copy (and v itself) moves towards its region.
     std::vector<int> touched;
     std::vector<std::vector<std::array<double, 3>>> towards(ns);  // per sheet vertex and region: the centroid of its hexes
@@ -985,9 +954,10 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
     // vertices, their copies and their neighbours); each is judged by all
     // of its hexes. Where that fails, up to `rings` - 1 further rings of
     // interior vertices (those of the hexes judged so far) may move too.
-    std::vector<int> movable;
+    std::vector<int> movable;  // corners stay where they are
     for (int h : touched)
-        for (int x : out.hexes[h]) movable.push_back(x);
+        for (int x : out.hexes[h])
+            if (!pinned(x)) movable.push_back(x);
     std::vector<std::vector<int>> at;  // at[i]: the hexes at movable[i]
     std::vector<int> judged;           // every hex at a movable vertex
     auto index_movable = [&] {
@@ -1018,16 +988,42 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         for (size_t reg = 0; reg < copy_id[i].size(); ++reg)
             for (int j = 0; j < 3; ++j) out.points[copy_id[i][reg]][j] = p[j] + s * (towards[i][reg][j] - p[j]);
     }
-    bool placed = min_scaled_jacobian(out, judged) > 0 || search_untangle(out, movable, at, judged, scale) ||
-                  (minimise && untangle(out, movable, judged).ok);
+    VertexSearchOptions search;
+    if (features) {
+        // Two copies cannot both keep a corner: the first side's vertex
+        // keeps it, the others leave along a curve (or onto a patch).
+        for (int i = 0; i < ns; ++i)
+            for (int x : copy_id[i])
+                if (x != sheet_vertices[i] && pinned(x)) {
+                    bool shared = false;
+                    for (int y : copy_id[i]) shared = shared || (y != x && pinned(y) && constraint[y].at == constraint[x].at);
+                    if (shared) {
+                        constraint[x] = features->off_corner(patches_at[x], out.points[x]);
+                        movable.push_back(x);
+                    }
+                }
+        index_movable();
+        for (int i = 0; i < ns; ++i)
+            for (int x : copy_id[i])
+                if (constrained(x)) out.points[x] = features->project(constraint[x], out.points[x]);
+        search.constrain = [&](int x, const vec3::V3& p) { return features->project(constraint[x], p); };
+    }
+    // The minimiser moves no constrained vertex (it knows no constraint).
+    auto minimised = [&] {
+        std::vector<int> inner;
+        for (int x : movable)
+            if (!constrained(x)) inner.push_back(x);
+        return untangle(out, inner, judged).ok;
+    };
+    bool placed = min_scaled_jacobian(out, judged) > 0 || search_vertices(out, movable, at, judged, scale, search) || (minimise && minimised());
     for (int ring = 1; !placed && ring < rings; ++ring) {
         const size_t before = movable.size();
         for (int h : judged)
             for (int x : out.hexes[h])
-                if (x >= nv || !t.boundary_vertex[x]) movable.push_back(x);
+                if ((x >= nv || !t.boundary_vertex[x]) && !pinned(x)) movable.push_back(x);
         index_movable();
         if (movable.size() == before) break;  // nothing more may move
-        placed = search_untangle(out, movable, at, judged, scale) || (minimise && untangle(out, movable, judged).ok);
+        placed = search_vertices(out, movable, at, judged, scale, search) || (minimise && minimised());
         r.rings = ring + 1;
     }
     r.offset = s;

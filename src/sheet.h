@@ -42,6 +42,8 @@
 
 namespace hexnode {
 
+class BoundaryFeatures;
+
 struct GrownSheet {
     bool ok = false;
     std::vector<int> faces;      ///< face ids (hex_topology.h), sorted
@@ -139,6 +141,13 @@ struct Inflated {
 ///
 /// Cost O(mesh size), plus the untangling's sweeps over the sheet's hexes
 /// (and over each further ring's, where one is needed).
-Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false, int rings = 1);
+/// `features` (may be null): the shape to keep. m must then carry patch
+/// labels (HexMesh::face_patch; else InputError); the result's new boundary
+/// faces inherit them (inherit_face_patches), every boundary copy is put on
+/// its constraint (a patch, a feature curve or a corner of the reference,
+/// boundary_features.h) and the untangling's trial positions too, corners
+/// never move, and the minimiser moves only unconstrained vertices.
+Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false, int rings = 1,
+                       const BoundaryFeatures* features = nullptr);
 
 }  // namespace hexnode

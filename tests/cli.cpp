@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <nlohmann/json.hpp>
 
 #include "face_list.h"
+#include "hex_mesh.h"
 #include "mesh_format.h"
 #include "fixtures.h"
 #include "planar_code.h"
@@ -271,7 +273,10 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
     REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/n.vtk", out) == 0);
-    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --json-log " + dir + "/log.json", out) == 0);
+    // The search's report, with the boundary free (the stages and the shape
+    // kept: "decompose reports its stages" below).
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --free-boundary --json-log " + dir + "/log.json",
+                          out) == 0);
     {
         // The text report on stdout, the same run's JSON log in the file.
         std::ifstream log(dir + "/log.json");
@@ -286,7 +291,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     CHECK(out.find("result: 18 hexes, 0 nodes, 3 curves (0 closed); curves per valence:  3: 1  5: 2\n") != std::string::npos);
     // Crossing sheets are tried only at a dead end: none here, the same run.
     const std::string first = out;
-    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --no-crossing", out) == 0);
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --free-boundary --no-crossing", out) == 0);
     CHECK(out == first);
     REQUIRE(fixtures::run(bin + " scan " + dir + "/d.mesh --json", out) == 0);
     auto j = nlohmann::json::parse(out);
@@ -316,7 +321,7 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
     REQUIRE(fixtures::run(bin + " local-mesh '(0,0,12)' -o " + dir + "/i.vtk", out) == 0);
-    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0 --relax-placements 0";
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0 --relax-placements 0 --free-boundary";
     CHECK(fixtures::run(cmd + " --escapes 0 2>&1", out) == 3);  // two nodes left
     REQUIRE(fixtures::run(cmd + " --escapes 4 --json-log " + dir + "/log.json", out) == 0);
     CHECK(out.find("  8. node 111 (0,4,4): (0,4,4) = (0,4,4,1) +4 (2,3,0) [other split]; sheet of 4 faces [an escape from a dead end: the potential is now 3]") !=
@@ -371,7 +376,7 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
         std::ofstream f(dir + "/p.vtk");
         hexnode::write_hex_mesh(m, dir + "/p.vtk", f, "pushed");
     }
-    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/p.vtk -o " + dir + "/d.vtk --restarts 0";
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/p.vtk -o " + dir + "/d.vtk --restarts 0 --free-boundary";
     CHECK(fixtures::run(cmd + " --relax-placements 0 --escapes 0 2>&1", out) == 3);
     CHECK(out.find("the copies cannot be placed without inverting a hex") != std::string::npos);
     CHECK(fixtures::run(cmd + " --relax-placements 1 --escapes 0 2>&1", out) == 3);  // the placement leaves the boundary 10.76% off the surface: over 10%
@@ -611,3 +616,83 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
     std::system(("rm -rf " + dir).c_str());
 }
 
+
+TEST_CASE("cli: decompose reports its stages; --free-boundary and --no-optimize change them", "[cli][decomposition][shape]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string src = HEXNODE_SOURCE_DIR;
+    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/n.vtk", out) == 0);
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.vtk --json";
+    auto stages = [&](const std::string& extra) {
+        REQUIRE(fixtures::run(cmd + extra, out) == 0);
+        return nlohmann::json::parse(out);
+    };
+    const auto kept = stages("");
+    CHECK(kept["keep_shape"] == true);
+    REQUIRE(kept["stages"].size() == 3);
+    CHECK(kept["stages"][0]["stage"] == "input");
+    CHECK(kept["stages"][0]["nodes"] == 1);
+    CHECK(kept["stages"][0]["hexes"] == 10);
+    CHECK(kept["stages"][0]["boundary_to_input"].get<double>() < 1e-15);
+    CHECK(kept["stages"][0]["input_features"] == 40);
+    CHECK(kept["stages"][1]["stage"] == "inflations");
+    CHECK(kept["stages"][1]["nodes"] == 0);
+    CHECK(kept["stages"][1]["hexes"] == 18);
+    CHECK(kept["stages"][2]["stage"] == "shape optimisation");
+    CHECK(kept["stages"][2]["input_features_kept"] == 40);
+    CHECK(kept["stages"][2]["min_scaled_jacobian"].get<double>() >= kept["stages"][1]["min_scaled_jacobian"].get<double>());
+    const auto free = stages(" --free-boundary");
+    CHECK(free["keep_shape"] == false);
+    REQUIRE(free["stages"].size() == 2);  // no shape optimisation
+    CHECK(free["stages"][1]["hexes"] == 18);
+    CHECK(free["stages"][1]["boundary_to_input"].get<double>() > 0.01);  // the copies moved off the surface
+    const auto plain = stages(" --no-optimize");
+    REQUIRE(plain["stages"].size() == 2);
+    CHECK(plain["stages"][1]["boundary_to_input"] == kept["stages"][1]["boundary_to_input"]);
+    // The text report has a line per stage.
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.vtk", out) == 0);
+    CHECK(out.find("  stage input:             1 nodes, 10 hexes, 0 inverted, min SJ 0.3897, boundary 0.000% / 0.000% off (to / from the input), "
+                   "features 40 of 40 kept, ") != std::string::npos);
+    CHECK(out.find("  stage shape optimisation: 0 nodes, 18 hexes, 0 inverted, ") != std::string::npos);
+    CHECK(fixtures::run(cmd + " --feature-angle 0 2>&1", out) == 2);
+    CHECK(out.find("--feature-angle") != std::string::npos);
+}
+
+TEST_CASE("cli: compare two meshes both ways, and optimize --keep-shape", "[cli][shape]") {
+    auto dir = fixtures::temp_dir();
+    std::string out;
+    auto save = [&](const hexnode::HexMesh& m, const std::string& name) {
+        std::ofstream f(dir + "/" + name);
+        hexnode::write_vtk(m, f, name);
+    };
+    save(fixtures::grid(2, 2, 2), "big.vtk");
+    save(fixtures::grid(1, 1, 1), "small.vtk");
+    REQUIRE(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/small.vtk", out) == 0);
+    CHECK(out.find("/big.vtk: 8 hexes, 0 nodes, 0 inverted, minimum scaled Jacobian 1.0000\n") != std::string::npos);
+    CHECK(out.find("boundary distance (over the reference's diagonal 3.464): mesh to reference 28.868%, reference to mesh 50.000% (two-sided 50.000%)\n"
+                   "feature edges (30 degrees): 3 of the reference's 24 kept within 0.50%; 3 of the mesh's 12 on a reference feature\n") !=
+          std::string::npos);
+    REQUIRE(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/small.vtk --json", out) == 0);
+    const auto j = nlohmann::json::parse(out);
+    CHECK(j["hausdorff"].get<double>() == Approx(0.5));
+    CHECK(j["reference_features"] == 24);
+    CHECK(j["mesh_features_matched"] == 3);
+    CHECK(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/none.vtk 2>&1", out) == 2);
+    CHECK(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/small.vtk --tolerance 2 2>&1", out) == 2);
+    // A shaken grid, optimised with its own shape kept: back to the grid's quality.
+    hexnode::HexMesh g = fixtures::grid(3, 3, 3);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> shake(-0.3, 0.3);
+    for (auto& p : g.points)  // each vertex along the coordinates it may move in
+        for (int j = 0; j < 3; ++j)
+            if (p[j] != 0 && p[j] != 3) p[j] += shake(rng);
+    save(g, "shaken.vtk");
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/shaken.vtk --keep-shape -o " + dir + "/o.vtk --json", out) == 0);
+    const auto o = nlohmann::json::parse(out);
+    CHECK(o["keep_shape"] == true);
+    CHECK(o["corners"] == 8);
+    CHECK(o["min_sj_after"].get<double>() > o["min_sj_before"].get<double>());
+    CHECK(o["boundary_to_input"].get<double>() < 1e-12);
+    CHECK(o["input_features_kept"] == o["input_features"]);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/shaken.vtk --keep-shape --fixed-boundary -o " + dir + "/o.vtk 2>&1", out) == 2);
+}

@@ -1,11 +1,18 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <set>
+#include <fstream>
+#include <filesystem>
 #include <map>
 #include <numeric>
 #include <random>
 
 #include "boundary_surface.h"
+#include "hex_topology.h"
+#include "mesh_quality.h"
+#include "shape_comparison.h"
+#include "sheet.h"
 #include "certificate_db.h"
 #include "decomposition.h"
 #include "fixtures.h"
@@ -18,6 +25,7 @@
 #include "singular_graph.h"
 
 using namespace hexnode;
+namespace fs = std::filesystem;
 
 namespace {
 const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
@@ -62,7 +70,9 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
     for (auto& c : cases) {
         INFO(c.signature);
         const HexMesh m = c.t.empty() ? generated_local_mesh(c.signature) : local_mesh(fixtures::from(c.t));
-        auto r = decompose(m, &db, {});
+        DecomposeOptions paper;  // the paper's protocol: the boundary free
+        paper.keep_shape = false;
+        auto r = decompose(m, &db, paper);
         REQUIRE(r.complete);
         CHECK(r.nodes_before == 1);
         CHECK(r.steps.size() == c.inflations);
@@ -106,6 +116,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     // falls to 0.
     CertificateDb db(db_path, DbAccess::read_only);
     DecomposeOptions o;
+    o.keep_shape = false;  // the search's mechanics, with the boundary free
     o.restarts = 0;
     o.escapes = 4;
     o.relax_placements = 0;  // escapes only
@@ -153,6 +164,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     // dead end restarts from before that escape (which would find the
     // step's candidates used and stop): escapes at steps 1 and 3.
     DecomposeOptions p;
+    p.keep_shape = false;
     p.restarts = 0;
     p.escapes = 0, p.relax_placements = 0;
     const auto partial = decompose(generated_local_mesh("(0,0,12)"), &db, p);
@@ -178,6 +190,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     REQUIRE(m.hexes.size() == 64);
     m.points[86][0] -= 0.17, m.points[86][1] -= 0.03, m.points[86][2] += 0.61;
     DecomposeOptions o;
+    o.keep_shape = false;  // relaxing with a free boundary (below, with the shape kept)
     o.restarts = 0;
     o.escapes = 0, o.relax_placements = 0;
     auto a = decompose(m, &db, o);
@@ -329,8 +342,8 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2},         // G2; the paper ends with 12 curves, 2 closed
         {"hex_sphere.vtk", 8, 1, {{3, 6}}, 2},               // the same one sheet as the ellipsoid
         {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2},         // G1; the paper ends with 7 curves, 1 closed
-        // bone.mesh is in a slow test below: it needs backtracking.
-        {"cactus.mesh", 24, 7, {{3, 15}, {5, 2}, {6, 2}}, 5},  // the paper ends with valence-6 curves too
+        // bone.mesh is in a slow test below: it needs backtracking; cactus
+        // (2 minutes with its shape kept) is in results/decompose/summary.md.
     };
     for (auto& c : cases) {
         INFO(c.file);
@@ -353,7 +366,9 @@ TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures, 
     if (dir.empty()) return;
     CertificateDb db(db_path, DbAccess::read_only);
     const HexMesh m = read_hex_mesh(dir + "/bone.mesh");
-    auto r = decompose(m, &db, {});
+    DecomposeOptions o;
+    o.keep_shape = false;  // the search's figures, with the boundary free
+    auto r = decompose(m, &db, o);
     REQUIRE(r.complete);
     CHECK(r.nodes_before == 18);
     CHECK(r.steps.size() == 8);
@@ -366,6 +381,7 @@ TEST_CASE("decomposition: bone.mesh decomposes with backtracking over closures, 
     for (auto& s : r.steps) backtracked += s.backtracks > 0;
     CHECK(backtracked >= 1);
     DecomposeOptions greedy;
+    greedy.keep_shape = false;
     greedy.backtracks = 0;
     greedy.crossing = false;
     greedy.escapes = 0, greedy.relax_placements = 0;  // the growth alone
@@ -408,28 +424,31 @@ TEST_CASE("decomposition: G1 (Lpadded.vtk) has 30 curves, not the paper's 36", "
     CHECK(one == 12);
 }
 
-TEST_CASE("decomposition: the committed default decompositions of knob and lever_arm (results/decompose/decomposed) have no node", "[decomposition]") {
-    // run.sh's default decompose, past the dead ends where earlier defaults
-    // stopped (2 and 4 nodes) by relaxed placements and escapes.
-    struct Case {
-        std::string name;
-        size_t hexes;
-        std::map<int, int> curves;
-        long closed;
-    };
-    for (const Case& c : {Case{"knob", 4655, {{3, 27}, {5, 13}, {6, 3}, {7, 1}}, 1}, Case{"lever_arm", 5448, {{3, 18}, {5, 12}, {6, 4}}, 6}}) {
-        INFO(c.name);
-        const HexMesh m = read_hex_mesh(std::string(HEXNODE_SOURCE_DIR) + "/results/decompose/decomposed/" + c.name + ".vtk", true);
-        CHECK(m.hexes.size() == c.hexes);
-        const auto g = singular_graph(m);
-        CHECK(g.nodes.empty());
-        CHECK(curves_per_valence(m) == c.curves);
-        CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& x) { return x.closed; }) == c.closed);
+TEST_CASE("decomposition: every committed decomposed mesh (results/decompose/decomposed) has no node and no inverted hex, one per complete row", "[decomposition]") {
+    const fs::path dir = fs::path(HEXNODE_SOURCE_DIR) / "results/decompose";
+    std::ifstream summary(dir / "summary.md");
+    REQUIRE(summary);
+    std::set<std::string> complete, rows;
+    for (std::string line; std::getline(summary, line);) {
+        if (line.rfind("| ", 0) != 0 || line.rfind("| mesh ", 0) == 0 || line.rfind("| (", 0) == 0) continue;
+        const std::string name = line.substr(2, line.find(' ', 2) - 2);
+        rows.insert(name);
+        if (line.size() >= 6 && line.compare(line.size() - 6, 6, " yes |") == 0) complete.insert(name);
+    }
+    CHECK(rows.size() >= 8);  // the local meshes at least
+    std::set<std::string> meshes;
+    for (auto& f : fs::directory_iterator(dir / "decomposed")) {
+        const std::string name = f.path().stem().string();
+        meshes.insert(name);
+        INFO(name);
+        const HexMesh m = read_hex_mesh(f.path().string(), true);
+        CHECK(singular_graph(m).nodes.empty());
         CHECK(inverted_hexes(m).empty());
     }
+    CHECK(meshes == complete);
 }
 
-TEST_CASE("decomposition: knob and lever_arm decompose by default, past their dead ends (40 minutes)", "[decomposition][meshes][.slow]") {
+TEST_CASE("decomposition: knob and lever_arm decompose with a free boundary, past their dead ends (40 minutes)", "[decomposition][meshes][.slow]") {
     const std::string dir = fixtures::shared_meshes_or_skip();
     if (dir.empty()) return;
     CertificateDb db(db_path, DbAccess::read_only);
@@ -440,7 +459,9 @@ TEST_CASE("decomposition: knob and lever_arm decompose by default, past their de
     };
     for (const Case& c : {Case{"knob.mesh", 23, 4655, {{3, 27}, {5, 13}, {6, 3}, {7, 1}}}, Case{"lever_arm.mesh", 20, 5448, {{3, 18}, {5, 12}, {6, 4}}}}) {
         INFO(c.file);
-        const auto r = decompose(read_hex_mesh(dir + "/" + c.file), &db, {});
+        DecomposeOptions free;  // the search's figures when relaxed placements may move the boundary
+        free.keep_shape = false;
+        const auto r = decompose(read_hex_mesh(dir + "/" + c.file), &db, free);
         REQUIRE(r.complete);
         CHECK(r.steps.size() == c.inflations);
         CHECK(r.mesh.hexes.size() == c.hexes);
@@ -477,4 +498,45 @@ TEST_CASE("decomposition: the committed lever_arm without nodes (results/decompo
     CHECK(curves_per_valence(m) == std::map<int, int>{{3, 18}, {5, 12}, {6, 4}});
     CHECK(std::count_if(g.curves.begin(), g.curves.end(), [](const auto& c) { return c.closed; }) == 6);
     CHECK(inverted_hexes(m).empty());
+}
+
+TEST_CASE("decomposition: a box around a pillowed hex comes back with its boundary and its 12 feature edges exactly", "[decomposition][shape]") {
+    // The centre hex of a 3 x 3 x 3 grid pillowed: 8 (4,0,0) and 8 (1,3,3)
+    // nodes inside the box [0,3]^3.
+    const HexMesh g = fixtures::grid(3, 3, 3);
+    const HexTopology t = hex_topology(g);
+    const std::vector<int> pillow(t.hex_faces[13].begin(), t.hex_faces[13].end());
+    const Inflated p = inflate_sheet(g, t, pillow);
+    REQUIRE(p.ok);
+    REQUIRE(node_potential(p.mesh, nullptr).nodes == 16);
+    const DecomposeResult r = decompose(p.mesh, nullptr, {});
+    REQUIRE(r.complete);
+    CHECK(inverted_hexes(r.mesh).empty());
+    // Every boundary vertex on the box, on a face, an edge or at a corner;
+    // the corners are the box's 8.
+    const HexTopology rt = hex_topology(r.mesh);
+    int corners = 0;
+    for (size_t v = 0; v < r.mesh.points.size(); ++v) {
+        if (!rt.boundary_vertex[v]) continue;
+        int planes = 0;
+        for (double x : r.mesh.points[v]) planes += x == 0 || x == 3;
+        CHECK(planes >= 1);
+        corners += planes == 3;
+    }
+    CHECK(corners == 8);
+    const ShapeComparison c = compare_shapes(p.mesh, r.mesh);
+    CHECK(c.a_to_b < 1e-12);
+    CHECK(c.b_to_a < 1e-12);
+    CHECK(c.a_features == 36);
+    CHECK(c.a_features_kept == 36);
+    CHECK(c.b_features_kept == c.b_features);  // no feature edge that the box does not have
+    // The stages: the input, the inflations, the shape optimisation.
+    REQUIRE(r.stages.size() == 3);
+    CHECK(r.stages[0].nodes == 16);
+    CHECK(r.stages[1].nodes == 0);
+    CHECK(r.stages[2].nodes == 0);
+    CHECK(r.stages[2].hexes == static_cast<long>(r.mesh.hexes.size()));
+    CHECK(r.stages[2].min_sj >= r.stages[1].min_sj);
+    CHECK(r.stages[2].min_sj == Approx(min_scaled_jacobian(r.mesh)));
+    CHECK(r.stages[2].features_kept == 36);
 }

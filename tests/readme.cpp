@@ -97,12 +97,18 @@ const Example kExamples[] = {
      "  3. node 45 (0,4,4): (0,4,4) = (0,5,2) +4 (0,5,2) [recipe (database)]; sheet of 10 faces"},
     {R"~(build/hexnode decompose ../shared/meshes/tetpadded.vtk -o /tmp/tet.mesh --json)~", 0, R"~("complete": true)~"},
     {R"~(build/hexnode scan /tmp/decomposed.vtk --vtk /tmp/singular.vtk)~", 0, "36 hexes, 88 vertices, 9 singular edges, 0 nodes, 3 curves (0 closed)"},
-    {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.1744, mean 0.2585, 0 inverted"},
-    {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.1744 -> 0.9"},
-    {R"~(build/hexnode optimize /tmp/optimized.vtk --onto /tmp/node.vtk -o /tmp/back.vtk)~", 3,
-     "'s surface, 10 of 10 stages done (stopped: the last stage's full move inverted a hex; half of it did not): "
-     "farthest boundary vertex 6.607% -> 2.512% of the diagonal"},
+    {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.0000, mean 0.2048, 0 inverted"},
+    {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.0000 -> 0.0812"},
+    {R"~(build/hexnode optimize /tmp/optimized.vtk --onto /tmp/node.vtk -o /tmp/back.vtk)~", 0,
+     "'s surface in 10 stages: farthest boundary vertex 1.523% -> 0.000% of the diagonal, minimum scaled Jacobian 0.0812 -> 0.1742"},
     {R"~(build/hexnode refine /tmp/decomposed.vtk -o /tmp/fine.vtk --levels 1)~", 0, "36 hexes -> 288 hexes, 469 points -> "},
+    {R"~(build/hexnode decompose ../shared/meshes/Lpadded.vtk -o /tmp/L.vtk)~", 0,
+     "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7179, boundary 0.468% / 0.617% off (to / from the input), features 52 of 60 kept, "},
+    {R"~(build/hexnode compare ../shared/meshes/Lpadded.vtk /tmp/L.vtk)~", 0,
+     "boundary distance (over the reference's diagonal 2.744): mesh to reference 0.468%, reference to mesh 0.617% (two-sided 0.617%)\n"
+     "feature edges (30 degrees): 52 of the reference's 60 kept within 0.50%; 57 of the mesh's 59 on a reference feature"},
+    {R"~(build/hexnode optimize ../shared/meshes/Lpadded.vtk --keep-shape -o /tmp/L-opt.vtk)~", 0,
+     "136 hexes, minimum scaled Jacobian 0.4943 -> 0.7447 with its shape kept (3 rounds, "},
 };
 
 /// The command lines of README.md's ```sh blocks, Quick start's excepted,

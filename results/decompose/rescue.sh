@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # results/decompose/rescue.sh [knob] [lever_arm]: the two meshes that the
 # search alone leaves with nodes, taken to no node step by step, and what
-# each step did (results/decompose/rescue/). Without arguments, both. The
+# each step did (results/decompose/rescue/), with the boundary free
+# (--free-boundary: these runs predate the shape-keeping default). Without arguments, both. The
 # default decompose now does the like in one run (--relax-placements 4
 # --escapes 6 at dead ends: summary.md); these recipes pin their options
 # (--relax-placements 0, --escapes 0 where they had none) so that they
@@ -92,9 +93,9 @@ install() {
 }
 
 rescue_knob() {
-    run_step 1 "0 3" "$H" decompose "$shared/knob.mesh" -o "$tmp/knob-1.vtk" --escapes 8 --relax-placements 0 --partial --json-log "$tmp/logs/knob-1.json"
+    run_step 1 "0 3" "$H" decompose "$shared/knob.mesh" -o "$tmp/knob-1.vtk" --escapes 8 --relax-placements 0 --partial --free-boundary --json-log "$tmp/logs/knob-1.json"
     run_step 2 "0" "$H" optimize "$tmp/knob-1.vtk" -o "$tmp/knob-2.vtk"
-    run_step 3 "0" "$H" decompose "$tmp/knob-2.vtk" -o "$tmp/knob.vtk" --relax-placements 0 --json-log "$tmp/logs/knob-3.json"
+    run_step 3 "0" "$H" decompose "$tmp/knob-2.vtk" -o "$tmp/knob.vtk" --relax-placements 0 --free-boundary --json-log "$tmp/logs/knob-3.json"
     {
         echo "# knob without nodes: escapes, a free-boundary optimisation, one more sheet"
         echo
@@ -104,17 +105,17 @@ rescue_knob() {
         echo "moves the boundary (by how much is in step 2's line). Vertex numbers in each report"
         echo "are those of its own input."
         echo
-        section "1. decompose --escapes 8 --partial" 1 "hexnode decompose ../shared/meshes/knob.mesh -o knob-1.vtk --escapes 8 --relax-placements 0 --partial --json-log logs/knob-1.json"
+        section "1. decompose --escapes 8 --partial" 1 "hexnode decompose ../shared/meshes/knob.mesh -o knob-1.vtk --escapes 8 --relax-placements 0 --partial --free-boundary --json-log logs/knob-1.json"
         section "2. optimize (free boundary)" 2 "hexnode optimize knob-1.vtk -o knob-2.vtk"
-        section "3. decompose" 3 "hexnode decompose knob-2.vtk -o knob.vtk --relax-placements 0 --json-log logs/knob-3.json"
+        section "3. decompose" 3 "hexnode decompose knob-2.vtk -o knob.vtk --relax-placements 0 --free-boundary --json-log logs/knob-3.json"
         result knob
     } > "$tmp/knob.md"
     install knob
 }
 
 rescue_lever_arm() {
-    run_step 1 "0 3" "$H" decompose "$shared/lever_arm.mesh" -o "$tmp/lever_arm-1.vtk" --relax-placements 0 --escapes 0 --partial --json-log "$tmp/logs/lever_arm-1.json"
-    run_step 2 "0" "$H" decompose "$tmp/lever_arm-1.vtk" -o "$tmp/lever_arm.vtk" --restarts 0 --relax-placements 4 --escapes 6 --json-log "$tmp/logs/lever_arm-2.json"
+    run_step 1 "0 3" "$H" decompose "$shared/lever_arm.mesh" -o "$tmp/lever_arm-1.vtk" --relax-placements 0 --escapes 0 --partial --free-boundary --json-log "$tmp/logs/lever_arm-1.json"
+    run_step 2 "0" "$H" decompose "$tmp/lever_arm-1.vtk" -o "$tmp/lever_arm.vtk" --restarts 0 --relax-placements 4 --escapes 6 --free-boundary --json-log "$tmp/logs/lever_arm-2.json"
     {
         echo "# lever_arm without nodes: sheets placed by relaxing the inflated mesh, and escapes"
         echo
@@ -126,8 +127,8 @@ rescue_lever_arm() {
         echo "default \`decompose\` does both in one run (summary.md). Vertex numbers in each report"
         echo "are those of its own input."
         echo
-        section "1. decompose --partial (the search alone)" 1 "hexnode decompose ../shared/meshes/lever_arm.mesh -o lever_arm-1.vtk --relax-placements 0 --escapes 0 --partial --json-log logs/lever_arm-1.json"
-        section "2. decompose --restarts 0 --relax-placements 4 --escapes 6" 2 "hexnode decompose lever_arm-1.vtk -o lever_arm.vtk --restarts 0 --relax-placements 4 --escapes 6 --json-log logs/lever_arm-2.json"
+        section "1. decompose --partial (the search alone)" 1 "hexnode decompose ../shared/meshes/lever_arm.mesh -o lever_arm-1.vtk --relax-placements 0 --escapes 0 --partial --free-boundary --json-log logs/lever_arm-1.json"
+        section "2. decompose --restarts 0 --relax-placements 4 --escapes 6" 2 "hexnode decompose lever_arm-1.vtk -o lever_arm.vtk --restarts 0 --relax-placements 4 --escapes 6 --free-boundary --json-log logs/lever_arm-2.json"
         result lever_arm
     } > "$tmp/lever_arm.md"
     install lever_arm

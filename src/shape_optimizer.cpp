@@ -1,0 +1,118 @@
+#include "shape_optimizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "error.h"
+#include "hex_topology.h"
+#include "mesh_optimizer.h"
+#include "mesh_quality.h"
+#include "vertex_search.h"
+
+namespace hexnode {
+
+namespace {
+constexpr double kMinGain = 1e-4;  // a round that raises the minimum less ends the rounds
+constexpr double kChord = 0.001;   // a boundary edge's midpoint may move this far off the surface (over the diagonal)
+}
+
+ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f, const ShapeOptimizeOptions& o) {
+    if (m.hexes.empty()) throw InputError("optimize: the mesh has no hexes");
+    if (o.rounds < 1 || o.rounds > 100) throw InputError("shape optimisation: rounds = " + std::to_string(o.rounds) + " outside 1..100");
+    if (o.sweeps < 1 || o.sweeps > 1000) throw InputError("shape optimisation: sweeps = " + std::to_string(o.sweeps) + " outside 1..1000");
+    if (o.max_iterations < 0 || o.max_iterations > 1000000)
+        throw InputError("shape optimisation: max_iterations = " + std::to_string(o.max_iterations) + " outside 0..1000000");
+    const auto t0 = std::chrono::steady_clock::now();
+    ShapeOptimizeResult r;
+    const HexTopology t = hex_topology(m);
+    const auto c = f.constraints(m, t, nullptr, nullptr, true);  // the curves' turns pinned
+    std::vector<int> movable;
+    std::vector<std::vector<int>> at;
+    std::vector<int> all(m.hexes.size());
+    for (size_t h = 0; h < m.hexes.size(); ++h) all[h] = static_cast<int>(h);
+    double scale = 0;
+    for (auto& e : t.edges) scale += std::sqrt(vec3::dot(vec3::sub(m.points[e.a], m.points[e.b]), vec3::sub(m.points[e.a], m.points[e.b])));
+    scale /= std::max<size_t>(1, t.edges.size());
+    for (size_t v = 0; v < m.points.size(); ++v) {
+        if (t.vertex_hexes[v].empty()) continue;
+        switch (c[v].kind) {
+            case VertexConstraint::Kind::corner: ++r.corners_fixed; break;
+            case VertexConstraint::Kind::curve: ++r.curve_vertices; break;
+            case VertexConstraint::Kind::surface: ++r.surface_vertices; break;
+            case VertexConstraint::Kind::free: break;
+        }
+        if (c[v].kind == VertexConstraint::Kind::corner) continue;
+        movable.push_back(static_cast<int>(v));
+        at.push_back(t.vertex_hexes[v]);
+    }
+    // Put every boundary vertex on its constraint, undoing a move that
+    // inverts one of its hexes.
+    for (size_t v = 0; v < m.points.size(); ++v) {
+        if (c[v].kind == VertexConstraint::Kind::free || t.vertex_hexes[v].empty()) continue;
+        const auto old = m.points[v];
+        const double before = min_scaled_jacobian(m, t.vertex_hexes[v]);
+        m.points[v] = f.project(c[v], old);
+        if (min_scaled_jacobian(m, t.vertex_hexes[v]) <= 0 && before > 0) m.points[v] = old;
+    }
+    r.before = min_scaled_jacobian(m);
+    double best = r.before;
+    auto kept = m.points;
+    VertexSearchOptions s;
+    s.ceiling = 2;  // every vertex tries
+    s.sweeps = o.sweeps;
+    s.stop_when_valid = false;
+    s.constrain = [&](int x, const vec3::V3& p) { return f.project(c[x], p); };
+    // The chords: a boundary vertex may not take the midpoint of one of its
+    // boundary edges farther from the reference's surface than kChord of
+    // its diagonal, or than it was at the start where it was farther.
+    std::vector<std::vector<std::pair<int, double>>> chords(m.points.size());  // boundary neighbour, allowed distance
+    for (auto& e : t.edges) {
+        if (!e.boundary) continue;
+        const auto& a = m.points[e.a];
+        const auto& b = m.points[e.b];
+        const double d = f.distance({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2});
+        const double allowed = std::max(kChord * f.diagonal(), d);
+        chords[e.a].emplace_back(e.b, allowed);
+        chords[e.b].emplace_back(e.a, allowed);
+    }
+    s.admissible = [&](int x, const vec3::V3& p) {
+        for (auto [y, allowed] : chords[x]) {
+            const auto& q = m.points[y];
+            if (f.distance({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}) > allowed) return false;
+        }
+        return true;
+    };
+    auto say = [&](const std::string& what) {
+        if (!o.progress) return;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "shape optimisation round %d/%d: %s, minimum scaled Jacobian %.4f", r.rounds, o.rounds, what.c_str(),
+                      min_scaled_jacobian(m));
+        o.progress(buf);
+    };
+    for (int round = 0; round < o.rounds; ++round) {
+        ++r.rounds;
+        search_vertices(m, movable, at, all, scale, s);
+        say("vertex search");
+        if (o.max_iterations > 0) {
+            OptimizeOptions lb;
+            lb.fixed_boundary = true;
+            lb.max_iterations = o.max_iterations;
+            optimize_mesh(m, lb);
+            say("interior L-BFGS");
+        }
+        const double q = min_scaled_jacobian(m);
+        const bool gained = q > best + kMinGain;
+        if (q > best) best = q, kept = m.points;
+        if (!gained) break;
+    }
+    m.points = kept;
+    r.after = best;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+}  // namespace hexnode

@@ -1,0 +1,55 @@
+// shape_optimizer.h - maximise a hex mesh's minimum scaled Jacobian with its
+// boundary kept on a reference's shape: every boundary vertex on its patch,
+// feature curve or corner (boundary_features.h).
+//
+// Rounds of two stages, each of which never lowers the minimum:
+//   1. a vertex search (vertex_search.h) over every vertex but the corners,
+//      the boundary vertices' trial positions projected onto their
+//      constraints, so that they slide along the surface and the curves
+//      (a turn of a curve, where its edges meet at the feature angle, is
+//      pinned), and refused where the midpoint of one of the vertex's
+//      boundary edges would leave the surface by more than 0.1% of the
+//      diagonal (or than it was at the start): a chord across a bend;
+//   2. the soft-min L-BFGS of mesh_optimizer.h over the interior vertices,
+//      the boundary fixed where stage 1 left it.
+// The rounds stop when one raises the minimum by less than 1e-4, or after
+// `rounds`. Why not one L-BFGS with the constraints in it: projection onto
+// piecewise-flat patches and polylines is not smooth (its derivative jumps
+// at every triangle edge), and a penalty towards the surface leaves the
+// vertices off it by the penalty's balance; the search keeps them on it
+// exactly, and the L-BFGS does the smooth interior work it is good at.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "boundary_features.h"
+#include "hex_mesh.h"
+
+namespace hexnode {
+
+struct ShapeOptimizeOptions {
+    int rounds = 3;             ///< rounds of the two stages (1..100)
+    int sweeps = 8;             ///< vertex-search sweeps per round (1..1000)
+    int max_iterations = 300;   ///< L-BFGS evaluations per continuation step (0..1000000; 0: no L-BFGS)
+    std::function<void(const std::string&)> progress;  ///< one line per stage (may be null)
+};
+
+struct ShapeOptimizeResult {
+    double before = 0, after = 0;  ///< minimum scaled Jacobian (8 corners)
+    int rounds = 0;
+    long corners_fixed = 0, curve_vertices = 0, surface_vertices = 0;  ///< boundary vertices by constraint
+    double seconds = 0;
+};
+
+/// Optimise m in place, its boundary on f's shape. m must carry patch labels
+/// (HexMesh::face_patch, from f.label or a decomposition), else InputError;
+/// a boundary vertex off its constraint is first put on it (moves that
+/// invert a hex are undone, the vertex left where it was). The result is
+/// never worse than m after that projection. Throws InputError for a mesh
+/// without hexes or options out of range. Cost per round: one vertex
+/// search sweep O(vertices x 100 trials) times `sweeps`, plus the L-BFGS's
+/// O(hexes) per evaluation.
+ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f, const ShapeOptimizeOptions& o = {});
+
+}  // namespace hexnode
