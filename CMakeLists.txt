@@ -91,6 +91,7 @@ add_library(hexnode_core STATIC
   src/mesh_optimizer.cpp
   src/boundary_surface.cpp
   src/boundary_features.cpp
+  src/base_complex.cpp
   src/vertex_search.cpp
   src/shape_optimizer.cpp
   src/shape_comparison.cpp
@@ -175,6 +176,7 @@ add_executable(hexnode_tests
   tests/mesh_optimizer.cpp
   tests/boundary_surface.cpp
   tests/boundary_features.cpp
+  tests/base_complex.cpp
   tests/shape_comparison.cpp
   tests/shape_optimizer.cpp
   tests/vertex_search.cpp

@@ -153,6 +153,7 @@ void add_decompose(CLI::App& app) {
                                        {"input_to_boundary", s.from_input},
                                        {"input_features", s.features},
                                        {"input_features_kept", s.features_kept},
+                                       {"base_complex_blocks", s.blocks},
                                        {"seconds", s.seconds}});
             j["keep_shape"] = d.keep_shape;
             if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
@@ -214,9 +215,9 @@ void add_decompose(CLI::App& app) {
                 char buf[400];
                 std::snprintf(buf, sizeof buf,
                               "  stage %-18s %ld nodes, %ld hexes, %ld inverted, min SJ %.4f, boundary %.3f%% / %.3f%% off (to / from the input), "
-                              "features %ld of %ld kept, %.1f s\n",
+                              "features %ld of %ld kept, %ld base-complex blocks, %.1f s\n",
                               (s.name + ":").c_str(), s.nodes, s.hexes, s.inverted, s.min_sj, 100 * s.to_input, 100 * s.from_input, s.features_kept,
-                              s.features, s.seconds);
+                              s.features, s.blocks, s.seconds);
                 std::cout << buf;
             }
             std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()

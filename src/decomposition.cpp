@@ -10,6 +10,7 @@
 #include <random>
 #include <tuple>
 
+#include "base_complex.h"
 #include "boundary_features.h"
 #include "boundary_surface.h"
 #include "canonical.h"
@@ -221,6 +222,7 @@ DecomposeStage measure(const std::string& name, const HexMesh& input, const HexM
     const ShapeComparison c = compare_shapes(input, m, angle);
     s.to_input = c.b_to_a, s.from_input = c.a_to_b;
     s.features = c.a_features, s.features_kept = c.a_features_kept;
+    s.blocks = base_complex(m, hex_topology(m)).blocks;
     s.seconds = seconds;
     return s;
 }

@@ -141,6 +141,7 @@ struct DecomposeStage {
     /// feature-edge samples within 0.5% of a feature edge of the stage's.
     double to_input = 0, from_input = 0;
     long features = 0, features_kept = 0;
+    long blocks = 0;                ///< base-complex blocks (base_complex.h)
     double seconds = 0;             ///< the stage's own time
 };
 

@@ -10,10 +10,12 @@
 #include <ostream>
 #include <set>
 
+#include "base_complex.h"
 #include "canonical.h"
 #include "certificate_db.h"
 #include "error.h"
 #include "hex_mesh.h"
+#include "hex_topology.h"
 #include "mesh_format.h"
 #include "recipe_tree.h"
 #include "signature.h"
@@ -121,6 +123,7 @@ nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, Certific
     nlohmann::json pv = nlohmann::json::object();
     for (auto& [k, c] : per_val) pv[std::to_string(k)] = c;
     j["summary"]["curves_per_valence"] = pv;
+    j["summary"]["base_complex_blocks"] = base_complex(m, hex_topology(m)).blocks;
     return j;
 }
 
@@ -135,7 +138,7 @@ void write_scan_text(const nlohmann::json& report, std::ostream& out) {
     for (auto& [k, v] : report.at("summary").at("curves_per_valence").items()) out << "  " << k << ": " << v;
     out << "\ncurves by their ends:";
     for (auto& [k, v] : report.at("summary").at("curve_ends").items()) out << "  " << k << ": " << v;
-    out << "\n";
+    out << "\nbase complex: " << report.at("summary").at("base_complex_blocks") << " blocks (cut by the separatrices of the singular structure)\n";
     const int first = report.at("first_vertex_number").get<int>();
     if (!report.at("nodes").empty())
         out << "vertices numbered as in the file, from " << first << (first == 1 ? " (MEDIT)" : "") << "\n"

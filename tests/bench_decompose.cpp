@@ -1,7 +1,9 @@
 // bench_decompose: decompose's speed on real meshes (a benchmark, not a
 // test). For each mesh: hexes, nodes before and after, inflations, the
-// candidates tried, total seconds and seconds per inflation; at the end the
-// peak RSS of the process.
+// candidates tried, total seconds and seconds per inflation, then the
+// seconds of each stage of the pipeline (input measured, inflations, shape
+// optimisation) with its minimum scaled Jacobian; at the end the peak RSS of
+// the process.
 //
 //   build/bench_decompose [MESH ...]   default: cactus.mesh, hex_sphere.vtk,
 //                                      Cpadded.vtk, hex_ellipsoid_coarse.vtk
@@ -42,6 +44,9 @@ int main(int argc, char** argv) {
         if (!r.steps.empty()) std::snprintf(per, sizeof per, "%.3f", s / r.steps.size());
         std::printf("%-28s %7zu %6ld %6zu %10zu %10ld %9.2f %12s\n", std::filesystem::path(path).filename().c_str(), m.hexes.size(), r.nodes_before,
                     r.nodes_left.size(), r.steps.size(), r.candidates_tried, s, per);
+        for (const auto& st : r.stages)
+            std::printf("    stage %-19s %8.2f s  min SJ %.4f  %ld hexes  boundary %.3f%% / %.3f%%\n", st.name.c_str(), st.seconds, st.min_sj, st.hexes,
+                        100 * st.to_input, 100 * st.from_input);
     }
     rusage u{};
     getrusage(RUSAGE_SELF, &u);

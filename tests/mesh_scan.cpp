@@ -32,6 +32,7 @@ TEST_CASE("mesh_scan: the local mesh of (0,3,6), scanned and reported", "[mesh_s
     CHECK(j.at("curves").size() == 6);  // one per degree-5 vertex of T, node to boundary
     CHECK(j.at("summary").at("curves_per_valence").dump() == R"({"5":6})");
     CHECK(j.at("summary").at("curve_ends").dump() == R"({"boundary-node":6})");
+    CHECK(j.at("summary").at("base_complex_blocks") == 14);  // every hex: each touches the node
     const auto& ends = j.at("curves").at(0).at("ends");
     CHECK(ends.at(0).at("kind") != ends.at(1).at("kind"));
     for (auto& e : ends) CHECK((e.at("kind") == "node") == (e.at("vertex") == 1));
@@ -39,7 +40,8 @@ TEST_CASE("mesh_scan: the local mesh of (0,3,6), scanned and reported", "[mesh_s
     write_scan_text(j, text);
     CHECK(text.str().rfind(path + ": 14 hexes, 45 vertices, ", 0) == 0);
     CHECK(text.str().find("nodes per signature:  (0,3,6): 1\n") != std::string::npos);
-    CHECK(text.str().find("curves by their ends:  boundary-node: 6\nvertices numbered as in the file, from 1 (MEDIT)\n") != std::string::npos);
+    CHECK(text.str().find("curves by their ends:  boundary-node: 6\nbase complex: 14 blocks (cut by the separatrices of the singular structure)\n"
+                          "vertices numbered as in the file, from 1 (MEDIT)\n") != std::string::npos);
     CHECK(text.str().find("\n       1  (") != std::string::npos);
     // The same mesh as VTK: numbered from 0.
     {
