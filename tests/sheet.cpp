@@ -237,6 +237,7 @@ TEST_CASE("sheet: backtracking over closures grows the sheets the greedy growth 
     const auto types = types_with_signature(parse_signature("(0,3,6)"), 1);
     REQUIRE(types.size() == 1);
     DecomposeOptions o;
+    o.keep_shape = false;  // the first inflation as placed with the boundary free
     o.max_inflations = 1;
     o.backtracks = 0;
     const auto r = decompose(local_mesh(types[0]), &db, o);
