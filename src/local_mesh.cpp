@@ -19,6 +19,18 @@ double det(const V3& a, const V3& b, const V3& c) {
     return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
+/// The smallest det(u_a, u_b, u_c) over the faces: the volume of the
+/// flattest face's tetrahedron with the centre (1/(2 sqrt 2) ~ 0.35 for the
+/// octahedron's).
+double flattest(const Triangulation& t, const std::vector<V3>& u) {
+    double q = 1e300;
+    for (auto& f : t.faces()) q = std::min(q, det(u[f[0]], u[f[1]], u[f[2]]));
+    return q;
+}
+
+/// The weight of the repulsion in the sweeps that even out a valid embedding.
+constexpr double kRepulsion = 0.05;
+
 int bad_faces(const Triangulation& t, const std::vector<V3>& u) {
     int bad = 0;
     for (auto& f : t.faces())
@@ -60,12 +72,20 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
         for (auto& x : u) x[2] = -x[2];
     // One relaxation sweep: each vertex moves towards the normalised mean of
     // its neighbours, then all are re-centred on the sphere.
-    auto sweep = [&](const std::vector<V3>& from) {
+    auto sweep = [&](const std::vector<V3>& from, double repulsion) {
         std::vector<V3> nu(n);
         for (int v = 0; v < n; ++v) {
             V3 s{0, 0, 0};
             for (int w : t.neighbours(v)) s = add(s, from[w]);
-            nu[v] = unit(add(scale(from[v], 1 - alpha), scale(unit(s), alpha)));
+            V3 target = add(scale(from[v], 1 - alpha), scale(unit(s), alpha));
+            if (repulsion > 0)
+                for (int w = 0; w < n; ++w) {
+                    if (w == v) continue;
+                    const V3 d = add(from[v], scale(from[w], -1));
+                    const double r2 = std::max(dot(d, d), 1e-12);
+                    target = add(target, scale(d, repulsion / (n * r2 * std::sqrt(r2))));
+                }
+            nu[v] = unit(target);
         }
         V3 c{0, 0, 0};
         for (auto& x : nu) c = add(c, x);
@@ -77,19 +97,23 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
     auto best = u;
     int best_bad = bad_faces(t, u);
     for (int it = 0; it < 3000 && best_bad > 0; ++it) {
-        u = sweep(u);
+        u = sweep(u, 0);
         int b = bad_faces(t, u);
         if (b < best_bad) best_bad = b, best = u;
     }
-    // A few more sweeps to even out the shapes once valid.
+    // Once valid, even out the shapes: sweeps that also push every vertex
+    // away from the others (an inverse-square repulsion, which the mean of
+    // the neighbours alone lacks: it gathers the vertices into clusters),
+    // keeping the configuration whose flattest face is the least flat.
     if (best_bad == 0) {
         u = best;
-        for (int it = 0; it < 200; ++it) {
-            auto nu = sweep(u);
-            if (bad_faces(t, nu) != 0) break;
-            u = nu;
+        double best_q = flattest(t, u);
+        for (int it = 0; it < 400; ++it) {
+            u = sweep(u, kRepulsion);
+            if (bad_faces(t, u) != 0) break;
+            const double q = flattest(t, u);
+            if (q > best_q) best_q = q, best = u;
         }
-        best = u;
     }
     result = best;
     return best_bad;

@@ -19,8 +19,12 @@ namespace hexnode {
 
 /// Unit vectors, one per vertex of t, such that every face (a, b, c),
 /// counter-clockwise, has det(u_a, u_b, u_c) > 0: a Tutte embedding lifted to
-/// the sphere by inverse stereographic projection, then relaxed (each vertex
-/// moved to the normalised mean of its neighbours, with re-centring).
+/// the sphere by inverse stereographic projection, relaxed until valid (each
+/// vertex moved to the normalised mean of its neighbours, with re-centring),
+/// then evened out with an inverse-square repulsion added, keeping the
+/// configuration whose flattest face (smallest det) is the largest. (The
+/// mean alone gathers the vertices into clusters: for (2,0,6) into two
+/// antipodal points, every hex flat.)
 /// Throws InputError if no valid embedding was reached. Cost O(n^2) per
 /// sweep, a few thousand sweeps.
 std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t);

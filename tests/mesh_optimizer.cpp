@@ -46,8 +46,11 @@ TEST_CASE("mesh_optimizer: the paper's bounds are reached, never exceeded", "[me
 }
 
 TEST_CASE("mesh_optimizer: regular meshes go back to cubes", "[mesh_optimizer]") {
-    // The octahedron's eight cubes, as local_mesh places them (min SJ 0.29).
+    // The octahedron's eight cubes, as local_mesh places them, with every
+    // point but the centre pushed off along a fixed pattern.
     HexMesh oct = local_mesh(fixtures::from(fixtures::bipyramid(4)));
+    for (size_t i = 1; i < oct.points.size(); ++i)
+        for (int k = 0; k < 3; ++k) oct.points[i][k] += 0.3 * std::sin(3.0 * static_cast<double>(i) + k);
     const double before = min_scaled_jacobian(oct);
     CHECK(before < 0.5);
     auto r = optimize_mesh(oct, {});
