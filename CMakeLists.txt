@@ -173,6 +173,7 @@ add_executable(hexnode_tests
   tests/hex_refinement.cpp
   tests/quality_table.cpp
   tests/layout.cpp
+  tests/local_mesh.cpp
   tests/mesh_format.cpp
   tests/mesh_optimizer.cpp
   tests/boundary_surface.cpp

@@ -85,14 +85,16 @@ void add_local_mesh(CLI::App& app) {
     auto* cmd = app.add_subcommand("local-mesh", "The hex mesh of the star of a node of a type (one hex per triangle of T)");
     struct Opt {
         std::string what, out, key;
+        bool placed = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature or a file with one triangulation")->required();
+    cmd->add_flag("--placed", o->placed, "the points as placed on the sphere (radii 1, sqrt 2, sqrt 3), not optimised afterwards");
     cmd->add_option("-o,--output", o->out, "the mesh file to write (.vtk or .mesh)")->required();
     cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
     cmd->callback([o] {
         const Triangulation t = resolve_one_type(o->what, o->key);
-        auto m = local_mesh(t);
+        auto m = local_mesh(t, !o->placed);
         AtomicFile f(o->out);
         write_hex_mesh(m, o->out, f.stream(), "hexnode local mesh of " + signature_of(t).str() + " key " + canonical_key(t));
         f.commit();

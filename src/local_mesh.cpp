@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "tutte_embedding.h"
 #include "error.h"
+#include "mesh_optimizer.h"
+#include "mesh_quality.h"
 
 namespace hexnode {
 
@@ -28,6 +31,9 @@ double flattest(const Triangulation& t, const std::vector<V3>& u) {
     return q;
 }
 
+/// L-BFGS evaluations per continuation step when a local mesh is optimised.
+constexpr int kLocalMeshEvaluations = 500;
+
 /// The weight of the repulsion in the sweeps that even out a valid embedding.
 constexpr double kRepulsion = 0.05;
 
@@ -41,9 +47,13 @@ int bad_faces(const Triangulation& t, const std::vector<V3>& u) {
 
 namespace {
 
+/// How good a valid embedding is (larger is better).
+using Quality = std::function<double(const std::vector<V3>&)>;
+
 /// One attempt with `outer` as the outer face of the Tutte embedding;
-/// returns the number of faces left inverted (0: success) and the vectors.
-int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double alpha, std::vector<V3>& result) {
+/// returns the number of faces left inverted (0: success) and the vectors
+/// (once valid, those of the sweeps' best `quality`).
+int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double alpha, const Quality& quality, std::vector<V3>& result) {
     const int n = t.n();
     auto faces = t.faces();
     // Tutte embedding (outer face traversed clockwise in the plane: seen from
@@ -78,13 +88,19 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
             V3 s{0, 0, 0};
             for (int w : t.neighbours(v)) s = add(s, from[w]);
             V3 target = add(scale(from[v], 1 - alpha), scale(unit(s), alpha));
-            if (repulsion > 0)
+            if (repulsion > 0) {
+                // The push is at most `repulsion` long: near-coincident
+                // vertices would otherwise be thrown across the sphere.
+                V3 push{0, 0, 0};
                 for (int w = 0; w < n; ++w) {
                     if (w == v) continue;
                     const V3 d = add(from[v], scale(from[w], -1));
                     const double r2 = std::max(dot(d, d), 1e-12);
-                    target = add(target, scale(d, repulsion / (n * r2 * std::sqrt(r2))));
+                    push = add(push, scale(d, 1 / (n * r2 * std::sqrt(r2))));
                 }
+                const double len = std::sqrt(dot(push, push));
+                target = add(target, scale(push, repulsion / std::max(len, 1.0)));
+            }
             nu[v] = unit(target);
         }
         V3 c{0, 0, 0};
@@ -104,14 +120,14 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
     // Once valid, even out the shapes: sweeps that also push every vertex
     // away from the others (an inverse-square repulsion, which the mean of
     // the neighbours alone lacks: it gathers the vertices into clusters),
-    // keeping the configuration whose flattest face is the least flat.
+    // keeping the best configuration.
     if (best_bad == 0) {
         u = best;
-        double best_q = flattest(t, u);
+        double best_q = quality(u);
         for (int it = 0; it < 400; ++it) {
             u = sweep(u, kRepulsion);
-            if (bad_faces(t, u) != 0) break;
-            const double q = flattest(t, u);
+            if (bad_faces(t, u) != 0) continue;
+            const double q = quality(u);
             if (q > best_q) best_q = q, best = u;
         }
     }
@@ -121,9 +137,11 @@ int embed_from(const Triangulation& t, const std::array<int, 3>& outer, double a
 
 }  // namespace
 
-std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t) {
-    // The outer face matters: try the faces in turn, largest degree sum first
-    // (a well-connected outer face spreads the drawing best).
+namespace {
+/// Tries the outer faces in turn, largest degree sum first (a
+/// well-connected outer face spreads the drawing best), with three
+/// relaxation rates; the first valid embedding is returned.
+std::vector<V3> embedding(const Triangulation& t, const Quality& quality) {
     auto faces = t.faces();
     std::stable_sort(faces.begin(), faces.end(), [&](auto& a, auto& b) {
         return t.degree(a[0]) + t.degree(a[1]) + t.degree(a[2]) > t.degree(b[0]) + t.degree(b[1]) + t.degree(b[2]);
@@ -132,15 +150,15 @@ std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t) {
     for (double alpha : {0.5, 0.15, 0.9})
         for (size_t i = 0; i < faces.size() && i < 64; ++i) {
             std::vector<V3> u;
-            int bad = embed_from(t, faces[i], alpha, u);
+            int bad = embed_from(t, faces[i], alpha, quality, u);
             if (bad == 0) return u;
             least = std::min(least, bad);
         }
     throw InputError("no spherical embedding found (at best " + std::to_string(least) + " faces stay inverted)");
 }
 
-HexMesh local_mesh(const Triangulation& t) {
-    auto u = spherical_embedding(t);
+/// The star of t's node on the unit vectors u (see local_mesh.h).
+HexMesh star(const Triangulation& t, const std::vector<V3>& u) {
     HexMesh m;
     m.points.push_back({0, 0, 0});
     for (auto& x : u) m.points.push_back(x);
@@ -162,8 +180,23 @@ HexMesh local_mesh(const Triangulation& t) {
         std::array<int, 8> h{0, 1 + a, ep(a, b), 1 + b, 1 + c, ep(a, c), pf, ep(b, c)};
         m.hexes.push_back(h);
     }
+    return m;
+}
+}  // namespace
+
+std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t) {
+    return embedding(t, [&](const std::vector<V3>& u) { return flattest(t, u); });
+}
+
+HexMesh local_mesh(const Triangulation& t, bool optimised) {
+    auto m = star(t, embedding(t, [&](const std::vector<V3>& u) { return min_scaled_jacobian(star(t, u)); }));
     auto inv = inverted_hexes(m);
     if (!inv.empty()) throw InputError("local mesh: " + std::to_string(inv.size()) + " hexes would be inverted");
+    if (optimised) {
+        OptimizeOptions o;
+        o.max_iterations = kLocalMeshEvaluations;
+        optimize_mesh(m, o);  // never worse than its start, never inverted
+    }
     return m;
 }
 

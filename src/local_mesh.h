@@ -6,7 +6,8 @@
 // 2, 5, 7 the points of T's edges ab, ac, bc (the mesh faces at the node),
 // corner 6 the point of the triangle (the far corner). With T's vertices on
 // the unit sphere, edge points at radius sqrt 2 and triangle points at radius
-// sqrt 3, the octahedron gives eight unit cubes.
+// sqrt 3, the octahedron gives eight unit cubes. The points are then
+// optimised (see local_mesh).
 #pragma once
 
 #include <array>
@@ -30,7 +31,13 @@ namespace hexnode {
 std::vector<std::array<double, 3>> spherical_embedding(const Triangulation& t);
 
 /// The star of a node of type t: 1 + n + E + F points, F hexes, none
-/// inverted (checked; throws InputError otherwise).
-HexMesh local_mesh(const Triangulation& t);
+/// inverted (checked; throws InputError otherwise). Its points are first
+/// placed as above on the embedding whose star has the best minimum scaled
+/// Jacobian among the evening-out sweeps; with `optimised` (the default)
+/// the minimum is then maximised over every point, the boundary free
+/// (optimize_mesh, 500 evaluations a step): every type with n <= 10 then
+/// has min SJ >= 0.55, against 0.0001 placed (185 of 306 below 0.1).
+/// Cost: about 1 ms placed, 60 ms optimised, for n <= 10.
+HexMesh local_mesh(const Triangulation& t, bool optimised = true);
 
 }  // namespace hexnode

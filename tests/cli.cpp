@@ -368,7 +368,7 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
     auto dir = fixtures::temp_dir();
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
-    REQUIRE(fixtures::run(bin + " local-mesh '(2,2,2)' -o " + dir + "/l.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " local-mesh '(2,2,2)' --placed -o " + dir + "/l.vtk", out) == 0);
     REQUIRE(fixtures::run(bin + " refine " + dir + "/l.vtk -o " + dir + "/r.vtk", out) == 0);
     hexnode::HexMesh m = hexnode::read_hex_mesh(dir + "/r.vtk");
     REQUIRE(m.hexes.size() == 64);
@@ -404,16 +404,16 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
 TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimizer]") {
     auto dir = fixtures::temp_dir();
     std::string out;
-    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' -o " + dir + "/t.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' --placed -o " + dir + "/t.vtk", out) == 0);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);
     CHECK(out.find("10 hexes, minimum scaled Jacobian 0.5231 -> 0.8371 (") != std::string::npos);
-    CHECK(out.find("; the boundary moved up to 18.44% of the diagonal) -> " + dir + "/o.vtk") != std::string::npos);
+    CHECK(out.find("; the boundary moved up to 18.48% of the diagonal) -> " + dir + "/o.vtk") != std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/f.vtk --fixed-boundary", out) == 0);
     CHECK(out.find("minimum scaled Jacobian 0.5231 -> 0.5314 (") != std::string::npos);
     CHECK(out.find("boundary moved") == std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/j.vtk --json", out) == 0);
     const auto j = nlohmann::json::parse(out);
-    CHECK(j["boundary_drift"].get<double>() == Approx(0.1844).margin(1e-4));
+    CHECK(j["boundary_drift"].get<double>() == Approx(0.1848).margin(1e-4));
     CHECK(j["fixed_boundary"] == false);
     CHECK_FALSE(j.contains("surface_distance"));  // only with --sliding-boundary
     // Sliding: between the two, and the line says how far the boundary slid
@@ -435,11 +435,11 @@ TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimi
 TEST_CASE("cli: optimize --onto pulls a moved boundary back onto the input's surface", "[cli][boundary_pullback]") {
     auto dir = fixtures::temp_dir();
     std::string out;
-    REQUIRE(fixtures::run(bin + " local-mesh '(0,4,4)' -o " + dir + "/t.vtk", out) == 0);
-    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);  // the boundary moves (16.69%)
+    REQUIRE(fixtures::run(bin + " local-mesh '(0,4,4)' --placed -o " + dir + "/t.vtk", out) == 0);
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);  // the boundary moves (18.80%)
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk", out) == 0);
-    CHECK(out.find("12 hexes, the boundary pulled onto " + dir + "/t.vtk's surface in 10 stages: farthest boundary vertex 14.183% -> 0.000% of the "
-                   "diagonal, minimum scaled Jacobian 0.9079 -> 0.6881 (") != std::string::npos);
+    CHECK(out.find("12 hexes, the boundary pulled onto " + dir + "/t.vtk's surface in 10 stages: farthest boundary vertex 7.755% -> 0.000% of the "
+                   "diagonal, minimum scaled Jacobian 0.9079 -> 0.5934 (") != std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk --json", out) == 0);
     const auto j = nlohmann::json::parse(out);
     CHECK(j["complete"] == true);
@@ -447,13 +447,13 @@ TEST_CASE("cli: optimize --onto pulls a moved boundary back onto the input's sur
     CHECK(j["distance_after"].get<double>() < 1e-12);
     CHECK_FALSE(j.contains("stopped"));
     REQUIRE(fixtures::run(bin + " quality " + dir + "/p.vtk", out) == 0);
-    CHECK(out.find("min 0.6881") != std::string::npos);
+    CHECK(out.find("min 0.5934") != std::string::npos);
     CHECK(out.find(", 0 inverted") != std::string::npos);
     // A surface it cannot reach, (4,0,0)'s: exit 3, written as far as it got.
     REQUIRE(fixtures::run(bin + " local-mesh '(4,0,0)' -o " + dir + "/s.vtk", out) == 0);
-    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/s.vtk -o " + dir + "/q.vtk --stages 1 2>&1", out) == 3);
-    CHECK(out.find("the boundary pulled toward " + dir + "/s.vtk's surface, 1 of 1 stages done (stopped: the last stage's full move inverted a hex; "
-                   "half of it did not): farthest boundary vertex 22.887% -> 11.444% of the diagonal") != std::string::npos);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/s.vtk -o " + dir + "/q.vtk --stages 2 2>&1", out) == 3);
+    CHECK(out.find("the boundary pulled toward " + dir + "/s.vtk's surface, 2 of 2 stages done (stopped: the last stage's full move inverted a hex; "
+                   "half of it did not): farthest boundary vertex 17.640% -> 5.201% of the diagonal") != std::string::npos);
     CHECK(out.find("hexnode: optimize --onto stopped: the last stage's full move inverted a hex") != std::string::npos);
     REQUIRE(fixtures::run(bin + " quality " + dir + "/q.vtk", out) == 0);
     CHECK(out.find(", 0 inverted") != std::string::npos);

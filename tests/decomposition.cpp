@@ -32,10 +32,10 @@ const std::string db_path = std::string(HEXNODE_SOURCE_DIR) + "/results/certific
 
 /// The local mesh of the one type with this signature, labelled as the
 /// generator (and `hexnode local-mesh`) labels it.
-HexMesh generated_local_mesh(const std::string& signature) {
+HexMesh generated_local_mesh(const std::string& signature, bool optimised = true) {
     const auto types = types_with_signature(parse_signature(signature), 1);
     REQUIRE(types.size() == 1);
-    return local_mesh(types[0]);
+    return local_mesh(types[0], optimised);
 }
 
 std::map<int, int> curves_per_valence(const HexMesh& m) {
@@ -189,7 +189,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     // node. (A push that keeps the input valid, scaled by 0.3 to 0.61, lets
     // every placement succeed.)
     CertificateDb db(db_path, DbAccess::read_only);
-    HexMesh m = refine_hex_mesh(generated_local_mesh("(2,2,2)"), 1);
+    HexMesh m = refine_hex_mesh(generated_local_mesh("(2,2,2)", false), 1);
     REQUIRE(m.hexes.size() == 64);
     m.points[86][0] -= 0.17, m.points[86][1] -= 0.03, m.points[86][2] += 0.61;
     REQUIRE(inverted_hexes(m) == std::vector<int>{2, 3, 52, 53});

@@ -146,7 +146,7 @@ TEST_CASE("mesh_optimizer: a sliding boundary stays on its surface, its corners 
 }
 
 TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "[mesh_optimizer]") {
-    HexMesh m = local_mesh(fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)));  // (2,2,2)
+    HexMesh m = local_mesh(fixtures::from(fixtures::insert_in_face(fixtures::bipyramid(3), 0)), false);  // (2,2,2), placed
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> d(-0.05, 0.05);
     for (auto& p : m.points)
@@ -179,7 +179,7 @@ TEST_CASE("mesh_optimizer: the analytic gradient matches central differences", "
 TEST_CASE("mesh_optimizer: hexes do not collapse to raise the minimum", "[mesh_optimizer]") {
     // Without the collapse guard the local (0,4,4) mesh "reached" 0.8994 with
     // an edge at 7e-10 of its length; with it, edges keep a tenth or more.
-    HexMesh m = local_mesh(fixtures::from(fixtures::snub_disphenoid()));  // (0,4,4)
+    HexMesh m = local_mesh(fixtures::from(fixtures::snub_disphenoid()), false);  // (0,4,4), placed
     auto r = optimize_mesh(m, {});
     CHECK(r.after >= 0.90);
     CHECK(r.after <= 0.9511);  // the bound of the valence-5 curves at the node

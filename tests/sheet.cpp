@@ -288,7 +288,7 @@ TEST_CASE("sheet: backtracking over closures grows the sheets the greedy growth 
     CHECK(first_failure == "edge 0-1 has three sheet faces (the sheet is not manifold there)");
     CHECK(fixed == 179);  // every one
     CHECK(most_backtracks == 2);
-    CHECK(inflated == 176);  // the other 3 sheets are manifold, but their copies cannot be placed without inverting a hex
+    CHECK(inflated == 174);  // the other 5 sheets are manifold, but their copies cannot be placed without inverting a hex
     // Where the greedy growth failed, a greedy sheet that may cross itself
     // grows for 11 of the 179, each crossing itself, and each inflates to a
     // valid mesh (hexes along its crossing edges).
