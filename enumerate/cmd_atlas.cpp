@@ -31,7 +31,7 @@ std::vector<std::string> mesh_files(const std::vector<std::string>& given) {
 
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper,
                            const std::vector<std::string>& meshes) {
-    if (!std::filesystem::exists(db_path)) throw InputError("database " + db_path + " does not exist (run hexnode certify or hexnode run)");
+    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist (run hexnode certify or hexnode run)");
     CertificateDb db(db_path, DbAccess::read_only);
     AtlasOptions a;
     a.max_n = max_n;

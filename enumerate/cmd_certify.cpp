@@ -82,7 +82,7 @@ int default_threads() { return std::max(1u, std::thread::hardware_concurrency())
 
 std::string default_db() {
     for (const char* p : {"results/certificates-n12.sqlite", "results/certificates-n10.sqlite"})
-        if (std::filesystem::exists(p)) return p;
+        if (std::error_code ec; std::filesystem::exists(p, ec)) return p;
     return "results/certificates-n12.sqlite";
 }
 
@@ -154,7 +154,7 @@ void add_certify(CLI::App& app) {
         c.threads = o->threads > 0 ? o->threads : default_threads();
         // Every bound before any file: a refused run leaves nothing behind.
         check_certify_options(c);
-        const bool fresh = !std::filesystem::exists(o->db);
+        const bool fresh = !database_exists(o->db);
         if (!fresh && !o->resume) throw InputError(o->db + " exists: pass --resume to continue it, or remove it to start afresh");
         CertificateDb db(o->db, DbAccess::create);
         const bool tty = stderr_is_terminal();
@@ -284,7 +284,7 @@ void add_query(CLI::App& app) {
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         const std::string path = o->db.empty() ? default_db() : o->db;
-        if (!std::filesystem::exists(path)) throw InputError("database " + path + " does not exist (run hexnode certify or hexnode run)");
+        if (!database_exists(path)) throw InputError("database " + path + " does not exist (run hexnode certify or hexnode run)");
         CertificateDb db(path, DbAccess::read_only);
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {

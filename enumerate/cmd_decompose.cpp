@@ -94,7 +94,7 @@ void add_decompose(CLI::App& app) {
         HexMesh m = read_hex_mesh(o->in, o->strict);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         std::unique_ptr<CertificateDb> db;
-        if (std::filesystem::exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
+        if (database_exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
         else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly\n";
         // The log's file is created before the run: a bad --json-log path
         // fails at once and leaves nothing behind (not even the mesh).

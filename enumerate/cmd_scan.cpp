@@ -154,7 +154,7 @@ void add_draw_recipe(CLI::App& app) {
     cmd->callback([o] {
         const Triangulation t = resolve_one_type(o->what, o->key);
         std::unique_ptr<CertificateDb> db;
-        if (std::filesystem::exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
+        if (database_exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
         else std::cerr << "hexnode: warning: database " << o->db << " not found: the tree is found on the fly\n";
         auto tree = recipe_tree(db.get(), t);
         if (!tree.found()) throw InputError("no decomposition of " + signature_of(t).str() + " found");

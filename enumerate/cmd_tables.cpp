@@ -16,7 +16,7 @@ namespace hexnode::cli {
 
 TablesWritten write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir,
                            const std::optional<std::string>& meshes) {
-    if (!std::filesystem::exists(db_path)) throw InputError("database " + db_path + " does not exist");
+    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist");
     CertificateDb db(db_path, DbAccess::read_only);
     nlohmann::json prove;
     bool have_prove = false;

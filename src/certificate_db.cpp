@@ -63,11 +63,27 @@ CREATE TABLE IF NOT EXISTS runs(
   summary TEXT NOT NULL);
 )SQL";
 
+/// SQLite's last error on `db`, said for a user: a lock held by another
+/// process is named as such (SQLite's own words, "database is locked",
+/// read as if the file were at fault).
+std::string sqlite_reason(sqlite3* db) {
+    const int code = sqlite3_errcode(db) & 0xff;
+    if (code == SQLITE_BUSY || code == SQLITE_LOCKED)
+        return "locked by another process (waited " + std::to_string(kDatabaseBusyMilliseconds / 1000) +
+               " s for it; try again when that process has finished)";
+    return sqlite3_errmsg(db);
+}
+
+/// An InputError naming the database file of `db` and what went wrong.
+InputError sqlite_failure(sqlite3* db) {
+    const char* file = sqlite3_db_filename(db, "main");
+    return InputError("database " + std::string(file && *file ? file : "(unnamed)") + ": " + sqlite_reason(db));
+}
+
 struct Stmt {
     sqlite3_stmt* s = nullptr;
     Stmt(sqlite3* db, const char* sql) {
-        if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK)
-            throw InputError(std::string("database: ") + sqlite3_errmsg(db));
+        if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) throw sqlite_failure(db);
     }
     ~Stmt() { sqlite3_finalize(s); }
     Stmt& text(int i, const std::string& v) {
@@ -90,7 +106,7 @@ struct Stmt {
         int rc = sqlite3_step(s);
         if (rc == SQLITE_ROW) return true;
         if (rc == SQLITE_DONE) return false;
-        throw InputError(std::string("database: ") + sqlite3_errmsg(sqlite3_db_handle(s)));
+        throw sqlite_failure(sqlite3_db_handle(s));
     }
     std::string col_text(int i) {
         auto p = reinterpret_cast<const char*>(sqlite3_column_text(s, i));
@@ -181,9 +197,8 @@ void CertificateDb::fail(const std::string& what) {
 void CertificateDb::exec(const std::string& sql) {
     char* err = nullptr;
     if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-        std::string m = err ? err : "unknown error";
         sqlite3_free(err);
-        fail(m);
+        fail(sqlite_reason(db_));
     }
 }
 
@@ -192,16 +207,34 @@ namespace {
 constexpr const char* kRequiredTables[] = {"meta", "types", "splits", "complete"};
 }  // namespace
 
+bool database_exists(const std::string& path) {
+    std::error_code ec;
+    const auto st = std::filesystem::status(path, ec);
+    if (st.type() == std::filesystem::file_type::not_found) return false;
+    if (ec) throw InputError("database " + path + ": cannot be examined: " + ec.message());
+    switch (st.type()) {
+    case std::filesystem::file_type::regular: return true;
+    case std::filesystem::file_type::directory: throw InputError("database " + path + ": is a folder, not a database file");
+    case std::filesystem::file_type::fifo: throw InputError("database " + path + ": is a FIFO (a named pipe), not a database file");
+    case std::filesystem::file_type::socket: throw InputError("database " + path + ": is a socket, not a database file");
+    case std::filesystem::file_type::block:
+    case std::filesystem::file_type::character: throw InputError("database " + path + ": is a device, not a database file");
+    default: throw InputError("database " + path + ": is not a regular file");
+    }
+}
+
 CertificateDb::CertificateDb(const std::string& path, DbAccess access) : path_(path) {
     const bool create = access == DbAccess::create;
+    if (!database_exists(path) && !create) fail("does not exist");
     auto open = [&](int flags) {
         if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-            std::string m = db_ ? sqlite3_errmsg(db_) : "cannot open";
+            std::string m = db_ ? sqlite_reason(db_) : "cannot open";
             sqlite3_close(db_);
             db_ = nullptr;
             throw InputError("database " + path + ": " + m);
         }
         sqlite3_extended_result_codes(db_, 1);
+        sqlite3_busy_timeout(db_, kDatabaseBusyMilliseconds);
     };
     const int ro = SQLITE_OPEN_READONLY, rw = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
     open(access == DbAccess::read_only ? ro : rw);
@@ -215,6 +248,7 @@ CertificateDb::CertificateDb(const std::string& path, DbAccess access) : path_(p
             sqlite3_stmt* probe = nullptr;
             const int rc = sqlite3_prepare_v2(db_, "SELECT count(*) FROM sqlite_master", -1, &probe, nullptr);
             sqlite3_finalize(probe);
+            if ((rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED) throw sqlite_failure(db_);  // waited once, not twice
             if (rc == SQLITE_READONLY_ROLLBACK) {
                 sqlite3_close(db_);
                 db_ = nullptr;
@@ -273,12 +307,15 @@ CertificateDb::CertificateDb(const std::string& path, DbAccess access) : path_(p
             fail("the schema is incomplete: no " + missing + " table (a certificate database has meta, types, splits and complete); "
                  "regenerate it with hexnode certify");
     } catch (const InputError& e) {
+        // Name the file as the caller did (SQLite's errors name its full path).
+        const char* file = db_ ? sqlite3_db_filename(db_, "main") : nullptr;
+        const std::string full = "database " + std::string(file ? file : "") + ": ", own = "database " + path + ": ";
         sqlite3_close(db_);
         db_ = nullptr;
         std::string m = e.what();
-        if (m.rfind("database: ", 0) == 0) m = m.substr(10);
-        if (m.rfind("database ", 0) != 0) m = "database " + path + ": " + m;
-        throw InputError(m);
+        if (m.rfind(own, 0) == 0) throw;
+        if (file && *file && m.rfind(full, 0) == 0) m = m.substr(full.size());
+        throw InputError(own + m);
     }
 }
 

@@ -31,6 +31,19 @@ namespace hexnode {
 /// (annotations and runs are optional: older files lack them).
 enum class DbAccess { read_only, read_write, create };
 
+/// How long a command waits for a database another process holds locked
+/// (a writer inside a transaction) before it gives up and says so.
+constexpr int kDatabaseBusyMilliseconds = 5000;
+
+/// Whether a database file is at `path`: false when nothing is there (a
+/// dangling symlink included); true for a regular file (or a symlink to
+/// one). Throws InputError naming the path for anything else: a FIFO, a
+/// socket, a device or a directory (SQLite would hang on a FIFO or fail
+/// obscurely), or a path that cannot be examined (a symlink loop, a folder
+/// without search permission). Never throws std::filesystem_error. Cost:
+/// one stat.
+bool database_exists(const std::string& path);
+
 class CertificateDb {
 public:
     /// Open the database at `path`. Throws InputError naming the file for a
@@ -41,7 +54,11 @@ public:
     /// was killed mid-transaction) is rolled back, which restores the last
     /// committed state, whenever the file can be written (`notice()` and warn() say so);
     /// where it cannot, the message says that the file is not damaged and how
-    /// to roll the journal back. Cost: one quick_check, O(file size).
+    /// to roll the journal back. A path that is not a regular file is refused
+    /// before SQLite opens it (database_exists). A database locked by another
+    /// process is waited for kDatabaseBusyMilliseconds, then refused as
+    /// locked. Every message names the path. Cost: one quick_check, O(file
+    /// size).
     CertificateDb(const std::string& path, DbAccess access);
     ~CertificateDb();
     CertificateDb(const CertificateDb&) = delete;

@@ -482,7 +482,7 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
 }
 
 void check_base_types(const std::string& db_path) {
-    if (!std::filesystem::exists(db_path))
+    if (!database_exists(db_path))
         throw InputError("database " + db_path + " does not exist: the base types (all degrees <= 5) must be certified in it");
     CertificateDb db(db_path, DbAccess::read_only);
     long base = 0;

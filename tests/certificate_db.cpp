@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -138,5 +139,54 @@ TEST_CASE("certificate_db: a hot journal from a killed writer is rolled back, no
     CHECK(scalar(p, "SELECT sum(tree_size) FROM types") == sizes);
     CHECK(fixtures::run(verifier + " " + p + " 2>&1", out) == 0);
     CHECK(out.rfind("VERIFIED: 306 types", 0) == 0);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("certificate_db: a path that is no database file, a file cut short, and a lock held elsewhere are named as such", "[certificate_db]") {
+    const auto dir = fixtures::temp_dir();
+    std::string out;
+    // Neither reader blocks on a FIFO (query once waited for ever), nor dies
+    // on a symbolic-link loop (query once exited 4, an internal error).
+    const std::string fifo = dir + "/fifo", folder = dir + "/folder", loop = dir + "/loop";
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+    std::filesystem::create_directory(folder);
+    std::filesystem::create_symlink(loop, loop);
+    const std::pair<std::string, std::string> cases[] = {
+        {fifo, ": is a FIFO (a named pipe), not a database file"},
+        {folder, ": is a folder, not a database file"},
+        {loop, ": cannot be examined: Too many levels of symbolic links"},
+        {dir + "/missing.sqlite", " does not exist (run hexnode certify or hexnode run)"}};
+    for (const auto& [path, why] : cases) {
+        CHECK(fixtures::run("timeout 20 " + bin + " query '(0,4,4)' --db " + path + " 2>&1", out) == 2);
+        CHECK(out == "hexnode: error: database " + path + why + "\n");
+        CHECK(fixtures::run("timeout 20 " + verifier + " " + path + " 2>&1", out) == 1);
+        CHECK(out.rfind("NOT VERIFIED: 1 failure\n  cannot open " + path + ": ", 0) == 0);
+    }
+    // A file cut short: SQLite's words, after the path the user gave.
+    const std::string cut = dir + "/cut.sqlite";
+    {
+        const auto whole = bytes(kN10);
+        std::ofstream(cut, std::ios::binary) << whole.substr(0, 50000);
+    }
+    CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + cut + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: database " + cut + ": database disk image is malformed\n");
+    CHECK(fixtures::run(verifier + " " + cut + " 2>&1", out) == 1);
+    CHECK(out.find("database file " + cut + " is damaged: ") != std::string::npos);
+    // A writer inside a transaction: waited for once (5 s), then named as a
+    // lock, not as damage ("database is locked" once read as the file's fault).
+    const std::string held = dir + "/held.sqlite";
+    std::filesystem::copy_file(kN10, held);
+    sqlite3* writer = nullptr;
+    REQUIRE(sqlite3_open(held.c_str(), &writer) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(writer, "BEGIN EXCLUSIVE; UPDATE types SET tree_size = tree_size", nullptr, nullptr, nullptr) == SQLITE_OK);
+    CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + held + " 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: database " + held + ": locked by another process (waited 5 s for it; try again when that process has finished)\n");
+    CHECK(fixtures::run(verifier + " " + held + " 2>&1", out) == 1);
+    CHECK(out.find("cannot read " + held + ": it is locked by another process (waited 5 s; the file is not known to be damaged)") !=
+          std::string::npos);
+    CHECK(out.find("damaged:") == std::string::npos);
+    sqlite3_exec(writer, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_close(writer);
+    CHECK(fixtures::run(verifier + " " + held + " 2>&1", out) == 0);
     std::filesystem::remove_all(dir);
 }

@@ -26,6 +26,9 @@
 //                            under a real bound D and n <= 16, plantri's count with maximum degree <= D, and the types
 //                            are pairwise non-isomorphic
 #include <sqlite3.h>
+#include <sys/stat.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <chrono>
@@ -206,12 +209,29 @@ std::string escape(const std::string& s) {
     return o;
 }
 
+/// How long a lock held by another process (a writer inside a
+/// transaction) is waited for.
+constexpr int kBusyMilliseconds = 5000;
+
 /// The file is an intact SQLite database of schema version 1.
 bool check_file(State& st, const std::string& path) {
+    // Only a regular file is opened: SQLite would block for ever on a FIFO.
+    struct stat sb;
+    if (::stat(path.c_str(), &sb) != 0) {
+        st.fail("cannot open " + path + ": " + std::strerror(errno));
+        return false;
+    }
+    if (!S_ISREG(sb.st_mode)) {
+        st.fail("cannot open " + path + ": " + (S_ISDIR(sb.st_mode) ? "a folder" : S_ISFIFO(sb.st_mode) ? "a FIFO (a named pipe)" : "not a regular file") +
+                ", not a database file");
+        return false;
+    }
     if (sqlite3_open_v2(path.c_str(), &st.db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
         st.fail("cannot open " + path + ": " + sqlite3_errmsg(st.db));
         return false;
     }
+    // A writer's lock is waited for a bounded time, then named as a lock.
+    sqlite3_busy_timeout(st.db, kBusyMilliseconds);
     // A hot journal (a writer killed mid-transaction) cannot be rolled back
     // by a read-only connection: the file is sound, this checker will not
     // write it, so it says what to do.
@@ -226,14 +246,22 @@ bool check_file(State& st, const std::string& path) {
                 "hexnode command that reads the database), then verify again");
         return false;
     }
+    const auto locked = [&](int code) { return (code & 0xff) == SQLITE_BUSY || (code & 0xff) == SQLITE_LOCKED; };
+    const auto fail_locked = [&] {
+        st.fail("cannot read " + path + ": it is locked by another process (waited " + std::to_string(kBusyMilliseconds / 1000) +
+                " s; the file is not known to be damaged): verify it when that process has finished");
+        return false;
+    };
+    if (locked(rc)) return fail_locked();
     std::string integrity;
     std::string e = query(st.db, "PRAGMA integrity_check", [&](sqlite3_stmt* s) {
         std::string r;
         col_text(s, 0, r);
         if (r != "ok") integrity += (integrity.empty() ? "" : "; ") + r;
     });
+    if (!e.empty() && locked(sqlite3_errcode(st.db))) return fail_locked();
     if (!e.empty() || !integrity.empty()) {
-        st.fail("database file is damaged: " + (e.empty() ? integrity : e));
+        st.fail("database file " + path + " is damaged: " + (e.empty() ? integrity : e));
         return false;
     }
     std::string version;
