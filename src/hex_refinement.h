@@ -22,6 +22,33 @@
 
 namespace hexnode {
 
+/// What `levels` refinements of a mesh make, known before any is made.
+struct RefinementSize {
+    long long hexes = 0, points = 0;  ///< exact: 8^levels x hexes; each level adds a point per edge, face and hex
+    double memory_bytes = 0;          ///< the peak of refine_hex_mesh (kRefinementBytesPerHex per output hex)
+    double file_bytes = 0;            ///< the written mesh, .vtk or .mesh (kRefinementFileBytesPerHex per output hex)
+};
+
+/// Peak memory of refine_hex_mesh per hex of its output, measured: cactus
+/// (4,128 hexes) refined 3 times is 2,113,536 hexes at 461 MB resident
+/// (218 bytes a hex; 245 at 2 levels), rounded up for the allocator.
+constexpr double kRefinementBytesPerHex = 280;
+/// The written file per output hex, measured on the same: 127 bytes (.mesh),
+/// 123 (.vtk).
+constexpr double kRefinementFileBytesPerHex = 130;
+
+/// The size of m refined `levels` times (0..4), from m's edge and face
+/// counts: per level V' = V + E + F + H, E' = 2E + 4F + 6H, F' = 4F + 12H,
+/// H' = 8H. Throws InputError for levels out of range or faces shared by
+/// more than two hexes. Cost O(hexes of m).
+RefinementSize refinement_size(const HexMesh& m, int levels);
+
+/// The memory this process may still allocate, in bytes: the least of the
+/// machine's available memory (/proc/meminfo MemAvailable) and the address
+/// space and data limits (ulimit -v, -d) less what is in use; +inf where
+/// none of them can be read. Cost: reads two /proc files.
+double allocatable_bytes();
+
 /// m refined `levels` times (0..4): 8^levels times the hexes. Points of m
 /// keep their indices; new points follow. Throws InputError for levels out
 /// of range or faces shared by more than two hexes (hex_topology). Cost

@@ -493,6 +493,20 @@ TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
     CHECK(fixtures::run(bin + " refine " + dir + "/cube.vtk --levels 5 -o " + dir + "/x.vtk 2>&1", out) == 2);
     CHECK(out.find("levels must be 0..4, not 5") != std::string::npos);
     CHECK(!std::filesystem::exists(dir + "/x.vtk"));
+    // A result that will not fit is refused before the work, with the sizes:
+    // 1,000 hexes 4 times is 4,096,000 hexes, about 1.15 GB at its peak,
+    // under a 300 MB address space (it once died of bad_alloc, exit 4).
+    {
+        std::ofstream f(dir + "/g.mesh");
+        hexnode::write_hex_mesh(fixtures::grid(10, 10, 10), dir + "/g.mesh", f, "10 x 10 x 10");
+    }
+    CHECK(fixtures::run("ulimit -v 300000; " + bin + " refine " + dir + "/g.mesh --levels 4 -o " + dir + "/x.vtk 2>&1", out) == 2);
+    CHECK(out.rfind("hexnode: error: refine --levels 4 of " + dir + "/g.mesh: 1000 hexes become 4096000 hexes and 4173281 points, about 1.15 GB of "
+                    "memory, and this process may allocate ", 0) == 0);
+    CHECK(out.find("(the machine's available memory, ulimit -v and -d): refine fewer levels") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/x.vtk"));
+    REQUIRE(fixtures::run("ulimit -v 300000; " + bin + " refine " + dir + "/g.mesh --levels 1 -o " + dir + "/x.vtk", out) == 0);
+    CHECK(out == dir + "/g.mesh: 1000 hexes -> 8000 hexes, 9261 points -> " + dir + "/x.vtk\n");
     std::filesystem::remove_all(dir);
 }
 

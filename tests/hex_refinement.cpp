@@ -50,6 +50,24 @@ TEST_CASE("hex_refinement: a cube into eight, a grid into its double", "[hex_ref
     CHECK_THROWS_AS(refine_hex_mesh(cube, -1), InputError);
 }
 
+TEST_CASE("hex_refinement: the size of a refinement is known before it is made", "[hex_refinement]") {
+    // Exact counts from the edges and faces, checked against the refinement
+    // itself on a grid and on a mesh with singular edges and a boundary.
+    const HexMesh node = fixtures::pad(local_mesh(fixtures::from(fixtures::triaugmented_prism())));
+    for (const HexMesh& m : {fixtures::grid(1, 1, 1), fixtures::grid(3, 2, 1), node})
+        for (int levels = 0; levels <= 2; ++levels) {
+            const RefinementSize size = refinement_size(m, levels);
+            const HexMesh r = refine_hex_mesh(m, levels);
+            CHECK(size.hexes == (long long)r.hexes.size());
+            CHECK(size.points == (long long)r.points.size());
+            CHECK(size.memory_bytes == Approx(double(r.hexes.size()) * kRefinementBytesPerHex));
+        }
+    // A unit cube 4 times: 17^3 points.
+    CHECK(refinement_size(fixtures::grid(1, 1, 1), 4).points == 17 * 17 * 17);
+    CHECK_THROWS_WITH(refinement_size(fixtures::grid(1, 1, 1), 5), Catch::Contains("levels must be 0..4, not 5"));
+    CHECK(allocatable_bytes() > 1e6);
+}
+
 TEST_CASE("hex_refinement: the singular structure stays", "[hex_refinement]") {
     // The local mesh of (0,3,6), padded once so that the node is interior
     // (the padding's own corners become nodes too: 15 in all). Refined, the
