@@ -209,8 +209,8 @@ add_executable(hexnode_tests
 target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(hexnode_tests PRIVATE
   HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>"
-  HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(hexnode_tests hexnode hexnode-verify)
+  HEXNODE_VERIFY_SANITIZED="$<TARGET_FILE:hexnode-verify-sanitized>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(hexnode_tests hexnode hexnode-verify hexnode-verify-sanitized)
 # A test case that cannot run here (a missing tool, ../shared/meshes absent)
 # prints "[skipped] <reason>" (tests/fixtures.h): ctest reports it skipped.
 catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skipped\\]")
@@ -227,6 +227,16 @@ set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/theorem.cpp verify/counts.cpp)
 target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The same checker under AddressSanitizer and UndefinedBehaviorSanitizer,
+# whatever the build type (issue 40): the suite has it verify the committed
+# n <= 12 database and an n <= 12 stream, so that the trusted base is run
+# under the sanitizers on every test run, not only in a sanitizer build.
+set(HEXNODE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+add_executable(hexnode-verify-sanitized verify/main.cpp verify/sphere.cpp verify/theorem.cpp verify/counts.cpp)
+target_compile_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
+target_link_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
+target_link_libraries(hexnode-verify-sanitized PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
+set_target_properties(hexnode-verify-sanitized PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_decompose tests/bench_decompose.cpp)
 target_link_libraries(bench_decompose PRIVATE hexnode_core)
 target_compile_definitions(bench_decompose PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -487,3 +487,29 @@ TEST_CASE("certificate stream: a mutated record's code is refused with a message
     CHECK(refused > 30000);
     CHECK(accepted + refused == 40000);
 }
+
+TEST_CASE("certificate stream: the verifier built with the sanitizers checks the committed n <= 12 database and an n <= 12 stream",
+          "[certificate_stream][verify]") {
+    // Issue 40: under AddressSanitizer the verifier could check no stream at
+    // all (memmove from an empty buffer's null pointer). The trusted base is
+    // run here under ASan and UBSan (build/hexnode-verify-sanitized, every
+    // build type) on real inputs; any report makes it exit non-zero.
+    Dir d;
+    const std::string sanitized = HEXNODE_VERIFY_SANITIZED, n12 = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+    const std::string env = "UBSAN_OPTIONS=print_stacktrace=1 ";
+    std::string out;
+    CHECK(fixtures::run(env + sanitized + " " + n12 + " 2>&1", out) == 0);
+    CHECK(out ==
+          "VERIFIED: 9150 types, 9142 splits, n <= 12 complete; 9150 annotations: quality bounds checked, optimality claims "
+          "not checked; 9134 Proposition 1 outcomes of types split otherwise not checked\n");
+    prove_with(d.path + "/n12.zst", 12, 0, 1);
+    CHECK(fixtures::run(env + sanitized + " --theorem " + d.path + "/n12.zst --db " + n12 + " 2>&1", out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable", 0) == 0);
+    // And a damaged one is refused by name, not by a sanitizer.
+    std::string z = read_all(d.path + "/n12.zst");
+    z[z.size() / 2] = static_cast<char>(z[z.size() / 2] ^ 0x10);
+    write_all(d.path + "/bad.zst", z);
+    CHECK(fixtures::run(env + sanitized + " --theorem " + d.path + "/bad.zst --db " + n12 + " 2>&1", out) == 1);
+    CHECK(out.rfind("NOT VERIFIED", 0) == 0);
+    CHECK(out.find("Sanitizer") == std::string::npos);
+}
