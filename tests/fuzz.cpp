@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <zstd.h>
 
 #include "certificate_db.h"
 #include "certification.h"
@@ -64,13 +66,15 @@ public:
         for (int r = 0; r < rounds; ++r) {
             if (s.empty()) s = "0";
             const size_t at = below(s.size());
-            switch (structural ? below(8) : below(2)) {
+            switch (structural ? below(10) : below(2)) {
                 case 0: s[at] = static_cast<char>(s[at] ^ (1 << below(8))); break;
                 case 1: s[at] = static_cast<char>(below(256)); break;
                 case 2: s.insert(at, std::string(1 + below(3), static_cast<char>(below(256)))); break;
                 case 3: s.erase(at, 1 + below(std::min<size_t>(16, s.size() - at))); break;
                 case 4: s.insert(at, s.substr(at, 1 + below(32))); break;
                 case 5: s.resize(at); break;
+                case 6:
+                case 7: reorder_sections(s); break;
                 default: replace_number(s, at); break;
             }
         }
@@ -81,15 +85,19 @@ private:
     std::mt19937_64 rng_;
     size_t below(size_t n) { return n ? std::uniform_int_distribution<size_t>(0, n - 1)(rng_) : 0; }
 
-    /// The first run of digits at or after `at` (else before it) becomes an
-    /// extreme value.
+    /// The number at or after `at` (else before it; its digits, sign, point
+    /// and exponent) becomes an extreme value: integer limits, and the
+    /// non-finite and out-of-range spellings a coordinate may take.
     void replace_number(std::string& s, size_t at) {
         static const char* const extreme[] = {"0",          "1",          "-1",         "3",
                                               "2147483647", "2147483648", "4294967301", "-2147483649",
                                               "9223372036854775807",      "-9223372036854775808",
                                               "99999999999999999999",     "1e308",      "nan",
-                                              "4611686018427387904"};
+                                              "4611686018427387904",      "inf",        "-inf",
+                                              "NaN",        "Infinity",   "1e400",      "-1e400",
+                                              "1e-320",     "-0",         "-nan",       "0x1p+1024"};
         auto digit = [&](size_t i) { return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); };
+        auto numeric = [&](size_t i) { return digit(i) || (i < s.size() && std::strchr(".+-eE", s[i]) && s[i] != '\0'); };
         size_t b = at;
         while (b < s.size() && !digit(b)) ++b;
         if (b == s.size()) {
@@ -97,10 +105,34 @@ private:
             while (b > 0 && !digit(b)) --b;
             if (!digit(b)) return;
         }
-        while (b > 0 && digit(b - 1)) --b;
+        while (b > 0 && numeric(b - 1)) --b;
         size_t e = b;
-        while (digit(e)) ++e;
+        while (numeric(e)) ++e;
         s.replace(b, e - b, extreme[below(std::size(extreme))]);
+    }
+
+    /// Sections (a line starting with a letter and the lines up to the
+    /// next such line: MEDIT's keywords, VTK's POINTS, CELLS, CELL_TYPES,
+    /// CELL_DATA ...) repeated, dropped or swapped.
+    void reorder_sections(std::string& s) {
+        std::vector<std::string> parts;  // parts[0]: what comes before the first section
+        parts.emplace_back();
+        for (size_t i = 0; i < s.size();) {
+            const size_t end = std::min(s.find('\n', i), s.size() - 1) + 1;
+            const std::string line = s.substr(i, end - i);
+            if (std::isalpha(static_cast<unsigned char>(line[0])) && i > 0) parts.emplace_back();
+            parts.back() += line;
+            i = end;
+        }
+        if (parts.size() < 3) return;
+        const size_t a = 1 + below(parts.size() - 1), b = 1 + below(parts.size() - 1);
+        switch (below(3)) {
+            case 0: parts.insert(parts.begin() + static_cast<long>(b), parts[a]); break;  // repeated, anywhere
+            case 1: parts.erase(parts.begin() + static_cast<long>(a)); break;              // missing
+            default: std::swap(parts[a], parts[b]); break;                                  // reordered
+        }
+        s.clear();
+        for (auto& p : parts) s += p;
     }
 };
 
@@ -257,10 +289,12 @@ void run_programs(long runs) {
     struct Target {
         std::string what;
         std::vector<std::string> seeds;
-        std::string command;  ///< FILE stands for the mutant's path
-        std::string ext = "";   ///< the mutant's file name extension
+        std::string command;     ///< FILE stands for the mutant's path, OUT for the output's
+        std::string ext = "";    ///< the mutant's file name extension
         bool structural = true;
+        long share = 1;          ///< runs / share mutants (the slow commands take fewer)
     };
+    const std::string db = " --db " + std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
     std::vector<Target> targets = {
         {"info", triangulation_seeds(), bin + " info FILE"},
         {"scan vtk", mesh_seeds(dir, ".vtk"), bin + " scan FILE", ".vtk"},
@@ -269,14 +303,27 @@ void run_programs(long runs) {
         {"check-recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)"}, bin + " check-recipe \"$(cat FILE)\""},
         {"verify", {slurp(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite")}, verifier + " FILE", "", false},
     };
+    // The mesh commands, on both formats, each writing the other.
+    for (const std::string ext : {".vtk", ".mesh"}) {
+        const std::string other = ext == ".vtk" ? ".mesh" : ".vtk";
+        const auto seeds = mesh_seeds(dir, ext);
+        targets.push_back({"quality " + ext, seeds, bin + " quality FILE", ext});
+        targets.push_back({"refine " + ext, seeds, bin + " refine FILE -o OUT" + other, ext});
+        targets.push_back({"optimize " + ext, seeds, bin + " optimize FILE --max-iterations 200 -o OUT" + other, ext, true, 2});
+        targets.push_back({"decompose " + ext, seeds, bin + " decompose FILE --max-candidates 8" + db + " -o OUT" + other, ext, true, 3});
+    }
     Mutator mutate(99);
     for (auto& t : targets)
-        for (long i = 0; i < runs; ++i) {
+        for (long i = 0; i < std::max(1L, runs / t.share); ++i) {
             const std::string input = mutate(t.seeds[i % t.seeds.size()], t.structural);
             const std::string file = dir + "/m" + t.ext;
             spit(file, input);
-            std::string cmd = t.command;
+            std::string cmd = t.command, written;
             cmd.replace(cmd.find("FILE"), 4, file);
+            if (const size_t at = cmd.find("OUT"); at != std::string::npos) {
+                written = dir + "/out" + cmd.substr(at + 3, cmd.find(' ', at) - at - 3);
+                cmd.replace(at, cmd.find(' ', at) == std::string::npos ? std::string::npos : cmd.find(' ', at) - at, written);
+            }
             std::string out;
             const int rc = fixtures::run("cd " + dir + " && timeout 60 " + cmd + " 2>&1", out);
             INFO(t.what << " mutant " << i << ": exit " << rc << "\n" << out.substr(0, 600) << "\n  input: " << printable(input));
@@ -284,8 +331,69 @@ void run_programs(long runs) {
             CHECK(rc <= 3);
             CHECK(out.find("internal error") == std::string::npos);
             if (rc == 2) CHECK(out.find("error") != std::string::npos);
+            // What a command writes reads back, every coordinate finite (the
+            // readers refuse inf and nan); what it refused, it did not write.
+            if (!written.empty()) {
+                if (rc == 0) {
+                    CHECK_NOTHROW(read_hex_mesh(written, false));
+                } else if (rc == 2) {
+                    CHECK(!fs::exists(written));
+                }
+                fs::remove(written);
+            }
             fs::remove(file + "-journal");
         }
+    fs::remove_all(dir);
+}
+
+/// A one-chunk theorem stream with each header field (chunk k, chunks K,
+/// N, M, and the end record's type count) set to the extremes of its
+/// width: the verifier refuses every changed value with a verdict (exit 1)
+/// and never crashes, allocates without bound or reports an internal error.
+void stream_header_extremes() {
+    const auto dir = fixtures::temp_dir();
+    ProveOptions o;
+    o.max_n = 8;
+    o.chunks = 1;
+    o.threads = 1;
+    o.certificates = dir + "/one.zst";
+    prove(o);
+    std::string raw;
+    {
+        const std::string z = slurp(o.certificates);
+        raw.resize(ZSTD_getFrameContentSize(z.data(), z.size()));
+        REQUIRE(!ZSTD_isError(ZSTD_decompress(raw.data(), raw.size(), z.data(), z.size())));
+    }
+    REQUIRE(raw.size() > 20);
+    REQUIRE(raw[0] == 'H');
+    REQUIRE(raw[raw.size() - 9] == 'E');
+    struct Field {
+        const char* name;
+        size_t at, width;
+    };
+    const Field fields[] = {{"k", 1, 4}, {"K", 5, 4}, {"N", 9, 1}, {"M", 10, 1}, {"type count", raw.size() - 8, 8}};
+    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
+    for (const Field& f : fields) {
+        std::uint64_t original = 0;
+        for (size_t i = 0; i < f.width; ++i) original |= std::uint64_t(static_cast<unsigned char>(raw[f.at + i])) << (8 * i);
+        const std::uint64_t top = f.width == 8 ? ~0ULL : (1ULL << (8 * f.width)) - 1;
+        for (const std::uint64_t v : {std::uint64_t(0), std::uint64_t(1), std::uint64_t(3), std::uint64_t(4), std::uint64_t(21),
+                                      std::uint64_t(255), std::uint64_t(100001), std::uint64_t(0x7fffffff), std::uint64_t(0x80000000),
+                                      std::uint64_t(0x7fffffffffffffffULL), top, top - 1, original + 1, original - 1}) {
+            const std::uint64_t value = v & top;
+            std::string r = raw;
+            for (size_t i = 0; i < f.width; ++i) r[f.at + i] = static_cast<char>((value >> (8 * i)) & 0xff);
+            std::string z(ZSTD_compressBound(r.size()), '\0');
+            z.resize(ZSTD_compress(z.data(), z.size(), r.data(), r.size(), 3));
+            spit(dir + "/t.zst", z);
+            std::string out;
+            const int rc = fixtures::run(verifier + " --theorem " + dir + "/t.zst --db " + db + " 2>&1", out);
+            INFO("header field " << f.name << " = " << value << " (was " << original << "): exit " << rc << "\n" << out.substr(0, 600));
+            CHECK(rc == (value == original ? 0 : 1));
+            CHECK(out.rfind(value == original ? "VERIFIED" : "NOT VERIFIED", 0) == 0);
+            CHECK(out.find("internal error") == std::string::npos);
+        }
+    }
     fs::remove_all(dir);
 }
 
@@ -294,6 +402,7 @@ void run_programs(long runs) {
 TEST_CASE("fuzz: every reader refuses mutated input with a message, never an internal error", "[fuzz]") {
     run_all_targets(2000);
     run_programs(25);
+    stream_header_extremes();
 }
 
 TEST_CASE("fuzz: the long run (25 times as many mutants)", "[.fuzz-long]") {
