@@ -64,18 +64,14 @@ void add_compare(CLI::App& app) {
                       << "\n";
             return;
         }
-        char buf[600];
-        for (const auto* j : {&ja, &jb}) {
-            std::snprintf(buf, sizeof buf, "%s: %ld hexes, %ld nodes, %ld inverted, minimum scaled Jacobian %.4f\n", (*j)["mesh"].get<std::string>().c_str(),
+        for (const auto* j : {&ja, &jb})
+            std::cout << format("%s: %ld hexes, %ld nodes, %ld inverted, minimum scaled Jacobian %.4f\n", (*j)["mesh"].get<std::string>().c_str(),
                           (*j)["hexes"].get<long>(), (*j)["nodes"].get<long>(), (*j)["inverted"].get<long>(), (*j)["min_scaled_jacobian"].get<double>());
-            std::cout << buf;
-        }
-        std::snprintf(buf, sizeof buf,
+        std::cout << format(
                       "boundary distance (over the reference's diagonal %.4g): mesh to reference %.3f%%, reference to mesh %.3f%% (two-sided %.3f%%)\n"
                       "feature edges (%.0f degrees): %ld of the reference's %ld kept within %.2f%%; %ld of the mesh's %ld on a reference feature\n",
                       c.diagonal, 100 * c.b_to_a, 100 * c.a_to_b, 100 * c.hausdorff(), c.feature_angle, c.a_features_kept, c.a_features,
                       100 * c.tolerance, c.b_features_kept, c.b_features);
-        std::cout << buf;
     });
 }
 

@@ -176,10 +176,8 @@ void add_decompose(CLI::App& app) {
             int i = 0;
             for (auto& s : r.steps) {
                 if (s.relaxed) {
-                    char buf[160];
-                    std::snprintf(buf, sizeof buf, "  (the mesh relaxed at a dead end: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal)\n",
+                    std::cout << format("  (the mesh relaxed at a dead end: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal)\n",
                                   s.relax_min_before, s.relax_min_after, 100 * s.relax_boundary_drift);
-                    std::cout << buf;
                 }
                 std::cout << "  " << ++i << ". node " << s.node << " " << s.signature << ": " << s.split << " [" << s.split_source << "]; sheet of "
                           << s.sheet_faces << " faces";
@@ -187,12 +185,9 @@ void add_decompose(CLI::App& app) {
                 if (s.backtracks) std::cout << " (after " << s.backtracks << " backtracks)";
                 if (s.rings > 1) std::cout << " (untangled over " << s.rings << " rings)";
                 if (s.placed_by_relaxation) {
-                    char buf[300];
-                    std::snprintf(buf, sizeof buf,
-                                  " [placed by relaxing the mesh: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal, "
+                    std::cout << format(" [placed by relaxing the mesh: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal, "
                                   "%.2f%% off the input's surface]",
                                   s.placement_min_before, s.placement_min_after, 100 * s.placement_boundary_drift, 100 * s.placement_boundary_distance);
-                    std::cout << buf;
                 }
                 if (s.escape) std::cout << " [an escape from a dead end: the potential is now " << s.potential_after << "]";
                 if (s.crossing_edges)
@@ -209,21 +204,15 @@ void add_decompose(CLI::App& app) {
             }
             if (r.restarts) std::cout << "  (" << r.restarts << " restarts at dead ends; " << r.candidates_tried << " candidates tried in all)\n";
             if (r.boundary_distance > 0) {
-                char buf[300];
-                std::snprintf(buf, sizeof buf,
-                              "  (relaxing moved the boundary: its farthest vertex is %.2f%% of the diagonal off the input's surface; optimize --onto %s "
+                std::cout << format("  (relaxing moved the boundary: its farthest vertex is %.2f%% of the diagonal off the input's surface; optimize --onto %s "
                               "pulls it back)\n",
                               100 * r.boundary_distance, o->in.c_str());
-                std::cout << buf;
             }
             for (auto& s : r.stages) {
-                char buf[400];
-                std::snprintf(buf, sizeof buf,
-                              "  stage %-18s %ld nodes, %ld hexes, %ld inverted, min SJ %.4f, boundary %.3f%% / %.3f%% off (to / from the input), "
+                std::cout << format("  stage %-18s %ld nodes, %ld hexes, %ld inverted, min SJ %.4f, boundary %.3f%% / %.3f%% off (to / from the input), "
                               "features %ld of %ld kept, %ld base-complex blocks, %.1f s\n",
                               (s.name + ":").c_str(), s.nodes, s.hexes, s.inverted, s.min_sj, 100 * s.to_input, 100 * s.from_input, s.features_kept,
                               s.features, s.blocks, s.seconds);
-                std::cout << buf;
             }
             std::cout << "result: " << result["hexes"] << " hexes, " << result["nodes"].size() << " nodes, " << result["curves"].size()
                       << " curves (" << result["summary"]["closed_curves"] << " closed); curves per valence:";

@@ -52,13 +52,11 @@ void pull_back(const Opt& o, HexMesh& m) {
         const std::string how = r.complete ? "onto " + o.onto + "'s surface in " + std::to_string(o.stages) + " stages"
                                            : "toward " + o.onto + "'s surface, " + std::to_string(r.stages_done) + " of " + std::to_string(o.stages) +
                                                  " stages done (stopped: " + r.stopped + ")";
-        char line[1200];
-        std::snprintf(line, sizeof line,
+        std::cout << format(
                       "%s: %zu hexes, the boundary pulled %s: farthest boundary vertex %.3f%% -> %.3f%% of the diagonal, "
                       "minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.1f s) -> %s\n",
                       o.in.c_str(), m.hexes.size(), how.c_str(), 100 * r.distance_before, 100 * r.distance_after, r.min_before, r.min_after, r.evaluations,
                       r.seconds, o.out.c_str());
-        std::cout << line;
     }
     if (!r.complete) {
         std::cerr << "hexnode: optimize --onto stopped: " << r.stopped << "\n";
@@ -101,13 +99,11 @@ void keep_shape(const Opt& o, HexMesh& m) {
                   << "\n";
         return;
     }
-    char line[900];
-    std::snprintf(line, sizeof line,
+    std::cout << format(
                   "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f with its shape kept (%d rounds, %.2f s; %ld corners fixed, %ld vertices on "
                   "curves, %ld on patches; boundary %.3f%% / %.3f%% off, features %ld of %ld kept) -> %s\n",
                   o.in.c_str(), m.hexes.size(), r.before, r.after, r.rounds, r.seconds, r.corners_fixed, r.curve_vertices, r.surface_vertices, 100 * c.b_to_a,
                   100 * c.a_to_b, c.a_features_kept, c.a_features, o.out.c_str());
-    std::cout << line;
 }
 
 }  // namespace
@@ -169,16 +165,14 @@ void add_optimize(CLI::App& app) {
             std::cout << j.dump(2) << "\n";
             return;
         }
-        char moved[200] = "";
+        std::string moved;
         if (o->sliding)
-            std::snprintf(moved, sizeof moved, "; the boundary slid up to %.2f%% of the diagonal, %.3f%% off its surface (%ld corner and edge vertices fixed)",
+            moved = format("; the boundary slid up to %.2f%% of the diagonal, %.3f%% off its surface (%ld corner and edge vertices fixed)",
                           100 * r.boundary_drift, 100 * r.surface_distance, r.fixed_features);
         else if (!o->fixed)
-            std::snprintf(moved, sizeof moved, "; the boundary moved up to %.2f%% of the diagonal", 100 * r.boundary_drift);
-        char line[600];
-        std::snprintf(line, sizeof line, "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s) -> %s\n",
-                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, moved, o->out.c_str());
-        std::cout << line;
+            moved = format("; the boundary moved up to %.2f%% of the diagonal", 100 * r.boundary_drift);
+        std::cout << format("%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s) -> %s\n",
+                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, moved.c_str(), o->out.c_str());
     });
 }
 

@@ -2,8 +2,11 @@
 // into an output folder in the repository's layout and compared with the
 // committed results.
 #include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -83,6 +86,42 @@ std::vector<std::string> files_under(const fs::path& dir) {
             if (e.is_regular_file()) v.push_back(fs::relative(e.path(), dir).generic_string());
     std::sort(v.begin(), v.end());
     return v;
+}
+
+/// Runs argv[0] with the arguments argv[1..] (no shell: a quote or $(...)
+/// in a path is a path), its standard output and error captured in `out`.
+/// Returns its exit code, or -1 when it could not be run or was killed.
+int run_program(const std::vector<std::string>& argv, std::string& out) {
+    out.clear();
+    int pipe_fd[2];
+    if (pipe(pipe_fd) != 0) return -1;
+    const pid_t child = fork();
+    if (child < 0) {
+        close(pipe_fd[0]);
+        close(pipe_fd[1]);
+        return -1;
+    }
+    if (child == 0) {
+        dup2(pipe_fd[1], 1);
+        dup2(pipe_fd[1], 2);
+        close(pipe_fd[0]);
+        close(pipe_fd[1]);
+        std::vector<char*> args;
+        for (auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+        args.push_back(nullptr);
+        execv(args[0], args.data());
+        _exit(127);
+    }
+    close(pipe_fd[1]);
+    char buf[4096];
+    for (ssize_t got; (got = read(pipe_fd[0], buf, sizeof buf)) != 0;)
+        if (got > 0) out.append(buf, static_cast<size_t>(got));
+        else if (errno != EINTR) break;
+    close(pipe_fd[0]);
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0)
+        if (errno != EINTR) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace
@@ -167,12 +206,7 @@ void add_run(CLI::App& app) {
         std::string verdict = "hexnode-verify not found next to hexnode";
         int vrc = -1;
         if (std::filesystem::exists(verifier)) {
-            std::string cmd = "'" + verifier.string() + "' '" + db_path + "' 2>&1";
-            FILE* p = popen(cmd.c_str(), "r");
-            verdict.clear();
-            char buf[512];
-            while (p && fgets(buf, sizeof buf, p)) verdict += buf;
-            vrc = p ? pclose(p) : -1;
+            vrc = run_program({verifier.string(), db_path}, verdict);
             while (!verdict.empty() && verdict.back() == '\n') verdict.pop_back();
         }
         const bool verified = vrc == 0;

@@ -207,11 +207,16 @@ TEST_CASE("cli: the main job writes into its own folder and reproduces the commi
     const std::string src = HEXNODE_SOURCE_DIR;
     const auto committed = std::filesystem::last_write_time(src + "/results/certificates-n10.sqlite");
     std::string out;
-    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " run --out " + dir + "/out --meshes " + dir + "/none --json", out) == 0);
+    // A quote and a space in --out: the verifier once ran through a shell
+    // string that such a path broke (and a $(...) in it would have run).
+    const std::string first = dir + "/o'u t";
+    REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " run --out \"" + first + "\" --meshes " + dir + "/none --json", out) == 0);
     auto j = nlohmann::json::parse(out);
+    CHECK(j["stages"]["verify"]["verified"] == true);
+    CHECK(j["stages"]["verify"]["output"].get<std::string>().rfind("VERIFIED: 306 types", 0) == 0);
     CHECK(std::filesystem::last_write_time(src + "/results/certificates-n10.sqlite") == committed);
-    CHECK(std::filesystem::exists(dir + "/out/results/certificates-n10.sqlite"));
-    CHECK(std::filesystem::exists(dir + "/out/paper_tables/table2_valence6.md"));
+    CHECK(std::filesystem::exists(first + "/results/certificates-n10.sqlite"));
+    CHECK(std::filesystem::exists(first + "/paper_tables/table2_valence6.md"));
     const auto& c = j["stages"]["compare"];
     CHECK(c["identical"] == 252);
     CHECK(c["not_regenerated"] == nlohmann::json{"paper_tables/table1_scaled_jacobian.csv", "paper_tables/table1_scaled_jacobian.md",
@@ -697,6 +702,18 @@ TEST_CASE("cli: compare two meshes both ways, and optimize --keep-shape", "[cli]
     CHECK(j["mesh_features_matched"] == 3);
     CHECK(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/none.vtk 2>&1", out) == 2);
     CHECK(fixtures::run(bin + " compare " + dir + "/big.vtk " + dir + "/small.vtk --tolerance 2 2>&1", out) == 2);
+    // Paths of any length are printed whole (compare's and optimize's lines
+    // were cut at 600 to 1,200 bytes).
+    const std::string deep = dir + "/" + std::string(250, 'a') + "/" + std::string(250, 'b') + "/" + std::string(250, 'c');
+    std::filesystem::create_directories(deep);
+    std::filesystem::copy_file(dir + "/big.vtk", deep + "/big.vtk");
+    REQUIRE(fixtures::run(bin + " compare " + deep + "/big.vtk " + deep + "/big.vtk", out) == 0);
+    CHECK(out.rfind(deep + "/big.vtk: 8 hexes, 0 nodes, 0 inverted, minimum scaled Jacobian 1.0000\n" + deep + "/big.vtk: 8 hexes", 0) == 0);
+    REQUIRE(fixtures::run(bin + " optimize " + deep + "/big.vtk -o " + deep + "/o.vtk", out) == 0);
+    CHECK(out.rfind(deep + "/big.vtk: 8 hexes, minimum scaled Jacobian 1.0000 -> 1.0000", 0) == 0);
+    CHECK(out.find(") -> " + deep + "/o.vtk\n") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " optimize " + deep + "/big.vtk --keep-shape -o " + deep + "/k.vtk", out) == 0);
+    CHECK(out.find(") -> " + deep + "/k.vtk\n") != std::string::npos);
     // A shaken grid, optimised with its own shape kept: back to the grid's quality.
     hexnode::HexMesh g = fixtures::grid(3, 3, 3);
     std::mt19937 rng(3);
