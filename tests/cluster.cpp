@@ -138,8 +138,10 @@ TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a depend
         LocalSlurm slurm(dir + "/slurm");
         if (!slurm.ok()) return fixtures::skip(slurm.why());
         std::string out;
+        // A % in the folder is the folder's (sbatch reads %a, %j ... in
+        // --output as replacement symbols), and a space and $ are plain.
         REQUIRE(fixtures::run("cd '" + source + "' && " + slurm.env() + "bash enumerate/cluster/prove-slurm.sh -N 13 -p 4 -c 1 -o '" + dir +
-                                  "/run' 2>&1",
+                                  "/run 100%j $x' 2>&1",
                               out) == 0);
         INFO(out);
         CHECK(out.find("parts: job array ") == 0);
@@ -151,7 +153,9 @@ TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a depend
         }
         REQUIRE(done);
     }
-    check_run(dir + "/run");
+    const std::string run = dir + "/run 100%j $x";
+    check_run(run);
+    for (const char* log : {"/logs/part-1.out", "/logs/part-4.err", "/logs/merge.out"}) CHECK(std::filesystem::exists(run + log));
     std::filesystem::remove_all(dir);
 }
 

@@ -22,12 +22,16 @@ export HEXNODE_HERE="$here"
 # from the environment (sbatch passes the submitting environment,
 # --export=ALL); nothing from a path is parsed as shell code. The merge and
 # verification is merge-verify.sh.
+# sbatch reads % in --output and --error as a replacement symbol (%a the
+# array index, %j the job id ...): a % of the folder's own is written %%.
+pct=%
+logs=${out//"$pct"/%%}/logs
 array=$(sbatch --parsable --job-name="prove$N" --array="1-$P" --cpus-per-task="$cpus" \
-    --output="$out/logs/part-%a.out" --error="$out/logs/part-%a.err" "${engine[@]}" \
+    --output="$logs/part-%a.out" --error="$logs/part-%a.err" "${engine[@]}" \
     --wrap='"$HEXNODE_BIN" prove -N "$HEXNODE_N" --chunks "$HEXNODE_CHUNKS" --part "$SLURM_ARRAY_TASK_ID/$HEXNODE_P" --threads "$HEXNODE_CPUS" --db "$HEXNODE_DB" --checkpoint "$HEXNODE_OUT/part-$SLURM_ARRAY_TASK_ID.ck" --certificates "$HEXNODE_OUT/theorem-$SLURM_ARRAY_TASK_ID.zst" -o "$HEXNODE_OUT/part-$SLURM_ARRAY_TASK_ID.json"')
 array=${array%%;*}
 merge=$(sbatch --parsable --job-name="verify$N" --dependency="afterok:$array" --cpus-per-task="$cpus" \
-    --output="$out/logs/merge.out" --error="$out/logs/merge.err" "${engine[@]}" \
+    --output="$logs/merge.out" --error="$logs/merge.err" "${engine[@]}" \
     --wrap='exec bash "$HEXNODE_HERE/enumerate/cluster/merge-verify.sh"')
 merge=${merge%%;*}
 echo "parts: job array $array ($P parts, $cpus CPUs each); merge and verify: job $merge (after every part succeeded)"
