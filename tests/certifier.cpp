@@ -137,7 +137,8 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     auto dir = fixtures::temp_dir();
     std::ofstream(dir + "/junk.sqlite") << "this is not a database, just text that is long enough to be read";
     CHECK_THROWS_WITH(CertificateDb(dir + "/junk.sqlite", DbAccess::read_only), Catch::Contains("database " + dir + "/junk.sqlite: file is not a database"));
-    CHECK_THROWS_WITH(CertificateDb(dir + "/missing.sqlite", DbAccess::read_only), Catch::Contains("unable to open database file"));
+    CHECK_THROWS_WITH(CertificateDb(dir + "/missing.sqlite", DbAccess::read_only), "database " + dir + "/missing.sqlite: does not exist");
+    CHECK_THROWS_WITH(CertificateDb(dir, DbAccess::create), "database " + dir + ": is a folder, not a database file");
     {
         CertificateDb db(dir + "/t.sqlite", DbAccess::create);
         CertifyOptions o;
