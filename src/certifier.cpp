@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <exception>
 #include <memory>
 #include <string_view>
 #include <mutex>
@@ -584,13 +585,24 @@ private:
             std::vector<char> want(hi - lo);
             for (size_t i = lo; i < hi; ++i) want[i - lo] = nodes_[ids[i]].explored_u == 0 && !is_leaf(nodes_[ids[i]].t());
             std::atomic<size_t> next{lo};
+            // A worker's exception (bad_alloc) stops the others and is
+            // rethrown after the join, as generator and prover do.
+            std::mutex failed;
+            std::exception_ptr failure;
             auto work = [&] {
-                for (size_t i; (i = next++) < hi;) res[i - lo] = explore_one(nodes_[ids[i]].t(), u, want[i - lo]);
+                try {
+                    for (size_t i; (i = next++) < hi;) res[i - lo] = explore_one(nodes_[ids[i]].t(), u, want[i - lo]);
+                } catch (...) {
+                    std::lock_guard<std::mutex> lock(failed);
+                    if (!failure) failure = std::current_exception();
+                    next = hi;
+                }
             };
             std::vector<std::thread> pool;
             for (int i = 1; i < std::max(1, o_.threads); ++i) pool.emplace_back(work);
             work();
             for (auto& th : pool) th.join();
+            if (failure) std::rethrow_exception(failure);
             for (size_t i = lo; i < hi; ++i) {
                 const int p = ids[i];
                 if (want[i - lo]) nodes_[p].prop1 = res[i - lo].prop1;

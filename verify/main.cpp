@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <functional>
 #include <iostream>
 #include <set>
@@ -135,13 +136,22 @@ template <class Check>
 void in_slices(State& st, size_t count, const Check& check) {
     const size_t T = std::max<size_t>(1, std::min<size_t>(static_cast<size_t>(st.threads), count / 256 + 1));
     std::vector<Sink> sinks(T);
+    // A worker's exception is kept and rethrown after the join (a bad_alloc
+    // in a thread would otherwise end the process through std::terminate).
+    std::vector<std::exception_ptr> thrown(T);
     auto slice = [&](size_t t) {
-        for (size_t i = count * t / T; i < count * (t + 1) / T; ++i) check(i, sinks[t]);
+        try {
+            for (size_t i = count * t / T; i < count * (t + 1) / T; ++i) check(i, sinks[t]);
+        } catch (...) {
+            thrown[t] = std::current_exception();
+        }
     };
     std::vector<std::thread> pool;
     for (size_t t = 1; t < T; ++t) pool.emplace_back(slice, t);
     slice(0);
     for (auto& th : pool) th.join();
+    for (auto& e : thrown)
+        if (e) std::rethrow_exception(e);
     for (auto& s : sinks) {
         st.failures.insert(st.failures.end(), s.failures.begin(), s.failures.end());
         st.prop1_unchecked += s.prop1_unchecked;

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <exception>
 #include <memory>
 #include <new>
 #include <mutex>
@@ -240,6 +241,11 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     for (auto& f : found) f.hashes.assign(header_n + 1, {}), f.batch_hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
     std::vector<SharedHashes> shared(header_n + 1);
     std::atomic<int> min_n{4}, max_n{20};
+    // A worker's exception (bad_alloc) is kept and rethrown here after the
+    // join, not left to std::terminate; the workers then only drain the
+    // queue, so that the reader never waits for space that does not come.
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
     auto worker = [&](Findings& out) {
         for (;;) {
             Batch batch;
@@ -251,9 +257,17 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
                 queue.pop_front();
             }
             space.notify_one();
-            for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
-            for (int n = 0; n <= header_n; ++n)
-                if (!out.batch_hashes[n].empty()) shared[n].take(out.batch_hashes[n], out.hashes[n]);
+            try {
+                if (!failed) {
+                    for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
+                    for (int n = 0; n <= header_n; ++n)
+                        if (!out.batch_hashes[n].empty()) shared[n].take(out.batch_hashes[n], out.hashes[n]);
+                }
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(mu);
+                if (!failure) failure = std::current_exception();
+                failed = true;
+            }
             batch.bytes.clear(), batch.records.clear();
             std::lock_guard<std::mutex> lock(mu);
             spare.push_back(std::move(batch));
@@ -378,6 +392,7 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     }
     ready.notify_all();
     for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
     // Merge the workers' findings, then the whole-run checks.
     rep.per_n.assign(header_n + 1, 0);
     for (auto& f : found) {
