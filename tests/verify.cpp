@@ -101,6 +101,13 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         CHECK(f.tamper("cycle", "UPDATE splits SET cycle = '" + join_ints(c) + "' " + where, out) == 1);
         CHECK(out.find("split of " + p + ":") != std::string::npos);
     }
+    SECTION("a chirality outside 0 and 1") {
+        // Issue 41: a chiral type's 1 made 2 was VERIFIED (only != 0 was read).
+        const std::string c = f.query1("SELECT key FROM types WHERE chiral = 1 LIMIT 1");
+        REQUIRE(!c.empty());
+        CHECK(f.tamper("chiral", "UPDATE types SET chiral = 2 WHERE key = " + quote(c), out) == 1);
+        CHECK(out.find("stored chiral = 2, not 0 or 1") != std::string::npos);
+    }
     SECTION("part of the cycle reversed") {
         auto c = ints;
         std::swap(c[1], c[2]);

@@ -305,7 +305,9 @@ uint64_t check_type_facts(Sink& st, const Row& t, const Rotation& rot) {
     std::vector<uint8_t> code;
     verify::symmetry(rot, aut, chiral, &code);
     if (aut != t.aut) st.fail(who + "stored |Aut| = " + std::to_string(t.aut) + " but it is " + std::to_string(aut));
-    if (chiral != (t.chiral != 0))
+    if (t.chiral != 0 && t.chiral != 1)
+        st.fail(who + "stored chiral = " + std::to_string(t.chiral) + ", not 0 or 1");
+    else if (chiral != (t.chiral != 0))
         st.fail(who + "stored chiral = " + std::to_string(t.chiral) + " but the map is " + (chiral ? "chiral" : "not chiral"));
     return verify::code_hash(code);
 }
