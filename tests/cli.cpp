@@ -13,6 +13,16 @@
 #include "planar_code.h"
 #include "tree_order.h"
 
+// Built with AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, Clang has
+// the feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define HEXNODE_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HEXNODE_TEST_ASAN 1
+#endif
+#endif
+
 namespace {
 const std::string bin = HEXNODE_BINARY;
 /// One unit cube, legacy VTK.
@@ -501,6 +511,9 @@ TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
     // A result that will not fit is refused before the work, with the sizes:
     // 1,000 hexes 4 times is 4,096,000 hexes, about 1.15 GB at its peak,
     // under a 300 MB address space (it once died of bad_alloc, exit 4).
+    // AddressSanitizer cannot start under ulimit -v (it reserves terabytes
+    // of shadow address space), so a sanitizer build skips this part.
+#ifndef HEXNODE_TEST_ASAN
     {
         std::ofstream f(dir + "/g.mesh");
         hexnode::write_hex_mesh(fixtures::grid(10, 10, 10), dir + "/g.mesh", f, "10 x 10 x 10");
@@ -512,6 +525,7 @@ TEST_CASE("cli: refine a mesh", "[cli][hex_refinement]") {
     CHECK(!std::filesystem::exists(dir + "/x.vtk"));
     REQUIRE(fixtures::run("ulimit -v 300000; " + bin + " refine " + dir + "/g.mesh --levels 1 -o " + dir + "/x.vtk", out) == 0);
     CHECK(out == dir + "/g.mesh: 1000 hexes -> 8000 hexes, 9261 points -> " + dir + "/x.vtk\n");
+#endif
     std::filesystem::remove_all(dir);
 }
 
