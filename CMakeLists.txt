@@ -213,7 +213,9 @@ target_compile_definitions(hexnode_tests PRIVATE
 add_dependencies(hexnode_tests hexnode hexnode-verify hexnode-verify-sanitized)
 # A test case that cannot run here (a missing tool, ../shared/meshes absent)
 # prints "[skipped] <reason>" (tests/fixtures.h): ctest reports it skipped.
-catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skipped\\]")
+# A name that does not reach Catch whole (CMake cuts names at ';') runs no
+# test and exits 0: that fails, instead of passing unrun.
+catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skipped\\]" FAIL_REGULAR_EXPRESSION "No test cases matched")
 
 # Benchmarks (not tests): build/bench_enumerate.
 add_executable(bench_enumerate tests/bench_enumerate.cpp)

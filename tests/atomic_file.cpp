@@ -124,7 +124,7 @@ TEST_CASE("atomic_file: an interrupted run leaves no temporary file", "[atomic_f
     fs::remove_all(dir);
 }
 
-TEST_CASE("atomic_file: temporary files of dead processes are removed, and said so; a live one's are kept", "[atomic_file]") {
+TEST_CASE("atomic_file: temporary files of dead processes are removed, and said so, a live one's are kept", "[atomic_file]") {
     const auto dir = fixtures::temp_dir();
     const pid_t dead = fork();
     REQUIRE(dead >= 0);

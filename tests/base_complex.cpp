@@ -8,7 +8,7 @@
 
 using namespace hexnode;
 
-TEST_CASE("base_complex: a grid is one block; a pillowed hex cuts a 3 x 3 x 3 grid into every hex", "[base_complex]") {
+TEST_CASE("base_complex: a grid is one block, a pillowed hex cuts a 3 x 3 x 3 grid into every hex", "[base_complex]") {
     const HexMesh g = fixtures::grid(3, 3, 3);
     const HexTopology t = hex_topology(g);
     const BaseComplex b = base_complex(g, t);

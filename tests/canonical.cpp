@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 #include <numeric>
 #include <fstream>
@@ -104,7 +105,7 @@ TEST_CASE("canonical: keys equal nauty-labelg output", "[canonical][nauty]") {
         CHECK(ours[i] == theirs[i]);
         CHECK(canonical_key_of_graph6(theirs[i]) == theirs[i]);
     }
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("canonical: automorphisms agree with nauty", "[canonical]") {

@@ -50,7 +50,7 @@ long scalar(const std::string& path, const char* sql) {
 }
 }  // namespace
 
-TEST_CASE("certificate_db: a reader never writes; a missing table is named", "[certificate_db]") {
+TEST_CASE("certificate_db: a reader never writes, a missing table is named", "[certificate_db]") {
     const auto dir = fixtures::temp_dir();
     const auto p = damaged_copy(dir, "a.sqlite", "DROP TABLE splits");
     const auto before = bytes(p);

@@ -14,7 +14,7 @@
 
 using namespace hexnode;
 
-TEST_CASE("certification: certify() leaves the database's meta alone; certify_database records the run", "[certification]") {
+TEST_CASE("certification: certify() leaves the database's meta alone, certify_database records the run", "[certification]") {
     auto dir = fixtures::temp_dir();
     CertificateDb db(dir + "/c.sqlite", DbAccess::create);
     CertifyOptions o;

@@ -91,7 +91,7 @@ TEST_CASE("certifier: every type with n <= 10 decomposes", "[certifier]") {
     CHECK(claims.back().n == 10);
     CHECK(claims.back().count == 233);
     CHECK(claims.back().max_valence == 0);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certifier]") {
@@ -109,7 +109,7 @@ TEST_CASE("certifier: minimal split counts of the paper's small nodes", "[certif
     CHECK(m["(1,3,3)"] == 2);
     CHECK(m["(2,0,6)"] == 4);  // the paper needs 7 inflations
     check_splits(db);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
@@ -130,7 +130,7 @@ TEST_CASE("certifier: resume continues an interrupted class", "[certifier]") {
     CHECK(db.count_types() == 306);
     CHECK(db.claims().size() == 7);
     check_splits(db);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][errors]") {
@@ -155,7 +155,7 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     CertifyOptions bad;
     bad.max_n = 40;
     CHECK_THROWS_WITH(certify_database(fresh, bad, false, "test"), Catch::Contains("--max-vertices 40 outside 4..16"));
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("minimal_tree: fewest splits of the paper's nodes", "[certifier]") {
@@ -268,7 +268,7 @@ TEST_CASE("certifier: leaves restricted to valence-3 and valence-5 curves", "[ce
     CHECK(db.type(s->child1)->signature == "(0,5,2)");
     CHECK(db.type(s->child2)->signature == "(0,5,2)");
     check_splits(db);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("certifier: the search alone, into memory (no SQLite)", "[certifier]") {

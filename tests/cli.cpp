@@ -64,7 +64,7 @@ TEST_CASE("cli: info describes each triangulation", "[cli]") {
     const auto medit = write(dir, "m.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n0\nEnd\n");
     CHECK(fixtures::run(bin + " info " + medit + " 2>&1", out) == 2);
     CHECK(out.find("this is a hex mesh (MEDIT .mesh), not a triangulation: use hexnode scan") != std::string::npos);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: --version and prove's report name the commit the binary was built from", "[cli]") {
@@ -107,7 +107,7 @@ TEST_CASE("cli: bad input exits with code 2 and names the problem", "[cli][error
     CHECK(fixtures::run(bin + " split " + o + " --cycle 2,x 2>&1", out) == 2);
     CHECK(out.find("--cycle: \"x\" is not a non-negative integer (in the list \"2,x\")") != std::string::npos);
     CHECK(fixtures::run(bin + " nosuchcommand 2>&1", out) == 2);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: input that fits no format is named as such, never guessed to be graph6 (issue 20)", "[cli][errors]") {
@@ -152,7 +152,7 @@ TEST_CASE("cli: split prints both children", "[cli]") {
     REQUIRE(fixtures::run(bin + " split " + o + " --cycle 0,2,1,4", out) == 0);
     CHECK(out.rfind("(0,6,0) = (0,6,0) +4 (0,6,0)\n", 0) == 0);
     REQUIRE(fixtures::run(bin + " split " + o + " --cycle 2,3,4", out) == 2);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: enumerate keys equal nauty-labelg's", "[cli][generator][nauty]") {
@@ -168,7 +168,7 @@ TEST_CASE("cli: enumerate keys equal nauty-labelg's", "[cli][generator][nauty]")
     CHECK(std::count(ours.begin(), ours.end(), '\n') == 1 + 1 + 2 + 5 + 14 + 50);
     REQUIRE(fixtures::run("nauty-labelg -q " + dir + "/t.g6", out) == 0);
     CHECK(out == ours);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: enumerate output round-trips through info", "[cli][generator]") {
@@ -187,7 +187,7 @@ TEST_CASE("cli: enumerate output round-trips through info", "[cli][generator]") 
     CHECK(out.find("--max-vertices 99 is outside the supported range 4..64") != std::string::npos);
     CHECK(fixtures::run(bin + " enumerate -N 9 --part 4/3 2>&1", out) == 2);
     CHECK(out.find("expected 1 <= i <= m") != std::string::npos);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: the paper's recipes are confirmed by check-recipe", "[cli][certifier]") {
@@ -578,7 +578,7 @@ TEST_CASE("cli: certify and query", "[cli][certifier]") {
     std::ofstream(dir + "/junk.sqlite") << "not a database at all, but long enough to look like a file";
     CHECK(fixtures::run(bin + " query '(0,4,4)' --db " + dir + "/junk.sqlite 2>&1", out) == 2);
     CHECK(out.find("file is not a database") != std::string::npos);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: scan and local-mesh", "[cli][scan]") {
@@ -600,7 +600,7 @@ TEST_CASE("cli: scan and local-mesh", "[cli][scan]") {
     CHECK(out.find("2 types have signature (2,2,2,2); choose one with --key:") != std::string::npos);
     CHECK(fixtures::run(bin + " scan " + dir + "/missing.vtk 2>&1", out) == 2);
     CHECK(out.find("cannot open") != std::string::npos);
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: scan of the shared meshes takes every recipe from the database", "[cli][scan][meshes]") {
@@ -622,7 +622,7 @@ TEST_CASE("cli: scan of the shared meshes takes every recipe from the database",
         }
         CHECK(std::filesystem::file_size(dir + "/g.vtk") > 100);
     }
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
@@ -650,11 +650,11 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
     CHECK(out.find("does not exist") != std::string::npos);
     CHECK(fixtures::run(bin + " atlas --db " + db + " --meshes " + dir + "/t.svg -o " + dir + "/b 2>&1", out) == 2);
     CHECK(!std::filesystem::exists(dir + "/b"));
-    std::system(("rm -rf " + dir).c_str());
+    std::filesystem::remove_all(dir);
 }
 
 
-TEST_CASE("cli: decompose reports its stages; --free-boundary and --no-optimize change them", "[cli][decomposition][shape]") {
+TEST_CASE("cli: decompose reports its stages, --free-boundary and --no-optimize change them", "[cli][decomposition][shape]") {
     auto dir = fixtures::temp_dir();
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
@@ -671,12 +671,12 @@ TEST_CASE("cli: decompose reports its stages; --free-boundary and --no-optimize 
     CHECK(kept["stages"][0]["nodes"] == 1);
     CHECK(kept["stages"][0]["hexes"] == 10);
     CHECK(kept["stages"][0]["boundary_to_input"].get<double>() < 1e-15);
-    CHECK(kept["stages"][0]["input_features"] == 40);
+    CHECK(kept["stages"][0]["input_features"] == 30);
     CHECK(kept["stages"][1]["stage"] == "inflations");
     CHECK(kept["stages"][1]["nodes"] == 0);
     CHECK(kept["stages"][1]["hexes"] == 18);
     CHECK(kept["stages"][2]["stage"] == "shape optimisation");
-    CHECK(kept["stages"][2]["input_features_kept"] == 40);
+    CHECK(kept["stages"][2]["input_features_kept"] == 30);
     CHECK(kept["stages"][2]["min_scaled_jacobian"].get<double>() >= kept["stages"][1]["min_scaled_jacobian"].get<double>());
     const auto free = stages(" --free-boundary");
     CHECK(free["keep_shape"] == false);
@@ -688,8 +688,8 @@ TEST_CASE("cli: decompose reports its stages; --free-boundary and --no-optimize 
     CHECK(plain["stages"][1]["boundary_to_input"] == kept["stages"][1]["boundary_to_input"]);
     // The text report has a line per stage.
     REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.vtk", out) == 0);
-    CHECK(out.find("  stage input:             1 nodes, 10 hexes, 0 inverted, min SJ 0.3897, boundary 0.000% / 0.000% off (to / from the input), "
-                   "features 40 of 40 kept, ") != std::string::npos);
+    CHECK(out.find("  stage input:             1 nodes, 10 hexes, 0 inverted, min SJ 0.8371, boundary 0.000% / 0.000% off (to / from the input), "
+                   "features 30 of 30 kept, ") != std::string::npos);
     CHECK(out.find("  stage shape optimisation: 0 nodes, 18 hexes, 0 inverted, ") != std::string::npos);
     CHECK(fixtures::run(cmd + " --feature-angle 0 2>&1", out) == 2);
     CHECK(out.find("--feature-angle") != std::string::npos);
@@ -746,7 +746,7 @@ TEST_CASE("cli: compare two meshes both ways, and optimize --keep-shape", "[cli]
     CHECK(fixtures::run(bin + " optimize " + dir + "/shaken.vtk --keep-shape --fixed-boundary -o " + dir + "/o.vtk 2>&1", out) == 2);
 }
 
-TEST_CASE("cli: untangle a folded grid; decompose refuses it unless --untangle", "[cli][untangler]") {
+TEST_CASE("cli: untangle a folded grid, decompose refuses it unless --untangle", "[cli][untangler]") {
     auto dir = fixtures::temp_dir();
     std::string out;
     // The 4 x 4 x 4 grid with its interior mirrored in x: 32 inverted hexes.

@@ -44,7 +44,7 @@ TEST_CASE("proposition1: Proposition 1's construction and where it fails", "[pro
     CHECK(found == 1 + 1 + 2 + 5 + 14 + 50 - 9 - 2);
 }
 
-TEST_CASE("proposition1: not applicable below degree 6; the hexagonal bipyramid", "[proposition1]") {
+TEST_CASE("proposition1: not applicable below degree 6, the hexagonal bipyramid", "[proposition1]") {
     for (auto& f : fixtures::degree5_family()) {
         INFO(f.signature);
         CHECK(proposition1(f.t).status == Prop1Status::not_applicable);

@@ -9,7 +9,7 @@
 
 using namespace hexnode;
 
-TEST_CASE("vertex_search: a vertex pushed through its neighbour comes back; a constrained one stays on its plane", "[vertex_search]") {
+TEST_CASE("vertex_search: a vertex pushed through its neighbour comes back, a constrained one stays on its plane", "[vertex_search]") {
     HexMesh g = fixtures::grid(2, 2, 2);
     const int centre = 13;           // (1, 1, 1)
     g.points[centre][2] = -0.2;      // pushed through (1, 1, 0)
