@@ -52,7 +52,7 @@ struct TablesWritten {
 TablesWritten write_tables(const std::string& db, const std::string& prove, const std::string& out_dir,
                            const std::optional<std::string>& meshes);
 
-/// The exit codes of build/hexnode (README "Exit codes"); main() alone
+/// The exit codes of build/hexnode (docs/architecture.md, "Exit codes"); main() alone
 /// returns them.
 ///
 ///   code  meaning                                   who

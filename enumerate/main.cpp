@@ -1,5 +1,5 @@
 // build/hexnode: the command-line front end. Only this file turns library
-// exceptions into exit codes (the table is in commands.h and the README):
+// exceptions into exit codes (the table is in commands.h and docs/architecture.md):
 // 0 done, 1 a check answered no, 2 bad input (the message names the problem
 // and where), 3 the search ended with open types, 4 internal error.
 #include <iostream>

@@ -1,4 +1,4 @@
-// The repository's structure, as README.md's "Code map" states it: every
+// The repository's structure, as docs/architecture.md's "Code map" states it: every
 // header of src/ is listed, every #include of src/ between library files is
 // one the map allows, the include graph has no cycles, and verify/ includes
 // nothing from src/.
@@ -36,7 +36,7 @@ std::set<std::string> includes(const fs::path& p) {
 /// The Code map's rows: header name -> the names it may use.
 std::map<std::string, std::set<std::string>> code_map() {
     std::map<std::string, std::set<std::string>> map;
-    const std::string readme = slurp(root / "README.md");
+    const std::string readme = slurp(root / "docs/architecture.md");
     const auto at = readme.find("## Code map");
     REQUIRE(at != std::string::npos);
     std::istringstream in(readme.substr(at));
@@ -60,7 +60,7 @@ std::map<std::string, std::set<std::string>> code_map() {
 
 }  // namespace
 
-TEST_CASE("layout: the README's code map lists every header and every include it allows", "[layout]") {
+TEST_CASE("layout: the code map (docs/architecture.md) lists every header and every include it allows", "[layout]") {
     const auto map = code_map();
     std::set<std::string> headers;
     for (auto& f : fs::directory_iterator(root / "src"))

@@ -1,6 +1,7 @@
-// README.md's shell examples, run as written (issue 18).
+// The shell examples of README.md and docs/*.md, run as written (issue 18).
 //
-// Every command line of every ```sh block of README.md except Quick start's
+// Every command line of every ```sh block of the documents (kDocuments)
+// except the README's Quick start's
 // (which is .ci/run itself) must appear in kExamples below with its exit
 // code and one line of its output, and every entry there must still be in
 // the README: a new, changed or removed example fails the first test until
@@ -17,6 +18,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fixtures.h"
@@ -34,8 +36,19 @@ struct Example {
     Cost cost = Cost::fast;
 };
 
-// In README order. "slow" ones (minutes) run in the [.slow] test only.
+// In reading order (README.md, then kDocuments). "slow" ones (minutes) run
+// in the [.slow] test only.
 const Example kExamples[] = {
+    // README.md, "A short tour".
+    {R"~(build/hexnode enumerate -N 10 --format count)~", 0, "total         306"},
+    {R"~(build/hexnode query "(0,4,4)")~", 0, "  (0,4,4) = (0,5,2) +4 (0,5,2)\n    (0,5,2) curve, valence 5\n    (0,5,2) curve, valence 5"},
+    {R"~(build/hexnode-verify results/certificates-n10.sqlite)~", 0, "VERIFIED: 306 types, 300 splits, n <= 10 complete"},
+    {R"~(build/hexnode local-mesh "(2,0,6)" -o /tmp/tour.vtk)~", 0, "local mesh of (2,0,6): 12 hexes, 39 points -> "},
+    {R"~(build/hexnode decompose /tmp/tour.vtk -o /tmp/tour-out.vtk)~", 0,
+     "result: 28 hexes, 0 nodes, 5 curves (0 closed); curves per valence:  3: 2  5: 2  6: 1"},
+    {R"~(build/hexnode scan ../shared/meshes/cactus.mesh)~", 0,
+     "cactus.mesh: 4128 hexes, 5307 vertices, 600 singular edges, 24 nodes, 60 curves (0 closed)"},
+    // docs/cli.md
     {R"~(echo "4 bcd,adc,abd,acb" | build/hexnode info)~", 0,
      "#1  n=4  signature=(4,0,0)  class=node  key=C~  aut=24  chiral=no  degrees=3,3,3,3"},
     {R"~(build/hexnode enumerate -N 7 -M 7 --format graph6 -o /tmp/n7.g6)~", 0, "enumerate: 5 classes in "},
@@ -92,6 +105,7 @@ const Example kExamples[] = {
      "VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable (8 leaves, 9133 split into smaller types, 9 certified in the database; "},
     {R"~(build/hexnode-verify --theorem /tmp/theorem-n12-1.zst --theorem /tmp/theorem-n12-2.zst --db results/certificates-n12.sqlite --json)~", 0,
      R"~({"verified": true, "theorem_up_to": 12, "types": 9150, "leaves": 8, "splits": 9133, "database": 9, "chunks": 64, )~"},
+    // docs/decomposition.md
     {R"~(build/hexnode local-mesh "(0,3,6)" -o /tmp/node.vtk)~", 0, "local mesh of (0,3,6): 14 hexes, 45 points -> "},
     {R"~(build/hexnode decompose /tmp/node.vtk -o /tmp/decomposed.vtk)~", 0,
      "  3. node 45 (0,4,4): (0,4,4) = (0,5,2) +4 (0,5,2) [recipe (database)]; sheet of 10 faces"},
@@ -115,27 +129,35 @@ const Example kExamples[] = {
      "136 hexes, minimum scaled Jacobian 0.4943 -> 0.7447 with its shape kept (3 rounds, "},
 };
 
-/// The command lines of README.md's ```sh blocks, Quick start's excepted,
-/// with a trailing " # comment" removed and blanks trimmed.
+/// The documents whose examples run, in reading order: the README, then
+/// docs/ as the README's table lists them.
+const char* const kDocuments[] = {"README.md",         "docs/cli.md",           "docs/verifier.md",    "docs/results.md",
+                                  "docs/cluster.md",   "docs/decomposition.md", "docs/architecture.md"};
+
+/// The command lines of the documents' ```sh blocks, README's Quick start
+/// excepted, with a trailing " # comment" removed and blanks trimmed.
 std::vector<std::string> readme_commands() {
-    std::ifstream in(std::string(HEXNODE_SOURCE_DIR) + "/README.md");
-    REQUIRE(in);
     std::vector<std::string> v;
-    std::string line, heading;
-    bool in_block = false;
-    while (std::getline(in, line)) {
-        if (line.rfind("## ", 0) == 0) heading = line;
-        if (line.rfind("```", 0) == 0) {
-            in_block = !in_block && line == "```sh";
-            continue;
+    for (const char* doc : kDocuments) {
+        std::ifstream in(std::string(HEXNODE_SOURCE_DIR) + "/" + doc);
+        INFO(doc);
+        REQUIRE(in);
+        std::string line, heading;
+        bool in_block = false;
+        while (std::getline(in, line)) {
+            if (line.rfind("## ", 0) == 0) heading = line;
+            if (line.rfind("```", 0) == 0) {
+                in_block = !in_block && line == "```sh";
+                continue;
+            }
+            if (!in_block || heading == "## Quick start") continue;
+            const auto first = line.find_first_not_of(' ');
+            if (first == std::string::npos || line[first] == '#') continue;
+            if (auto c = line.find(" # "); c != std::string::npos) line.erase(c);
+            line.erase(0, first);
+            line.erase(line.find_last_not_of(' ') + 1);
+            v.push_back(line);
         }
-        if (!in_block || heading == "## Quick start") continue;
-        const auto first = line.find_first_not_of(' ');
-        if (first == std::string::npos || line[first] == '#') continue;
-        if (auto c = line.find(" # "); c != std::string::npos) line.erase(c);
-        line.erase(0, first);
-        line.erase(line.find_last_not_of(' ') + 1);
-        v.push_back(line);
     }
     return v;
 }
@@ -192,14 +214,20 @@ TEST_CASE("readme: every example command has its expected result here, and each 
     std::vector<std::string> listed;
     for (auto& e : kExamples) listed.push_back(e.command);
     for (auto& c : readme) {
-        INFO("README.md has a command this test does not know: add it to kExamples in tests/readme.cpp\n  " << c);
+        INFO("README.md or docs/ has a command this test does not know: add it to kExamples in tests/readme.cpp\n  " << c);
         CHECK(std::count(listed.begin(), listed.end(), c) == 1);
     }
     for (auto& c : listed) {
-        INFO("kExamples lists a command that is no longer in README.md:\n  " << c);
+        INFO("kExamples lists a command that is no longer in README.md or docs/:\n  " << c);
         CHECK(std::count(readme.begin(), readme.end(), c) == 1);
     }
     CHECK(readme == listed);  // and in the same order, since later ones use earlier ones' files
+    // Every document's examples run: none in docs/ is left out of kDocuments.
+    for (auto& f : fs::directory_iterator(fs::path(HEXNODE_SOURCE_DIR) / "docs")) {
+        const std::string name = "docs/" + f.path().filename().string();
+        INFO(name << " is not in kDocuments (tests/readme.cpp)");
+        if (f.path().extension() == ".md") CHECK(std::count(std::begin(kDocuments), std::end(kDocuments), std::string_view(name)) == 1);
+    }
 }
 
 TEST_CASE("readme: the quick examples run as written, with their exit code and output", "[readme]") {

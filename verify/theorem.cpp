@@ -176,7 +176,7 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
 
 /// The hashes of one n from every worker, in one array of A000109(n)
 /// entries allocated when the stream's N is known (its pages are touched
-/// only as hashes arrive, so it costs 8 bytes per record, as the README's
+/// only as hashes arrive, so it costs 8 bytes per record, as docs/results.md's
 /// estimates say, with no vector doubling its capacity past that). Each
 /// batch's hashes take the next free range (`used`, atomic); what would
 /// run past the end (a stream with too many records, or an allocation
