@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "face_list.h"
@@ -304,10 +305,12 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     CHECK(out.find("decompose " + dir + "/n.vtk: 1 nodes (potential 2 splits)\n"
                    "  1. node 0 (1,3,3): (1,3,3) = (0,4,4) +4 (2,3,0) [recipe (database)]; sheet of 4 faces; through 1 node: 0 (1,3,3) -> (0,4,4) + curve(3); 1 nodes left\n") == 0);
     CHECK(out.find("result: 18 hexes, 0 nodes, 3 curves (0 closed); curves per valence:  3: 1  5: 2\n") != std::string::npos);
-    // Crossing sheets are tried only at a dead end: none here, the same run.
-    const std::string first = out;
+    // Crossing sheets are tried only at a dead end: none here, the same run
+    // (but for the stages' seconds).
+    const auto untimed = [](const std::string& report) { return std::regex_replace(report, std::regex(", [0-9.]+ s\n"), ", _ s\n"); };
+    const std::string first = untimed(out);
     REQUIRE(fixtures::run("cd '" + src + "' && " + bin + " decompose " + dir + "/n.vtk -o " + dir + "/d.mesh --free-boundary --no-crossing", out) == 0);
-    CHECK(out == first);
+    CHECK(untimed(out) == first);
     REQUIRE(fixtures::run(bin + " scan " + dir + "/d.mesh --json", out) == 0);
     auto j = nlohmann::json::parse(out);
     CHECK(j["nodes"].empty());
