@@ -57,7 +57,7 @@ nlohmann::json build_atlas(const std::string& db_path, const std::string& out, i
 void add_atlas(CLI::App& app) {
     auto* cmd = app.add_subcommand("atlas", "Write a static HTML atlas: every type with n <= N, the paper's and the meshes' types, with drawings, recipe trees and local meshes");
     struct Opt {
-        std::string db = "results/certificates-n12.sqlite", out;
+        std::string db = kDefaultDb, out;
         int max_n = 9;
         bool no_paper = false, json = false;
         std::vector<std::string> meshes;

@@ -81,9 +81,9 @@ std::vector<Triangulation> read_types(const std::string& file) {
 int default_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 std::string default_db() {
-    for (const char* p : {"results/certificates-n12.sqlite", "results/certificates-n10.sqlite"})
+    for (const char* p : {kDefaultDb, "results/certificates-n10.sqlite"})
         if (std::error_code ec; std::filesystem::exists(p, ec)) return p;
-    return "results/certificates-n12.sqlite";
+    return kDefaultDb;
 }
 
 /// "(2,3,0) curve, valence 3": a leaf's line in a recipe.

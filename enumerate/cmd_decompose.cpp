@@ -47,7 +47,7 @@ nlohmann::json step_json(const DecomposeStep& s) {
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
-        std::string in, out, db = "results/certificates-n12.sqlite", json_log;
+        std::string in, out, db = kDefaultDb, json_log;
         unsigned seed = 0;
         double max_boundary_distance = 0.10;
         int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 6, rings = 1, relax_placements = 4;

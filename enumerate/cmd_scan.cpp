@@ -24,7 +24,7 @@ namespace hexnode::cli {
 void add_scan(CLI::App& app) {
     auto* cmd = app.add_subcommand("scan", "Find the singular nodes of a hex mesh (VTK or MEDIT), their types and recipes");
     struct Opt {
-        std::string file, db = "results/certificates-n12.sqlite", vtk;
+        std::string file, db = kDefaultDb, vtk;
         bool json = false, strict = false;
     };
     auto o = std::make_shared<Opt>();
@@ -142,7 +142,7 @@ namespace hexnode::cli {
 void add_draw_recipe(CLI::App& app) {
     auto* cmd = app.add_subcommand("draw-recipe", "The decomposition tree of a type as one SVG: each split a box with the parent's drawing and cycle, arrows to the children");
     struct Opt {
-        std::string what, out, key, db = "results/certificates-n12.sqlite";
+        std::string what, out, key, db = kDefaultDb;
         double box = 200;
     };
     auto o = std::make_shared<Opt>();

@@ -64,7 +64,7 @@ TablesWritten write_tables(const std::string& db_path, const std::string& prove_
 void add_tables(CLI::App& app) {
     auto* cmd = app.add_subcommand("tables", "Regenerate the paper's tables (Markdown, LaTeX, CSV) from the database and the theorem run");
     struct Opt {
-        std::string db = "results/certificates-n12.sqlite", prove = "results/prove-n17.json", out = "paper_tables";
+        std::string db = kDefaultDb, prove = "results/prove-n17.json", out = "paper_tables";
         std::string meshes = "../shared/meshes";
         bool json = false, no_table1 = false;
     };

@@ -16,6 +16,10 @@
 
 namespace hexnode::cli {
 
+/// The committed certificate database, the default --db of every command
+/// that reads one (relative to the working folder: a clone's root).
+inline constexpr const char* kDefaultDb = "results/certificates-n12.sqlite";
+
 void add_info(CLI::App& app);
 void add_split(CLI::App& app);
 void add_run(CLI::App& app);
