@@ -4,6 +4,7 @@
 // and where), 3 the search ended with open types, 4 internal error.
 #include <iostream>
 
+#include "atomic_file.h"
 #include "commands.h"
 #include "error.h"
 #include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(HEXNODE_VERSION) + " (" + HEXNODE_GIT_COMMIT + ")");
     app.require_subcommand(1);
     hexnode::set_warning_handler([](const std::string& w) { std::cerr << "hexnode: warning: " << w << "\n"; });
+    hexnode::remove_temporaries_on_signals();  // an interrupted run leaves no PATH.tmp-PID behind
     hexnode::cli::add_info(app);
     hexnode::cli::add_enumerate(app);
     hexnode::cli::add_split(app);

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <cerrno>
 #include <csignal>
-#include <mutex>
 #include <cstdio>
 #include <cstring>
 #include <sys/stat.h>
@@ -20,34 +19,34 @@ namespace {
 // SIGTERM or SIGHUP they are unlinked (async-signal-safe) before the
 // signal's default action ends the process, so an interrupted run leaves
 // no "<path>.tmp-<pid>" behind. (SIGKILL cannot be caught.)
+// A slot is free, claimed (its path being copied in: the handler skips
+// it) or ready (the handler unlinks its path).
 constexpr int kSlots = 32;
+enum SlotState : int { kFree = 0, kClaimed = 1, kReady = 2 };
 char g_paths[kSlots][4096];
-std::atomic<bool> g_used[kSlots];
+std::atomic<int> g_state[kSlots];
 
 extern "C" void remove_temporaries(int sig) {
     for (int i = 0; i < kSlots; ++i)
-        if (g_used[i].load()) ::unlink(g_paths[i]);
+        if (g_state[i].load() == kReady) ::unlink(g_paths[i]);
     std::signal(sig, SIG_DFL);
     std::raise(sig);
 }
 
 int register_temporary(const std::string& path) {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries);
-    });
     if (path.size() >= sizeof g_paths[0]) return -1;
     for (int i = 0; i < kSlots; ++i) {
-        bool expected = false;
-        if (g_used[i].load() || !g_used[i].compare_exchange_strong(expected, true)) continue;
+        int expected = kFree;
+        if (!g_state[i].compare_exchange_strong(expected, kClaimed)) continue;
         std::memcpy(g_paths[i], path.c_str(), path.size() + 1);
+        g_state[i].store(kReady);
         return i;
     }
     return -1;  // more than kSlots files at once: not covered
 }
 
 void unregister_temporary(int slot) {
-    if (slot >= 0) g_used[slot].store(false);
+    if (slot >= 0) g_state[slot].store(kFree);
 }
 
 /// The temporary's name before the pid: "<name>.tmp-", the name cut short
@@ -61,6 +60,10 @@ std::string temporary_prefix(const std::filesystem::path& target) {
 }
 
 }  // namespace
+
+void remove_temporaries_on_signals() {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries);
+}
 
 void remove_stale_temporaries(const std::string& path) {
     namespace fs = std::filesystem;

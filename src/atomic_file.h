@@ -13,8 +13,10 @@
 //                         root) with a regular file
 //   a directory           refused (InputError naming it)
 //
-// SIGINT, SIGTERM and SIGHUP remove the temporary files being written
-// before the process ends. SIGKILL cannot be caught: the next AtomicFile for
+// Once a program calls remove_temporaries_on_signals() (main() does; the
+// library installs no handler of its own), SIGINT, SIGTERM and SIGHUP remove
+// the temporary files being written before the process ends. SIGKILL cannot
+// be caught: the next AtomicFile for
 // the same path removes "<path>.tmp-<pid>" files whose process no longer
 // runs (remove_stale_temporaries), and warn()s about each.
 #pragma once
@@ -24,6 +26,12 @@
 #include <string>
 
 namespace hexnode {
+
+/// Install handlers of SIGINT, SIGTERM and SIGHUP that unlink the temporary
+/// files being written (async-signal-safe), then end the process by the
+/// signal's default action. For a program's main(), before any work; the
+/// library never calls it. Cost: three signal() calls.
+void remove_temporaries_on_signals();
 
 /// Remove the "<path>.tmp-<pid>" files next to `path` whose process is no
 /// longer running (a writer killed with SIGKILL, or a crash), with a warn()
