@@ -142,6 +142,9 @@ add_executable(hexnode
   enumerate/cmd_tables.cpp
   enumerate/cmd_run.cpp
   enumerate/cmd_scan.cpp
+  enumerate/cmd_local_mesh.cpp
+  enumerate/cmd_draw.cpp
+  enumerate/cmd_draw_recipe.cpp
 )
 target_link_libraries(hexnode PRIVATE hexnode_core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
 set_target_properties(hexnode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

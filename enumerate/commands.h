@@ -81,6 +81,13 @@ std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& 
 /// that the format can be detected). Throws InputError if it cannot be opened.
 std::unique_ptr<std::istream> open_input(const std::string& path);
 
+/// The one type named by a signature (with --key when several share it) or
+/// by a file holding one triangulation, in its canonical labelling. Throws
+/// InputError listing the keys when the choice is ambiguous.
+/// A signature's types are generated (generator.h). Defined
+/// in cmd_local_mesh.cpp; local-mesh, draw and draw-recipe take it.
+Triangulation resolve_one_type(const std::string& what, const std::string& key);
+
 /// n, signature, class, key, |Aut|, chirality, degrees of t, as JSON.
 nlohmann::json describe(const Triangulation& t);
 

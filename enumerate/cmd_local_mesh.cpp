@@ -1,0 +1,68 @@
+// hexnode local-mesh: the hex mesh of the star of a node of a type; and the
+// type argument that local-mesh, draw and draw-recipe share (commands.h).
+#include <iostream>
+#include <vector>
+
+#include "atomic_file.h"
+#include "canonical.h"
+#include "commands.h"
+#include "error.h"
+#include "generator.h"
+#include "local_mesh.h"
+#include "mesh_format.h"
+#include "reader.h"
+#include "signature.h"
+
+namespace hexnode::cli {
+
+Triangulation resolve_one_type(const std::string& what, const std::string& key) {
+    std::vector<Triangulation> types;
+    if (!what.empty() && what[0] == '(') {
+        types = types_with_signature(parse_signature(what), 1);
+    } else {
+        auto in = open_input(what);
+        TriangulationReader r(*in);
+        while (auto t = r.next()) types.push_back(t->relabelled(canonical_form(*t).canon));
+    }
+    if (!key.empty()) {
+        std::vector<Triangulation> k;
+        for (auto& t : types)
+            if (canonical_key(t) == key) k.push_back(t);
+        types = k;
+    }
+    if (types.empty()) throw InputError("no such type: " + what + (key.empty() ? "" : " with key " + key));
+    if (types.size() > 1) {
+        std::string keys;
+        for (auto& t : types) {
+            keys += ' ';
+            keys += canonical_key(t);
+        }
+        throw InputError(std::to_string(types.size()) + " types have signature " + what + "; choose one with --key:" + keys);
+    }
+    return types[0];
+}
+
+
+void add_local_mesh(CLI::App& app) {
+    auto* cmd = app.add_subcommand("local-mesh", "The hex mesh of the star of a node of a type (one hex per triangle of T)");
+    struct Opt {
+        std::string what, out, key;
+        bool placed = false;
+    };
+    auto o = std::make_shared<Opt>();
+    cmd->add_option("type", o->what, "a signature or a file with one triangulation")->required();
+    cmd->add_flag("--placed", o->placed, "the points as placed on the sphere (radii 1, sqrt 2, sqrt 3), not optimised afterwards");
+    cmd->add_option("-o,--output", o->out, "the mesh file to write (.vtk or .mesh)")->required();
+    cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
+    cmd->callback([o] {
+        const Triangulation t = resolve_one_type(o->what, o->key);
+        auto m = local_mesh(t, !o->placed);
+        AtomicFile f(o->out);
+        write_hex_mesh(m, o->out, f.stream(), "hexnode local mesh of " + signature_of(t).str() + " key " + canonical_key(t));
+        f.commit();
+        std::cout << "local mesh of " << signature_of(t).str() << ": " << m.hexes.size() << " hexes, " << m.points.size()
+                  << " points -> " << o->out << "\n";
+    });
+}
+
+}  // namespace hexnode::cli
