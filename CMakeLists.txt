@@ -129,6 +129,11 @@ add_executable(hexnode
   enumerate/main.cpp
   enumerate/cmd_atlas.cpp
   enumerate/cmd_certify.cpp
+  enumerate/cmd_query.cpp
+  enumerate/cmd_splits.cpp
+  enumerate/cmd_check_recipe.cpp
+  enumerate/cmd_minimal.cpp
+  enumerate/type_arguments.cpp
   enumerate/cmd_decompose.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp

@@ -1,5 +1,4 @@
-// hexnode local-mesh: the hex mesh of the star of a node of a type; and the
-// type argument that local-mesh, draw and draw-recipe share (commands.h).
+// hexnode local-mesh: the hex mesh of the star of a node of a type.
 #include <iostream>
 #include <vector>
 
@@ -14,34 +13,6 @@
 #include "signature.h"
 
 namespace hexnode::cli {
-
-Triangulation resolve_one_type(const std::string& what, const std::string& key) {
-    std::vector<Triangulation> types;
-    if (!what.empty() && what[0] == '(') {
-        types = types_with_signature(parse_signature(what), 1);
-    } else {
-        auto in = open_input(what);
-        TriangulationReader r(*in);
-        while (auto t = r.next()) types.push_back(t->relabelled(canonical_form(*t).canon));
-    }
-    if (!key.empty()) {
-        std::vector<Triangulation> k;
-        for (auto& t : types)
-            if (canonical_key(t) == key) k.push_back(t);
-        types = k;
-    }
-    if (types.empty()) throw InputError("no such type: " + what + (key.empty() ? "" : " with key " + key));
-    if (types.size() > 1) {
-        std::string keys;
-        for (auto& t : types) {
-            keys += ' ';
-            keys += canonical_key(t);
-        }
-        throw InputError(std::to_string(types.size()) + " types have signature " + what + "; choose one with --key:" + keys);
-    }
-    return types[0];
-}
-
 
 void add_local_mesh(CLI::App& app) {
     auto* cmd = app.add_subcommand("local-mesh", "The hex mesh of the star of a node of a type (one hex per triangle of T)");

@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "certificate_db.h"
 #include "generator.h"
 #include "reader.h"
+#include "signature.h"
 #include "triangulation.h"
 
 namespace hexnode::cli {
@@ -81,11 +83,23 @@ std::optional<Triangulation> next_in(TriangulationReader& r, const std::string& 
 /// that the format can be detected). Throws InputError if it cannot be opened.
 std::unique_ptr<std::istream> open_input(const std::string& path);
 
+/// "(0,0,12)", or "0,0,12" when no file has that name: a signature.
+/// Defined with the others of this group in type_arguments.cpp.
+bool looks_like_signature(const std::string& s);
+/// parse_signature, also without the parentheses. InputError as it.
+Signature signature_arg(const std::string& s);
+/// The triangulations of a file ("-": standard input), each in its
+/// canonical labelling. InputError naming the file when it holds none or a
+/// record is bad.
+std::vector<Triangulation> read_types(const std::string& file);
+/// The hardware's thread count, at least 1.
+int default_threads();
+
 /// The one type named by a signature (with --key when several share it) or
 /// by a file holding one triangulation, in its canonical labelling. Throws
 /// InputError listing the keys when the choice is ambiguous.
-/// A signature's types are generated (generator.h). Defined
-/// in cmd_local_mesh.cpp; local-mesh, draw and draw-recipe take it.
+/// A signature's types are generated (generator.h). local-mesh, draw and
+/// draw-recipe take it.
 Triangulation resolve_one_type(const std::string& what, const std::string& key);
 
 /// n, signature, class, key, |Aut|, chirality, degrees of t, as JSON.
