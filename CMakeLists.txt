@@ -84,6 +84,7 @@ add_library(hexnode_core STATIC
   src/hex_mesh.cpp
   src/hex_topology.cpp
   src/hex_refinement.cpp
+  src/memory_budget.cpp
   src/quality_table.cpp
   src/local_mesh.cpp
   src/markup.cpp
@@ -179,6 +180,7 @@ add_executable(hexnode_tests
   tests/hex_topology.cpp
   tests/hex_mesh.cpp
   tests/hex_refinement.cpp
+  tests/memory_budget.cpp
   tests/quality_table.cpp
   tests/layout.cpp
   tests/local_mesh.cpp

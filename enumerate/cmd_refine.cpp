@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "error.h"
 #include "hex_refinement.h"
+#include "memory_budget.h"
 #include "mesh_format.h"
 
 namespace hexnode::cli {

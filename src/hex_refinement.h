@@ -43,12 +43,6 @@ constexpr double kRefinementFileBytesPerHex = 130;
 /// more than two hexes. Cost O(hexes of m).
 RefinementSize refinement_size(const HexMesh& m, int levels);
 
-/// The memory this process may still allocate, in bytes: the least of the
-/// machine's available memory (/proc/meminfo MemAvailable) and the address
-/// space and data limits (ulimit -v, -d) less what is in use; +inf where
-/// none of them can be read. Cost: reads two /proc files.
-double allocatable_bytes();
-
 /// m refined `levels` times (0..4): 8^levels times the hexes. Points of m
 /// keep their indices; new points follow. Throws InputError for levels out
 /// of range or faces shared by more than two hexes (hex_topology). Cost

@@ -65,7 +65,6 @@ TEST_CASE("hex_refinement: the size of a refinement is known before it is made",
     // A unit cube 4 times: 17^3 points.
     CHECK(refinement_size(fixtures::grid(1, 1, 1), 4).points == 17 * 17 * 17);
     CHECK_THROWS_WITH(refinement_size(fixtures::grid(1, 1, 1), 5), Catch::Contains("levels must be 0..4, not 5"));
-    CHECK(allocatable_bytes() > 1e6);
 }
 
 TEST_CASE("hex_refinement: the singular structure stays", "[hex_refinement]") {
