@@ -47,6 +47,12 @@ std::vector<std::pair<int, int>> face_owners(const HexTopology& t) {
     return own;
 }
 
+/// The square of x's distance from the interval [a, b].
+double box_gap2(double x, double a, double b) {
+    const double d = x < a ? a - x : x > b ? x - b : 0.0;
+    return d * d;
+}
+
 int find_root(std::vector<int>& parent, int x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
@@ -76,10 +82,12 @@ TriangleIndex::TriangleIndex(std::vector<std::array<V3, 3>> triangles) : tri_(st
         cell_[j] = std::max((hi[j] - lo_[j]) / dim_[j], 1e-12);
     }
     cells_.assign(static_cast<size_t>(dim_[0]) * dim_[1] * dim_[2], {});
+    box_.reserve(tri_.size());
     for (size_t i = 0; i < tri_.size(); ++i) {
         V3 a = tri_[i][0], b = a;
         for (auto& p : tri_[i])
             for (int j = 0; j < 3; ++j) a[j] = std::min(a[j], p[j]), b[j] = std::max(b[j], p[j]);
+        box_.push_back({a, b});
         const auto ca = cell_of(a), cb = cell_of(b);
         for (int x = ca[0]; x <= cb[0]; ++x)
             for (int y = ca[1]; y <= cb[1]; ++y)
@@ -95,30 +103,31 @@ std::array<int, 3> TriangleIndex::cell_of(const V3& p) const {
 
 V3 TriangleIndex::closest(const V3& p) const {
     if (tri_.empty()) return p;
-    // Rings of cells around p's (clamped) cell. A triangle in ring r + 1 or
-    // beyond is at least r cells (the smallest cell side) plus p's distance
-    // outside the grid away; stop once the best is closer than that.
+    // Rings of cells around p's (clamped) cell c, nearest first. A cell or
+    // a triangle whose box is no nearer than the best so far is skipped (a
+    // box is never farther than what it holds). Every cell beyond ring r
+    // lies past one of the faces of ring r's block, so once the best is
+    // nearer than the nearest such face, the rest cannot beat it.
     const auto c = cell_of(p);
-    double outside = 0;  // p's distance from the grid's box
-    for (int j = 0; j < 3; ++j) {
-        const double d = std::max({lo_[j] - p[j], p[j] - (lo_[j] + dim_[j] * cell_[j]), 0.0});
-        outside += d * d;
-    }
-    outside = std::sqrt(outside);
-    const double side = std::min({cell_[0], cell_[1], cell_[2]});
-    // Past this ring every cell has been visited.
-    int rings = 0;
-    for (int j = 0; j < 3; ++j) rings = std::max({rings, c[j], dim_[j] - 1 - c[j]});
     double best = HUGE_VAL;
     V3 at = p;
     auto visit = [&](int x, int y, int z) {
+        const std::array<int, 3> k{x, y, z};
+        double d = 0;
+        for (int j = 0; j < 3; ++j) {
+            const double a = lo_[j] + k[j] * cell_[j];
+            d += box_gap2(p[j], a, a + cell_[j]);
+        }
+        if (d >= best) return;
         for (int i : cells_[(static_cast<size_t>(x) * dim_[1] + y) * dim_[2] + z]) {
+            const auto& [blo, bhi] = box_[i];
+            if (box_gap2(p[0], blo[0], bhi[0]) + box_gap2(p[1], blo[1], bhi[1]) + box_gap2(p[2], blo[2], bhi[2]) >= best) continue;
             const auto& t = tri_[i];
             const V3 q = closest_point_on_triangle(p, t[0], t[1], t[2]);
-            if (const double d = length2(p, q); d < best) best = d, at = q;
+            if (const double e = length2(p, q); e < best) best = e, at = q;
         }
     };
-    for (int r = 0; r <= rings; ++r) {
+    for (int r = 0;; ++r) {
         // The cells at Chebyshev distance r from c, within the grid.
         const int x0 = std::max(0, c[0] - r), x1 = std::min(dim_[0] - 1, c[0] + r);
         const int y0 = std::max(0, c[1] - r), y1 = std::min(dim_[1] - 1, c[1] + r);
@@ -132,8 +141,12 @@ V3 TriangleIndex::closest(const V3& p) const {
                     if (r > 0 && c[2] + r < dim_[2]) visit(x, y, c[2] + r);
                 }
             }
-        const double reach = outside + r * side;
-        if (best <= reach * reach) break;
+        double reach = HUGE_VAL;  // p's distance to the nearest face of ring r's block with cells beyond it
+        for (int j = 0; j < 3; ++j) {
+            if (c[j] - r > 0) reach = std::min(reach, p[j] - (lo_[j] + (c[j] - r) * cell_[j]));
+            if (c[j] + r < dim_[j] - 1) reach = std::min(reach, lo_[j] + (c[j] + r + 1) * cell_[j] - p[j]);
+        }
+        if (reach == HUGE_VAL || (reach > 0 && best <= reach * reach)) break;
     }
     return at;
 }

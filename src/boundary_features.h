@@ -61,14 +61,17 @@ public:
     /// Indexes `triangles` (may be empty: closest() then returns p). Cost
     /// O(triangles x the cells each covers).
     explicit TriangleIndex(std::vector<std::array<vec3::V3, 3>> triangles);
-    /// The point of the triangles closest to p. Cost: the triangles of the
-    /// grid cells within the answer's distance of p's cell.
+    /// The point of the triangles closest to p (exact: the first found of
+    /// the nearest). Cost: the triangles, in the grid cells within the
+    /// answer's distance of p, whose bounding boxes are nearer than the best
+    /// found so far.
     vec3::V3 closest(const vec3::V3& p) const;
     double distance(const vec3::V3& p) const;
     bool empty() const { return tri_.empty(); }
 
 private:
     std::vector<std::array<vec3::V3, 3>> tri_;
+    std::vector<std::pair<vec3::V3, vec3::V3>> box_;  // each triangle's bounding box (low, high corner)
     vec3::V3 lo_{}, cell_{1, 1, 1};
     std::array<int, 3> dim_{1, 1, 1};
     std::vector<std::vector<int>> cells_;

@@ -3,8 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 #include "boundary_features.h"
+#include "boundary_surface.h"
 #include "error.h"
 #include "fixtures.h"
 #include "hex_topology.h"
@@ -36,6 +38,39 @@ TEST_CASE("boundary_features: closest points by the grid index", "[boundary_feat
     const TriangleIndex none({});
     CHECK(none.empty());
     CHECK(none.closest({1, 2, 3}) == V3{1, 2, 3});
+}
+
+TEST_CASE("boundary_features: the grid index finds what a scan of every triangle finds", "[boundary_features]") {
+    // 800 small triangles on a unit sphere (cells of about two triangles),
+    // 1 of them a sliver, asked from 3,000 points inside, near and far
+    // outside the grid's box: the distance must be the brute force's.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto on_sphere = [&] {
+        V3 p{u(rng), u(rng), u(rng)};
+        const double l = std::sqrt(vec3::dot(p, p));
+        return l > 1e-3 ? vec3::scale(p, 1 / l) : V3{1, 0, 0};
+    };
+    std::vector<std::array<V3, 3>> tris;
+    for (int i = 0; i < 800; ++i) {
+        const V3 c = on_sphere();
+        tris.push_back({c, vec3::add(c, V3{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}), vec3::add(c, V3{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)})});
+    }
+    tris.push_back({V3{-1, -1, 0}, V3{1, 1, 0}, V3{1, 1, 1e-9}});
+    const TriangleIndex index(tris);
+    int wrong = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const double reach = i < 1000 ? 1 : i < 2000 ? 1.3 : 6;
+        const V3 p{reach * u(rng), reach * u(rng), reach * u(rng)};
+        double brute = HUGE_VAL;
+        for (auto& t : tris) {
+            const V3 q = closest_point_on_triangle(p, t[0], t[1], t[2]);
+            brute = std::min(brute, vec3::dot(vec3::sub(p, q), vec3::sub(p, q)));
+        }
+        const V3 q = index.closest(p);
+        wrong += std::abs(vec3::dot(vec3::sub(p, q), vec3::sub(p, q)) - brute) > 1e-12;
+    }
+    CHECK(wrong == 0);
 }
 
 TEST_CASE("boundary_features: a box has 6 patches, 12 curves and 8 corners", "[boundary_features]") {
