@@ -453,7 +453,8 @@ private:
 
     /// How a sheet is closed at singular vertex v along `around`: the cost
     /// of the split of v's type it makes (the cheapest preferred; with a
-    /// variant, ties broken at random). Links are cached per step.
+    /// variant, ties broken at random). Links and split costs are cached
+    /// per step.
     double closure_cost(int v, const std::vector<int>& around) {
         auto it = links_.find(v);
         if (it == links_.end()) {
@@ -468,18 +469,22 @@ private:
             if (p == ends.end() || *p != w) return kUnknownCost;
             cycle.push_back(static_cast<int>(p - ends.begin()));
         }
+        auto [at, fresh] = split_costs_.try_emplace({v, cycle}, std::nullopt);
+        if (fresh) {
+            try {
+                auto r = split(t, cycle);
+                at->second = static_cast<double>(costs_.of(r.t1, canonical_key(r.t1)) + costs_.of(r.t2, canonical_key(r.t2)) - costs_.of(t, canonical_key(t)));
+            } catch (const InputError&) {
+            }
+        }
+        if (!at->second) return kUnknownCost;
         double noise = 0;
         if (variant_) {
             std::mt19937 r(variant_ * 1000003u + static_cast<unsigned>(v) * 7919u + static_cast<unsigned>(around.size()) * 31u +
                            static_cast<unsigned>(around.back()));
             noise = std::uniform_real_distribution<double>(0, 0.9)(r);
         }
-        try {
-            auto r = split(t, cycle);
-            return noise + static_cast<double>(costs_.of(r.t1, canonical_key(r.t1)) + costs_.of(r.t2, canonical_key(r.t2)) - costs_.of(t, canonical_key(t)));
-        } catch (const InputError&) {
-            return kUnknownCost;
-        }
+        return noise + *at->second;
     }
 
     /// The sheet of candidate c of node n: straight sheets first (every
@@ -562,6 +567,7 @@ private:
         const SingularGraph now = singular_graph(res_.mesh);
         singular_ = &now;
         links_.clear();
+        split_costs_.clear();
         rejected_.clear();
         escape_.reset();
         unplaced_.clear();
@@ -738,6 +744,7 @@ private:
     // Per step, for closure_cost.
     const SingularGraph* singular_ = nullptr;
     std::map<int, std::pair<Triangulation, std::vector<int>>> links_;
+    std::map<std::pair<int, std::vector<int>>, std::optional<double>> split_costs_;  // by vertex and cycle of its link: the split's cost (none: no split)
     unsigned variant_ = 0;  // 0: the cheapest closure, the shortest among equals; else ties broken at random
 };
 

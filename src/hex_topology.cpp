@@ -1,7 +1,6 @@
 #include "hex_topology.h"
 
 #include <algorithm>
-#include <map>
 #include <string>
 
 #include "error.h"
@@ -15,8 +14,15 @@ HexTopology hex_topology(const HexMesh& m) {
     t.vertex_edges.assign(nv, {});
     t.boundary_vertex.assign(nv, 0);
     t.hex_faces.assign(m.hexes.size(), {});
-    std::map<std::array<int, 4>, int> face_id;
-    std::map<std::pair<int, int>, int> edge_id;
+    // Faces and edges are found through their smallest vertex (a dozen
+    // each), numbered in order of first appearance.
+    std::vector<std::vector<int>> faces_at_low(nv);
+    std::vector<std::array<int, 4>> sorted;  // by face: its vertices in increasing order
+    auto edge_id = [&t](int a, int b) {     // a < b
+        for (int e : t.vertex_edges[a])
+            if (t.edges[e].a == a && t.edges[e].b == b) return e;
+        return -1;
+    };
     for (size_t h = 0; h < m.hexes.size(); ++h) {
         const auto& x = m.hexes[h];
         for (int c = 0; c < 8; ++c) t.vertex_hexes[x[c]].push_back(static_cast<int>(h));
@@ -24,31 +30,37 @@ HexTopology hex_topology(const HexMesh& m) {
             std::array<int, 4> q{x[kHexFace[lf][0]], x[kHexFace[lf][1]], x[kHexFace[lf][2]], x[kHexFace[lf][3]]};
             std::array<int, 4> s = q;
             std::sort(s.begin(), s.end());
-            auto [it, fresh] = face_id.emplace(s, static_cast<int>(t.faces.size()));
-            if (fresh) {
+            int id = -1;
+            for (int f : faces_at_low[s[0]])
+                if (sorted[f] == s) id = f;
+            if (id < 0) {
+                id = static_cast<int>(t.faces.size());
                 t.faces.push_back({q, {static_cast<int>(h), -1}});
+                sorted.push_back(s);
+                faces_at_low[s[0]].push_back(id);
             } else {
-                auto& f = t.faces[it->second];
+                auto& f = t.faces[id];
                 if (f.hexes[1] >= 0)
                     throw InputError("the face of vertices " + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
                                      ", " + std::to_string(q[3]) + " is shared by more than two hexes (" + std::to_string(f.hexes[0]) + ", " +
                                      std::to_string(f.hexes[1]) + ", " + std::to_string(h) + ")");
                 f.hexes[1] = static_cast<int>(h);
             }
-            t.hex_faces[h][lf] = it->second;
+            t.hex_faces[h][lf] = id;
         }
     }
     for (size_t f = 0; f < t.faces.size(); ++f) {
         const auto& q = t.faces[f].v;
         for (int i = 0; i < 4; ++i) {
-            auto key = std::minmax(q[i], q[(i + 1) % 4]);
-            auto [it, fresh] = edge_id.emplace(key, static_cast<int>(t.edges.size()));
-            if (fresh) {
-                t.edges.push_back({key.first, key.second, 0, false, {}});
-                t.vertex_edges[key.first].push_back(it->second);
-                t.vertex_edges[key.second].push_back(it->second);
+            const auto [a, b] = std::minmax(q[i], q[(i + 1) % 4]);
+            int id = edge_id(a, b);
+            if (id < 0) {
+                id = static_cast<int>(t.edges.size());
+                t.edges.push_back({a, b, 0, false, {}});
+                t.vertex_edges[a].push_back(id);
+                t.vertex_edges[b].push_back(id);
             }
-            auto& e = t.edges[it->second];
+            auto& e = t.edges[id];
             e.faces.push_back(static_cast<int>(f));
             if (t.faces[f].boundary()) {
                 e.boundary = true;
@@ -58,7 +70,10 @@ HexTopology hex_topology(const HexMesh& m) {
     }
     // Valence: each hex has its 12 edges; count hexes per edge.
     for (const auto& x : m.hexes)
-        for (auto& e : kHexEdge) ++t.edges[edge_id.at(std::minmax(x[e[0]], x[e[1]]))].valence;
+        for (auto& e : kHexEdge) {
+            const auto [a, b] = std::minmax(x[e[0]], x[e[1]]);
+            ++t.edges[edge_id(a, b)].valence;
+        }
     return t;
 }
 

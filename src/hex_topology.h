@@ -60,7 +60,8 @@ struct HexTopology {
 };
 
 /// Build the topology. Throws InputError naming the face shared by more than
-/// two hexes. Cost O(hexes log hexes).
+/// two hexes. Cost O(hexes x the faces and edges at a vertex): each face
+/// and edge is found among those at its smallest vertex.
 HexTopology hex_topology(const HexMesh& m);
 
 }  // namespace hexnode
