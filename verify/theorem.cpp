@@ -219,181 +219,266 @@ void sort_hashes(uint64_t* a, size_t n, int shift = 56) {
     for (size_t b = 0; b < 256; ++b) sort_hashes(a + begin[b], count[b], shift - 8);
 }
 
-}  // namespace
 
-TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads) {
-    const auto t0 = std::chrono::steady_clock::now();
-    TheoremReport rep;
-    auto fail = [&](const std::string& s) { rep.failures.push_back(s); };
-    auto record_name = [&](const Record& r) { return files[r.file] + ", chunk " + S(r.chunk) + ", record " + S(r.number); };
-    // The reader (this thread) parses the frames and hands batches of
-    // records to the workers, at most 4 batches per worker in flight.
-    std::mutex mu;
-    std::condition_variable ready, space;
-    std::deque<Batch> queue;
-    // Batches the workers are done with, for the reader to fill again: their
-    // buffers keep their storage (a fresh 400 KB buffer per batch would be
-    // fresh pages, each a page fault).
-    std::vector<Batch> spare;
-    bool finished = false;
-    int header_n = 20;  // hashes are indexed up to the largest N allowed
-    std::vector<Findings> found(std::max(1, threads));
-    for (auto& f : found) f.hashes.assign(header_n + 1, {}), f.batch_hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
-    std::vector<SharedHashes> shared(header_n + 1);
-    std::atomic<int> min_n{4}, max_n{20};
-    // A worker's exception (bad_alloc) is kept and rethrown here after the
-    // join, not left to std::terminate; the workers then only drain the
-    // queue, so that the reader never waits for space that does not come.
-    std::exception_ptr failure;
-    std::atomic<bool> failed{false};
-    auto worker = [&](Findings& out) {
+/// Names a record for a failure message: its file, chunk and number.
+struct RecordName {
+    const std::vector<std::string>& files;
+    std::string operator()(const Record& r) const { return files[r.file] + ", chunk " + S(r.chunk) + ", record " + S(r.number); }
+};
+
+/// The workers: the reader (the calling thread) hands them batches of
+/// records, at most 4 per worker in flight, and each checks its batches
+/// with check_record into its own Findings. A worker's exception
+/// (bad_alloc) is kept and rethrown by finish() after the join, not left to
+/// std::terminate; the workers then only drain the queue, so that the
+/// reader never waits for space that does not come.
+class Workers {
+public:
+    Workers(int threads, const RecordName& name, const std::set<std::string>& certified, std::vector<SharedHashes>& shared, int header_n)
+        : name_(name), certified_(certified), shared_(shared), header_n_(header_n), found_(std::max(1, threads)) {
+        for (auto& f : found_) f.hashes.assign(header_n + 1, {}), f.batch_hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
+        for (auto& f : found_) pool_.emplace_back([this, &f] { work(f); });
+    }
+    ~Workers() { join(); }
+    Workers(const Workers&) = delete;
+    Workers& operator=(const Workers&) = delete;
+
+    std::atomic<int> min_n{4}, max_n{20};  ///< the run's bounds, set from the first header before any batch
+
+    /// Queue `batch` (waiting while the queue is full) and give back an
+    /// empty one, reusing a spare batch's storage (a fresh 400 KB buffer
+    /// per batch would be fresh pages, each a page fault).
+    void hand_over(Batch& batch) {
+        if (batch.records.empty()) return;
+        std::unique_lock<std::mutex> lock(mu_);
+        space_.wait(lock, [&] { return queue_.size() < 4 * found_.size(); });
+        queue_.push_back(std::move(batch));
+        batch = Batch();
+        if (!spare_.empty()) batch = std::move(spare_.back()), spare_.pop_back();
+        ready_.notify_one();
+    }
+
+    /// Wait for every batch to be checked; the workers' findings, or a
+    /// worker's exception rethrown.
+    std::vector<Findings>& finish() {
+        join();
+        if (failure_) std::rethrow_exception(failure_);
+        return found_;
+    }
+
+private:
+    void work(Findings& out) {
         for (;;) {
             Batch batch;
             {
-                std::unique_lock<std::mutex> lock(mu);
-                ready.wait(lock, [&] { return finished || !queue.empty(); });
-                if (queue.empty()) return;
-                batch = std::move(queue.front());
-                queue.pop_front();
+                std::unique_lock<std::mutex> lock(mu_);
+                ready_.wait(lock, [&] { return finished_ || !queue_.empty(); });
+                if (queue_.empty()) return;
+                batch = std::move(queue_.front());
+                queue_.pop_front();
             }
-            space.notify_one();
+            space_.notify_one();
             try {
-                if (!failed) {
-                    for (const Record& r : batch.records) check_record(batch, r, record_name, certified, min_n, max_n, out);
-                    for (int n = 0; n <= header_n; ++n)
-                        if (!out.batch_hashes[n].empty()) shared[n].take(out.batch_hashes[n], out.hashes[n]);
+                if (!failed_) {
+                    for (const Record& r : batch.records) check_record(batch, r, name_, certified_, min_n, max_n, out);
+                    for (int n = 0; n <= header_n_; ++n)
+                        if (!out.batch_hashes[n].empty()) shared_[n].take(out.batch_hashes[n], out.hashes[n]);
                 }
             } catch (...) {
-                std::lock_guard<std::mutex> lock(mu);
-                if (!failure) failure = std::current_exception();
-                failed = true;
+                std::lock_guard<std::mutex> lock(mu_);
+                if (!failure_) failure_ = std::current_exception();
+                failed_ = true;
             }
             batch.bytes.clear(), batch.records.clear();
-            std::lock_guard<std::mutex> lock(mu);
-            spare.push_back(std::move(batch));
+            std::lock_guard<std::mutex> lock(mu_);
+            spare_.push_back(std::move(batch));
         }
-    };
-    std::vector<std::thread> pool;
-    for (auto& f : found) pool.emplace_back(worker, std::ref(f));
-    auto hand_over = [&](Batch& batch) {
-        if (batch.records.empty()) return;
-        std::unique_lock<std::mutex> lock(mu);
-        space.wait(lock, [&] { return queue.size() < 4 * found.size(); });
-        queue.push_back(std::move(batch));
-        batch = Batch();
-        if (!spare.empty()) batch = std::move(spare.back()), spare.pop_back();
-        ready.notify_one();
-    };
+    }
+    void join() {
+        {
+            std::lock_guard<std::mutex> lock(mu_);
+            finished_ = true;
+        }
+        ready_.notify_all();
+        for (auto& t : pool_)
+            if (t.joinable()) t.join();
+    }
+
+    const RecordName& name_;
+    const std::set<std::string>& certified_;
+    std::vector<SharedHashes>& shared_;
+    const int header_n_;
+    std::vector<Findings> found_;
+    std::mutex mu_;
+    std::condition_variable ready_, space_;
+    std::deque<Batch> queue_;
+    std::vector<Batch> spare_;  // batches the workers are done with, for the reader to fill again
+    bool finished_ = false;
+    std::exception_ptr failure_;
+    std::atomic<bool> failed_{false};
+    std::vector<std::thread> pool_;  // last: started when everything above exists
+};
+
+/// The reader's side of check_theorem: the chunks seen and the report's
+/// counts, as the files are read.
+struct StreamReading {
+    TheoremReport& rep;
+    const RecordName& name;
+    std::vector<SharedHashes>& shared;
+    Workers& workers;
+    int header_n;
     std::map<long, std::string> seen_chunks;  // chunk -> file
     bool header_known = false;
-    Batch batch;
-    for (size_t fi = 0; fi < files.size(); ++fi) {
-        const std::string& file = files[fi];
-        Reader rd(file);
-        if (!rd.opened()) {
-            fail(file + ": cannot be opened");
-            continue;
+    Batch batch;  // the batch being filled
+    void fail(const std::string& s) { rep.failures.push_back(s); }
+};
+
+/// Read and check the header (b, 11 bytes) of chunk k of `file`. The first header fixes
+/// K, N and M (bounded before any count is used: a header claiming 2^31 - 1
+/// chunks made one message per missing chunk) and allocates the shared
+/// hash arrays; the later ones must agree. Returns false when the stream
+/// cannot be read on (N, M or K out of range).
+bool check_chunk_header(StreamReading& st, const unsigned char* b, const std::string& file, const std::string& where, long k) {
+    TheoremReport& rep = st.rep;
+    const long K = static_cast<long>(le(b, 5, 4));
+    const int N = b[9], M = b[10];
+    if (!st.header_known) {
+        st.header_known = true;
+        rep.chunks = static_cast<int>(K), rep.max_n = N, rep.min_n = M;
+        if (N < 4 || N > 20 || M != 4 || K < 1 || K > kMaxChunks) {
+            st.fail(where + ": N = " + S(N) + ", M = " + S(M) + ", K = " + S(K) + " (the theorem needs M = 4, 4 <= N <= 20, 1 <= K <= " +
+                    S(kMaxChunks) + ")");
+            rep.chunks = 0, rep.max_n = 0;  // nothing of this header is used
+            return false;
         }
-        const unsigned char* b;  // the bytes just taken
-        while (!rd.at_end()) {
-            // A chunk: header, records, end.
-            if (!(b = rd.take(11)) || b[0] != 'H') {
-                if (b && b[0] == 'C')
-                    fail(file + ": a chunk header of the first stream format ('C'), whose records are not in canonical labelling; "
-                                "this verifier reads the second ('H'): write the stream again with this version's hexnode prove --certificates");
-                else
-                    fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
-                break;
+        st.workers.min_n = M;
+        st.workers.max_n = std::min(N, st.header_n);
+        // Before any record is handed to a worker.
+        for (int n = M; n <= st.workers.max_n; ++n) try {
+                st.shared[n].data.reset(new uint64_t[static_cast<size_t>(a000109(n))]);
+                st.shared[n].capacity = static_cast<size_t>(a000109(n));
+            } catch (const std::bad_alloc&) {
+                st.shared[n].capacity = 0;  // too large here: the workers keep the hashes of this n
             }
-            const long k = static_cast<long>(le(b, 1, 4)), K = static_cast<long>(le(b, 5, 4));
-            const int N = b[9], M = b[10];
-            const std::string where = file + ", chunk " + S(k);
-            if (!header_known) {
-                header_known = true;
-                rep.chunks = static_cast<int>(K), rep.max_n = N, rep.min_n = M;
-                if (N < 4 || N > 20 || M != 4 || K < 1 || K > kMaxChunks) {
-                    // Bounded before any count is used (a header claiming
-                    // 2^31 - 1 chunks made one message per missing chunk).
-                    fail(where + ": N = " + S(N) + ", M = " + S(M) + ", K = " + S(K) + " (the theorem needs M = 4, 4 <= N <= 20, 1 <= K <= " +
-                         S(kMaxChunks) + ")");
-                    rep.chunks = 0, rep.max_n = 0;  // nothing of this header is used
-                    break;
-                }
-                min_n = M;
-                max_n = std::min(N, header_n);
-                // Before any record is handed to a worker.
-                for (int n = M; n <= max_n; ++n) try {
-                        shared[n].data.reset(new uint64_t[static_cast<size_t>(a000109(n))]);
-                        shared[n].capacity = static_cast<size_t>(a000109(n));
-                    } catch (const std::bad_alloc&) {
-                        shared[n].capacity = 0;  // too large here: the workers keep the hashes of this n
-                    }
-            } else if (K != rep.chunks || N != rep.max_n || M != rep.min_n) {
-                fail(where + ": N, M, K = " + S(N) + ", " + S(M) + ", " + S(K) + " differ from the first chunk's " + S(rep.max_n) + ", " +
-                     S(rep.min_n) + ", " + S(rep.chunks));
-            }
-            if (k >= K) fail(where + ": chunk number outside 0.." + S(K - 1));
-            else if (!seen_chunks.emplace(k, file).second) fail(where + ": occurs twice (also in " + seen_chunks[k] + ")");
-            long records = 0;
-            bool broken = false;
-            for (;;) {
-                if (!(b = rd.take(1))) {
-                    fail(where + ": the chunk ends without its end record" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
-                    broken = true;
-                    break;
-                }
-                if (b[0] == 'E') {
-                    if (!(b = rd.take(8))) {
-                        fail(where + ": truncated end record");
-                        broken = true;
-                    } else if (static_cast<long>(le(b, 0, 8)) != records) {
-                        fail(where + ": the end record counts " + S(static_cast<long>(le(b, 0, 8))) + " records, the chunk has " + S(records));
-                    }
-                    break;
-                }
-                if (b[0] != 'T') {
-                    fail(where + ": record " + S(records + 1) + " has tag " + S(b[0]) + " (expected 'T' or 'E')");
-                    broken = true;
-                    break;
-                }
-                Record r;
-                r.file = static_cast<int>(fi), r.chunk = k, r.number = ++records;
-                // The code's and the cycle's bytes go straight into the batch.
-                auto append = [&](size_t& at, size_t& len) {
-                    const unsigned char* l = rd.take(1);
-                    const unsigned char* p = l ? rd.take(len = *l) : nullptr;
-                    if (p) at = batch.bytes.size(), batch.bytes.append(reinterpret_cast<const char*>(p), len);
-                    return p != nullptr;
-                };
-                if (!append(r.code_at, r.code_len) || !(b = rd.take(1))) {
-                    fail(record_name(r) + ": truncated");
-                    broken = true;
-                    break;
-                }
-                r.kind = b[0];
-                if (r.kind == 1 && !append(r.cycle_at, r.cycle_len)) {
-                    fail(record_name(r) + ": truncated cycle");
-                    broken = true;
-                    break;
-                }
-                batch.records.push_back(r);
-                if (batch.records.size() == 4096) hand_over(batch);
-            }
-            rep.records += records;
-            if (broken) break;
+    } else if (K != rep.chunks || N != rep.max_n || M != rep.min_n) {
+        st.fail(where + ": N, M, K = " + S(N) + ", " + S(M) + ", " + S(K) + " differ from the first chunk's " + S(rep.max_n) + ", " +
+                S(rep.min_n) + ", " + S(rep.chunks));
+    }
+    if (k >= K) st.fail(where + ": chunk number outside 0.." + S(K - 1));
+    else if (!st.seen_chunks.emplace(k, file).second) st.fail(where + ": occurs twice (also in " + st.seen_chunks[k] + ")");
+    return true;
+}
+
+/// Read a chunk's records up to its end record into batches for the
+/// workers; each record's code and cycle bytes go straight into the batch.
+/// Returns false when the chunk is broken (the file cannot be read on).
+bool read_chunk_records(StreamReading& st, Reader& rd, int file, long k, const std::string& where) {
+    long records = 0;
+    const unsigned char* b;
+    bool ok = true;
+    for (;;) {
+        if (!(b = rd.take(1))) {
+            st.fail(where + ": the chunk ends without its end record" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
+            ok = false;
+            break;
         }
-        if (!rd.error().empty()) fail(file + ": " + rd.error());
-        rep.compressed_bytes += rd.compressed();
+        if (b[0] == 'E') {
+            if (!(b = rd.take(8))) {
+                st.fail(where + ": truncated end record");
+                ok = false;
+            } else if (static_cast<long>(le(b, 0, 8)) != records) {
+                st.fail(where + ": the end record counts " + S(static_cast<long>(le(b, 0, 8))) + " records, the chunk has " + S(records));
+            }
+            break;
+        }
+        if (b[0] != 'T') {
+            st.fail(where + ": record " + S(records + 1) + " has tag " + S(b[0]) + " (expected 'T' or 'E')");
+            ok = false;
+            break;
+        }
+        Record r;
+        r.file = file, r.chunk = k, r.number = ++records;
+        auto append = [&](size_t& at, size_t& len) {
+            const unsigned char* l = rd.take(1);
+            const unsigned char* p = l ? rd.take(len = *l) : nullptr;
+            if (p) at = st.batch.bytes.size(), st.batch.bytes.append(reinterpret_cast<const char*>(p), len);
+            return p != nullptr;
+        };
+        if (!append(r.code_at, r.code_len) || !(b = rd.take(1))) {
+            st.fail(st.name(r) + ": truncated");
+            ok = false;
+            break;
+        }
+        r.kind = b[0];
+        if (r.kind == 1 && !append(r.cycle_at, r.cycle_len)) {
+            st.fail(st.name(r) + ": truncated cycle");
+            ok = false;
+            break;
+        }
+        st.batch.records.push_back(r);
+        if (st.batch.records.size() == 4096) st.workers.hand_over(st.batch);
     }
-    hand_over(batch);
-    {
-        std::lock_guard<std::mutex> lock(mu);
-        finished = true;
+    st.rep.records += records;
+    return ok;
+}
+
+/// Read one file: a sequence of chunks (header, records, end).
+void read_stream_file(StreamReading& st, int fi) {
+    const std::string& file = st.name.files[fi];
+    Reader rd(file);
+    if (!rd.opened()) return st.fail(file + ": cannot be opened");
+    while (!rd.at_end()) {
+        const unsigned char* b = rd.take(11);
+        if (!b || b[0] != 'H') {
+            if (b && b[0] == 'C')
+                st.fail(file + ": a chunk header of the first stream format ('C'), whose records are not in canonical labelling; "
+                               "this verifier reads the second ('H'): write the stream again with this version's hexnode prove --certificates");
+            else
+                st.fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
+            break;
+        }
+        const long k = static_cast<long>(le(b, 1, 4));
+        const std::string where = file + ", chunk " + S(k);
+        if (!check_chunk_header(st, b, file, where, k) || !read_chunk_records(st, rd, fi, k, where)) break;
     }
-    ready.notify_all();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-    // Merge the workers' findings, then the whole-run checks.
+    if (!rd.error().empty()) st.fail(file + ": " + rd.error());
+    st.rep.compressed_bytes += rd.compressed();
+}
+
+/// Whether the hashes of one n, the shared array's and each worker's
+/// overflow, hold a value twice: each sorted in place, then one merged
+/// pass over them all (no copy: the hashes are the verifier's largest
+/// memory).
+bool has_duplicate(SharedHashes& shared, std::vector<Findings>& found, int n) {
+    struct Span {
+        uint64_t* data;
+        size_t size;
+    };
+    std::vector<Span> lists{{shared.data.get(), shared.size()}};
+    for (auto& f : found) lists.push_back({f.hashes[n].data(), f.hashes[n].size()});
+    for (const Span& l : lists) sort_hashes(l.data, l.size);
+    std::vector<size_t> at(lists.size(), 0);
+    bool duplicate = false, first = true;
+    uint64_t last = 0;
+    for (;;) {
+        int pick = -1;
+        for (size_t i = 0; i < lists.size(); ++i)
+            if (at[i] < lists[i].size && (pick < 0 || lists[i].data[at[i]] < lists[pick].data[at[pick]])) pick = static_cast<int>(i);
+        if (pick < 0) break;
+        const uint64_t h = lists[pick].data[at[pick]++];
+        if (!first && h == last) duplicate = true;
+        first = false;
+        last = h;
+    }
+    return duplicate;
+}
+
+/// The whole-run checks, once every record is checked: the workers'
+/// findings merged, every chunk present, per n no duplicate and A000109's
+/// count.
+void check_run(TheoremReport& rep, const std::map<long, std::string>& seen_chunks, std::vector<SharedHashes>& shared, std::vector<Findings>& found,
+               int header_n) {
+    auto fail = [&](const std::string& s) { rep.failures.push_back(s); };
     rep.per_n.assign(header_n + 1, 0);
     for (auto& f : found) {
         rep.leaves += f.leaves, rep.splits += f.splits, rep.database += f.database;
@@ -404,38 +489,30 @@ TheoremReport check_theorem(const std::vector<std::string>& files, const std::se
     for (long k = 0; k < rep.chunks; ++k)
         if (!seen_chunks.count(k) && ++missing <= 10) fail("chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
     if (missing > 10) fail(S(missing - 10) + " more of the " + S(rep.chunks) + " chunks are missing");
-    for (long n = 4; n <= std::min(rep.max_n, header_n); ++n) {
-        // The shared array and each worker's overflow sorted in place, then
-        // one merged pass over them all (no copy: the hashes are the
-        // verifier's largest memory).
-        struct Span {
-            uint64_t* data;
-            size_t size;
-        };
-        std::vector<Span> lists{{shared[n].data.get(), shared[n].size()}};
-        for (auto& f : found) lists.push_back({f.hashes[n].data(), f.hashes[n].size()});
-        for (const Span& l : lists) sort_hashes(l.data, l.size);
-        std::vector<size_t> at(lists.size(), 0);
-        bool duplicate = false, first = true;
-        uint64_t last = 0;
-        for (;;) {
-            int pick = -1;
-            for (size_t i = 0; i < lists.size(); ++i)
-                if (at[i] < lists[i].size && (pick < 0 || lists[i].data[at[i]] < lists[pick].data[at[pick]])) pick = static_cast<int>(i);
-            if (pick < 0) break;
-            const uint64_t h = lists[pick].data[at[pick]++];
-            if (!first && h == last) duplicate = true;
-            first = false;
-            last = h;
-        }
-        if (duplicate) fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
+    for (int n = 4; n <= std::min(rep.max_n, header_n); ++n) {
+        if (has_duplicate(shared[n], found, n)) fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
         if (rep.per_n[n] != a000109(n))
             fail("n = " + S(n) + ": " + S(rep.per_n[n]) + " types, but there are " + S(a000109(n)) + " (OEIS A000109)");
         shared[n].data.reset();
         for (auto& f : found) std::vector<uint64_t>().swap(f.hashes[n]);
     }
     rep.per_n.resize(std::max(rep.max_n, 4) + 1);
-    if (!header_known) fail("the stream holds no chunk");
+}
+
+}  // namespace
+
+TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads) {
+    const auto t0 = std::chrono::steady_clock::now();
+    TheoremReport rep;
+    const int header_n = 20;  // hashes are indexed up to the largest N allowed
+    const RecordName name{files};
+    std::vector<SharedHashes> shared(header_n + 1);
+    Workers workers(threads, name, certified, shared, header_n);
+    StreamReading st{rep, name, shared, workers, header_n, {}, false, {}};
+    for (size_t fi = 0; fi < files.size(); ++fi) read_stream_file(st, static_cast<int>(fi));
+    workers.hand_over(st.batch);
+    check_run(rep, st.seen_chunks, shared, workers.finish(), header_n);
+    if (!st.header_known) rep.failures.push_back("the stream holds no chunk");
     if (rep.failures.size() > max_failures) {
         const size_t more = rep.failures.size() - max_failures;
         rep.failures.resize(max_failures);
