@@ -35,13 +35,19 @@ bool search_vertices(HexMesh& m, const std::vector<int>& movable, const std::vec
             for (auto [h, c] : moving) best = std::min(best, corner_scaled_jacobian(m, h, c));
             if (best > o.ceiling) continue;
             // Whether x's trial position beats best (then best is its minimum).
+            // The corner that rejected the last trial is tried first (it
+            // likely rejects the next): the order changes only how soon a
+            // trial is rejected, not whether.
             auto better = [&] {
                 const double bar = best + 1e-12;
                 if (fixed <= bar) return false;
                 double q = fixed;
-                for (auto [h, c] : moving) {
-                    q = std::min(q, corner_scaled_jacobian(m, h, c));
-                    if (q <= bar) return false;
+                for (size_t k = 0; k < moving.size(); ++k) {
+                    q = std::min(q, corner_scaled_jacobian(m, moving[k].first, moving[k].second));
+                    if (q <= bar) {
+                        std::swap(moving[0], moving[k]);
+                        return false;
+                    }
                 }
                 best = q;
                 return true;

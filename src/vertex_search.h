@@ -12,7 +12,8 @@
 //
 // A trial position of x changes only the corners that x is at or joined to
 // (4 of each hex's 8); the others bound what x can reach. A trial is
-// rejected at the first moving corner no better than the best so far, and a
+// rejected at the first moving corner no better than the best so far (the one
+// that rejected the last trial is tried first), and a
 // vertex whose fixed corners already bound it is left at once. The accepted
 // moves, hence the result, are those of evaluating every corner of every
 // trial (a minimum is exact in any order).
