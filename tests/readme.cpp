@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -111,20 +112,20 @@ const Example kExamples[] = {
      "  3. node 45 (0,4,4): (0,4,4) = (0,5,2) +4 (0,5,2) [recipe (database)]; sheet of 10 faces"},
     {R"~(build/hexnode decompose ../shared/meshes/tetpadded.vtk -o /tmp/tet.mesh --json)~", 0, R"~("complete": true)~"},
     {R"~(build/hexnode scan /tmp/decomposed.vtk --vtk /tmp/singular.vtk)~", 0, "36 hexes, 88 vertices, 9 singular edges, 0 nodes, 3 curves (0 closed)"},
-    {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.9249, mean 0.9295, 0 inverted"},
-    {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.9249 -> 0.9490"},
+    {R"~(build/hexnode quality /tmp/decomposed.vtk --per-hex /tmp/sj.vtk)~", 0, "36 hexes, scaled Jacobian (corners) min 0.9171, mean 0.9240, 0 inverted"},
+    {R"~(build/hexnode optimize /tmp/decomposed.vtk -o /tmp/optimized.vtk)~", 0, "36 hexes, minimum scaled Jacobian 0.9171 -> 0.9488"},
     {R"~(build/hexnode optimize /tmp/decomposed.vtk --sliding-boundary -o /tmp/slid.vtk)~", 0,
-     "36 hexes, minimum scaled Jacobian 0.9249 -> 0.9365 ("},
+     "36 hexes, minimum scaled Jacobian 0.9171 -> 0.9326 ("},
     {R"~(build/hexnode optimize /tmp/slid.vtk --onto /tmp/node.vtk -o /tmp/back.vtk)~", 0,
-     "'s surface in 10 stages: farthest boundary vertex 0.115% -> 0.000% of the diagonal, minimum scaled Jacobian 0.9365 -> 0.9365"},
+     "'s surface in 10 stages: farthest boundary vertex 0.074% -> 0.000% of the diagonal, minimum scaled Jacobian 0.9326 -> 0.9324"},
     {R"~(build/hexnode refine /tmp/decomposed.vtk -o /tmp/fine.vtk --levels 1)~", 0, "36 hexes -> 288 hexes, 469 points -> "},
     {R"~(build/hexnode untangle /tmp/decomposed.vtk -o /tmp/untangled.vtk)~", 0,
-     "/tmp/decomposed.vtk: 36 hexes, 0 -> 0 inverted, minimum scaled Jacobian 0.9249 -> 0.9249 (0 steps, 0 evaluations; its shape kept; boundary 0.000% / 0.000% off, features 57 of 57 kept) -> "},
+     "/tmp/decomposed.vtk: 36 hexes, 0 -> 0 inverted, minimum scaled Jacobian 0.9171 -> 0.9171 (0 steps, 0 evaluations; its shape kept; boundary 0.000% / 0.000% off, features 57 of 57 kept) -> "},
     {R"~(build/hexnode decompose ../shared/meshes/Lpadded.vtk -o /tmp/L.vtk)~", 0,
-     "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7179, boundary 0.468% / 0.617% off (to / from the input), features 52 of 60 kept, "},
+     "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7179, boundary 0.544% / 0.756% off (to / from the input), features 53 of 60 kept, "},
     {R"~(build/hexnode compare ../shared/meshes/Lpadded.vtk /tmp/L.vtk)~", 0,
-     "boundary distance (over the reference's diagonal 2.744): mesh to reference 0.468%, reference to mesh 0.617% (two-sided 0.617%)\n"
-     "feature edges (30 degrees): 52 of the reference's 60 kept within 0.50%; 57 of the mesh's 59 on a reference feature"},
+     "boundary distance (over the reference's diagonal 2.744): mesh to reference 0.544%, reference to mesh 0.756% (two-sided 0.756%)\n"
+     "feature edges (30 degrees): 53 of the reference's 60 kept within 0.50%; 57 of the mesh's 59 on a reference feature"},
     {R"~(build/hexnode optimize ../shared/meshes/Lpadded.vtk --keep-shape -o /tmp/L-opt.vtk)~", 0,
      "136 hexes, minimum scaled Jacobian 0.4943 -> 0.7447 with its shape kept (3 rounds, "},
 };
@@ -250,4 +251,43 @@ TEST_CASE("readme: the long examples run as written (certify -N 12, prove -N 16,
     for (auto& e : kExamples)
         if (e.cost == Cost::slow) box.run(e);
     box.check_committed_untouched();
+}
+
+namespace {
+/// The lines of verify/'s sources (*.cpp, *.h), and those that are neither
+/// blank nor only a // comment.
+std::pair<long, long> verifier_lines() {
+    long all = 0, code = 0;
+    for (auto& f : fs::directory_iterator(fs::path(HEXNODE_SOURCE_DIR) / "verify")) {
+        if (f.path().extension() != ".cpp" && f.path().extension() != ".h") continue;
+        std::ifstream in(f.path());
+        for (std::string line; std::getline(in, line);) {
+            ++all;
+            const size_t at = line.find_first_not_of(" \t");
+            code += at != std::string::npos && line.compare(at, 2, "//") != 0;
+        }
+    }
+    return {all, code};
+}
+
+/// The number (with thousands commas) just before `suffix` in `doc`, or -1.
+long stated_before(const std::string& doc, const std::string& suffix) {
+    std::ifstream in(std::string(HEXNODE_SOURCE_DIR) + "/" + doc);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t at = text.find(suffix);
+    if (at == std::string::npos) return -1;
+    size_t b = at;
+    while (b > 0 && (std::isdigit(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == ',')) --b;
+    std::string digits;
+    for (size_t i = b; i < at; ++i)
+        if (text[i] != ',') digits += text[i];
+    return digits.empty() ? -1 : std::stol(digits);
+}
+}  // namespace
+
+TEST_CASE("readme: the verifier's size, as the documents state it, is its size", "[readme]") {
+    const auto [all, code] = verifier_lines();
+    CHECK(stated_before("docs/verifier.md", " lines in `verify/`") == all);
+    CHECK(stated_before("verify/README.md", " lines, ") == all);
+    CHECK(stated_before("verify/README.md", " of code)") == code);
 }
