@@ -28,18 +28,18 @@ inline double corner_scaled_jacobian(const HexMesh& m, int h, int c) {
     const auto& x = m.hexes[h];
     const auto& o = m.points[x[c]];
     std::array<std::array<double, 3>, 3> e{};
-    double len2 = 1;  // the product of the three edges' squared lengths (one square root, not three)
+    double len = 1;
     for (int k = 0; k < 3; ++k) {
         double l2 = 0;
         for (int j = 0; j < 3; ++j) {
             e[k][j] = m.points[x[kCornerFrame[c][k]]][j] - o[j];
             l2 += e[k][j] * e[k][j];
         }
-        len2 *= l2;
+        len *= std::sqrt(l2);
     }
     const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
                        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    return len2 > 0 ? det / std::sqrt(len2) : -1;
+    return len > 0 ? det / len : -1;
 }
 
 /// The smallest corner value of hex h. Cost O(1).

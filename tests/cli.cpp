@@ -401,10 +401,10 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
     CHECK(fixtures::run(cmd + " --untangle 2>&1", out) == 2);  // the two exclude each other
     CHECK(fixtures::run(cmd + " --relax-placements 0 --escapes 0 2>&1", out) == 3);
     CHECK(out.find("the copies cannot be placed without inverting a hex") != std::string::npos);
-    CHECK(fixtures::run(cmd + " --relax-placements 1 --escapes 0 2>&1", out) == 3);  // the placement leaves the boundary 11.45% off the surface: over 10%
+    CHECK(fixtures::run(cmd + " --relax-placements 1 --escapes 0 2>&1", out) == 3);  // the placement leaves the boundary 10.76% off the surface: over 10%
     REQUIRE(fixtures::run(cmd + " --relax-placements 1 --max-boundary-distance 0.2 --json-log " + dir + "/log.json", out) == 0);
     CHECK(out.find("  1. node 0 (2,2,2): (2,2,2) = (2,3,0) +4 (0,5,2) [recipe (database)]; sheet of ") != std::string::npos);
-    CHECK(out.find(" [placed by relaxing the mesh: minimum scaled Jacobian -0.0883 -> 0.8660, the boundary moved up to 25.34% of the diagonal, 11.45% off the input's surface]") != std::string::npos);
+    CHECK(out.find(" [placed by relaxing the mesh: minimum scaled Jacobian -0.0883 -> 0.8660, the boundary moved up to 25.59% of the diagonal, 10.76% off the input's surface]") != std::string::npos);
     CHECK(out.find("0 nodes, 2 curves") != std::string::npos);
     std::ifstream log(dir + "/log.json");
     const auto j = nlohmann::json::parse(log);

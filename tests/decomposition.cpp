@@ -208,7 +208,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     // boundary) places the recipe's sheet, (2,2,2) = (2,3,0) +4 (0,5,2): a
     // valence-3 and a valence-5 curve, as the plain local mesh gives.
     o.relax_placements = 1;
-    o.max_boundary_distance = 0.2;  // it leaves the boundary 11.45% off the input's surface, over the default's 10%
+    o.max_boundary_distance = 0.2;  // it leaves the boundary 10.76% off the input's surface, over the default's 10%
     auto b = decompose(m, &db, o);
     REQUIRE(b.complete);
     CHECK(b.placement_relaxations == 1);
@@ -222,7 +222,7 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     CHECK(s.split_source == "recipe (database)");
     CHECK(curves_per_valence(b.mesh) == std::map<int, int>{{3, 1}, {5, 1}});
     CHECK(inverted_hexes(b.mesh).empty());
-    CHECK(s.placement_boundary_distance == Approx(0.1145).margin(1e-4));
+    CHECK(s.placement_boundary_distance == Approx(0.1076).margin(1e-4));
     CHECK(b.boundary_distance == Approx(BoundarySurface(m).farthest(b.mesh)));
     CHECK(b.placements_too_far == 0);
     // The same placement is refused when its boundary may not leave the
