@@ -37,12 +37,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// A sphere-triangulation invariant does not hold (thrown by validate()).
-/// Derives from InputError because invalid triangulations usually come from
-/// input; inside the library it signals a bug.
-class ValidationError : public InputError {
+/// A sphere-triangulation invariant does not hold (thrown by
+/// Triangulation::validate()): a bug in the library, which main() reports
+/// as an internal error (exit code 4). The readers that validate what they
+/// read (face lists, graph6, planar code, a glued triangulation) catch it
+/// and throw InputError naming the input instead, so bad input stays exit 2.
+class ValidationError : public std::logic_error {
 public:
-    using InputError::InputError;
+    using std::logic_error::logic_error;
 };
 
 }  // namespace hexnode

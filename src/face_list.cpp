@@ -61,7 +61,11 @@ Triangulation from_faces(const std::vector<std::array<int, 3>>& faces, const std
                              " faces form more than one fan (the link is not one cycle; a non-manifold vertex)");
     }
     Triangulation t = Triangulation::from_rotation(out);
-    t.validate();
+    try {
+        t.validate();
+    } catch (const ValidationError& e) {
+        throw InputError(e.what());  // the faces given are not a sphere triangulation
+    }
     return t;
 }
 

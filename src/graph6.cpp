@@ -129,6 +129,8 @@ Triangulation from_graph6(const std::string& s) {
         return t;
     } catch (const InputError& ex) {
         throw InputError(where + ex.what());
+    } catch (const ValidationError& ex) {
+        throw InputError(where + ex.what());
     }
 }
 

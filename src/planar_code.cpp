@@ -73,6 +73,8 @@ std::optional<Triangulation> PlanarCodeReader::next() {
         return t;
     } catch (const InputError& e) {
         throw InputError(where + ": " + e.what() + " (vertices numbered from 0 here, from 1 in the file)");
+    } catch (const ValidationError& e) {
+        throw InputError(where + ": " + e.what() + " (vertices numbered from 0 here, from 1 in the file)");
     }
 }
 
@@ -145,6 +147,8 @@ Triangulation from_planar_ascii(const std::string& line) {
         t.validate();
         return t;
     } catch (const InputError& e) {
+        throw InputError(std::string("plantri ascii: ") + e.what() + " (vertex 0 is 'a')");
+    } catch (const ValidationError& e) {
         throw InputError(std::string("plantri ascii: ") + e.what() + " (vertex 0 is 'a')");
     }
 }

@@ -120,20 +120,24 @@ void RecipeTree::validate() const {
     for (int i = 0; i < N; ++i) {
         const Node& n = nodes[i];
         const std::string where = "recipe tree node " + std::to_string(i) + " (" + n.signature + ")";
-        n.t.validate();
-        if (canonical_key(n.t) != n.key) throw ValidationError(where + ": its triangulation does not have key " + n.key);
-        if (signature_of(n.t).str() != n.signature) throw ValidationError(where + ": wrong signature");
+        try {
+            n.t.validate();
+        } catch (const ValidationError& e) {
+            throw InputError(where + ": " + e.what());
+        }
+        if (canonical_key(n.t) != n.key) throw InputError(where + ": its triangulation does not have key " + n.key);
+        if (signature_of(n.t).str() != n.signature) throw InputError(where + ": wrong signature");
         if (n.is_leaf()) {
-            if (n.right >= 0 || !n.cycle.empty() || n.k != 0) throw ValidationError(where + ": a leaf with a split");
-            if (!is_leaf(n.t)) throw ValidationError(where + ": marked a leaf but is a node");
+            if (n.right >= 0 || !n.cycle.empty() || n.k != 0) throw InputError(where + ": a leaf with a split");
+            if (!is_leaf(n.t)) throw InputError(where + ": marked a leaf but is a node");
             continue;
         }
         if (n.left <= i || n.right <= i || n.left >= N || n.right >= N)
-            throw ValidationError(where + ": child index out of preorder range");
+            throw InputError(where + ": child index out of preorder range");
         auto s = split(n.t, n.cycle);
-        if (s.k != n.k) throw ValidationError(where + ": k differs from the cycle length");
+        if (s.k != n.k) throw InputError(where + ": k differs from the cycle length");
         if (canonical_key(s.t1) != nodes[n.left].key || canonical_key(s.t2) != nodes[n.right].key)
-            throw ValidationError(where + ": the cycle does not split it into its children");
+            throw InputError(where + ": the cycle does not split it into its children");
     }
 }
 

@@ -48,9 +48,9 @@ struct RecipeTree {
     /// One line per split, indented by depth: "(0,3,6) = (0,4,4) +5 (0,4,4)",
     /// and one per leaf: "(2,3,0) curve, valence 3".
     std::vector<std::string> lines() const;
-    /// Throws ValidationError unless every split's cycle splits its node's
-    /// triangulation into (up to isomorphism) its two children and every
-    /// leaf is a leaf. Cost: one split and two canonical forms per split.
+    /// Throws InputError (a tree is data read from a database) unless every
+    /// split's cycle splits its node's triangulation into (up to
+    /// isomorphism) its two children and every leaf is a leaf. Cost: one split and two canonical forms per split.
     void validate() const;
 };
 

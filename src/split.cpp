@@ -180,6 +180,8 @@ GlueResult glue(const Triangulation& t1, int apex1, int a1, const Triangulation&
         g.t.validate();
     } catch (const InputError& e) {
         throw InputError(std::string("glue: the result is not a valid triangulation: ") + e.what());
+    } catch (const ValidationError& e) {
+        throw InputError(std::string("glue: the result is not a valid triangulation: ") + e.what());
     }
     return g;
 }

@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <stdexcept>
+#include <type_traits>
 
 #include "error.h"
 #include "face_list.h"
@@ -99,6 +101,18 @@ TEST_CASE("triangulation: validate names each violation", "[triangulation][error
     // would leave degree... use K4 with a wrong rotation at vertex 3.
     CHECK_THROWS_WITH(Triangulation::from_rotation(R{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 1, 2}}).validate(),
                       Catch::Contains("sides, not 3"));
+}
+
+TEST_CASE("triangulation: a failed validate() is a logic error, a reader's failure an input error", "[triangulation][errors]") {
+    // Inside the library a triangulation that fails validate() is a bug
+    // (main: exit 4); the readers turn it into InputError (exit 2).
+    static_assert(!std::is_base_of_v<InputError, ValidationError>);
+    static_assert(std::is_base_of_v<std::logic_error, ValidationError>);
+    using R = std::vector<std::vector<int>>;
+    CHECK_THROWS_AS(Triangulation::from_rotation(R{{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 1, 2}}).validate(), ValidationError);
+    fixtures::Faces two_tetrahedra{{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}, {4, 5, 6}, {4, 6, 7}, {4, 7, 5}, {5, 7, 6}};
+    CHECK_THROWS_AS(from_faces(two_tetrahedra), InputError);
+    CHECK_THROWS_WITH(from_faces(two_tetrahedra), Catch::Contains("not connected"));
 }
 
 TEST_CASE("triangulation: the 7-vertex torus is rejected for its Euler characteristic", "[triangulation][errors]") {
