@@ -24,12 +24,16 @@ std::string slurp(const fs::path& p) {
     return ss.str();
 }
 
-/// The quoted includes of a file: "name.h" -> name.
-std::set<std::string> includes(const fs::path& p) {
+/// The quoted includes of a file, with any folder: "name.h" and
+/// "../src/name.h" -> name (and, with `paths`, the whole quoted path).
+std::set<std::string> includes(const fs::path& p, std::set<std::string>* paths = nullptr) {
     std::set<std::string> out;
-    static const std::regex inc(R"re(#include "([a-z_0-9]+)\.h")re");
+    static const std::regex inc(R"re(#\s*include\s*"((?:[^"/]*/)*([A-Za-z_0-9]+)\.h)")re");
     const std::string text = slurp(p);
-    for (std::sregex_iterator it(text.begin(), text.end(), inc), end; it != end; ++it) out.insert((*it)[1]);
+    for (std::sregex_iterator it(text.begin(), text.end(), inc), end; it != end; ++it) {
+        out.insert((*it)[2]);
+        if (paths) paths->insert((*it)[1]);
+    }
     return out;
 }
 
@@ -105,7 +109,21 @@ TEST_CASE("layout: the library's include graph has no cycles", "[layout]") {
         state[h] = 2;
     };
     for (auto& [h, uses] : map) visit(h);
-    CHECK(state.size() >= map.size());
+    // Every header a row may use has a row of its own (else its includes
+    // would go unchecked), but for the one CMake generates in the build
+    // (it includes nothing), and the walk finished every one.
+    const std::set<std::string> generated{"git_commit"};
+    std::set<std::string> named;
+    for (auto& [h, uses] : map) {
+        named.insert(h);
+        for (auto& u : uses) {
+            INFO(h << ".h may use " << u << ".h, which has no row");
+            CHECK((map.count(u) == 1 || (generated.count(u) == 1 && !fs::exists(root / "src" / (u + ".h")))));
+            named.insert(u);
+        }
+    }
+    CHECK(state.size() == named.size());
+    for (auto& [h, s] : state) CHECK(s == 2);
 }
 
 TEST_CASE("layout: the verifier includes nothing from src/", "[layout]") {
@@ -115,6 +133,11 @@ TEST_CASE("layout: the verifier includes nothing from src/", "[layout]") {
     for (auto& f : fs::directory_iterator(root / "verify")) {
         if (f.path().extension() != ".h" && f.path().extension() != ".cpp") continue;
         INFO(f.path().string());
-        for (auto& i : includes(f.path())) CHECK(library.count(i) == 0);
+        std::set<std::string> paths;
+        for (auto& i : includes(f.path(), &paths)) CHECK(library.count(i) == 0);
+        for (auto& q : paths) {
+            INFO("includes \"" << q << "\"");
+            CHECK(q.find('/') == std::string::npos);  // only verify/'s own headers
+        }
     }
 }
