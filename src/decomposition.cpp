@@ -35,6 +35,9 @@ namespace hexnode {
 namespace {
 
 constexpr long kUnknownCost = 1000;  // a type no decomposition was found for
+/// A closure variant's random tie-break: costs are whole splits, so noise
+/// below 1 reorders only closures of equal cost.
+constexpr double kTieBreakNoise = 0.9;
 
 /// Splits a type's decomposition needs, by key: the database's stored tree,
 /// else quick_tree's; 0 for leaves.
@@ -482,7 +485,7 @@ private:
         if (variant_) {
             std::mt19937 r(variant_ * 1000003u + static_cast<unsigned>(v) * 7919u + static_cast<unsigned>(around.size()) * 31u +
                            static_cast<unsigned>(around.back()));
-            noise = std::uniform_real_distribution<double>(0, 0.9)(r);
+            noise = std::uniform_real_distribution<double>(0, kTieBreakNoise)(r);
         }
         return noise + *at->second;
     }
