@@ -64,66 +64,77 @@ add_custom_target(hexnode_git_commit
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_commit.h
   COMMENT "Stamping the git commit")
 
-# The library.
-add_library(hexnode_core STATIC
-  src/atlas.cpp
-  src/atomic_file.cpp
-  src/canonical.cpp
-  src/certificate.cpp
-  src/certificate_db.cpp
-  src/certificate_stream.cpp
-  src/certification.cpp
-  src/certifier.cpp
-  src/tree_order.cpp
-  src/cycles.cpp
-  src/decomposition.cpp
-  src/drawing.cpp
-  src/face_list.cpp
-  src/generator.cpp
-  src/graph6.cpp
-  src/hex_mesh.cpp
-  src/hex_topology.cpp
-  src/hex_refinement.cpp
-  src/memory_budget.cpp
-  src/quality_table.cpp
-  src/local_mesh.cpp
-  src/markup.cpp
-  src/mesh_format.cpp
-  src/mesh_optimizer.cpp
-  src/boundary_surface.cpp
-  src/boundary_features.cpp
-  src/base_complex.cpp
-  src/vertex_search.cpp
-  src/shape_optimizer.cpp
-  src/shape_comparison.cpp
-  src/boundary_pullback.cpp
-  src/mesh_quality.cpp
-  src/mesh_scan.cpp
-  src/minimal_tree.cpp
-  src/paper_tables.cpp
-  src/planar_code.cpp
-  src/proposition1.cpp
-  src/prover.cpp
-  src/reader.cpp
-  src/recipe.cpp
-  src/recipe_drawing.cpp
-  src/recipe_tree.cpp
-  src/sheet.cpp
-  src/signature.cpp
-  src/singular_graph.cpp
-  src/split.cpp
-  src/split_orbits.cpp
-  src/triangulation.cpp
-  src/tutte_embedding.cpp
-  src/untangler.cpp
-  src/vocabulary.cpp
+# The library: one static library per folder of src/, each linking only the
+# libraries and packages it uses (docs/architecture.md, "Code map"; the map
+# and these calls are checked against each other by tests/layout.cpp). A
+# library's headers are on the include path of the libraries that link it and
+# of no other, so an #include that goes the wrong way does not compile.
+#   hexnode_library(NAME SOURCES ... USES <hexnode libraries> PRIVATE <packages>
+#                   [PUBLIC <packages its headers include>])
+function(hexnode_library name)
+  cmake_parse_arguments(L "" "" "SOURCES;USES;PRIVATE;PUBLIC" ${ARGN})
+  list(TRANSFORM L_SOURCES PREPEND src/${name}/)
+  add_library(hexnode_${name} STATIC ${L_SOURCES})
+  target_include_directories(hexnode_${name} PUBLIC src/${name})
+  target_link_libraries(hexnode_${name} PUBLIC ${L_USES} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
+# core/: errors, the enums of a decomposition, atomic files, markup, the memory budget.
+hexnode_library(core
+  SOURCES atomic_file.cpp markup.cpp memory_budget.cpp vocabulary.cpp
 )
-target_include_directories(hexnode_core PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-add_dependencies(hexnode_core hexnode_git_commit)
-target_link_libraries(hexnode_core PUBLIC PkgConfig::NAUTY Boost::headers Threads::Threads SQLite::SQLite3)
-target_link_libraries(hexnode_core PRIVATE PkgConfig::GVC PkgConfig::NLOPT PkgConfig::ZSTD)
-target_compile_definitions(hexnode_core PUBLIC
-  HEXNODE_VERSION="${PROJECT_VERSION}")
+# sphere/: sphere triangulations: formats, signatures, canonical keys, splits,
+# cycles, generation, recipes, decomposition trees.
+hexnode_library(sphere
+  SOURCES canonical.cpp cycles.cpp face_list.cpp generator.cpp graph6.cpp minimal_tree.cpp
+          planar_code.cpp proposition1.cpp reader.cpp recipe.cpp signature.cpp split.cpp
+          split_orbits.cpp tree_order.cpp triangulation.cpp tutte_embedding.cpp
+  USES hexnode_core
+  PRIVATE PkgConfig::NAUTY Boost::headers Threads::Threads
+)
+# certify/: certificates: the search, the database, the theorem run and its
+# stream, a type's recipe tree.
+hexnode_library(certify
+  SOURCES certificate.cpp certificate_db.cpp certificate_stream.cpp certification.cpp
+          certifier.cpp prover.cpp recipe_tree.cpp
+  USES hexnode_sphere
+  PRIVATE SQLite::SQLite3 PkgConfig::ZSTD Threads::Threads
+  PUBLIC nlohmann_json::nlohmann_json
+)
+# hexmesh/: hex meshes: files, topology, quality, refinement, the singular
+# graph, the base complex.
+hexnode_library(hexmesh
+  SOURCES base_complex.cpp hex_mesh.cpp hex_refinement.cpp hex_topology.cpp mesh_format.cpp
+          mesh_quality.cpp singular_graph.cpp
+  USES hexnode_sphere
+)
+# optimize/: moving vertices: the boundary's surface and features, quality
+# optimisation, untangling, the star of a type.
+hexnode_library(optimize
+  SOURCES boundary_features.cpp boundary_pullback.cpp boundary_surface.cpp local_mesh.cpp
+          mesh_optimizer.cpp shape_comparison.cpp shape_optimizer.cpp untangler.cpp
+          vertex_search.cpp
+  USES hexnode_hexmesh
+  PRIVATE PkgConfig::NLOPT
+)
+# decompose/: sheets and the decomposition of a mesh's nodes (Algorithm 1);
+# the scan report.
+hexnode_library(decompose
+  SOURCES decomposition.cpp mesh_scan.cpp sheet.cpp
+  USES hexnode_certify hexnode_optimize
+  PUBLIC nlohmann_json::nlohmann_json
+)
+# report/: the paper's tables, drawings, Table 1 measured, the atlas.
+hexnode_library(report
+  SOURCES atlas.cpp drawing.cpp paper_tables.cpp quality_table.cpp recipe_drawing.cpp
+  USES hexnode_decompose
+  PRIVATE PkgConfig::GVC Threads::Threads
+  PUBLIC nlohmann_json::nlohmann_json
+)
+target_compile_definitions(hexnode_core PUBLIC HEXNODE_VERSION="${PROJECT_VERSION}")
+# The database stamps its runs with the build's commit.
+target_include_directories(hexnode_certify PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(hexnode_certify hexnode_git_commit)
 
 # build/hexnode: the command-line front end.
 add_executable(hexnode
@@ -152,7 +163,9 @@ add_executable(hexnode
   enumerate/cmd_draw.cpp
   enumerate/cmd_draw_recipe.cpp
 )
-target_link_libraries(hexnode PRIVATE hexnode_core CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_link_libraries(hexnode PRIVATE hexnode_report CLI11::CLI11 nlohmann_json::nlohmann_json SQLite::SQLite3)
+target_include_directories(hexnode PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(hexnode hexnode_git_commit)
 set_target_properties(hexnode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Tests (Catch2 v2). Tests tagged [.slow] are hidden: not in the default run.
@@ -216,7 +229,7 @@ add_executable(hexnode_tests
   tests/cluster.cpp
   tests/vocabulary.cpp
 )
-target_link_libraries(hexnode_tests PRIVATE hexnode_core Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(hexnode_tests PRIVATE hexnode_report Catch2::Catch2 nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::ZSTD)
 target_compile_definitions(hexnode_tests PRIVATE
   HEXNODE_BINARY="$<TARGET_FILE:hexnode>" HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>"
   HEXNODE_VERIFY_SANITIZED="$<TARGET_FILE:hexnode-verify-sanitized>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -229,7 +242,7 @@ catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skippe
 
 # Benchmarks (not tests): build/bench_enumerate.
 add_executable(bench_enumerate tests/bench_enumerate.cpp)
-target_link_libraries(bench_enumerate PRIVATE hexnode_core)
+target_link_libraries(bench_enumerate PRIVATE hexnode_sphere)
 target_compile_definitions(bench_enumerate PRIVATE HEXNODE_BINARY="$<TARGET_FILE:hexnode>")
 add_dependencies(bench_enumerate hexnode)
 set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -250,11 +263,11 @@ target_link_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
 target_link_libraries(hexnode-verify-sanitized PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
 set_target_properties(hexnode-verify-sanitized PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_decompose tests/bench_decompose.cpp)
-target_link_libraries(bench_decompose PRIVATE hexnode_core)
+target_link_libraries(bench_decompose PRIVATE hexnode_decompose)
 target_compile_definitions(bench_decompose PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(bench_decompose PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_quality tests/bench_quality.cpp)
-target_link_libraries(bench_quality PRIVATE hexnode_core)
+target_link_libraries(bench_quality PRIVATE hexnode_report)
 target_compile_definitions(bench_quality PRIVATE HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(bench_quality PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_certify tests/bench_certify.cpp)
@@ -265,7 +278,7 @@ target_compile_definitions(bench_verify PRIVATE HEXNODE_BINARY_DIR="${CMAKE_BINA
 add_dependencies(bench_verify hexnode hexnode-verify)
 set_target_properties(bench_verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_prove tests/bench_prove.cpp)
-target_link_libraries(bench_prove PRIVATE hexnode_core nlohmann_json::nlohmann_json)
+target_link_libraries(bench_prove PRIVATE hexnode_certify nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_prove PRIVATE HEXNODE_VERIFY="$<TARGET_FILE:hexnode-verify>" HEXNODE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(bench_prove hexnode-verify)
 set_target_properties(bench_prove PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -125,7 +125,7 @@ private:
 /// string on success, else what is wrong. Cost O(n^2 + darts).
 std::string decode_planar_code(std::string_view bytes, Rotation& out);
 
-/// Decode a theorem-stream record's code (src/certificate_stream.h): n
+/// Decode a theorem-stream record's code (src/certify/certificate_stream.h): n
 /// (4..254), then, for each vertex in turn, its counter-clockwise list
 /// from the dart by which a breadth-first search from dart (0, 0) reached
 /// it, without that dart's entry (vertex 0: its whole list), each entry 0

@@ -1,5 +1,5 @@
 // theorem.h - the verifier's check of a theorem run's certificate stream
-// (the format: src/certificate_stream.h; written by `hexnode prove
+// (the format: src/certify/certificate_stream.h; written by `hexnode prove
 // --certificates`). Part of the trusted base: it reads the records, checks
 // each against its own sphere code (sphere.h), and searches nothing.
 #pragma once
