@@ -225,6 +225,7 @@ add_executable(hexnode_tests
   tests/untangler.cpp
   tests/verify.cpp
   verify/sphere.cpp
+  verify/reference.cpp
   tests/certificate_stream.cpp
   tests/cluster.cpp
   tests/vocabulary.cpp
@@ -249,7 +250,7 @@ set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAK
 
 # build/hexnode-verify: the independent checker. Its own sources only, plus
 # SQLite to read the file: it links neither nauty nor the library above.
-add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/theorem.cpp verify/counts.cpp)
+add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp)
 target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The same checker under AddressSanitizer and UndefinedBehaviorSanitizer,
@@ -257,7 +258,7 @@ set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 # n <= 12 database and an n <= 12 stream, so that the trusted base is run
 # under the sanitizers on every test run, not only in a sanitizer build.
 set(HEXNODE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-add_executable(hexnode-verify-sanitized verify/main.cpp verify/sphere.cpp verify/theorem.cpp verify/counts.cpp)
+add_executable(hexnode-verify-sanitized verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp)
 target_compile_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
 target_link_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
 target_link_libraries(hexnode-verify-sanitized PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)

@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "../verify/reference.h"
 #include "../verify/sphere.h"
 #include "canonical.h"
 #include "generator.h"
@@ -57,9 +58,9 @@ nlohmann::json prove_with(const std::string& certs, int max_n, int part, int par
 }
 
 int verify_streams(const std::vector<std::string>& streams, const std::string& db, std::string& out) {
-    std::string cmd = verifier;
-    for (auto& s : streams) cmd += " --theorem '" + s + "'";
-    return fixtures::run(cmd + " --db '" + db + "' 2>&1", out);
+    std::string args;
+    for (auto& s : streams) args += " --theorem '" + s + "'";
+    return fixtures::run_verifier(verifier, args + " --db '" + db + "' 2>&1", out);
 }
 
 std::string read_all(const std::string& p) {
@@ -448,8 +449,8 @@ TEST_CASE("certificate stream: a mutated record's code is refused with a message
     g.min_n = 4, g.max_n = 9;
     generate(g, [&](const GeneratedMap& m) { records.push_back(canonical_record(m.to_triangulation())); });
     std::mt19937 rng(29);
-    long accepted = 0, refused = 0, wrong = 0;
-    verify::Rotation r;
+    long accepted = 0, refused = 0, wrong = 0, disagree = 0;
+    verify::Rotation r, pr, scratch;
     std::vector<uint8_t> canon, own;
     for (int it = 0; it < 40000; ++it) {
         std::string m = records[rng() % records.size()];
@@ -463,6 +464,13 @@ TEST_CASE("certificate stream: a mutated record's code is refused with a message
         std::string e = verify::decode_breadth_first(m, r);
         if (e.empty()) e = verify::check_sphere(r, true);
         if (e.empty()) e = verify::check_least_root(r);
+        // The plain checks (hexnode-verify --reference) give the same verdict,
+        // the decoders the same message.
+        std::string pe = verify::plain::decode_breadth_first(m, pr);
+        disagree += pe != verify::decode_breadth_first(m, scratch);
+        if (pe.empty()) pe = verify::plain::check_sphere(pr);
+        if (pe.empty()) pe = verify::plain::check_least_root(pr);
+        disagree += pe.empty() != e.empty();
         if (!e.empty()) {
             ++refused;
             continue;
@@ -481,8 +489,14 @@ TEST_CASE("certificate stream: a mutated record's code is refused with a message
         int left = 0, right = 0;
         const std::string s = verify::split_sides(r, cycle, left, right);
         if (s.empty()) wrong += left + right + static_cast<int>(cycle.size()) != static_cast<int>(r.size());
+        int pl = 0, prt = 0;
+        disagree += verify::plain::split_sides(r, cycle, pl, prt) != s || (s.empty() && (pl != left || prt != right));
+        std::vector<uint8_t> plain_canon;
+        verify::plain::canonical_code(r, plain_canon);
+        disagree += plain_canon != canon;
     }
     CHECK(wrong == 0);
+    CHECK(disagree == 0);
     CHECK(accepted > 0);
     CHECK(refused > 30000);
     CHECK(accepted + refused == 40000);
@@ -504,6 +518,11 @@ TEST_CASE("certificate stream: the verifier built with the sanitizers checks the
           "not checked; 9134 Proposition 1 outcomes of types split otherwise not checked\n");
     prove_with(d.path + "/n12.zst", 12, 0, 1);
     CHECK(fixtures::run(env + sanitized + " --theorem " + d.path + "/n12.zst --db " + n12 + " 2>&1", out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable", 0) == 0);
+    // The plain checks too (--reference), on both.
+    CHECK(fixtures::run(env + sanitized + " --reference " + n12 + " 2>&1", out) == 0);
+    CHECK(out.rfind("VERIFIED: 9150 types, 9142 splits, n <= 12 complete", 0) == 0);
+    CHECK(fixtures::run(env + sanitized + " --reference --theorem " + d.path + "/n12.zst --db " + n12 + " 2>&1", out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable", 0) == 0);
     // And a damaged one is refused by name, not by a sanitizer.
     std::string z = read_all(d.path + "/n12.zst");

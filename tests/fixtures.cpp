@@ -1,6 +1,8 @@
 #include "fixtures.h"
 
+#include <catch2/catch.hpp>
 #include <map>
+#include <regex>
 
 #include <filesystem>
 #include <iostream>
@@ -161,6 +163,17 @@ int run(const std::string& cmd, std::string& out) {
     while ((k = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, k);
     int st = pclose(p);
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+int run_verifier(const std::string& verifier, const std::string& args, std::string& out) {
+    const int fast = run(verifier + " " + args, out);
+    std::string plain;
+    const int reference = run(verifier + " --reference " + args, plain);
+    static const std::regex speed(R"re([0-9.e+]+ types/s|"(seconds|types_per_second|splits_per_second)": [0-9.e+-]+)re");
+    INFO("hexnode-verify [--reference] " << args);
+    CHECK(reference == fast);
+    CHECK(std::regex_replace(plain, speed, "*") == std::regex_replace(out, speed, "*"));
+    return fast;
 }
 
 std::string temp_dir() {

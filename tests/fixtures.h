@@ -59,6 +59,13 @@ int run(const std::string& cmd, std::string& out);
 /// A fresh temporary directory for a test.
 std::string temp_dir();
 
+/// Run the verifier `verifier` with `args` (shell words, redirections
+/// allowed), capture stdout, return exit status; and run it again with
+/// --reference (the plain checks, verify/reference.h), checking (Catch
+/// CHECKs) that both give the same exit status and output, their speeds
+/// ("... types/s") aside.
+int run_verifier(const std::string& verifier, const std::string& args, std::string& out);
+
 /// Say that the calling test case cannot run here, and why: prints
 /// "[skipped] <reason>" on standard output, which ctest's
 /// SKIP_REGULAR_EXPRESSION turns into a test reported as skipped (not

@@ -387,7 +387,7 @@ void stream_header_extremes() {
             z.resize(ZSTD_compress(z.data(), z.size(), r.data(), r.size(), 3));
             spit(dir + "/t.zst", z);
             std::string out;
-            const int rc = fixtures::run(verifier + " --theorem " + dir + "/t.zst --db " + db + " 2>&1", out);
+            const int rc = fixtures::run_verifier(verifier, "--theorem " + dir + "/t.zst --db " + db + " 2>&1", out);
             INFO("header field " << f.name << " = " << value << " (was " << original << "): exit " << rc << "\n" << out.substr(0, 600));
             CHECK(rc == (value == original ? 0 : 1));
             CHECK(out.rfind(value == original ? "VERIFIED" : "NOT VERIFIED", 0) == 0);

@@ -101,6 +101,7 @@ const Example kExamples[] = {
     {R"~(build/hexnode tables --out /tmp/tables --no-table1)~", 0, "tables: 18 files in "},
     {R"~(build/hexnode run)~", 0, "  verify     VERIFIED: 306 types, 300 splits, n <= 10 complete", Cost::slow},
     {R"~(build/hexnode-verify results/certificates-n12.sqlite)~", 0, "VERIFIED: 9150 types, 9142 splits, n <= 12 complete"},
+    {R"~(build/hexnode-verify --reference results/certificates-n12.sqlite)~", 0, "VERIFIED: 9150 types, 9142 splits, n <= 12 complete"},
     {R"~(build/hexnode-verify results/certificates-n12.sqlite --json --stats)~", 0, R"~({"verified": true, "types": 9150, "splits": 9142)~"},
     {R"~(build/hexnode-verify --theorem /tmp/theorem-n12.zst --db results/certificates-n12.sqlite)~", 0,
      "VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable (8 leaves, 9133 split into smaller types, 9 certified in the database; "},

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <random>
 
+#include "../verify/reference.h"
 #include "../verify/sphere.h"
 #include "certificate_db.h"
 #include "certification.h"
@@ -59,7 +60,7 @@ struct Fixture {
             REQUIRE(rc == SQLITE_OK);
             sqlite3_close(db);
         }
-        return fixtures::run(verifier + " '" + p + "'", out);
+        return fixtures::run_verifier(verifier, "'" + p + "'", out);
     }
 };
 
@@ -407,7 +408,7 @@ TEST_CASE("verify: tampered databases are rejected, naming the fault", "[verify]
         std::string t = f.dir + "/trunc.sqlite";
         std::filesystem::copy_file(f.good, t);
         std::filesystem::resize_file(t, std::filesystem::file_size(t) / 2);
-        CHECK(fixtures::run(verifier + " " + t, out) == 1);
+        CHECK(fixtures::run_verifier(verifier, t, out) == 1);
         CHECK(out.rfind("NOT VERIFIED", 0) == 0);
         CHECK(out.find("damaged") != std::string::npos);
     }
@@ -427,7 +428,7 @@ TEST_CASE("verify: the committed certificate databases verify", "[verify]") {
         INFO(db);
         REQUIRE(std::filesystem::exists(db));
         std::string out;
-        CHECK(fixtures::run(verifier + " " + db, out) == 0);
+        CHECK(fixtures::run_verifier(verifier, db, out) == 0);
         CHECK(out == verdict);
     }
 }
@@ -450,6 +451,9 @@ TEST_CASE("verify: the per-row checks give the same verdict and failures, in row
     CHECK(fixtures::run(verifier + " --threads 3 --max-failures 100000 " + db, three) == 1);
     CHECK(one.rfind("NOT VERIFIED: 8843 failures\n", 0) == 0);
     CHECK(one == three);
+    std::string plain;  // the reference checker (one thread, the plain checks): the same failures
+    CHECK(fixtures::run_verifier(verifier, "--max-failures 100000 " + db, plain) == 1);
+    CHECK(plain == one);
     std::filesystem::remove_all(dir);
 }
 
@@ -524,4 +528,95 @@ TEST_CASE("verify: the verifier's sphere checks, sides and codes agree with the 
         if (v == 70) twice.push_back(big[v][0]);
     }
     CHECK(verify::check_sphere(twice).find("double edge 70-" + std::to_string(big[70][0])) != std::string::npos);
+}
+
+// hexnode-verify --reference runs verify/reference.h's plain checks instead
+// of sphere.cpp's fast ones; here both, in this process, on random maps of
+// up to 250 vertices (beyond the fast path's first word) and on their
+// relabellings, mirror images and damaged copies, must give the same answers.
+TEST_CASE("verify: the plain checks of --reference give the fast checks' answers", "[verify][property]") {
+    std::mt19937 rng(41);
+    auto lists = [](const verify::Rotation& r) {
+        std::vector<std::vector<int>> out;
+        for (size_t v = 0; v < r.size(); ++v) out.emplace_back(r[v].begin(), r[v].end());
+        return out;
+    };
+    long compared = 0;
+    for (int n : {6, 10, 40, 63, 64, 65, 100, 250}) {
+        INFO("n = " << n);
+        const Triangulation t = fixtures::random_triangulation(n, 3 * n, rng);
+        std::string code;
+        append_planar_code(t, code);
+        verify::Rotation r, p;
+        REQUIRE(verify::decode_planar_code(code, r) == "");
+        REQUIRE(verify::plain::decode_planar_code(code, p) == "");
+        CHECK(lists(p) == lists(r));
+        // Damaged planar codes: the same message from both decoders.
+        for (int j = 0; j < 200; ++j, ++compared) {
+            std::string m = code;
+            m[rng() % m.size()] = static_cast<char>(rng() % (n + 3));
+            if (rng() % 3 == 0) m.erase(rng() % m.size(), 1);
+            verify::Rotation a, b;
+            std::string ea = verify::decode_planar_code(m, a), eb = verify::plain::decode_planar_code(m, b);
+            CHECK(ea == eb);
+            if (ea.empty()) {
+                ea = verify::check_sphere(a), eb = verify::plain::check_sphere(b);
+                CHECK(ea.empty() == eb.empty());
+                // A list naming a vertex twice can be caught at another dart
+                // (the fast tables keep its later entry, a scan finds the first).
+                if (a.lists_simple()) CHECK(ea == eb);
+            }
+        }
+        verify::Rotation mirror, shuffled;
+        for (int v = 0; v < n; ++v) {
+            mirror.add_vertex();
+            for (int i = static_cast<int>(r[v].size()); i-- > 0;) mirror.push_back(r[v][i]);
+        }
+        std::vector<int> perm(n);
+        std::iota(perm.begin(), perm.end(), 0);
+        std::shuffle(perm.begin(), perm.end(), rng);
+        REQUIRE(verify::relabel(r, perm, shuffled) == "");
+        for (const verify::Rotation* x : {&r, &mirror, &shuffled}) {
+            CHECK(verify::plain::check_sphere(*x) == "");
+            std::vector<uint8_t> fast_code, plain_code, fast_sym, plain_sym;
+            verify::canonical_code(*x, fast_code);
+            verify::plain::canonical_code(*x, plain_code);
+            CHECK(plain_code == fast_code);
+            long fast_aut = 0, plain_aut = 0;
+            bool fast_chiral = false, plain_chiral = true;
+            verify::symmetry(*x, fast_aut, fast_chiral, &fast_sym);
+            verify::plain::symmetry(*x, plain_aut, plain_chiral, &plain_sym);
+            CHECK(plain_aut == fast_aut);
+            CHECK(plain_chiral == fast_chiral);
+            CHECK(plain_sym == fast_code);
+            CHECK(fast_sym == fast_code);
+            // Its canonical labelling (the code's lists) passes both
+            // least-root checks.
+            verify::Rotation canon;
+            for (size_t i = 0; i < fast_code.size(); ++i) {
+                if (i == 0 || fast_code[i - 1] == 0) canon.add_vertex();
+                if (fast_code[i] != 0) canon.push_back(fast_code[i] - 1);
+            }
+            CHECK(verify::check_least_root(canon) == "");
+            CHECK(verify::plain::check_least_root(canon) == "");
+        }
+        for (int j = 0; j < 20; ++j, ++compared) {
+            std::vector<int> c = fixtures::random_cycle(t, rng);
+            if (j % 4 == 1) c[rng() % c.size()] = static_cast<int>(rng() % n);       // maybe no longer a cycle
+            if (j % 4 == 2) c.push_back(c[rng() % c.size()]);                          // a vertex repeated
+            int fl = -1, fr = -1, pl = -2, pr = -2;
+            const std::string fe = verify::split_sides(r, c, fl, fr), pe = verify::plain::split_sides(r, c, pl, pr);
+            CHECK(pe == fe);
+            if (fe.empty()) CHECK((pl == fl && pr == fr));
+            // The children, built from either side assignment.
+            verify::Rotation fa, fb, pa, pb;
+            const std::string fs = verify::split(r, c, fa, fb);
+            verify::use_reference(true);
+            const std::string ps = verify::split(r, c, pa, pb);
+            verify::use_reference(false);
+            CHECK(ps == fs);
+            if (fs.empty()) CHECK((lists(pa) == lists(fa) && lists(pb) == lists(fb)));
+        }
+    }
+    CHECK(compared == 8 * 220);
 }

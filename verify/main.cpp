@@ -1,4 +1,4 @@
-// hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N]
+// hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N] [--reference]
 //
 // The independent checker of a certificate database (results/SCHEMA.md). It
 // trusts nothing that wrote the database: it recomputes every split from the
@@ -43,6 +43,7 @@
 #include <unordered_map>
 
 #include "counts.h"
+#include "reference.h"
 #include "sphere.h"
 #include "theorem.h"
 
@@ -698,11 +699,11 @@ int main(int argc, char** argv) {
     std::string path, db;
     std::vector<std::string> streams;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    bool json = false, stats = false;
+    bool json = false, stats = false, reference = false;
     size_t max_failures = 20;
     const char* usage =
-        "usage: hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N]\n"
-        "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--threads T] [--json] [--max-failures N]\n";
+        "usage: hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N] [--reference]\n"
+        "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--threads T] [--json] [--max-failures N] [--reference]\n";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--json") json = true;
@@ -716,9 +717,11 @@ int main(int argc, char** argv) {
             }
         }
         else if (a == "--stats") stats = true;
+        else if (a == "--reference") reference = true;
         else if (a == "--max-failures" && i + 1 < argc) max_failures = std::strtoul(argv[++i], nullptr, 10);
         else if (a == "-h" || a == "--help") {
-            std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n";
+            std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n"
+                      << "--reference: the plain checks (reference.h) on one thread, without the fast paths; the same verdict, slower.\n";
             return 0;
         } else if (a == "--theorem" || a == "--db" || a == "--threads" || a == "--max-failures") {
             std::cerr << "hexnode-verify: " << a << " needs a value\n" << usage;
@@ -732,6 +735,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    if (reference) verify::use_reference(true), threads = 1;
     if (!streams.empty() || !db.empty()) {
         if (streams.empty() || db.empty() || !path.empty()) {
             std::cerr << "hexnode-verify: --theorem needs its streams and --db DB, and no other database\n" << usage;

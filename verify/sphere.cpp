@@ -1,5 +1,7 @@
 #include "sphere.h"
 
+#include "reference.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -182,6 +184,7 @@ bool Rotation::lists_simple() const {
 }
 
 std::string decode_planar_code(std::string_view b, Rotation& out) {
+    if (reference()) return plain::decode_planar_code(b, out);
     if (b.empty()) return "empty planar code";
     const int n = static_cast<unsigned char>(b[0]);
     if (n < 4) return "planar code with n = " + S(n);
@@ -243,6 +246,7 @@ std::string decode_planar_code(std::string_view b, Rotation& out) {
 }
 
 std::string decode_breadth_first(std::string_view b, Rotation& out) {
+    if (reference()) return plain::decode_breadth_first(b, out);
     if (b.empty()) return "empty record code";
     const int n = static_cast<unsigned char>(b[0]);
     if (n < 4 || n > 254) return "record code with n = " + S(n);
@@ -339,6 +343,7 @@ std::string euler_and_connectivity(const Rotation& r, bool connected) {
 }  // namespace
 
 std::string check_sphere(const Rotation& r, bool connected) {
+    if (reference()) return plain::check_sphere(r);
     const int n = static_cast<int>(r.size());
     if (n < 4) return "fewer than 4 vertices";
     if (n > 255) return S(n) + " vertices (at most 255)";
@@ -493,6 +498,7 @@ std::string cycle_sides(const Rotation& r, const std::vector<int>& c, VertexSet&
 }  // namespace
 
 std::string split_sides(const Rotation& r, const std::vector<int>& c, int& left, int& right) {
+    if (reference()) return plain::split_sides(r, c, left, right);
     VertexSet on, l, rt;
     std::string e = cycle_sides(r, c, on, l, rt);
     left = l.count(), right = rt.count();
@@ -502,11 +508,15 @@ std::string split_sides(const Rotation& r, const std::vector<int>& c, int& left,
 
 std::string split(const Rotation& r, const std::vector<int>& c, Rotation& left, Rotation& right) {
     const int n = static_cast<int>(r.size()), k = static_cast<int>(c.size());
-    VertexSet on, sides[2];
-    if (std::string e = cycle_sides(r, c, on, sides[0], sides[1]); !e.empty()) return e;
     std::vector<int> pos(n, -1), side(n, -1);  // side: 0 on the cycle, 1 left, 2 right
+    if (reference()) {
+        if (std::string e = plain::cycle_sides(r, c, side); !e.empty()) return e;
+    } else {
+        VertexSet on, sides[2];
+        if (std::string e = cycle_sides(r, c, on, sides[0], sides[1]); !e.empty()) return e;
+        for (int v = 0; v < n; ++v) side[v] = on.contains(v) ? 0 : sides[0].contains(v) ? 1 : sides[1].contains(v) ? 2 : -1;
+    }
     for (int i = 0; i < k; ++i) pos[c[i]] = i;
-    for (int v = 0; v < n; ++v) side[v] = on.contains(v) ? 0 : sides[0].contains(v) ? 1 : sides[1].contains(v) ? 2 : -1;
     for (int s = 1; s <= 2; ++s) {
         Rotation& out = s == 1 ? left : right;
         std::vector<int> map(n, -1);
@@ -649,6 +659,7 @@ long least_code(const Rotation& r, const std::vector<std::pair<int, int>>& roots
 // right.)
 
 void canonical_code(const Rotation& r, std::vector<uint8_t>& code) {
+    if (reference()) return plain::canonical_code(r, code);
     uint64_t key[2];
     thread_local std::vector<std::pair<int, int>> roots[2];
     thread_local std::vector<uint8_t> cur;
@@ -662,6 +673,7 @@ void canonical_code(const Rotation& r, std::vector<uint8_t>& code) {
 }
 
 void symmetry(const Rotation& r, long& aut, bool& chiral, std::vector<uint8_t>* code) {
+    if (reference()) return plain::symmetry(r, aut, chiral, code);
     uint64_t key[2];
     thread_local std::vector<std::pair<int, int>> roots[2];
     thread_local std::vector<uint8_t> best[2];
@@ -731,6 +743,7 @@ std::string check_canonical_labelling(const Rotation& r) {
 }
 
 std::string check_least_root(const Rotation& r) {
+    if (reference()) return plain::check_least_root(r);
     const int n = static_cast<int>(r.size());
     // The least key: vertex 0 has the least degree d, and its key from
     // dart 0 counter-clockwise is the least over every dart at a vertex of

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "counts.h"
+#include "reference.h"
 #include "sphere.h"
 
 namespace verify {
@@ -235,9 +236,10 @@ struct RecordName {
 class Workers {
 public:
     Workers(int threads, const RecordName& name, const std::set<std::string>& certified, std::vector<SharedHashes>& shared, int header_n)
-        : name_(name), certified_(certified), shared_(shared), header_n_(header_n), found_(std::max(1, threads)) {
+        : name_(name), certified_(certified), shared_(shared), header_n_(header_n), found_(reference() ? 1 : std::max(1, threads)) {
         for (auto& f : found_) f.hashes.assign(header_n + 1, {}), f.batch_hashes.assign(header_n + 1, {}), f.per_n.assign(header_n + 1, 0);
-        for (auto& f : found_) pool_.emplace_back([this, &f] { work(f); });
+        if (!inline_)
+            for (auto& f : found_) pool_.emplace_back([this, &f] { work(f); });
     }
     ~Workers() { join(); }
     Workers(const Workers&) = delete;
@@ -250,6 +252,11 @@ public:
     /// per batch would be fresh pages, each a page fault).
     void hand_over(Batch& batch) {
         if (batch.records.empty()) return;
+        if (inline_) {  // --reference: no worker, each hash kept in its own list
+            check_batch(batch, found_[0]);
+            batch.bytes.clear(), batch.records.clear();
+            return;
+        }
         std::unique_lock<std::mutex> lock(mu_);
         space_.wait(lock, [&] { return queue_.size() < 4 * found_.size(); });
         queue_.push_back(std::move(batch));
@@ -267,6 +274,16 @@ public:
     }
 
 private:
+    /// Checks every record of the batch into `out`; the batch's hashes go
+    /// to the shared arrays (inline: to out's own lists).
+    void check_batch(const Batch& batch, Findings& out) {
+        for (const Record& r : batch.records) check_record(batch, r, name_, certified_, min_n, max_n, out);
+        for (int n = 0; n <= header_n_; ++n) {
+            auto& h = out.batch_hashes[n];
+            if (inline_) out.hashes[n].insert(out.hashes[n].end(), h.begin(), h.end()), h.clear();
+            else if (!h.empty()) shared_[n].take(h, out.hashes[n]);
+        }
+    }
     void work(Findings& out) {
         for (;;) {
             Batch batch;
@@ -279,11 +296,7 @@ private:
             }
             space_.notify_one();
             try {
-                if (!failed_) {
-                    for (const Record& r : batch.records) check_record(batch, r, name_, certified_, min_n, max_n, out);
-                    for (int n = 0; n <= header_n_; ++n)
-                        if (!out.batch_hashes[n].empty()) shared_[n].take(out.batch_hashes[n], out.hashes[n]);
-                }
+                if (!failed_) check_batch(batch, out);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mu_);
                 if (!failure_) failure_ = std::current_exception();
@@ -304,6 +317,7 @@ private:
             if (t.joinable()) t.join();
     }
 
+    const bool inline_ = reference();  // checked on the reader's thread, one record after another
     const RecordName& name_;
     const std::set<std::string>& certified_;
     std::vector<SharedHashes>& shared_;
@@ -450,6 +464,12 @@ void read_stream_file(StreamReading& st, int fi) {
 /// pass over them all (no copy: the hashes are the verifier's largest
 /// memory).
 bool has_duplicate(SharedHashes& shared, std::vector<Findings>& found, int n) {
+    if (reference()) {  // one list, std::sort, neighbours compared
+        std::vector<uint64_t> all(shared.data.get(), shared.data.get() + shared.size());
+        for (auto& f : found) all.insert(all.end(), f.hashes[n].begin(), f.hashes[n].end());
+        std::sort(all.begin(), all.end());
+        return std::adjacent_find(all.begin(), all.end()) != all.end();
+    }
     struct Span {
         uint64_t* data;
         size_t size;
