@@ -38,6 +38,14 @@ constexpr long kUnknownCost = 1000;  // a type no decomposition was found for
 /// A closure variant's random tie-break: costs are whole splits, so noise
 /// below 1 reorders only closures of equal cost.
 constexpr double kTieBreakNoise = 0.9;
+/// other_candidates: the simple cycles listed before ranking (the
+/// icosahedron's run to many thousands), and how many of the shortest
+/// shrinking ones per candidate asked for are split and costed.
+constexpr size_t kMaxCyclesListed = 20000;
+constexpr size_t kCostedPerCandidate = 4;
+/// The passes over the candidates of a step: 0 every candidate, 1 those
+/// whose sheet did not grow, again with backtracking, 2 with crossing sheets.
+constexpr int kPasses = 3;
 
 /// Splits a type's decomposition needs, by key: the database's stored tree,
 /// else quick_tree's; 0 for leaves.
@@ -155,7 +163,7 @@ std::vector<Candidate> recipe_candidate(const Node& n, CertificateDb* db) {
 
 /// Every other simple cycle of the node's link (vertex links excluded), the
 /// cheapest children first (then shrinking ones, then shorter cycles), at
-/// most `limit`. Costs are exact only for the 4 x limit most promising
+/// most `limit`. Costs are exact only for the kCostedPerCandidate x limit most promising
 /// cycles by a cheap order (shrinking first, then shorter: smaller
 /// children, as |T1| + |T2| = n + k + 2): a child beyond the database costs
 /// a search, and the icosahedron has thousands of cycles (ranking all of
@@ -171,10 +179,10 @@ std::vector<Candidate> other_candidates(const Node& n, Costs& costs, const std::
     for_each_simple_cycle(n.t, 3, n.t.n(), [&](const std::vector<int>& cycle) {
         if (is_vertex_link(n.t, cycle) || (!skip_normal.empty() && normal_cycle(cycle) == skip_normal)) return true;
         all.push_back({is_shrinking(n.t, cycle) ? 0 : 1, static_cast<int>(cycle.size()), cycle});
-        return all.size() < 20000;
+        return all.size() < kMaxCyclesListed;
     });
     std::stable_sort(all.begin(), all.end(), [](const Cycle& a, const Cycle& b) { return std::tie(a.shrinking, a.k) < std::tie(b.shrinking, b.k); });
-    if (all.size() > static_cast<size_t>(4) * limit) all.resize(static_cast<size_t>(4) * limit);
+    if (all.size() > kCostedPerCandidate * static_cast<size_t>(limit)) all.resize(kCostedPerCandidate * static_cast<size_t>(limit));
     std::vector<std::tuple<long, int, int, Candidate>> ranked;
     for (auto& x : all) {
         auto r = split(n.t, x.cycle);
@@ -576,7 +584,7 @@ private:
         unplaced_.clear();
         bool taken = false;
         std::vector<char> retry;  // by candidate of pass 0, in order: its sheet did not grow
-        for (int pass = 0; pass < 3 && !taken; ++pass) {
+        for (int pass = 0; pass < kPasses && !taken; ++pass) {
             if ((pass == 1 && o_.backtracks == 0) || (pass == 2 && !o_.crossing)) continue;
             size_t index = 0;  // candidates of this pass, in order
             for (int ni : order_) {

@@ -20,6 +20,12 @@ namespace hexnode {
 
 namespace {
 
+/// The closure paths a sheet is scored over at a vertex: simple paths in
+/// the vertex's link at most kDetour steps longer than the shortest, at
+/// most kMaxPaths of them.
+constexpr size_t kDetour = 3;
+constexpr size_t kMaxPaths = 64;
+
 std::string edge_name(const HexTopology& t, int e) { return std::to_string(t.edges[e].a) + "-" + std::to_string(t.edges[e].b); }
 
 /// The two edges at v of a face containing v.
@@ -467,7 +473,7 @@ private:
 
     /// The paths closing the sheet at v, best first: the shortest (found by
     /// breadth-first search); with a scorer at an interior vertex, the
-    /// scorer's best of the simple paths at most 3 longer (at most 64 tried;
+    /// scorer's best of the simple paths at most kDetour longer (at most kMaxPaths tried;
     /// ties: the shorter, then the first found); then, with backtracks left,
     /// the other such paths in the same order. Empty when there is none.
     std::vector<std::vector<int>> closures(int v, const std::vector<int>& ve, std::map<int, int>& local, const std::vector<int>& fs, int from,
@@ -529,19 +535,19 @@ private:
         for (int y = hit; prev[y] >= 0; y = prev[y]) shortest.insert(shortest.end(), via[y]->faces.rbegin(), via[y]->faces.rend());
         const bool scored = score_ && !t_.boundary_vertex[v] && to.size() == 1;
         if (!scored && budget_ <= 0) return {shortest};
-        // The simple paths at most 3 longer than the shortest (at most 64).
+        // The simple paths at most kDetour longer than the shortest (at most kMaxPaths).
         struct Path {
             std::vector<int> vertices, faces;  // link vertices after a; the faces along them
             double score = 0;
         };
         std::vector<Path> paths;
-        const size_t limit = shortest.size() + 3;
+        const size_t limit = shortest.size() + kDetour;
         std::vector<int> stack_v, stack_f;
         std::vector<char> on(n, 0);
         on[a] = 1;
         std::function<void(int)> dfs = [&](int x) {
             for (const Step& st : adj[x]) {
-                if (paths.size() >= 64) return;
+                if (paths.size() >= kMaxPaths) return;
                 const int y = st.y;
                 if (on[y]) continue;
                 stack_v.insert(stack_v.end(), st.through.begin(), st.through.end());
