@@ -65,7 +65,7 @@ void add_atlas(CLI::App& app) {
     auto o = std::make_shared<Opt>();
     cmd->add_option("--db", o->db, "certificate database")->capture_default_str();
     cmd->add_option("-o,--output", o->out, "output folder (replaced as a whole if it holds an atlas)")->required();
-    cmd->add_option("--max-n", o->max_n, "every type with n <= N (4..12)")->capture_default_str();
+    cmd->add_option("--max-n", o->max_n, "every type with n <= N")->capture_default_str()->check(in_range(kAtlasMaxN));
     cmd->add_option("--meshes", o->meshes, "hex meshes (.vtk, .mesh) or folders of them whose node types are added");
     cmd->add_flag("--no-paper", o->no_paper, "leave out the paper's types");
     cmd->add_flag("--json", o->json, "the report as JSON");

@@ -22,9 +22,9 @@ void add_certify(CLI::App& app) {
         std::string db, order = "best";
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("--max-vertices,-N", o->max_n, "the class: all types with n <= N (4..16)")->required();
-    cmd->add_option("--max-valence,-D", o->max_valence, "... and maximum degree <= D (children may exceed it)");
-    cmd->add_option("--slack", o->slack, "fallback universe: children with <= N + slack vertices")->capture_default_str();
+    cmd->add_option("--max-vertices,-N", o->max_n, "the class: all types with n <= N")->required()->check(in_range(kCertifyMaxN));
+    cmd->add_option("--max-valence,-D", o->max_valence, "... and maximum degree <= D (children may exceed it)")->check(in_range_or_zero(kCertifyMaxValence));
+    cmd->add_option("--slack", o->slack, "fallback universe: children with <= N + slack vertices")->capture_default_str()->check(in_range(kCertifySlack));
     cmd->add_option("--order", o->order,
                     "which tree each type keeps: best (quality bound, then splits, then largest valence), "
                     "splits (fewest splits), first (the first shrinking split found)")
@@ -33,14 +33,14 @@ void add_certify(CLI::App& app) {
     cmd->add_option("--explore-slack", o->explore_slack,
                     "best/splits: every split with children <= N + this is explored (0..slack)")
         ->capture_default_str();
-    cmd->add_option("--max-leaf-valence", o->max_leaf_valence, "accept only curves of valence <= V as leaves (5: only valence 3 and 5 curves)");
+    cmd->add_option("--max-leaf-valence", o->max_leaf_valence, "accept only curves of valence <= V as leaves (5: only valence 3 and 5 curves)")->check(in_range_or_zero(kCertifyMaxLeafValence));
     cmd->add_option("--db", o->db, "the database file")->required();
     cmd->add_flag("--resume", o->resume, "continue an interrupted run in the same database");
     cmd->add_option("--commit-every", o->commit_seconds,
                     "order first: save the settled types every this many seconds within a level, so that a kill loses at most that much")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 3600.0));
-    cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)");
+    cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)")->check(in_range(kThreads));
     cmd->add_flag("--json", o->json, "the report as JSON");
     cmd->callback([o] {
         CertifyOptions c;

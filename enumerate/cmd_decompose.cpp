@@ -60,22 +60,24 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("-o,--output", o->out, "the decomposed mesh (.vtk or .mesh by extension), written atomically")->required();
     cmd->add_option("--db", o->db, "certificate database for recipes and costs (else found on the fly)")->capture_default_str();
     cmd->add_option("--seed", o->seed, "0: nodes in vertex order; else a shuffled order")->capture_default_str();
-    cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str();
-    cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str();
-    cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str();
-    cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str();
-    cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str();
-    cmd->add_option("--escapes", o->escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str();
+    cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str()->check(in_range(kDecomposeMaxInflations));
+    cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str()->check(in_range(kDecomposeMaxCandidates));
+    cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str()->check(in_range(kDecomposeVariants));
+    cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str()->check(in_range(kDecomposeBacktracks));
+    cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str()->check(in_range(kDecomposeRestarts));
+    cmd->add_option("--escapes", o->escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str()->check(in_range(kDecomposeEscapes));
     cmd->add_flag("--relax", o->relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, run the elliptic untangler (Garanzha et al. 2021; slower)");
     cmd->add_option("--relax-placements", o->relax_placements,
                     "at a dead end after the restarts, optimise (free boundary: it moves) up to this many inflations that would lower the potential but invert a hex, and take the first that untangles")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(kDecomposeRelaxPlacements));
     cmd->add_option("--max-boundary-distance", o->max_boundary_distance,
-                    "take a relaxed placement only where the boundary stays this close to the input's surface (a fraction of its diagonal, 0..1)")
-        ->capture_default_str();
-    cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str();
+                    "take a relaxed placement only where the boundary stays this close to the input's surface (a fraction of its diagonal)")
+        ->capture_default_str()
+        ->check(in_range(kDecomposeMaxBoundaryDistance));
+    cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str()->check(in_range(kDecomposeRings));
     cmd->add_flag("--free-boundary", o->free_boundary,
                   "let the boundary move: sheets' boundary copies placed freely, relaxations with a free boundary, no shape optimisation (the paper's protocol)");
     cmd->add_flag("--no-optimize", o->no_optimize, "skip the last stage, the optimisation with the boundary kept on the input's shape");

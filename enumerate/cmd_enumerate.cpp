@@ -85,14 +85,14 @@ void add_enumerate(CLI::App& app) {
         std::string part = "1/1", format = "planar_code", out = "-";
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("--max-vertices,-N", o->max_n, "N, the largest vertex count (4.." + std::to_string(kGeneratorMaxN) + ")")->required();
+    cmd->add_option("--max-vertices,-N", o->max_n, "N, the largest vertex count")->required()->check(in_range(kGeneratorN));
     cmd->add_option("--min-vertices,-M", o->min_n, "M, the smallest vertex count reported")->capture_default_str();
-    cmd->add_option("--max-valence,-D", o->max_valence, "report only types whose maximum degree (edge valence) is <= D");
+    cmd->add_option("--max-valence,-D", o->max_valence, "report only types whose maximum degree (edge valence) is <= D")->check(in_range_or_zero(kGeneratorMaxDegree));
     cmd->add_flag("--oriented", o->oriented, "keep mirror images apart (plantri -o)");
     cmd->add_option("--part", o->part, "generate part i of m disjoint parts (i/m, 1 <= i <= m)")->capture_default_str();
     cmd->add_option("--format", o->format, "planar_code, ascii, graph6 or count")->capture_default_str();
     cmd->add_option("-o,--output", o->out, "output file (written atomically), - for standard output")->capture_default_str();
-    cmd->add_option("--threads", o->threads, "worker threads (default: all cores); the output order does not depend on it");
+    cmd->add_option("--threads", o->threads, "worker threads (default: all cores); the output order does not depend on it")->check(in_range(kThreads));
     cmd->add_flag("--json", o->json, "counts as JSON (on standard output with --format count, else on standard error)");
     cmd->add_flag("--yes", o->yes, "run even when the estimate is more than a day of work");
     cmd->callback([o] {

@@ -129,8 +129,8 @@ void add_optimize(CLI::App& app) {
     cmd->add_option("--feature-angle", o->feature_angle, "with --keep-shape: feature edges meet at this angle or more (degrees)")
         ->capture_default_str()
         ->check(CLI::Range(0.001, 179.999));
-    cmd->add_option("--stages", o->stages, "with --onto: the stages (1..100)")->capture_default_str();
-    cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str();
+    cmd->add_option("--stages", o->stages, "with --onto: the stages")->capture_default_str()->check(in_range(kPullbackStages));
+    cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str()->check(in_range(kOptimizeMaxIterations));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {

@@ -52,10 +52,10 @@ void add_prove(CLI::App& app) {
         bool json = false;
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("--max-vertices,-N", o->max_n, "N (4..20)");
+    cmd->add_option("--max-vertices,-N", o->max_n, "N")->check(in_range(kProveMaxN));
     cmd->add_option("--min-vertices,-M", o->min_n, "M: check n >= M only (the induction then relies on an earlier run)")->capture_default_str();
-    cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
-    cmd->add_option("--chunks", o->chunks, "K: the run is cut into K chunks")->capture_default_str();
+    cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")->check(in_range(kThreads));
+    cmd->add_option("--chunks", o->chunks, "K: the run is cut into K chunks")->capture_default_str()->check(in_range(kProveChunks));
     cmd->add_option("--part", o->part, "take chunks k with k % m == i - 1 (i/m)")->capture_default_str();
     cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file: completed chunks are kept there and skipped on restart");
     cmd->add_option("--certificates", o->certificates,

@@ -12,6 +12,7 @@
 
 #include "certificate_db.h"
 #include "generator.h"
+#include "option_range.h"
 #include "reader.h"
 #include "signature.h"
 #include "triangulation.h"
@@ -21,6 +22,21 @@ namespace hexnode::cli {
 /// The committed certificate database, the default --db of every command
 /// that reads one (relative to the working folder: a clone's root).
 inline constexpr const char* kDefaultDb = "results/certificates-n12.sqlite";
+
+/// An option's range (option_range.h) as a CLI11 check: the command line
+/// refuses a value outside it before the library sees it, naming the flag,
+/// and --help shows the range.
+template <class T>
+CLI::Validator in_range(const OptionRange<T>& r) {
+    return CLI::Range(r.lo, r.hi);
+}
+/// The same, where 0 means "none" (a valence bound).
+template <class T>
+CLI::Validator in_range_or_zero(const OptionRange<T>& r) {
+    CLI::Validator v = CLI::Range(r.lo, r.hi) | CLI::Range(T{0}, T{0});
+    v.description("0 or in [" + std::to_string(r.lo) + " - " + std::to_string(r.hi) + "]");
+    return v;
+}
 
 void add_info(CLI::App& app);
 void add_split(CLI::App& app);

@@ -77,9 +77,9 @@ TEST_CASE("boundary_pullback: bad options and an inverted start are rejected", "
     HexMesh m = domed(0.5);
     PullbackOptions o;
     o.stages = 0;
-    CHECK_THROWS_WITH(pull_back_boundary(m, cube, o), Catch::Contains("--stages 0 outside 1..100"));
+    CHECK_THROWS_WITH(pull_back_boundary(m, cube, o), Catch::Contains("PullbackOptions::stages = 0 outside 1..100"));
     o.stages = 3, o.halvings = 11;
-    CHECK_THROWS_WITH(pull_back_boundary(m, cube, o), Catch::Contains("--halvings 11 outside 0..10"));
+    CHECK_THROWS_WITH(pull_back_boundary(m, cube, o), Catch::Contains("PullbackOptions::halvings = 11 outside 0..10"));
     o.halvings = 2;
     HexMesh bad = fixtures::grid(2, 2, 2);
     bad.points[13][2] = -5;  // the centre vertex (1, 1, 1) pushed through the bottom

@@ -154,7 +154,7 @@ TEST_CASE("certificate_db: bad files are named and rejected", "[certifier][error
     CertificateDb fresh(dir + "/u.sqlite", DbAccess::create);
     CertifyOptions bad;
     bad.max_n = 40;
-    CHECK_THROWS_WITH(certify_database(fresh, bad, false, "test"), Catch::Contains("--max-vertices 40 outside 4..16"));
+    CHECK_THROWS_WITH(certify_database(fresh, bad, false, "test"), Catch::Contains("CertifyOptions::max_n = 40 outside 4..16"));
     std::filesystem::remove_all(dir);
 }
 

@@ -139,7 +139,7 @@ TEST_CASE("cli: input that fits no format is named as such, never guessed to be 
     CHECK(out == "hexnode: error: recipe \"(0,3,6)=(0,4,4)+4294967296(0,4,4)\": join valence 4294967296 outside 3..1000\n");
     // A refused certify leaves no file to block the next run.
     CHECK(fixtures::run(bin + " certify -N 30 --db " + dir + "/x.sqlite 2>&1", out) == 2);
-    CHECK(out == "hexnode: error: --max-vertices 30 outside 4..16 (certification enumerates every cycle)\n");
+    CHECK(out.rfind("--max-vertices: Value 30 not in range 4 to 16\n", 0) == 0);
     CHECK(!std::filesystem::exists(dir + "/x.sqlite"));
     CHECK(fixtures::run(bin + " certify -N 5 --slack 9 --db " + dir + "/x.sqlite 2>&1", out) == 2);
     CHECK(!std::filesystem::exists(dir + "/x.sqlite"));
@@ -185,7 +185,7 @@ TEST_CASE("cli: enumerate output round-trips through info", "[cli][generator]") 
     REQUIRE(fixtures::run(bin + " enumerate -N 10 -M 10 --format count --json", out) == 0);
     CHECK(out.find("\"count\": 233") != std::string::npos);
     CHECK(fixtures::run(bin + " enumerate -N 99 --format count 2>&1", out) == 2);
-    CHECK(out.find("--max-vertices 99 is outside the supported range 4..64") != std::string::npos);
+    CHECK(out.find("--max-vertices: Value 99 not in range 4 to 64") != std::string::npos);
     CHECK(fixtures::run(bin + " enumerate -N 9 --part 4/3 2>&1", out) == 2);
     CHECK(out.find("expected 1 <= i <= m") != std::string::npos);
     std::filesystem::remove_all(dir);
@@ -353,9 +353,9 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     CHECK(escapes == std::vector<int>{8, 10});
     CHECK_FALSE(j.contains("relaxations"));  // only with --relax
     CHECK(fixtures::run(cmd + " --escapes 1001 2>&1", out) == 2);
-    CHECK(out.find("--escapes 1001 outside 0..1000") != std::string::npos);
+    CHECK(out.find("--escapes: Value 1001 not in range 0 to 1000") != std::string::npos);
     CHECK(fixtures::run(cmd + " --rings 17 2>&1", out) == 2);
-    CHECK(out.find("--rings 17 outside 1..16") != std::string::npos);
+    CHECK(out.find("--rings: Value 17 not in range 1 to 16") != std::string::npos);
     // --relax: each of the two dead ends is relaxed first (the report says
     // by how much, and how far the boundary moved), then left by an escape.
     REQUIRE(fixtures::run(cmd + " --escapes 4 --relax --json-log " + dir + "/relaxed.json", out) == 0);
@@ -415,7 +415,7 @@ TEST_CASE("cli: decompose --relax-placements says which sheet was placed by rela
     CHECK(p["min_scaled_jacobian_after"].get<double>() > 0.8);
     CHECK(p["boundary_drift"].get<double>() > 0);
     CHECK(fixtures::run(cmd + " --relax-placements 101 2>&1", out) == 2);
-    CHECK(out.find("--relax-placements 101 outside 0..100") != std::string::npos);
+    CHECK(out.find("--relax-placements: Value 101 not in range 0 to 100") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
 
@@ -476,7 +476,7 @@ TEST_CASE("cli: optimize --onto pulls a moved boundary back onto the input's sur
     REQUIRE(fixtures::run(bin + " quality " + dir + "/q.vtk", out) == 0);
     CHECK(out.find(", 0 inverted") != std::string::npos);
     CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/x.vtk --stages 0 2>&1", out) == 2);
-    CHECK(out.find("--stages 0 outside 1..100") != std::string::npos);
+    CHECK(out.find("--stages: Value 0 not in range 1 to 100") != std::string::npos);
     CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/x.vtk --fixed-boundary 2>&1", out) == 2);
     CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/absent.vtk -o " + dir + "/x.vtk 2>&1", out) == 2);
     CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
@@ -648,7 +648,7 @@ TEST_CASE("cli: draw-recipe and atlas", "[cli][atlas]") {
     CHECK(j["types"] == 11);  // 1 + 1 + 2 + 5, and the two types with n = 8 their best trees pass through
     CHECK(std::filesystem::exists(dir + "/atlas/index.html"));
     CHECK(fixtures::run(bin + " atlas --db " + db + " --max-n 40 -o " + dir + "/b 2>&1", out) == 2);
-    CHECK(out.find("--max-n must be in 4..12") != std::string::npos);
+    CHECK(out.find("--max-n: Value 40 not in range 4 to 12") != std::string::npos);
     CHECK(fixtures::run(bin + " atlas --db " + dir + "/none.sqlite -o " + dir + "/b 2>&1", out) == 2);
     CHECK(out.find("does not exist") != std::string::npos);
     CHECK(fixtures::run(bin + " atlas --db " + db + " --meshes " + dir + "/t.svg -o " + dir + "/b 2>&1", out) == 2);
@@ -793,7 +793,7 @@ TEST_CASE("cli: prove --certificates onto a directory is refused up front, onto 
     const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite";
     std::filesystem::create_directory(dir + "/d");
     CHECK(fixtures::run(bin + " prove -N 7 --db " + db + " --certificates " + dir + "/d -o " + dir + "/r.json 2>&1", out) == 2);
-    CHECK(out.find("--certificates " + dir + "/d is a directory: give a file name") != std::string::npos);
+    CHECK(out.find("the certificate stream " + dir + "/d is a directory: give a file name") != std::string::npos);
     long left = 0;
     for (auto& e : std::filesystem::directory_iterator(dir)) left += e.path().filename().string().find(".chunk-") != std::string::npos;
     CHECK(left == 0);

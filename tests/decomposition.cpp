@@ -97,16 +97,16 @@ TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its 
     CHECK(r.nodes_left.size() == 2);
     CHECK(r.stop_reason.find("no split of any of the 2 remaining nodes") == 0);
     o.restarts = -1;
-    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--restarts -1 outside 0..100000"));
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("DecomposeOptions::restarts = -1 outside 0..100000"));
     o.restarts = 0;
     o.backtracks = 10001;
-    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--backtracks 10001 outside 0..10000"));
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("DecomposeOptions::backtracks = 10001 outside 0..10000"));
     o.backtracks = DecomposeOptions().backtracks;
     o.escapes = 1001;
-    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--escapes 1001 outside 0..1000"));
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("DecomposeOptions::escapes = 1001 outside 0..1000"));
     o.escapes = 0;
     o.rings = 0;
-    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("--rings 0 outside 1..16"));
+    CHECK_THROWS_WITH(decompose(r.mesh, &db, o), Catch::Contains("DecomposeOptions::rings = 0 outside 1..16"));
 }
 
 TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mesh without restarts, relaxed or not", "[decomposition]") {
@@ -234,9 +234,9 @@ TEST_CASE("decomposition: a sheet whose copies cannot be placed is placed by rel
     CHECK(c.placements_too_far == 1);
     CHECK(c.boundary_distance == 0);
     tight.max_boundary_distance = 1.5;
-    CHECK_THROWS_WITH(decompose(m, &db, tight), Catch::Contains("--max-boundary-distance 1.500000 outside 0..1"));
+    CHECK_THROWS_WITH(decompose(m, &db, tight), Catch::Contains("DecomposeOptions::max_boundary_distance = 1.5 outside 0..1"));
     o.relax_placements = 101;
-    CHECK_THROWS_WITH(decompose(m, &db, o), Catch::Contains("--relax-placements 101 outside 0..100"));
+    CHECK_THROWS_WITH(decompose(m, &db, o), Catch::Contains("DecomposeOptions::relax_placements = 101 outside 0..100"));
 }
 
 TEST_CASE("decomposition: a padded tetrahedron built in code", "[decomposition]") {
@@ -300,7 +300,7 @@ TEST_CASE("decomposition: bad options and invalid meshes are named", "[decomposi
     const HexMesh m = local_mesh(fixtures::from(fixtures::tetrahedron()));
     DecomposeOptions o;
     o.max_inflations = 0;
-    CHECK_THROWS_WITH(decompose(m, nullptr, o), Catch::Contains("--max-inflations 0 outside 1..100000"));
+    CHECK_THROWS_WITH(decompose(m, nullptr, o), Catch::Contains("DecomposeOptions::max_inflations = 0 outside 1..100000"));
     HexMesh three = fixtures::grid(1, 1, 2);
     three.hexes.push_back(three.hexes[0]);
     CHECK_THROWS_WITH(decompose(three, nullptr, {}), Catch::Contains("shared by more than two hexes"));

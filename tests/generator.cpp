@@ -197,16 +197,16 @@ TEST_CASE("generator: output does not depend on the number of threads", "[genera
 }
 
 TEST_CASE("generator: rejects unsupported bounds", "[generator][errors]") {
-    CHECK_THROWS_WITH(generate(opts(4, 65)), Catch::Contains("--max-vertices 65 is outside the supported range 4..64"));
-    CHECK_THROWS_WITH(generate(opts(4, 3)), Catch::Contains("outside the supported range"));
-    CHECK_THROWS_WITH(generate(opts(9, 8)), Catch::Contains("--min-vertices 9 must lie in 4..--max-vertices (8)"));
+    CHECK_THROWS_WITH(generate(opts(4, 65)), Catch::Contains("GeneratorOptions::max_n = 65 outside 4..64"));
+    CHECK_THROWS_WITH(generate(opts(4, 3)), Catch::Contains("GeneratorOptions::max_n = 3 outside 4..64"));
+    CHECK_THROWS_WITH(generate(opts(9, 8)), Catch::Contains("GeneratorOptions::min_n = 9 outside 4..8"));
     auto o = opts(4, 8);
     o.max_degree = 2;
-    CHECK_THROWS_WITH(generate(o), Catch::Contains("--max-valence 2 is outside 3..63"));
+    CHECK_THROWS_WITH(generate(o), Catch::Contains("GeneratorOptions::max_degree = 2 outside 3..63 (0: no bound)"));
     o.max_degree = 0;
     o.parts = 3;
     o.part = 3;
-    CHECK_THROWS_WITH(generate(o), Catch::Contains("i = 4 is outside 1..m = 3"));
+    CHECK_THROWS_WITH(generate(o), Catch::Contains("GeneratorOptions::part = 3 outside 0..2 (0..parts - 1)"));
 }
 
 TEST_CASE("generator: --max-valence counts equal plantri's output counted by maximum degree (n <= 14)", "[generator][plantri]") {

@@ -95,7 +95,7 @@ TEST_CASE("mesh_optimizer: a fixed boundary stays, and nothing gets worse", "[me
     HexMesh empty;
     CHECK_THROWS_AS(optimize_mesh(empty, {}), InputError);
     o.max_iterations = 0;
-    CHECK_THROWS_WITH(optimize_mesh(g, o), Catch::Contains("--max-iterations 0 outside 1..1000000"));
+    CHECK_THROWS_WITH(optimize_mesh(g, o), Catch::Contains("OptimizeOptions::max_iterations = 0 outside 1..1000000"));
 }
 
 TEST_CASE("mesh_optimizer: a sliding boundary stays on its surface, its corners and edges fixed", "[mesh_optimizer]") {

@@ -127,7 +127,7 @@ TEST_CASE("prover: checkpoints resume and parts merge", "[prover]") {
         parts.push_back(prove(p));
     }
     CHECK(strip_times(merge_prove_reports(parts)) == whole);
-    CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[1]}), Catch::Contains("--merge: chunk 2 of 8 is missing"));
+    CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[1]}), Catch::Contains("merging part reports: chunk 2 of 8 is missing"));
     CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[0], parts[1], parts[2]}), Catch::Contains("appears in more than one part"));
     // A checkpoint of another run is refused.
     auto other = opts(9);
@@ -199,7 +199,7 @@ TEST_CASE("prover: altered checkpoints and parts are refused, not trusted", "[pr
     CHECK(merge_prove_reports(parts)["rows"].back()["total"] == 14);
     auto bad = parts;
     bad[1]["chunk_reports"][0]["rows"][4]["total"] = bad[1]["chunk_reports"][0]["rows"][4]["total"].get<long>() + 1;
-    CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("--merge: part 2: chunk"));
+    CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("merging part reports: part 2: chunk"));
     bad = parts;
     bad[1]["slack"] = 3;
     CHECK_THROWS_WITH(merge_prove_reports(bad), Catch::Contains("other parameters"));

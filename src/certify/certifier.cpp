@@ -116,15 +116,11 @@ struct Edge {
 }  // namespace
 
 void check_certify_options(const CertifyOptions& o) {
-    if (o.max_n < 4 || o.max_n > 16)
-        throw InputError("--max-vertices " + std::to_string(o.max_n) + " outside 4..16 (certification enumerates every cycle)");
-    if (o.slack < 0 || o.slack > 6) throw InputError("--slack " + std::to_string(o.slack) + " outside 0..6");
-    if (o.explore_slack < 0 || o.explore_slack > o.slack)
-        throw InputError("--explore-slack " + std::to_string(o.explore_slack) + " outside 0..slack (" + std::to_string(o.slack) + ")");
-    if (o.max_leaf_valence != 0 && (o.max_leaf_valence < 3 || o.max_leaf_valence > 63))
-        throw InputError("--max-leaf-valence " + std::to_string(o.max_leaf_valence) + " outside 3..63");
-    if (o.max_valence != 0 && (o.max_valence < 3 || o.max_valence > 63))
-        throw InputError("--max-valence " + std::to_string(o.max_valence) + " outside 3..63");
+    kCertifyMaxN.check(o.max_n, " (certification enumerates every cycle)");
+    kCertifySlack.check(o.slack);
+    OptionRange<int>{"CertifyOptions::explore_slack", 0, o.slack}.check(o.explore_slack, " (0..slack)");
+    if (o.max_leaf_valence != 0) kCertifyMaxLeafValence.check(o.max_leaf_valence, " (0: any)");
+    if (o.max_valence != 0) kCertifyMaxValence.check(o.max_valence, " (0: any)");
 }
 
 namespace {

@@ -36,10 +36,19 @@
 #include <vector>
 
 #include "certificate.h"
+#include "option_range.h"
 #include "tree_order.h"
 #include "triangulation.h"
 
 namespace hexnode {
+
+/// The accepted ranges of CertifyOptions' numbers: certification throws
+/// InputError naming the field outside them (option_range.h). The valence
+/// bounds also take 0 (none); explore_slack lies in 0..slack.
+inline constexpr OptionRange<int> kCertifyMaxN{"CertifyOptions::max_n", 4, 16};  // every cycle of every type is enumerated
+inline constexpr OptionRange<int> kCertifySlack{"CertifyOptions::slack", 0, 6};
+inline constexpr OptionRange<int> kCertifyMaxValence{"CertifyOptions::max_valence", 3, 63};
+inline constexpr OptionRange<int> kCertifyMaxLeafValence{"CertifyOptions::max_leaf_valence", 3, 63};
 
 struct CertifyOptions {
     int max_n = 10;        ///< the class: all types with n <= max_n ...

@@ -291,12 +291,13 @@ void check_counts(const nlohmann::json& j, const std::string& what) {
 }  // namespace
 
 nlohmann::json prove(const ProveOptions& o) {
-    if (o.max_n < 4 || o.max_n > 20) throw InputError("--max-vertices " + std::to_string(o.max_n) + " outside 4..20");
-    if (o.min_n < 4 || o.min_n > o.max_n) throw InputError("--min-vertices " + std::to_string(o.min_n) + " outside 4..N");
-    if (o.chunks < 1 || o.chunks > 100000) throw InputError("--chunks " + std::to_string(o.chunks) + " outside 1..100000");
-    if (o.parts < 1 || o.part < 0 || o.part >= o.parts) throw InputError("--part: expected 1 <= i <= m");
+    kProveMaxN.check(o.max_n);
+    OptionRange<int>{"ProveOptions::min_n", 4, o.max_n}.check(o.min_n, " (4..max_n)");
+    kProveChunks.check(o.chunks);
+    if (o.parts < 1 || o.part < 0 || o.part >= o.parts)
+        throw InputError("ProveOptions::part = " + std::to_string(o.part) + " of parts = " + std::to_string(o.parts) + ": expected 0 <= part < parts");
     if (!o.certificates.empty() && std::filesystem::is_directory(o.certificates))
-        throw InputError("--certificates " + o.certificates + " is a directory: give a file name");  // before any chunk file is written beside it
+        throw InputError("the certificate stream " + o.certificates + " is a directory: give a file name");  // before any chunk file is written beside it
     std::map<int, nlohmann::json> done;
     if (!o.checkpoint.empty()) {
         std::ifstream in(o.checkpoint);
@@ -444,37 +445,37 @@ nlohmann::json prove(const ProveOptions& o) {
 }
 
 nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
-    if (parts.empty()) throw InputError("--merge: no part files");
+    if (parts.empty()) throw InputError("merging part reports: no part files");
     ProveOptions o;
     const auto& p0 = parts[0];
     for (const char* f : {"max_vertices", "min_vertices", "chunks", "slack", "max_splits"})
         if (!p0.is_object() || !p0.contains(f) || !p0[f].is_number_integer())
-            throw InputError(std::string("--merge: part 1 is not a prove report of this hexnode: no integer \"") + f + "\"");
+            throw InputError(std::string("merging part reports: part 1 is not a prove report of this hexnode: no integer \"") + f + "\"");
     o.max_n = p0["max_vertices"];
     o.min_n = p0["min_vertices"];
     o.chunks = p0["chunks"];
     o.slack = p0["slack"];
     o.max_splits = p0["max_splits"];
     if (o.max_n < 4 || o.max_n > 20 || o.min_n < 4 || o.min_n > o.max_n || o.chunks < 1 || o.chunks > 100000)
-        throw InputError("--merge: part 1 has bounds out of range");
+        throw InputError("merging part reports: part 1 has bounds out of range");
     std::map<int, nlohmann::json> done;
     for (size_t i = 0; i < parts.size(); ++i) {
         const auto& p = parts[i];
         if (!p.is_object() || p.value("max_vertices", -1) != o.max_n || p.value("min_vertices", -1) != o.min_n ||
             p.value("chunks", -1) != o.chunks || p.value("slack", -1) != o.slack || p.value("max_splits", -1) != o.max_splits)
-            throw InputError("--merge: part " + std::to_string(i + 1) +
+            throw InputError("merging part reports: part " + std::to_string(i + 1) +
                              " has other parameters (N, M, chunks, slack or split budget) than part 1");
         if (!p.contains("chunk_reports") || !p["chunk_reports"].is_array())
-            throw InputError("--merge: part " + std::to_string(i + 1) + " has no chunk_reports (write parts with --part)");
+            throw InputError("merging part reports: part " + std::to_string(i + 1) + " has no chunk_reports (write parts with --part)");
         for (auto& c : p["chunk_reports"]) {
-            validate_chunk(c, o, "--merge: part " + std::to_string(i + 1));
+            validate_chunk(c, o, "merging part reports: part " + std::to_string(i + 1));
             int k = c["chunk"];
-            if (done.count(k)) throw InputError("--merge: chunk " + std::to_string(k) + " appears in more than one part");
+            if (done.count(k)) throw InputError("merging part reports: chunk " + std::to_string(k) + " appears in more than one part");
             done[k] = c;
         }
     }
     for (int k = 0; k < o.chunks; ++k)
-        if (!done.count(k)) throw InputError("--merge: chunk " + std::to_string(k) + " of " + std::to_string(o.chunks) + " is missing");
+        if (!done.count(k)) throw InputError("merging part reports: chunk " + std::to_string(k) + " of " + std::to_string(o.chunks) + " is missing");
     o.parts = 1;
     auto j = summarise(o, done);
     check_counts(j, "the merged parts");

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "option_range.h"
 #include "triangulation.h"
 #include "vocabulary.h"
 
@@ -55,6 +56,11 @@ struct GeneratedMap;
 /// std::logic_error. No allocation once v.cycle has capacity n. Cost: that
 /// of Proposition 1, on bit masks.
 bool prove_fast(const GeneratedMap& m, ProveVerdict& v);
+
+/// The accepted ranges of ProveOptions' numbers: prove() throws InputError
+/// naming the field outside them (option_range.h); min_n lies in 4..max_n.
+inline constexpr OptionRange<int> kProveMaxN{"ProveOptions::max_n", 4, 20};
+inline constexpr OptionRange<int> kProveChunks{"ProveOptions::chunks", 1, 100000};
 
 struct ProveOptions {
     int max_n = 12, min_n = 4;

@@ -375,19 +375,15 @@ private:
 
     void check_options() const {
         const DecomposeOptions& o = o_;
-        if (o.max_inflations < 1 || o.max_inflations > 100000)
-            throw InputError("--max-inflations " + std::to_string(o.max_inflations) + " outside 1..100000");
-        if (o.max_candidates < 1 || o.max_candidates > 100000)
-            throw InputError("--max-candidates " + std::to_string(o.max_candidates) + " outside 1..100000");
-        if (o.variants < 1 || o.variants > 1000) throw InputError("--variants " + std::to_string(o.variants) + " outside 1..1000");
-        if (o.backtracks < 0 || o.backtracks > 10000) throw InputError("--backtracks " + std::to_string(o.backtracks) + " outside 0..10000");
-        if (o.restarts < 0 || o.restarts > 100000) throw InputError("--restarts " + std::to_string(o.restarts) + " outside 0..100000");
-        if (o.escapes < 0 || o.escapes > 1000) throw InputError("--escapes " + std::to_string(o.escapes) + " outside 0..1000");
-        if (o.relax_placements < 0 || o.relax_placements > 100)
-            throw InputError("--relax-placements " + std::to_string(o.relax_placements) + " outside 0..100");
-        if (!(o.max_boundary_distance >= 0 && o.max_boundary_distance <= 1))
-            throw InputError("--max-boundary-distance " + std::to_string(o.max_boundary_distance) + " outside 0..1");
-        if (o.rings < 1 || o.rings > 16) throw InputError("--rings " + std::to_string(o.rings) + " outside 1..16");
+        kDecomposeMaxInflations.check(o.max_inflations);
+        kDecomposeMaxCandidates.check(o.max_candidates);
+        kDecomposeVariants.check(o.variants);
+        kDecomposeBacktracks.check(o.backtracks);
+        kDecomposeRestarts.check(o.restarts);
+        kDecomposeEscapes.check(o.escapes);
+        kDecomposeRelaxPlacements.check(o.relax_placements);
+        kDecomposeMaxBoundaryDistance.check(o.max_boundary_distance);
+        kDecomposeRings.check(o.rings);
     }
 
     /// No restart is left to take instead of a dead end's other policies.

@@ -43,30 +43,43 @@
 #include <vector>
 
 #include "hex_mesh.h"
+#include "option_range.h"
 
 namespace hexnode {
 
 class CertificateDb;
 
+/// The accepted ranges of DecomposeOptions' numbers: decompose() throws
+/// InputError naming the field outside them (option_range.h).
+inline constexpr OptionRange<int> kDecomposeMaxInflations{"DecomposeOptions::max_inflations", 1, 100000};
+inline constexpr OptionRange<int> kDecomposeMaxCandidates{"DecomposeOptions::max_candidates", 1, 100000};
+inline constexpr OptionRange<int> kDecomposeVariants{"DecomposeOptions::variants", 1, 1000};
+inline constexpr OptionRange<int> kDecomposeBacktracks{"DecomposeOptions::backtracks", 0, 10000};
+inline constexpr OptionRange<int> kDecomposeRestarts{"DecomposeOptions::restarts", 0, 100000};
+inline constexpr OptionRange<int> kDecomposeEscapes{"DecomposeOptions::escapes", 0, 1000};
+inline constexpr OptionRange<int> kDecomposeRelaxPlacements{"DecomposeOptions::relax_placements", 0, 100};
+inline constexpr OptionRange<double> kDecomposeMaxBoundaryDistance{"DecomposeOptions::max_boundary_distance", 0, 1};
+inline constexpr OptionRange<int> kDecomposeRings{"DecomposeOptions::rings", 1, 16};
+
 struct DecomposeOptions {
     unsigned seed = 0;            ///< 0: nodes in vertex order; else shuffled with this seed
-    int max_inflations = 200;     ///< stop after this many (1..100000)
-    int max_candidates = 64;      ///< splits tried per node (1..100000)
-    /// Sheet growths tried per split (1..1000): the first closes the sheet
+    int max_inflations = 200;     ///< stop after this many (kDecomposeMaxInflations)
+    int max_candidates = 64;      ///< splits tried per node (kDecomposeMaxCandidates)
+    /// Sheet growths tried per split (kDecomposeVariants): the first closes the sheet
     /// at each singular vertex by the cheapest, then shortest, link path;
     /// the others break ties between equally cheap paths at random (seeded
     /// by the try), for a sheet that does not cross itself.
     int variants = 8;
-    /// Backtracks per sheet growth (0..10000; sheet.h's grow_sheet): after
+    /// Backtracks per sheet growth (kDecomposeBacktracks; sheet.h's grow_sheet): after
     /// a failure at a vertex, the growth takes another path at the latest
     /// closure near it. 0 is the greedy growth.
     int backtracks = 32;
-    /// Restarts at dead ends (0..100000): when no candidate of a step works,
+    /// Restarts at dead ends (kDecomposeRestarts): when no candidate of a step works,
     /// the search starts again from the input with the first step's next
     /// candidate (the (0,0,12) local mesh needs one). The state with the
     /// lowest potential seen is returned when nodes are left.
     int restarts = 2;
-    /// Escapes from dead ends (0..1000), once the restarts are used: when
+    /// Escapes from dead ends (kDecomposeEscapes), once the restarts are used: when
     /// no candidate lowers the potential, take the valid inflation that
     /// raised it least (or kept it and made its multiset worse) and go on
     /// from there. The loop still ends: at most this many are taken, and
@@ -94,7 +107,7 @@ struct DecomposeOptions {
     /// `minimise`), at seconds per try (measured: no gain on bone or the
     /// local meshes, so off).
     bool minimise = false;
-    /// Placements by relaxation (0..100), once the restarts are used: at a
+    /// Placements by relaxation (kDecomposeRelaxPlacements), once the restarts are used: at a
     /// dead end, before any relaxation or escape, up to this many of the
     /// step's candidates whose sheet grew and whose inflation would lower
     /// the potential, but whose copies could not be placed without
@@ -107,13 +120,13 @@ struct DecomposeOptions {
     int relax_placements = 4;
     /// A relaxed placement is taken only where its mesh's boundary stays
     /// within this distance of the input's boundary surface, as a fraction
-    /// of its bounding box diagonal (0..1; boundary_surface.h): a free
+    /// of its bounding box diagonal (kDecomposeMaxBoundaryDistance; boundary_surface.h): a free
     /// boundary may otherwise move far (measured: one of knob's left a part
     /// 20 units below the 7-unit-tall input, 64% of the diagonal off its
     /// surface).
     double max_boundary_distance = 0.10;
     /// Rings of vertices the untangling of a sheet's placement may move
-    /// (1..16; sheet.h, inflate_sheet's `rings`): where the sheet's own
+    /// (kDecomposeRings; sheet.h, inflate_sheet's `rings`): where the sheet's own
     /// hexes cannot be untangled, further rings of interior vertices move
     /// too. 1 (the default) moves only the sheet's hexes.
     int rings = 1;

@@ -26,10 +26,9 @@ std::string percent(double x) {
 }  // namespace
 
 PullbackResult pull_back_boundary(HexMesh& m, const BoundarySurface& surface, const PullbackOptions& o) {
-    if (o.stages < 1 || o.stages > 100) throw InputError("--stages " + std::to_string(o.stages) + " outside 1..100");
-    if (o.halvings < 0 || o.halvings > 10) throw InputError("--halvings " + std::to_string(o.halvings) + " outside 0..10");
-    if (o.max_iterations < 1 || o.max_iterations > 1000000)
-        throw InputError("--max-iterations " + std::to_string(o.max_iterations) + " outside 1..1000000");
+    kPullbackStages.check(o.stages);
+    kPullbackHalvings.check(o.halvings);
+    OptionRange<int>{"PullbackOptions::max_iterations", kOptimizeMaxIterations.lo, kOptimizeMaxIterations.hi}.check(o.max_iterations);
     if (m.hexes.empty()) throw InputError("the mesh has no hexes");
     const auto t0 = std::chrono::steady_clock::now();
     PullbackResult r;

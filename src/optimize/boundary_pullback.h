@@ -33,13 +33,20 @@
 
 #include "boundary_surface.h"
 #include "hex_mesh.h"
+#include "mesh_optimizer.h"
+#include "option_range.h"
 
 namespace hexnode {
 
+/// The accepted ranges of PullbackOptions' numbers: pull_back_boundary()
+/// throws InputError naming the field outside them (option_range.h).
+inline constexpr OptionRange<int> kPullbackStages{"PullbackOptions::stages", 1, 100};
+inline constexpr OptionRange<int> kPullbackHalvings{"PullbackOptions::halvings", 0, 10};
+
 struct PullbackOptions {
-    int stages = 10;            ///< 1..100
-    int halvings = 2;           ///< retries of a failed stage with half the move (0..10)
-    int max_iterations = 2000;  ///< the optimiser's evaluations per continuation step (1..1000000)
+    int stages = 10;            ///< kPullbackStages
+    int halvings = 2;           ///< retries of a failed stage with half the move (kPullbackHalvings)
+    int max_iterations = 2000;  ///< the optimiser's evaluations per continuation step (kOptimizeMaxIterations)
     std::function<void(const std::string&)> progress;  ///< a line per stage (may be null)
 };
 

@@ -318,9 +318,8 @@ double optimizer_objective(const HexMesh& m, double p, std::vector<double>& grad
 
 OptimizeResult optimize_mesh(HexMesh& m, const OptimizeOptions& o) {
     if (m.hexes.empty()) throw InputError("the mesh has no hexes");
-    if (o.max_iterations < 1 || o.max_iterations > 1000000)
-        throw InputError("--max-iterations " + std::to_string(o.max_iterations) + " outside 1..1000000");
-    if (!(o.tolerance > 0 && o.tolerance < 1)) throw InputError("--tolerance must lie in (0, 1)");
+    kOptimizeMaxIterations.check(o.max_iterations);
+    if (!(o.tolerance > 0 && o.tolerance < 1)) throw InputError("OptimizeOptions::tolerance = " + std::to_string(o.tolerance) + " outside (0, 1)");
     const auto t0 = std::chrono::steady_clock::now();
     OptimizeResult r;
     r.before = r.after = min_scaled_jacobian(m);

@@ -31,8 +31,14 @@
 #include <vector>
 
 #include "hex_mesh.h"
+#include "option_range.h"
 
 namespace hexnode {
+
+/// The accepted range of OptimizeOptions::max_iterations (optimize_mesh()
+/// throws InputError naming the field outside it; option_range.h), and
+/// tolerance lies strictly between 0 and 1.
+inline constexpr OptionRange<int> kOptimizeMaxIterations{"OptimizeOptions::max_iterations", 1, 1000000};
 
 struct OptimizeOptions {
     bool fixed_boundary = false;  ///< keep boundary vertices where they are (default: free, as the paper)
@@ -43,7 +49,7 @@ struct OptimizeOptions {
     /// boundary (a face normal more than 30 degrees from that mean) stays
     /// fixed. fixed_boundary takes precedence.
     bool sliding_boundary = false;
-    int max_iterations = 2000;    ///< L-BFGS evaluations per continuation step (1..1000000)
+    int max_iterations = 2000;    ///< L-BFGS evaluations per continuation step (kOptimizeMaxIterations)
     double tolerance = 1e-9;      ///< relative change of the objective that ends a step
     std::function<void(const std::string&)> progress;  ///< one line per step (may be null)
 };

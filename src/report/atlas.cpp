@@ -561,7 +561,7 @@ AtlasReport Builder::write(const std::string& dir) {
 }  // namespace
 
 AtlasReport write_atlas(CertificateDb& db, const std::string& dir, const AtlasOptions& o) {
-    if (o.max_n < 4 || o.max_n > 12) throw InputError("atlas: --max-n must be in 4..12 (got " + std::to_string(o.max_n) + ")");
+    kAtlasMaxN.check(o.max_n);
     Builder b(db, o);
     b.collect_enumeration();
     if (o.paper) b.collect_paper();

@@ -25,12 +25,18 @@
 #include <string>
 #include <vector>
 
+#include "option_range.h"
+
 namespace hexnode {
 
 class CertificateDb;
 
+/// The accepted range of AtlasOptions::max_n (write_atlas() throws
+/// InputError naming the field outside it; option_range.h).
+inline constexpr OptionRange<int> kAtlasMaxN{"AtlasOptions::max_n", 4, 12};
+
 struct AtlasOptions {
-    int max_n = 9;                    ///< every type with n <= max_n (4..12)
+    int max_n = 9;                    ///< every type with n <= max_n (kAtlasMaxN)
     bool paper = true;                ///< the paper's types (paper_signatures())
     std::vector<std::string> meshes;  ///< hex meshes (VTK/MEDIT) whose node types are added
     std::function<void(const std::string&)> progress;  ///< may be empty

@@ -122,22 +122,12 @@ int euler_max_n(int max_degree) {
 }
 
 void check_options(const GeneratorOptions& o) {
-    const std::string lim = std::to_string(kGeneratorMaxN);
-    if (o.max_n < 4 || o.max_n > kGeneratorMaxN)
-        throw InputError("--max-vertices " + std::to_string(o.max_n) + " is outside the supported range 4.." + lim);
-    if (o.min_n < 4 || o.min_n > o.max_n)
-        throw InputError("--min-vertices " + std::to_string(o.min_n) + " must lie in 4..--max-vertices (" +
-                         std::to_string(o.max_n) + ")");
-    if (o.max_degree != 0 && (o.max_degree < 3 || o.max_degree > kGeneratorMaxN - 1))
-        throw InputError("--max-valence " + std::to_string(o.max_degree) + " is outside 3.." +
-                         std::to_string(kGeneratorMaxN - 1));
-    if (o.parts < 1 || o.parts > 1000000)
-        throw InputError("--part i/m: m = " + std::to_string(o.parts) + " is outside 1..1000000");
-    if (o.part < 0 || o.part >= o.parts)
-        throw InputError("--part i/m: i = " + std::to_string(o.part + 1) + " is outside 1..m = " +
-                         std::to_string(o.parts) + " (parts are numbered from 1)");
-    if (o.threads < 1 || o.threads > 256)
-        throw InputError("--threads " + std::to_string(o.threads) + " is outside 1..256");
+    kGeneratorN.check(o.max_n);
+    OptionRange<int>{"GeneratorOptions::min_n", 4, o.max_n}.check(o.min_n, " (4..max_n)");
+    if (o.max_degree != 0) kGeneratorMaxDegree.check(o.max_degree, " (0: no bound)");
+    kGeneratorParts.check(o.parts);
+    OptionRange<int>{"GeneratorOptions::part", 0, o.parts - 1}.check(o.part, " (0..parts - 1)");
+    kThreads.check(o.threads);
 }
 
 namespace {

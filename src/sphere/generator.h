@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "option_range.h"
 #include "signature.h"
 #include "triangulation.h"
 
@@ -75,6 +76,15 @@ struct GeneratedMap {
     char* write_planar_code(char* out) const;
 };
 
+/// The accepted ranges of GeneratorOptions' numbers: check_options() throws
+/// InputError naming the field outside them (option_range.h); min_n lies in
+/// 4..max_n, max_degree is 0 (no bound) or in kGeneratorMaxDegree, part in
+/// 0..parts - 1.
+inline constexpr OptionRange<int> kGeneratorN{"GeneratorOptions::max_n", 4, kGeneratorMaxN};
+inline constexpr OptionRange<int> kGeneratorMaxDegree{"GeneratorOptions::max_degree", 3, kGeneratorMaxN - 1};
+inline constexpr OptionRange<int> kGeneratorParts{"GeneratorOptions::parts", 1, 1000000};
+inline constexpr OptionRange<int> kThreads{"threads", 1, 256};  ///< worker threads, wherever a library takes them
+
 struct GeneratorOptions {
     int min_n = 4;           ///< M: smallest n reported (4 <= M <= N)
     int max_n = 4;           ///< N: largest n generated (4 <= N <= kGeneratorMaxN)
@@ -85,7 +95,7 @@ struct GeneratorOptions {
     int threads = 1;         ///< worker threads (>= 1)
 };
 
-/// Throws InputError naming the bad option and the supported range.
+/// Throws InputError naming the bad field and its accepted range.
 void check_options(const GeneratorOptions& o);
 
 /// Counts per vertex count and maximum degree.
