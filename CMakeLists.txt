@@ -104,7 +104,7 @@ hexnode_library(certify
 # hexmesh/: hex meshes: files, topology, quality, refinement, the singular
 # graph, the base complex.
 hexnode_library(hexmesh
-  SOURCES base_complex.cpp hex_mesh.cpp hex_refinement.cpp hex_topology.cpp mesh_format.cpp
+  SOURCES base_complex.cpp gmsh_mesh.cpp hex_mesh.cpp hex_refinement.cpp hex_topology.cpp mesh_format.cpp
           mesh_quality.cpp singular_graph.cpp
   USES hexnode_sphere
 )
@@ -152,6 +152,7 @@ add_executable(hexnode
   enumerate/cmd_optimize.cpp
   enumerate/cmd_untangle.cpp
   enumerate/cmd_refine.cpp
+  enumerate/cmd_convert.cpp
   enumerate/cmd_prove.cpp
   enumerate/cmd_quality.cpp
   enumerate/cmd_compare.cpp
@@ -192,6 +193,7 @@ add_executable(hexnode_tests
   tests/generator.cpp
   tests/hex_topology.cpp
   tests/hex_mesh.cpp
+  tests/gmsh_mesh.cpp
   tests/hex_refinement.cpp
   tests/memory_budget.cpp
   tests/quality_table.cpp

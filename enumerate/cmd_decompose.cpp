@@ -48,44 +48,40 @@ void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
         std::string in, out, db = kDefaultDb, json_log;
-        unsigned seed = 0;
-        double max_boundary_distance = 0.10;
-        int max_inflations = 200, max_candidates = 64, variants = 8, backtracks = 32, restarts = 2, escapes = 6, rings = 1, relax_placements = 4;
-        double feature_angle = 30;
-        bool json = false, partial = false, strict = false, no_crossing = false, minimise = false, relax = false, free_boundary = false,
-             no_optimize = false, untangle = false, keep_inverted = false;
+        DecomposeOptions d;  // the library's defaults, set by the options below
+        bool json = false, partial = false, strict = false, no_crossing = false, free_boundary = false, no_optimize = false;
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("mesh", o->in, "the hex mesh (.vtk or .mesh)")->required();
-    cmd->add_option("-o,--output", o->out, "the decomposed mesh (.vtk or .mesh by extension), written atomically")->required();
+    cmd->add_option("mesh", o->in, "the hex mesh (" + mesh_extensions() + ")")->required();
+    cmd->add_option("-o,--output", o->out, "the decomposed mesh (" + mesh_extensions() + " by extension), written atomically")->required();
     cmd->add_option("--db", o->db, "certificate database for recipes and costs (else found on the fly)")->capture_default_str();
-    cmd->add_option("--seed", o->seed, "0: nodes in vertex order; else a shuffled order")->capture_default_str();
-    cmd->add_option("--max-inflations", o->max_inflations, "stop after this many inflations")->capture_default_str()->check(in_range(kDecomposeMaxInflations));
-    cmd->add_option("--max-candidates", o->max_candidates, "splits tried per node and step")->capture_default_str()->check(in_range(kDecomposeMaxCandidates));
-    cmd->add_option("--variants", o->variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str()->check(in_range(kDecomposeVariants));
-    cmd->add_option("--backtracks", o->backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str()->check(in_range(kDecomposeBacktracks));
-    cmd->add_option("--restarts", o->restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str()->check(in_range(kDecomposeRestarts));
-    cmd->add_option("--escapes", o->escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str()->check(in_range(kDecomposeEscapes));
-    cmd->add_flag("--relax", o->relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
+    cmd->add_option("--seed", o->d.seed, "0: nodes in vertex order; else a shuffled order")->capture_default_str();
+    cmd->add_option("--max-inflations", o->d.max_inflations, "stop after this many inflations")->capture_default_str()->check(in_range(kDecomposeMaxInflations));
+    cmd->add_option("--max-candidates", o->d.max_candidates, "splits tried per node and step")->capture_default_str()->check(in_range(kDecomposeMaxCandidates));
+    cmd->add_option("--variants", o->d.variants, "sheet growths tried per split (ties between closures broken at random)")->capture_default_str()->check(in_range(kDecomposeVariants));
+    cmd->add_option("--backtracks", o->d.backtracks, "per sheet growth: after a failure, other closures tried at the latest closure near it (0: greedy)")->capture_default_str()->check(in_range(kDecomposeBacktracks));
+    cmd->add_option("--restarts", o->d.restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str()->check(in_range(kDecomposeRestarts));
+    cmd->add_option("--escapes", o->d.escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str()->check(in_range(kDecomposeEscapes));
+    cmd->add_flag("--relax", o->d.relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
-    cmd->add_flag("--minimise", o->minimise, "where the pattern search leaves a sheet's placement inverted, run the elliptic untangler (Garanzha et al. 2021; slower)");
-    cmd->add_option("--relax-placements", o->relax_placements,
+    cmd->add_flag("--minimise", o->d.minimise, "where the pattern search leaves a sheet's placement inverted, run the elliptic untangler (Garanzha et al. 2021; slower)");
+    cmd->add_option("--relax-placements", o->d.relax_placements,
                     "at a dead end after the restarts, optimise (free boundary: it moves) up to this many inflations that would lower the potential but invert a hex, and take the first that untangles")
         ->capture_default_str()
         ->check(in_range(kDecomposeRelaxPlacements));
-    cmd->add_option("--max-boundary-distance", o->max_boundary_distance,
+    cmd->add_option("--max-boundary-distance", o->d.max_boundary_distance,
                     "take a relaxed placement only where the boundary stays this close to the input's surface (a fraction of its diagonal)")
         ->capture_default_str()
         ->check(in_range(kDecomposeMaxBoundaryDistance));
-    cmd->add_option("--rings", o->rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str()->check(in_range(kDecomposeRings));
+    cmd->add_option("--rings", o->d.rings, "where a sheet's copies cannot be untangled, let this many rings of vertices around it move (1: the sheet's hexes only)")->capture_default_str()->check(in_range(kDecomposeRings));
     cmd->add_flag("--free-boundary", o->free_boundary,
                   "let the boundary move: sheets' boundary copies placed freely, relaxations with a free boundary, no shape optimisation (the paper's protocol)");
     cmd->add_flag("--no-optimize", o->no_optimize, "skip the last stage, the optimisation with the boundary kept on the input's shape");
-    cmd->add_option("--feature-angle", o->feature_angle, "feature curves: boundary edges whose quads meet at this angle or more (degrees), kept as curves")
+    cmd->add_option("--feature-angle", o->d.feature_angle, "feature curves: boundary edges whose quads meet at this angle or more (degrees), kept as curves")
         ->capture_default_str()
         ->check(CLI::Range(0.001, 179.999));
-    cmd->add_flag("--untangle", o->untangle, "an input with inverted hexes: untangle it first (its shape kept, unless --free-boundary) instead of refusing it");
-    cmd->add_flag("--keep-inverted", o->keep_inverted, "decompose an input with inverted hexes as it is (they stay inverted: for studying the search, not for a solver)")
+    cmd->add_flag("--untangle", o->d.untangle, "an input with inverted hexes: untangle it first (its shape kept, unless --free-boundary) instead of refusing it");
+    cmd->add_flag("--keep-inverted", o->d.keep_inverted, "decompose an input with inverted hexes as it is (they stay inverted: for studying the search, not for a solver)")
         ->excludes("--untangle");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
@@ -102,25 +98,10 @@ void add_decompose(CLI::App& app) {
         // fails at once and leaves nothing behind (not even the mesh).
         std::unique_ptr<AtomicFile> log;
         if (!o->json_log.empty()) log = std::make_unique<AtomicFile>(o->json_log);
-        DecomposeOptions d;
-        d.seed = o->seed;
-        d.max_inflations = o->max_inflations;
-        d.max_candidates = o->max_candidates;
-        d.variants = o->variants;
-        d.backtracks = o->backtracks;
-        d.restarts = o->restarts;
-        d.escapes = o->escapes;
-        d.relax = o->relax;
+        DecomposeOptions d = o->d;
         d.crossing = !o->no_crossing;
-        d.minimise = o->minimise;
-        d.rings = o->rings;
-        d.relax_placements = o->relax_placements;
-        d.max_boundary_distance = o->max_boundary_distance;
         d.keep_shape = !o->free_boundary;
         d.optimize = !o->no_optimize;
-        d.feature_angle = o->feature_angle;
-        d.untangle = o->untangle;
-        d.keep_inverted = o->keep_inverted;
         const bool tty = stderr_is_terminal();
         if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
         auto r = decompose(m, db.get(), d);

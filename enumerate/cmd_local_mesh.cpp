@@ -23,7 +23,7 @@ void add_local_mesh(CLI::App& app) {
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature or a file with one triangulation")->required();
     cmd->add_flag("--placed", o->placed, "the points as placed on the sphere (radii 1, sqrt 2, sqrt 3), not optimised afterwards");
-    cmd->add_option("-o,--output", o->out, "the mesh file to write (.vtk or .mesh)")->required();
+    cmd->add_option("-o,--output", o->out, "the mesh file to write (" + mesh_extensions() + ")")->required();
     cmd->add_option("--key", o->key, "with a signature shared by several types: the type's key");
     cmd->callback([o] {
         const Triangulation t = resolve_one_type(o->what, o->key);

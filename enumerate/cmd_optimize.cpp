@@ -111,8 +111,8 @@ void keep_shape(const Opt& o, HexMesh& m) {
 void add_optimize(CLI::App& app) {
     auto* cmd = app.add_subcommand("optimize", "Maximise the minimum scaled Jacobian over the vertex positions (free boundary by default)");
     auto o = std::make_shared<Opt>();
-    cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
-    cmd->add_option("-o,--output", o->out, "the optimised mesh (.vtk or .mesh by extension), written atomically")->required();
+    cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
+    cmd->add_option("-o,--output", o->out, "the optimised mesh (" + mesh_extensions() + " by extension), written atomically")->required();
     cmd->add_flag("--fixed-boundary", o->fixed, "keep the boundary vertices in place");
     cmd->add_flag("--sliding-boundary", o->sliding, "boundary vertices slide in their tangent planes; corners and sharp edges (30 degrees) stay")->excludes("--fixed-boundary");
     cmd->add_option("--onto", o->onto,

@@ -19,7 +19,7 @@ void add_quality(CLI::App& app) {
         bool json = false, strict = false;
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("mesh", o->mesh, "a hex mesh (.vtk or .mesh)")->required();
+    cmd->add_option("mesh", o->mesh, "a hex mesh (" + mesh_extensions() + ")")->required();
     cmd->add_option("--metric", o->metric, "corners (8 corners: the paper's and HexaLab's) or verdict (corners and centre)")
         ->capture_default_str()
         ->check(CLI::IsMember({"corners", "verdict"}));

@@ -47,8 +47,8 @@ void add_refine(CLI::App& app) {
         bool strict = false, json = false;
     };
     auto o = std::make_shared<Opt>();
-    cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
-    cmd->add_option("-o,--output", o->out, "the refined mesh (.vtk or .mesh by extension), written atomically")->required();
+    cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
+    cmd->add_option("-o,--output", o->out, "the refined mesh (" + mesh_extensions() + " by extension), written atomically")->required();
     cmd->add_option("--levels", o->levels, "refinement levels, 0..4 (8^levels times the hexes; refused up front when the result will not fit in memory or on disk)")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");

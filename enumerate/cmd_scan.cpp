@@ -12,7 +12,7 @@
 namespace hexnode::cli {
 
 void add_scan(CLI::App& app) {
-    auto* cmd = app.add_subcommand("scan", "Find the singular nodes of a hex mesh (VTK or MEDIT), their types and recipes");
+    auto* cmd = app.add_subcommand("scan", "Find the singular nodes of a hex mesh (" + mesh_extensions() + "), their types and recipes");
     struct Opt {
         std::string file, db = kDefaultDb, vtk;
         bool json = false, strict = false;

@@ -23,8 +23,8 @@ void add_untangle(CLI::App& app) {
     };
     auto* cmd = app.add_subcommand("untangle", "Move vertices until no hex is inverted (the elliptic untangler; the mesh's shape kept)");
     auto o = std::make_shared<Opt>();
-    cmd->add_option("mesh", o->in, "a hex mesh (.vtk or .mesh)")->required();
-    cmd->add_option("-o,--output", o->out, "the untangled mesh (.vtk or .mesh by extension), written atomically; nothing is written when it fails")->required();
+    cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
+    cmd->add_option("-o,--output", o->out, "the untangled mesh (" + mesh_extensions() + " by extension), written atomically; nothing is written when it fails")->required();
     cmd->add_flag("--fixed-boundary", o->fixed, "keep every boundary vertex in place (default: they slide on the mesh's own patches and feature curves)");
     cmd->add_option("--feature-angle", o->feature_angle, "feature edges meet at this angle or more (degrees)")->capture_default_str()->check(CLI::Range(0.001, 179.999));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");

@@ -60,6 +60,7 @@ void add_compare(CLI::App& app);
 void add_optimize(CLI::App& app);
 void add_untangle(CLI::App& app);
 void add_refine(CLI::App& app);
+void add_convert(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
 /// What write_tables wrote: the files, and Table 1's measurements (seconds

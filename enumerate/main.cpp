@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     hexnode::cli::add_optimize(app);
     hexnode::cli::add_untangle(app);
     hexnode::cli::add_refine(app);
+    hexnode::cli::add_convert(app);
     hexnode::cli::add_draw(app);
     hexnode::cli::add_draw_recipe(app);
     hexnode::cli::add_atlas(app);

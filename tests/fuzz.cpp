@@ -221,7 +221,7 @@ void run_all_targets(long runs) {
     // Hex meshes: read, then scanned (with the committed database, so that
     // node types need no search).
     CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
-    for (const std::string ext : {".vtk", ".mesh"}) {
+    for (const std::string ext : {".vtk", ".mesh", ".msh"}) {
         const std::string p = dir + "/mutant" + ext;
         CHECK(fuzz("mesh reader " + ext, mesh_seeds(dir, ext), runs / 2, 7, [&](const std::string& s) {
                   spit(p, s);
@@ -299,6 +299,8 @@ void run_programs(long runs) {
         {"info", triangulation_seeds(), bin + " info FILE"},
         {"scan vtk", mesh_seeds(dir, ".vtk"), bin + " scan FILE", ".vtk"},
         {"scan mesh", mesh_seeds(dir, ".mesh"), bin + " scan FILE", ".mesh"},
+        {"scan msh", mesh_seeds(dir, ".msh"), bin + " scan FILE", ".msh"},
+        {"convert msh", mesh_seeds(dir, ".msh"), bin + " convert FILE -o OUT.vtk", ".msh"},
         {"query", {"(0,0,12)", "(0,4,4)", "(2,0,6)"}, bin + " query \"$(cat FILE)\""},
         {"check-recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)"}, bin + " check-recipe \"$(cat FILE)\""},
         {"verify", {slurp(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite")}, verifier + " FILE", "", false},

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "error.h"
+#include "gmsh_mesh.h"
 
 namespace hexnode {
 
@@ -11,6 +12,7 @@ const std::vector<MeshFormat>& mesh_formats() {
     static const std::vector<MeshFormat> formats{
         {"VTK", ".vtk", 0, read_vtk, write_vtk},
         {"MEDIT", ".mesh", 1, read_medit, write_medit},
+        {"Gmsh", ".msh", 1, read_gmsh, write_gmsh},
     };
     return formats;
 }
@@ -25,12 +27,14 @@ const MeshFormat* mesh_format_of(const std::string& path) {
     return nullptr;
 }
 
-std::string mesh_extensions_text() {
-    std::string s = "expected ";
+std::string mesh_extensions() {
+    std::string s;
     const auto& f = mesh_formats();
     for (size_t i = 0; i < f.size(); ++i) s += std::string(i == 0 ? "" : i + 1 == f.size() ? " or " : ", ") + f[i].extension;
     return s;
 }
+
+std::string mesh_extensions_text() { return "expected " + mesh_extensions(); }
 
 HexMesh read_hex_mesh(const std::string& path, bool strict) {
     const MeshFormat* f = mesh_format_of(path);

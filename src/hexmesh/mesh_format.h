@@ -5,9 +5,11 @@
 //   VTK    .vtk       0             read_vtk (legacy    write_vtk (legacy ASCII,
 //                                   ASCII, cell 12)     cell type 12)
 //   MEDIT  .mesh      1             read_medit          write_medit
+//   Gmsh   .msh       1             read_gmsh (MSH 4.1  write_gmsh (MSH 4.1
+//                                   ASCII, type 5)      ASCII; gmsh_mesh.h)
 //
 // Adding a format means one row in mesh_format.cpp and its reader and
-// writer in hex_mesh.h.
+// writer (hex_mesh.h, or a header of its own as gmsh_mesh.h).
 #pragma once
 
 #include <iosfwd>
@@ -33,7 +35,9 @@ const std::vector<MeshFormat>& mesh_formats();
 /// Cost O(number of formats).
 const MeshFormat* mesh_format_of(const std::string& path);
 
-/// "expected .vtk or .mesh": the extensions, for messages.
+/// ".vtk, .mesh or .msh": the extensions, for help texts.
+std::string mesh_extensions();
+/// "expected .vtk, .mesh or .msh": the extensions, for messages.
 std::string mesh_extensions_text();
 
 /// Read a hex mesh in the format its extension names. Throws InputError

@@ -38,7 +38,7 @@ inline constexpr OptionRange<int> kAtlasMaxN{"AtlasOptions::max_n", 4, 12};
 struct AtlasOptions {
     int max_n = 9;                    ///< every type with n <= max_n (kAtlasMaxN)
     bool paper = true;                ///< the paper's types (paper_signatures())
-    std::vector<std::string> meshes;  ///< hex meshes (VTK/MEDIT) whose node types are added
+    std::vector<std::string> meshes;  ///< hex meshes (any format of mesh_format.h) whose node types are added
     std::function<void(const std::string&)> progress;  ///< may be empty
 };
 
