@@ -75,6 +75,11 @@ function(hexnode_library name)
   cmake_parse_arguments(L "" "" "SOURCES;USES;PRIVATE;PUBLIC" ${ARGN})
   list(TRANSFORM L_SOURCES PREPEND src/${name}/)
   add_library(hexnode_${name} STATIC ${L_SOURCES})
+  # Position-independent, so that the Python module (hexnode/) links the
+  # same libraries; no semantic interposition, so that calls within a
+  # library are inlined as in a non-PIC build.
+  set_target_properties(hexnode_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(hexnode_${name} PRIVATE -fno-semantic-interposition)
   target_include_directories(hexnode_${name} PUBLIC src/${name})
   target_link_libraries(hexnode_${name} PUBLIC ${L_USES} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
 endfunction()
@@ -96,7 +101,7 @@ hexnode_library(sphere
 # stream, a type's recipe tree.
 hexnode_library(certify
   SOURCES certificate.cpp certificate_db.cpp certificate_stream.cpp certification.cpp
-          certifier.cpp prover.cpp recipe_tree.cpp
+          certifier.cpp prover.cpp recipe_tree.cpp type_query.cpp
   USES hexnode_sphere
   PRIVATE SQLite::SQLite3 PkgConfig::ZSTD Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json
@@ -120,7 +125,7 @@ hexnode_library(optimize
 # decompose/: sheets and the decomposition of a mesh's nodes (Algorithm 1);
 # the scan report.
 hexnode_library(decompose
-  SOURCES decomposition.cpp mesh_scan.cpp sheet.cpp
+  SOURCES decompose_report.cpp decomposition.cpp mesh_scan.cpp sheet.cpp
   USES hexnode_certify hexnode_optimize
   PUBLIC nlohmann_json::nlohmann_json
 )
@@ -168,6 +173,35 @@ target_link_libraries(hexnode PRIVATE hexnode_report CLI11::CLI11 nlohmann_json:
 target_include_directories(hexnode PRIVATE ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(hexnode hexnode_git_commit)
 set_target_properties(hexnode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The Python module: hexnode/ is the package (pure Python), hexnode/_core.cpp
+# its bindings (pybind11), built into build/python/hexnode/_core*.so, where
+# hexnode/__init__.py finds it (HEXNODE_BUILD names another build folder).
+# `cmake --install build` installs the package with its module into the
+# interpreter's site-packages (docs/python.md).
+option(HEXNODE_PYTHON "build the Python module (needs pybind11-dev and python3-dev)" ON)
+if(HEXNODE_PYTHON)
+  # Debian's interpreter, which has python3-numpy and python3-meshio, before
+  # any other python3 on the PATH (pyenv, conda); -DPython3_EXECUTABLE=...
+  # chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+  find_package(pybind11 CONFIG)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "pybind11 not found: install Debian's pybind11-dev (README, Quick start), or configure with -DHEXNODE_PYTHON=OFF")
+  endif()
+  pybind11_add_module(hexnode_python NO_EXTRAS hexnode/_core.cpp)
+  target_link_libraries(hexnode_python PRIVATE hexnode_report)
+  target_include_directories(hexnode_python PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  add_dependencies(hexnode_python hexnode_git_commit)
+  set_target_properties(hexnode_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/hexnode)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+                  OUTPUT_VARIABLE HEXNODE_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  install(TARGETS hexnode_python LIBRARY DESTINATION ${HEXNODE_PYTHON_SITE}/hexnode)
+  install(DIRECTORY hexnode/ DESTINATION ${HEXNODE_PYTHON_SITE}/hexnode FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+endif()
 
 # Tests (Catch2 v2). Tests tagged [.slow] are hidden: not in the default run.
 enable_testing()
@@ -241,6 +275,11 @@ add_dependencies(hexnode_tests hexnode hexnode-verify hexnode-verify-sanitized)
 # prints "[skipped] <reason>" (tests/fixtures.h): ctest reports it skipped.
 # A name that does not reach Catch whole (CMake cuts names at ';') runs no
 # test and exits 0: that fails, instead of passing unrun.
+# The Python module's tests (pytest), on this build's module and CLI.
+if(HEXNODE_PYTHON)
+  add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider tests/python WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(python PROPERTIES ENVIRONMENT "HEXNODE_BUILD=${CMAKE_BINARY_DIR};PYTHONPATH=${CMAKE_SOURCE_DIR}" FAIL_REGULAR_EXPRESSION "[0-9]+ failed")
+endif()
 catch_discover_tests(hexnode_tests PROPERTIES SKIP_REGULAR_EXPRESSION "\\[skipped\\]" FAIL_REGULAR_EXPRESSION "No test cases matched")
 
 # Benchmarks (not tests): build/bench_enumerate.

@@ -8,41 +8,12 @@
 #include "atomic_file.h"
 #include "certificate_db.h"
 #include "commands.h"
-#include "decomposition.h"
+#include "decompose_report.h"
 #include "error.h"
 #include "mesh_format.h"
 #include "mesh_scan.h"
 
 namespace hexnode::cli {
-
-namespace {
-
-nlohmann::json step_json(const DecomposeStep& s) {
-    nlohmann::json passed = nlohmann::json::array();
-    for (auto& p : s.passed) passed.push_back({{"vertex", p.vertex}, {"before", p.before}, {"after", p.after}});
-    nlohmann::json j{{"node", s.node},           {"signature", s.signature}, {"key", s.key},
-                     {"split", s.split},         {"split_source", s.split_source}, {"sheet_faces", s.sheet_faces},
-                     {"closed_at", s.closed_at}, {"nodes_passed", passed},   {"nodes_after", s.nodes_after},
-                     {"potential_after", s.potential_after}, {"offset", s.offset}, {"backtracks", s.backtracks}, {"rejected", s.rejected}};
-    if (s.crossing_edges) {  // only for sheets that cross themselves: the other logs stay as they were
-        j["crossing_edges"] = s.crossing_edges;
-        j["triple_points"] = s.triple_points;
-    }
-    if (s.escape) j["escape"] = true;  // only for escapes from dead ends (--escapes)
-    if (s.rings > 1) j["untangled_rings"] = s.rings;  // only where a wider untangling placed it (--rings)
-    if (s.placed_by_relaxation)  // only for placements by relaxation (--relax-placements)
-        j["placed_by_relaxation"] = {{"min_scaled_jacobian_before", s.placement_min_before},
-                                     {"min_scaled_jacobian_after", s.placement_min_after},
-                                     {"boundary_drift", s.placement_boundary_drift},
-                                     {"boundary_distance", s.placement_boundary_distance}};
-    if (s.relaxed)                     // only after a relaxation (--relax)
-        j["relaxed_before"] = {{"min_scaled_jacobian_before", s.relax_min_before},
-                               {"min_scaled_jacobian_after", s.relax_min_after},
-                               {"boundary_drift", s.relax_boundary_drift}};
-    return j;
-}
-
-}  // namespace
 
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
@@ -116,38 +87,7 @@ void add_decompose(CLI::App& app) {
         r.mesh.first_index = mesh_format_of(o->out)->first_vertex_number;
         auto result = scan_hex_mesh(r.mesh, write ? o->out : "(not written)", db.get());
         if (o->json || !o->json_log.empty()) {
-            nlohmann::json j{{"input", o->in},
-                             {"output", write ? nlohmann::json(o->out) : nlohmann::json(nullptr)},
-                             {"nodes_before", r.nodes_before},
-                             {"potential_before", r.potential_before},
-                             {"inflations", nlohmann::json::array()},
-                             {"complete", r.complete},
-                             {"nodes_left", r.nodes_left},
-                             {"stop_reason", r.stop_reason},
-                             {"rejected", r.rejected},
-                             {"candidates_tried", r.candidates_tried},
-                             {"restarts", r.restarts},
-                             {"result", {{"hexes", result["hexes"]}, {"vertices", result["vertices"]}, {"nodes", result["nodes"].size()},
-                                         {"curves", result["curves"].size()}, {"summary", result["summary"]}}}};
-            for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
-            j["stages"] = nlohmann::json::array();
-            for (auto& s : r.stages)
-                j["stages"].push_back({{"stage", s.name},
-                                       {"nodes", s.nodes},
-                                       {"hexes", s.hexes},
-                                       {"inverted", s.inverted},
-                                       {"min_scaled_jacobian", s.min_sj},
-                                       {"boundary_to_input", s.to_input},
-                                       {"input_to_boundary", s.from_input},
-                                       {"input_features", s.features},
-                                       {"input_features_kept", s.features_kept},
-                                       {"base_complex_blocks", s.blocks},
-                                       {"seconds", s.seconds}});
-            j["keep_shape"] = d.keep_shape;
-            if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
-            if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only where a dead end tried them
-            if (r.boundary_distance > 0) j["boundary_distance"] = r.boundary_distance;            // only where the boundary moved
-            if (r.placements_too_far) j["placements_too_far"] = r.placements_too_far;
+            const nlohmann::json j = decompose_report(r, o->in, write ? o->out : "", result, d.keep_shape);
             if (o->json) std::cout << j.dump(2) << "\n";
             if (log) {
                 log->stream() << j.dump(2) << "\n";

@@ -10,7 +10,7 @@
 #include "commands.h"
 #include "error.h"
 #include "minimal_tree.h"
-#include "recipe_tree.h"
+#include "type_query.h"
 #include "signature.h"
 #include "tree_order.h"
 
@@ -18,115 +18,10 @@ namespace hexnode::cli {
 
 namespace {
 
-/// N of a class text "n<=12 ..." (0 when absent).
-int class_max_n(const std::string& cls) {
-    if (cls.rfind("n<=", 0) != 0) return 0;
-    try {
-        return std::stoi(cls.substr(3));
-    } catch (const std::exception&) {
-        return 0;
-    }
-}
-
-/// Why a signature has no stored type: Euler's formula, or the database's
-/// class holds every type of that size and none has it, or it is outside
-/// the class (and how to get its recipe anyway).
-std::string no_type_message(const Signature& sig, const std::string& db_path, const std::string& cls) {
-    if (!sig.euler_consistent()) {
-        long sum = 0;
-        for (size_t i = 0; i < sig.counts.size(); ++i) sum += (6 - static_cast<long>(i + 3)) * sig.counts[i];
-        return "no triangulation has signature " + sig.str() + ": the sum over the degrees d of (6 - d) x count must be 12 "
-               "(Euler's formula), and here it is " + std::to_string(sum);
-    }
-    const int max_n = class_max_n(cls);
-    if (sig.n() <= max_n)
-        return "no triangulation has signature " + sig.str() + ": " + db_path + " holds every type with n <= " +
-               std::to_string(max_n) + " (class " + cls + ") and none has it";
-    return "signature " + sig.str() + " has n = " + std::to_string(sig.n()) + ", outside " + db_path + " (class " + cls +
-           "); decompose it on the fly: hexnode minimal \"" + sig.str() + "\" --order best, or hexnode draw-recipe \"" +
-           sig.str() + "\" -o tree.svg";
-}
-
 std::string default_db() {
     for (const char* p : {kDefaultDb, "results/certificates-n10.sqlite"})
         if (std::error_code ec; std::filesystem::exists(p, ec)) return p;
     return kDefaultDb;
-}
-
-/// "(2,3,0) curve, valence 3": a leaf's line in a recipe.
-std::string leaf_line(const RecipeTree::Node& x) { return x.signature + " " + x.leaf; }
-
-/// The JSON of the database tree below node i: the type's stored facts, and
-/// its leaf line or its split with both children.
-nlohmann::json tree_json(const RecipeTree& tree, int i) {
-    const auto& x = tree.nodes[i];
-    const TypeRow& r = *x.row;
-    nlohmann::json j{{"key", r.key}, {"signature", r.signature}, {"n", r.n}, {"class", name(r.cls)},
-                     {"status", name(r.status)}, {"tree_size", r.tree_size}, {"depth", r.depth}};
-    if (x.is_leaf()) {
-        j["leaf"] = leaf_line(x);
-        return j;
-    }
-    j["split"] = {{"k", x.k}, {"cycle", x.cycle}, {"rule", name(r.rule)}, {"left", tree_json(tree, x.left)},
-                  {"right", tree_json(tree, x.right)}};
-    return j;
-}
-
-/// The JSON of a type with no certificate in the database.
-nlohmann::json uncertified_json(const TypeRow& r) {
-    return {{"key", r.key}, {"signature", r.signature}, {"n", r.n}, {"class", name(r.cls)},
-            {"status", name(r.status)}, {"tree_size", r.tree_size}, {"depth", r.depth}};
-}
-
-/// "among trees whose types have at most 12 vertices (14 where needed)"
-/// from a class text "n<=12 slack=2 order=best [explore_slack=1]".
-std::string universe_text(const std::string& cls) {
-    auto num = [&](const std::string& word, int dflt) {
-        auto p = cls.find(word);
-        if (p == std::string::npos) return dflt;
-        try {
-            return std::stoi(cls.substr(p + word.size()));
-        } catch (const std::exception&) {
-            return dflt;
-        }
-    };
-    const int n = class_max_n(cls), slack = num(" slack=", 0), explore = num("explore_slack=", 0);
-    std::string s = "among trees whose types have at most " + std::to_string(n + explore) + " vertices";
-    if (slack > explore) s += " (" + std::to_string(n + slack) + " for types with no tree there)";
-    return s;
-}
-
-/// What the stored tree is, in words, and the same facts into j.
-std::string tree_claim(CertificateDb& db, const TypeRow& r, const RecipeTree& tree, const std::string& cls, nlohmann::json& j) {
-    const double q = tree.quality_bound();
-    const auto ann = db.annotation(r.key);
-    const bool ordered = cls.find("order=best") != std::string::npos || cls.find("order=splits") != std::string::npos ||
-                         cls.find(" minimal") != std::string::npos;
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3) << "quality bound " << q << " (leaves:";
-    for (int v : tree.leaf_valences()) s << " " << v;
-    s << "); ";
-    j["quality_bound"] = q;
-    j["class"] = cls;
-    if (!ordered || !ann) {
-        s << "the first decomposition found (database class " << cls << "), not optimised";
-        j["order"] = "first";
-        j["exact"] = false;
-        return s.str();
-    }
-    const bool best = cls.find("order=best") != std::string::npos;
-    const long gap = r.tree_size - ann->optimum;
-    j["order"] = best ? "best" : "splits";
-    j["optimum"] = ann->optimum;
-    j["gap"] = gap;
-    j["exact"] = gap == 0;
-    s << (best ? "best by quality bound, then splits, then largest valence" : "fewest splits") << " " << universe_text(cls) << "; ";
-    if (gap == 0)
-        s << "exact: no tree" << (best ? " with this quality bound" : "") << " has fewer splits";
-    else
-        s << "best found in the stored trees: the optimum" << (best ? " at this bound" : "") << " has " << ann->optimum
-          << " splits (gap " << gap << ")";
-    return s.str();
 }
 
 }  // namespace
@@ -150,9 +45,7 @@ void add_query(CLI::App& app) {
         CertificateDb db(path, DbAccess::read_only);
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {
-            auto sig = signature_arg(o->what);
-            rows = db.types_with_signature(sig.str());
-            if (rows.empty()) throw InputError(no_type_message(sig, path, db.meta("class").value_or("?")));
+            rows = query_rows(db, signature_arg(o->what));
         } else {
             for (auto& t : read_types(o->what)) {
                 auto key = canonical_key(t);
@@ -164,9 +57,7 @@ void add_query(CLI::App& app) {
         nlohmann::json all = nlohmann::json::array();
         const std::string cls = db.meta("class").value_or("?");
         for (auto& r : rows) {
-            const RecipeTree tree = database_tree(db, r.key);
-            nlohmann::json j = tree.found() ? tree_json(tree, 0) : uncertified_json(r);
-            const std::string claim = tree.found() ? tree_claim(db, r, tree, cls, j) : "";
+            auto [j, lines] = query_type(db, r);
             std::vector<ParetoPoint> pareto;
             if (o->all && r.status != TypeStatus::leaf) {
                 MinimalOptions mo;
@@ -181,16 +72,8 @@ void add_query(CLI::App& app) {
             }
             all.push_back(j);
             if (o->json) continue;
-            std::cout << r.signature << "  key=" << r.key << "  n=" << r.n << "  aut=" << r.aut << "  class=" << name(r.cls);
-            if (r.status == TypeStatus::leaf) {
-                std::cout << "  (a leaf: " << leaf_line(tree.nodes.at(0)) << ")\n";
-                continue;
-            }
-            std::cout << "  splits=" << r.tree_size << "  depth=" << r.depth << "  rule=" << name(r.rule) << "\n";
-            if (!tree.found()) std::cout << "  " << r.signature << " has no certificate (status " << name(r.status) << ")\n";
-            if (!claim.empty()) std::cout << "  " << claim << "\n";
-            for (auto& l : tree.lines()) std::cout << "  " << l << "\n";
-            if (o->all) {
+            for (auto& l : lines) std::cout << l << "\n";
+            if (o->all && r.status != TypeStatus::leaf) {
                 std::cout << "  Pareto-optimal trees within n <= " << std::max(r.n, class_max_n(cls))
                           << " (exact fewest splits per quality bound, searched now):\n";
                 for (auto& p : pareto) {

@@ -136,7 +136,8 @@ const Example kExamples[] = {
 /// The documents whose examples run, in reading order: the README, then
 /// docs/ as the README's table lists them.
 const char* const kDocuments[] = {"README.md",       "docs/cli.md",           "docs/verifier.md",     "docs/results.md",
-                                  "docs/changelog.md", "docs/cluster.md", "docs/decomposition.md", "docs/architecture.md"};
+                                  "docs/changelog.md", "docs/cluster.md", "docs/decomposition.md", "docs/architecture.md",
+                                  "docs/python.md"};
 
 /// The command lines of the documents' ```sh blocks, README's Quick start
 /// excepted, with a trailing " # comment" removed and blanks trimmed.
