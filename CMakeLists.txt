@@ -32,6 +32,7 @@ find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The commit stamped into reports (prove's "commit", the database's runs
 # table, --version): written at every build, not only at configure time, to
@@ -110,8 +111,9 @@ hexnode_library(certify
 # graph, the base complex.
 hexnode_library(hexmesh
   SOURCES base_complex.cpp gmsh_mesh.cpp hex_mesh.cpp hex_refinement.cpp hex_topology.cpp mesh_format.cpp
-          mesh_quality.cpp singular_graph.cpp
+          mesh_quality.cpp singular_graph.cpp vtk_mesh.cpp
   USES hexnode_sphere
+  PRIVATE ZLIB::ZLIB
 )
 # optimize/: moving vertices: the boundary's surface and features, quality
 # optimisation, untangling, the star of a type.
@@ -131,7 +133,7 @@ hexnode_library(decompose
 )
 # report/: the paper's tables, drawings, Table 1 measured, the atlas.
 hexnode_library(report
-  SOURCES atlas.cpp drawing.cpp paper_tables.cpp quality_table.cpp recipe_drawing.cpp
+  SOURCES atlas.cpp drawing.cpp paper_tables.cpp quality_plot.cpp quality_table.cpp recipe_drawing.cpp
   USES hexnode_decompose
   PRIVATE PkgConfig::GVC Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json
@@ -228,6 +230,7 @@ add_executable(hexnode_tests
   tests/hex_topology.cpp
   tests/hex_mesh.cpp
   tests/gmsh_mesh.cpp
+  tests/vtk_mesh.cpp
   tests/hex_refinement.cpp
   tests/memory_budget.cpp
   tests/quality_table.cpp

@@ -11,19 +11,23 @@ namespace hexnode::cli {
 void add_convert(CLI::App& app) {
     auto* cmd = app.add_subcommand("convert", "Write a hex mesh in another format (by extension: " + mesh_extensions() + ")");
     struct Opt {
-        std::string in, out;
+        std::string in, out, encoding = "auto";
         bool strict = false, json = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
     cmd->add_option("-o,--output", o->out, "the mesh in the format its extension names, written atomically")->required();
+    cmd->add_option("--encoding", o->encoding,
+                    "auto (the format's default: ASCII .vtk, zlib-compressed .vtu), ascii, binary (.vtk, .vtu) or zlib (.vtu)")
+        ->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
+        const MeshEncoding encoding = parse_mesh_encoding(o->encoding);
         const HexMesh m = read_hex_mesh(o->in, o->strict);
         AtomicFile f(o->out);
-        write_hex_mesh(m, o->out, f.stream(), "hexnode convert of " + o->in);
+        write_hex_mesh(m, o->out, f.stream(), MeshWriteOptions{"hexnode convert of " + o->in, encoding, nullptr});
         f.commit();
         const std::string from = mesh_format_of(o->in)->name, to = mesh_format_of(o->out)->name;
         if (o->json) {

@@ -11,14 +11,16 @@
 #include "decompose_report.h"
 #include "error.h"
 #include "mesh_format.h"
+#include "mesh_quality.h"
 #include "mesh_scan.h"
+#include "quality_plot.h"
 
 namespace hexnode::cli {
 
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
-        std::string in, out, db = kDefaultDb, json_log;
+        std::string in, out, db = kDefaultDb, json_log, plot;
         DecomposeOptions d;  // the library's defaults, set by the options below
         bool json = false, partial = false, strict = false, no_crossing = false, free_boundary = false, no_optimize = false;
     };
@@ -54,6 +56,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_flag("--untangle", o->d.untangle, "an input with inverted hexes: untangle it first (its shape kept, unless --free-boundary) instead of refusing it");
     cmd->add_flag("--keep-inverted", o->d.keep_inverted, "decompose an input with inverted hexes as it is (they stay inverted: for studying the search, not for a solver)")
         ->excludes("--untangle");
+    cmd->add_option("--plot", o->plot, "draw the histograms of the scaled Jacobian of the input and of the result on the same axes (SVG)");
     cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -81,6 +84,15 @@ void add_decompose(CLI::App& app) {
         if (write) {
             AtomicFile f(o->out);
             write_hex_mesh(r.mesh, o->out, f.stream(), "hexnode decompose of " + o->in + ": " + std::to_string(r.steps.size()) + " inflations");
+            f.commit();
+        }
+        if (!o->plot.empty()) {
+            HexMesh input = m, output = r.mesh;
+            const std::vector<QualitySeries> series{{"input " + o->in, quality_report(input, QualityMetric::corners, 0).per_hex},
+                                                    {"decomposed (" + std::to_string(r.steps.size()) + " inflations)",
+                                                     quality_report(output, QualityMetric::corners, 0).per_hex}};
+            AtomicFile f(o->plot);
+            write_quality_histogram_svg(f.stream(), series, "scaled Jacobian before and after decompose");
             f.commit();
         }
         // The summary names vertices as the written file does.

@@ -8,13 +8,15 @@
 #include "error.h"
 #include "mesh_format.h"
 #include "mesh_quality.h"
+#include "quality_plot.h"
+#include "vtk_mesh.h"
 
 namespace hexnode::cli {
 
 void add_quality(CLI::App& app) {
     auto* cmd = app.add_subcommand("quality", "The scaled Jacobian of every hex of a mesh: min, mean, histogram, the worst hexes");
     struct Opt {
-        std::string mesh, per_hex, metric = "corners";
+        std::string mesh, per_hex, metric = "corners", plot, against, encoding = "auto";
         int worst = 10;
         bool json = false, strict = false;
     };
@@ -24,20 +26,36 @@ void add_quality(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::IsMember({"corners", "verdict"}));
     cmd->add_option("--worst", o->worst, "how many of the worst hexes to list")->capture_default_str()->check(CLI::Range(0, 100000));
-    cmd->add_option("--per-hex", o->per_hex, "write the mesh as VTK with each hex's scaled Jacobian as cell data (for ParaView)");
+    cmd->add_option("--per-hex", o->per_hex, "write the mesh (.vtk or .vtu) with each hex's scaled Jacobian as cell data (for ParaView)");
+    cmd->add_option("--encoding", o->encoding, "with --per-hex: auto, ascii, binary or zlib (.vtu)")->capture_default_str();
+    cmd->add_option("--plot", o->plot, "draw the histogram of the scaled Jacobian as an SVG picture");
+    cmd->add_option("--against", o->against, "with --plot: a second mesh (e.g. the decomposed one) whose histogram shares the axes");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
+        if (!o->per_hex.empty()) check_mesh_output(o->per_hex);
+        if (!o->against.empty() && o->plot.empty()) throw InputError("--against draws a second histogram: it needs --plot FILE.svg");
+        const MeshEncoding encoding = parse_mesh_encoding(o->encoding);
         HexMesh m = read_hex_mesh(o->mesh, o->strict);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         const QualityMetric metric = o->metric == "verdict" ? QualityMetric::verdict : QualityMetric::corners;
         auto r = quality_report(m, metric, o->worst);
         if (r.flipped) std::cerr << "hexnode: warning: every hex of " << o->mesh << " is inverted: the mesh was flipped as a whole (bottom and top swapped)\n";
         if (!o->per_hex.empty()) {
+            MeshFields fields;
+            fields.cell.push_back({"scaled_jacobian", r.per_hex, false});
             AtomicFile f(o->per_hex);
-            write_vtk(m, f.stream(), "hexnode quality of " + o->mesh + " (" + o->metric + ")");
-            f.stream() << "CELL_DATA " << m.hexes.size() << "\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
-            for (double q : r.per_hex) f.stream() << q << "\n";
+            write_hex_mesh(m, o->per_hex, f.stream(), MeshWriteOptions{"hexnode quality of " + o->mesh + " (" + o->metric + ")", encoding, &fields});
+            f.commit();
+        }
+        if (!o->plot.empty()) {
+            std::vector<QualitySeries> series{{o->mesh, r.per_hex}};
+            if (!o->against.empty()) {
+                HexMesh other = read_hex_mesh(o->against, o->strict);
+                series.push_back({o->against, quality_report(other, metric, 0).per_hex});
+            }
+            AtomicFile f(o->plot);
+            write_quality_histogram_svg(f.stream(), series, "scaled Jacobian (" + o->metric + ")");
             f.commit();
         }
         if (o->json) {

@@ -3,7 +3,7 @@
 The library of the hexnode command line (docs/python.md): sphere
 triangulations of node types (Triangulation, enumerate, types), their
 decomposition recipes (CertificateDb, recipe), and hex meshes as numpy arrays
-(read_mesh, write_mesh, scan, quality, decompose, optimize), with meshio
+(read_mesh, write_mesh, scan, annotate, quality, decompose, optimize), with meshio
 conversions (to_meshio, from_meshio) for every format meshio reads.
 
     import hexnode
@@ -46,6 +46,7 @@ _core._default_database = _database if _os.path.isfile(_database) else None
 
 from ._core import (  # noqa: E402
     CertificateDb,
+    annotate,
     Triangulation,
     __version__,
     commit,
@@ -65,6 +66,7 @@ from ._meshio import from_meshio, to_meshio  # noqa: E402
 
 __all__ = [
     "CertificateDb",
+    "annotate",
     "Triangulation",
     "__version__",
     "commit",

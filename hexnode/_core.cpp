@@ -47,6 +47,7 @@
 #include "mesh_optimizer.h"
 #include "mesh_quality.h"
 #include "mesh_scan.h"
+#include "vtk_mesh.h"
 #include "planar_code.h"
 #include "recipe_tree.h"
 #include "shape_comparison.h"
@@ -182,6 +183,25 @@ HexMesh mesh_of(const PointArray& points, const IndexArray& hexes) {
 
 /// A JSON value as the Python object json.loads makes of it.
 py::object python_of(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+/// MeshFields from {name: array of n values} (None: none); integer dtypes
+/// become integer fields. Throws InputError naming a field of the wrong
+/// length or shape.
+std::vector<MeshField> fields_of(const py::object& data, size_t n, const char* what) {
+    std::vector<MeshField> out;
+    if (data.is_none()) return out;
+    for (auto [key, value] : data.cast<py::dict>()) {
+        MeshField f;
+        f.name = key.cast<std::string>();
+        const py::array a = py::array::ensure(value);
+        if (!a || a.ndim() != 1 || static_cast<size_t>(a.shape(0)) != n)
+            throw InputError(std::string(what) + " data " + f.name + " must be one value per " + what + " (" + std::to_string(n) + ")");
+        f.integer = a.dtype().kind() == 'i' || a.dtype().kind() == 'u' || a.dtype().kind() == 'b';
+        f.values = py::cast<std::vector<double>>(py::array_t<double, py::array::forcecast>(a));
+        out.push_back(std::move(f));
+    }
+    return out;
+}
 
 /// Python's warnings.warn for each message.
 void warn_all(const std::vector<std::string>& messages) {
@@ -600,15 +620,24 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
         "optimised by default. type: a Triangulation, or a signature with one type. ValueError when no valid embedding is reached.");
     mod.def(
         "write_mesh",
-        [](const std::string& path, const PointArray& points, const IndexArray& hexes, const std::string& title) {
+        [](const std::string& path, const PointArray& points, const IndexArray& hexes, const std::string& title, const std::string& encoding,
+           const py::object& point_data, const py::object& cell_data) {
             const HexMesh m = mesh_of(points, hexes);
+            MeshFields fields;
+            fields.point = fields_of(point_data, m.points.size(), "point");
+            fields.cell = fields_of(cell_data, m.hexes.size(), "cell");
+            const MeshWriteOptions o{title, parse_mesh_encoding(encoding), &fields};
             if (!mesh_format_of(path)) throw InputError(path + ": " + mesh_extensions_text());
             AtomicFile f(path);
-            write_hex_mesh(m, path, f.stream(), title);
+            write_hex_mesh(m, path, f.stream(), o);
             f.commit();
         },
-        py::arg("path"), py::arg("points"), py::arg("hexes"), py::arg("title") = "hexnode",
-        "Write a hex mesh in the format its extension names, atomically (a temporary file renamed into place).");
+        py::arg("path"), py::arg("points"), py::arg("hexes"), py::arg("title") = "hexnode", py::arg("encoding") = "auto", py::arg("point_data") = py::none(),
+        py::arg("cell_data") = py::none(),
+        "Write a hex mesh in the format its extension names (.vtk, .vtu, .mesh, .msh), atomically (a temporary file renamed into place). encoding: "
+        "\"auto\" (the format's default: ASCII .vtk, zlib-compressed .vtu), \"ascii\", \"binary\" or \"zlib\" (.vtu). point_data, cell_data: {name: "
+        "one value per point / hex} written as VTK point and cell data (integer arrays as Int32), .vtk and .vtu only. ValueError for an encoding "
+        "or data the format does not have.");
     mod.def(
         "scan",
         [](const PointArray& points, const IndexArray& hexes, const py::object& db) {
@@ -621,6 +650,35 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
         "signature, key, recipe, splits, recipe_source}], curves: [{valence, closed, edges, ends}], summary}, vertices 0-based. ValueError for a "
         "face in more than two hexes. Cost: the mesh's size plus one canonical form and recipe per node.");
     mod.def(
+        "annotate",
+        [](const PointArray& points, const IndexArray& hexes, const py::object& db) {
+            const HexMesh m = mesh_of(points, hexes);
+            const DbArgument a = db_of(db);
+            ScanFields sf = run_released([&](const std::atomic<bool>&) { return scan_fields(m, scan_hex_mesh(m, "(numpy arrays)", a.db)); });
+            auto data = [](std::vector<MeshField>& fs) {
+                py::dict d;
+                for (auto& f : fs) {
+                    const auto n = static_cast<py::ssize_t>(f.values.size());
+                    if (f.integer) {
+                        std::vector<int32_t> v(f.values.begin(), f.values.end());
+                        d[py::str(f.name)] = adopt<int32_t>(std::move(v), {n});
+                    } else {
+                        d[py::str(f.name)] = adopt<double>(std::move(f.values), {n});
+                    }
+                }
+                return d;
+            };
+            py::dict out;
+            out["point_data"] = data(sf.fields.point);
+            out["cell_data"] = data(sf.fields.cell);
+            out["legend"] = sf.legend;
+            return out;
+        },
+        py::arg("points"), py::arg("hexes"), py::arg("db") = "default",
+        "What ParaView colours a mesh by (scan --annotate): {point_data: {node_type, curve_valence}, cell_data: {scaled_jacobian}, legend}, "
+        "node_type k >= 1 naming legend[k - 1] (0: not a node), curve_valence the valence of the singular curve through a vertex (0 elsewhere). "
+        "Pass them to write_mesh or to_meshio.");
+    mod.def(
         "quality",
         [](const PointArray& points, const IndexArray& hexes, const std::string& metric, int worst) {
             HexMesh m = mesh_of(points, hexes);
@@ -632,7 +690,7 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
         },
         py::arg("points"), py::arg("hexes"), py::arg("metric") = "corners", py::arg("worst") = 10,
         "The scaled Jacobian of every hex (8 corners, or \"verdict\": and the centre): {hexes, min, mean, inverted, histogram (10 bins over (0, 1]), "
-        "worst: [{hex, quality, centroid}], flipped (every hex was inverted and was read mirrored), per_hex: an (H,) float64 array}. Cost O(H log H).");
+        "worst: [{hex, scaled_jacobian, centroid}], flipped (every hex was inverted and was read mirrored), per_hex: an (H,) float64 array}. Cost O(H log H).");
 
     const DecomposeOptions d;
     mod.def(

@@ -19,6 +19,7 @@
 #include "generator.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
+#include "vtk_mesh.h"
 
 using namespace hexnode;
 namespace fs = std::filesystem;

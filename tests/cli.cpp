@@ -13,6 +13,7 @@
 #include "fixtures.h"
 #include "planar_code.h"
 #include "tree_order.h"
+#include "vtk_mesh.h"
 
 // Built with AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, Clang has
 // the feature).
@@ -325,7 +326,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     CHECK(fixtures::run("cd '" + src + "' && " + bin + once + " --partial 2>&1", out) == 3);
     CHECK(std::filesystem::exists(dir + "/x.vtk"));
     CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/x.stl 2>&1", out) == 2);
-    CHECK(out.find("x.stl: unknown mesh format (expected .vtk, .mesh or .msh)") != std::string::npos);
+    CHECK(out.find("x.stl: unknown mesh format (expected .vtk, .vtu, .mesh or .msh)") != std::string::npos);
     // A --json-log path that cannot be created fails before the run, and
     // the mesh is not written either.
     CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/y.vtk --json-log " + dir + "/no/such/dir/log.json 2>&1", out) == 2);

@@ -38,6 +38,7 @@
 #include "hex_mesh.h"
 #include "local_mesh.h"
 #include "mesh_format.h"
+#include "vtk_mesh.h"
 #include "mesh_scan.h"
 #include "planar_code.h"
 #include "prover.h"
@@ -195,7 +196,7 @@ void read_all(const std::string& input, Format f) {
 }
 
 /// Seeds for the mesh readers: a grid and two local meshes, in `ext`.
-std::vector<std::string> mesh_seeds(const std::string& dir, const std::string& ext) {
+std::vector<std::string> mesh_seeds(const std::string& dir, const std::string& ext, MeshEncoding encoding = MeshEncoding::automatic) {
     std::vector<std::string> seeds;
     int i = 0;
     for (const HexMesh& m : {fixtures::grid(2, 2, 1), local_mesh(fixtures::from(fixtures::triaugmented_prism())),
@@ -203,7 +204,7 @@ std::vector<std::string> mesh_seeds(const std::string& dir, const std::string& e
         const std::string p = dir + "/seed" + std::to_string(i++) + ext;
         {
             std::ofstream out(p);
-            write_hex_mesh(m, p, out, "fuzz seed");
+            write_hex_mesh(m, p, out, MeshWriteOptions{"fuzz seed", encoding, nullptr});
         }
         seeds.push_back(slurp(p));
     }
@@ -227,6 +228,16 @@ void run_all_targets(long runs) {
                   spit(p, s);
                   scan_hex_mesh(read_hex_mesh(p, false), p, &db);
               }) > 0);
+    }
+    // The binary encodings: legacy binary VTK, .vtu in each encoding.
+    for (const auto& [ext, e] : {std::pair{".vtk", MeshEncoding::binary}, std::pair{".vtu", MeshEncoding::ascii}, std::pair{".vtu", MeshEncoding::binary},
+                                 std::pair{".vtu", MeshEncoding::compressed}}) {
+        const std::string p = dir + "/mutant" + ext;
+        CHECK(fuzz(std::string("mesh reader ") + ext + " encoding " + std::to_string(static_cast<int>(e)), mesh_seeds(dir, ext, e), runs / 4, 13,
+                   [&](const std::string& s) {
+                       spit(p, s);
+                       scan_hex_mesh(read_hex_mesh(p, false), p, &db);
+                   }) > 0);
     }
     CHECK(fuzz("parse_signature", {"(0,0,12)", "(2,3,0)", "(0,2,8,1)", " ( 4 , 0 , 0 ) "}, runs, 11,
                [](const std::string& s) { parse_signature(s); }) > 0);
@@ -301,6 +312,8 @@ void run_programs(long runs) {
         {"scan mesh", mesh_seeds(dir, ".mesh"), bin + " scan FILE", ".mesh"},
         {"scan msh", mesh_seeds(dir, ".msh"), bin + " scan FILE", ".msh"},
         {"convert msh", mesh_seeds(dir, ".msh"), bin + " convert FILE -o OUT.vtk", ".msh"},
+        {"scan vtu", mesh_seeds(dir, ".vtu"), bin + " scan FILE --annotate OUT.vtu", ".vtu"},
+        {"convert binary vtk", mesh_seeds(dir, ".vtk", MeshEncoding::binary), bin + " convert FILE -o OUT.vtu --encoding binary", ".vtk"},
         {"query", {"(0,0,12)", "(0,4,4)", "(2,0,6)"}, bin + " query \"$(cat FILE)\""},
         {"check-recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)"}, bin + " check-recipe \"$(cat FILE)\""},
         {"verify", {slurp(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite")}, verifier + " FILE", "", false},

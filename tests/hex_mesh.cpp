@@ -7,6 +7,7 @@
 #include "error.h"
 #include "fixtures.h"
 #include "hex_mesh.h"
+#include "vtk_mesh.h"
 
 using namespace hexnode;
 

@@ -12,14 +12,15 @@
 using namespace hexnode;
 
 TEST_CASE("mesh_format: the registry by extension", "[mesh_format]") {
-    REQUIRE(mesh_formats().size() == 3);
+    REQUIRE(mesh_formats().size() == 4);
+    CHECK(std::string(mesh_format_of("d.VTU")->name) == "VTK XML");
     CHECK(std::string(mesh_format_of("a/b.vtk")->name) == "VTK");
     CHECK(std::string(mesh_format_of("B.MESH")->name) == "MEDIT");
     CHECK(std::string(mesh_format_of("c.msh")->name) == "Gmsh");
     CHECK(mesh_format_of("x.stl") == nullptr);
     CHECK(mesh_format_of("vtk") == nullptr);
-    CHECK(mesh_extensions_text() == "expected .vtk, .mesh or .msh");
-    CHECK_THROWS_WITH(read_hex_mesh("x.stl"), Catch::Contains("x.stl: unknown mesh format (expected .vtk, .mesh or .msh)"));
+    CHECK(mesh_extensions_text() == "expected .vtk, .vtu, .mesh or .msh");
+    CHECK_THROWS_WITH(read_hex_mesh("x.stl"), Catch::Contains("x.stl: unknown mesh format (expected .vtk, .vtu, .mesh or .msh)"));
     std::ostringstream out;
     CHECK_THROWS_AS(write_hex_mesh(HexMesh{}, "x.obj", out, "t"), InputError);
 }

@@ -13,6 +13,7 @@
 #include "local_mesh.h"
 #include "signature.h"
 #include "singular_graph.h"
+#include "vtk_mesh.h"
 
 using namespace hexnode;
 

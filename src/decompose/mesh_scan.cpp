@@ -17,6 +17,7 @@
 #include "hex_mesh.h"
 #include "hex_topology.h"
 #include "mesh_format.h"
+#include "mesh_quality.h"
 #include "recipe_tree.h"
 #include "signature.h"
 #include "singular_graph.h"
@@ -156,6 +157,33 @@ void write_scan_text(const nlohmann::json& report, std::ostream& out) {
                   << n.at("splits").get<long>() << "  " << n.at("recipe").get<std::string>() << " (" << n.at("recipe_source").get<std::string>()
                   << ")  " << n.at("key").get<std::string>() << "\n";
     }
+}
+
+ScanFields scan_fields(const HexMesh& m, const nlohmann::json& report) {
+    ScanFields out;
+    for (auto& [sig, count] : report.at("summary").at("nodes_per_signature").items()) out.legend.push_back(sig);
+    MeshField type{"node_type", std::vector<double>(m.points.size(), 0.0), true};
+    for (const auto& n : report.at("nodes")) {
+        const std::string sig = n.at("signature").get<std::string>().empty() ? "invalid" : n.at("signature").get<std::string>();
+        auto it = std::find(out.legend.begin(), out.legend.end(), sig);
+        if (it == out.legend.end()) it = out.legend.insert(out.legend.end(), sig);
+        type.values.at(static_cast<size_t>(n.at("vertex").get<long>() - m.first_index)) = static_cast<double>(it - out.legend.begin() + 1);
+    }
+    const SingularGraph g = singular_graph(m);
+    MeshField valence{"curve_valence", std::vector<double>(m.points.size(), 0.0), true};
+    std::vector<int> seen(m.points.size(), 0);  // the valence met at each vertex, -1 for two different ones
+    for (const auto& e : g.edges) {
+        if (!e.singular()) continue;
+        for (int v : {e.a, e.b}) seen[static_cast<size_t>(v)] = seen[static_cast<size_t>(v)] == 0 || seen[static_cast<size_t>(v)] == e.valence ? e.valence : -1;
+    }
+    for (size_t v = 0; v < seen.size(); ++v)
+        if (seen[v] > 0 && type.values[v] == 0) valence.values[v] = seen[v];
+    MeshField sj{"scaled_jacobian", {}, false};
+    sj.values.reserve(m.hexes.size());
+    for (size_t h = 0; h < m.hexes.size(); ++h) sj.values.push_back(hex_scaled_jacobian(m, static_cast<int>(h)));
+    out.fields.point = {std::move(type), std::move(valence)};
+    out.fields.cell = {std::move(sj)};
+    return out;
 }
 
 }  // namespace hexnode

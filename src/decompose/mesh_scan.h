@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "vtk_mesh.h"
+
 namespace hexnode {
 
 /// Scan the hex mesh at `path` (any format of mesh_format.h). Recipes come
@@ -29,10 +31,22 @@ namespace hexnode {
 nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
 
 class CertificateDb;
-struct HexMesh;
 
 /// The same report for a mesh in memory; `name` fills "file", db may be null.
 nlohmann::json scan_hex_mesh(const HexMesh& m, const std::string& name, CertificateDb* db);
+
+/// What a viewer colours a scanned mesh by, with no filter (scan
+/// --annotate, Python's annotate): point data node_type (0 at a vertex that
+/// is not a node, else k >= 1 for legend[k - 1], its signature, or
+/// "invalid" where its link is no sphere) and curve_valence (at a vertex
+/// on one singular curve, away from nodes, the valence of its singular
+/// edges; 0 elsewhere), cell data scaled_jacobian (8 corners,
+/// mesh_quality.h). `report` is scan_hex_mesh's report of m. Cost O(size).
+struct ScanFields {
+    MeshFields fields;
+    std::vector<std::string> legend;  ///< node signatures, as in the summary's nodes_per_signature
+};
+ScanFields scan_fields(const HexMesh& m, const nlohmann::json& report);
 
 /// The report as the text hexnode scan prints: a summary line, nodes per
 /// signature, curves per valence, and a table of the nodes.

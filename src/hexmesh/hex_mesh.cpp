@@ -25,92 +25,6 @@ using mesh_text::check_corners;
 using mesh_text::corner_index;
 }  // namespace
 
-HexMesh read_vtk(const std::string& path, bool strict) {
-    Tokens tk(path);
-    HexMesh m;
-    std::string t;
-    // Header: "# vtk DataFile Version x", title line, ASCII, DATASET UNSTRUCTURED_GRID.
-    {
-        std::ifstream in(path);
-        std::string l1;
-        std::getline(in, l1);
-        if (l1.rfind("# vtk DataFile", 0) != 0) tk.fail("not a legacy VTK file (first line \"" + l1.substr(0, 40) + "\")");
-    }
-    while (tk.next(t) && t != "ASCII" && t != "BINARY") {
-    }
-    if (t == "BINARY") tk.fail("binary VTK is not supported (write it as ASCII)");
-    if (t != "ASCII") tk.fail("no ASCII keyword");
-    if (tk.need("DATASET") != "DATASET" || tk.need("UNSTRUCTURED_GRID") != "UNSTRUCTURED_GRID")
-        tk.fail("expected DATASET UNSTRUCTURED_GRID");
-    std::vector<std::vector<long>> cells;
-    std::vector<long> types;
-    while (tk.next(t)) {
-        if (t == "POINTS") {
-            long n = tk.count("the point count", 6);  // "0 0 0\n"
-            tk.need("the point type");
-            if (n > 100000000) tk.fail("absurd point count " + std::to_string(n));
-            m.points.resize(n);
-            for (long i = 0; i < n; ++i)
-                for (int k = 0; k < 3; ++k) m.points[i][k] = tk.real("a coordinate of point " + std::to_string(i));
-        } else if (t == "CELLS") {
-            long n = tk.count("the cell count", 4);         // "1 0\n"
-            long size = tk.count("the cell list size", 2);  // one number and a space each
-            if (n > 100000000 || size < n) tk.fail("absurd CELLS header");
-            cells.resize(n);
-            for (long i = 0; i < n; ++i) {
-                long k = tk.integer("the corner count of cell " + std::to_string(i));
-                if (k < 1 || k > 1000) tk.fail("cell " + std::to_string(i) + " has " + std::to_string(k) + " corners");
-                cells[i].resize(k);
-                for (long j = 0; j < k; ++j) cells[i][j] = tk.integer("a corner of cell " + std::to_string(i));
-            }
-        } else if (t == "CELL_TYPES") {
-            long n = tk.count("the cell type count", 2);
-            if (n != static_cast<long>(cells.size())) tk.fail("CELL_TYPES " + std::to_string(n) + " but CELLS " + std::to_string(cells.size()));
-            types.resize(n);
-            for (long i = 0; i < n; ++i) types[i] = tk.integer("the type of cell " + std::to_string(i));
-        } else if (t == "CELL_DATA" || t == "POINT_DATA") {
-            break;  // attributes are not needed
-        }
-    }
-    if (types.size() != cells.size()) tk.fail("missing CELL_TYPES");
-    long relabelled = 0;
-    long voxels = 0;
-    for (size_t i = 0; i < cells.size(); ++i) {
-        if (types[i] == 11 && cells[i].size() == 8) {
-            // A voxel (VTK_VOXEL) is a hexahedron whose corners are listed
-            // x fastest, then y, then z: corners 2 and 3, 6 and 7 swap.
-            std::swap(cells[i][2], cells[i][3]);
-            std::swap(cells[i][6], cells[i][7]);
-            types[i] = 12;
-            ++voxels;
-        }
-        if (types[i] != 12 && cells[i].size() == 8 && !strict) {
-            // Some writers label hexahedra with another type; 8 corners
-            // (not a voxel's, above) can only be a hexahedron.
-            ++relabelled;
-            types[i] = 12;
-        }
-        if (types[i] != 12) {
-            if (strict) tk.fail("cell " + std::to_string(i) + " has type " + std::to_string(types[i]) + ", not 12 (hexahedron), and --strict is on");
-            ++m.ignored_cells;
-            continue;
-        }
-        if (cells[i].size() != 8) tk.fail("hexahedron " + std::to_string(i) + " has " + std::to_string(cells[i].size()) + " corners");
-        std::array<int, 8> h{};
-        for (int k = 0; k < 8; ++k)
-            h[k] = corner_index(tk, cells[i][k], static_cast<long>(m.points.size()), false, "hex " + std::to_string(i));
-        check_corners(tk, h, static_cast<long>(m.points.size()), static_cast<long>(i));
-        m.hexes.push_back(h);
-    }
-    if (m.ignored_cells) m.warnings.push_back(path + ": ignored " + std::to_string(m.ignored_cells) + " cells that are not hexahedra");
-    if (voxels) m.warnings.push_back(path + ": read " + std::to_string(voxels) + " voxels (cell type 11) as hexahedra, in the voxel's corner order");
-    if (relabelled)
-        m.warnings.push_back(path + ": " + std::to_string(relabelled) +
-                             " cells with 8 corners carry a cell type other than 12; read as hexahedra (VTK corner order)");
-    if (m.hexes.empty()) tk.fail("no hexahedra");
-    return m;
-}
-
 HexMesh read_medit(const std::string& path, bool strict) {
     Tokens tk(path);
     tk.medit_comments_ = true;
@@ -179,24 +93,6 @@ void check_finite(const HexMesh& m) {
             if (!std::isfinite(x)) throw std::logic_error("refusing to write vertex " + std::to_string(v + m.first_index) + ": a coordinate is not finite");
 }
 }  // namespace
-
-void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title) {
-    check_finite(m);
-    std::string line = title;  // the title is one line of the format
-    for (char& c : line)
-        if (c == '\n' || c == '\r') c = ' ';
-    out << "# vtk DataFile Version 3.0\n" << line << "\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m.points.size() << " double\n";
-    out.precision(17);
-    for (auto& p : m.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
-    out << "CELLS " << m.hexes.size() << " " << 9 * m.hexes.size() << "\n";
-    for (auto& h : m.hexes) {
-        out << 8;
-        for (int c : h) out << " " << c;
-        out << "\n";
-    }
-    out << "CELL_TYPES " << m.hexes.size() << "\n";
-    for (size_t i = 0; i < m.hexes.size(); ++i) out << "12\n";
-}
 
 void write_medit(const HexMesh& m, std::ostream& out, const std::string& title) {
     check_finite(m);

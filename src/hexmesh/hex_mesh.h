@@ -53,24 +53,16 @@ extern const int kHexFace[6][4];
 /// The edge table above: kHexEdge[e] = the two corners of edge e.
 extern const int kHexEdge[12][2];
 
-/// Legacy VTK ASCII unstructured grid (hexahedra = cell type 12). Other cell
-/// types are counted in ignored_cells with a warning, or rejected when strict.
-/// Throws InputError naming the file, line and problem (bad header, counts,
-/// indices out of range, a repeated corner, truncation).
-HexMesh read_vtk(const std::string& path, bool strict = false);
 /// MEDIT .mesh: one Vertices section, then Hexahedra sections (1-based,
 /// reference tag last); other element sections are ignored (with a
 /// warning) or rejected. Both readers refuse a coordinate that is not a
 /// finite number, naming the line and the vertex.
 HexMesh read_medit(const std::string& path, bool strict = false);
 
-/// Legacy VTK ASCII of the hexes (cell type 12). `title` is the VTK title
-/// line (one line). Throws std::logic_error, before writing anything, for
-/// a non-finite coordinate (never written); cost O(size).
-void write_vtk(const HexMesh& m, std::ostream& out, const std::string& title);
-
 /// MEDIT .mesh (version 2, 1-based, reference 0) of the hexes; `title`
-/// becomes a comment line. Throws as write_vtk; cost O(size).
+/// becomes a comment line. Throws std::logic_error, before writing
+/// anything, for a non-finite coordinate (never written); cost O(size).
+/// (The VTK formats: vtk_mesh.h.)
 void write_medit(const HexMesh& m, std::ostream& out, const std::string& title);
 
 /// Scaled Jacobian sign check: the hexes with a corner whose frame has

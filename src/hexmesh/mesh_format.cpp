@@ -10,9 +10,17 @@ namespace hexnode {
 
 const std::vector<MeshFormat>& mesh_formats() {
     static const std::vector<MeshFormat> formats{
-        {"VTK", ".vtk", 0, read_vtk, write_vtk},
-        {"MEDIT", ".mesh", 1, read_medit, write_medit},
-        {"Gmsh", ".msh", 1, read_gmsh, write_gmsh},
+        {"VTK", ".vtk", 0, read_vtk,
+         [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) {
+             write_vtk(m, out, o.title, o.encoding == MeshEncoding::automatic ? MeshEncoding::ascii : o.encoding, o.fields);
+         },
+         "ascii, binary", true},
+        {"VTK XML", ".vtu", 0, read_vtu,
+         [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_vtu(m, out, o.title, o.encoding, o.fields); }, "zlib, binary, ascii",
+         true},
+        {"MEDIT", ".mesh", 1, read_medit, [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_medit(m, out, o.title); }, "ascii",
+         false},
+        {"Gmsh", ".msh", 1, read_gmsh, [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_gmsh(m, out, o.title); }, "ascii", false},
     };
     return formats;
 }
@@ -43,9 +51,22 @@ HexMesh read_hex_mesh(const std::string& path, bool strict) {
 }
 
 void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const std::string& title) {
+    write_hex_mesh(m, path, out, MeshWriteOptions{title});
+}
+
+void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const MeshWriteOptions& o) {
     const MeshFormat* f = mesh_format_of(path);
     if (!f) throw InputError(path + ": unknown mesh format (" + mesh_extensions_text() + ")");
-    f->write(m, out, title);
+    if (o.fields && !o.fields->empty() && !f->fields)
+        throw InputError(path + ": " + f->name + " files carry no point or cell data here (write .vtk or .vtu)");
+    if (o.encoding != MeshEncoding::automatic) {
+        static const char* const names[] = {"auto", "ascii", "binary", "zlib"};
+        const std::string e = names[static_cast<int>(o.encoding)];
+        const std::string list = std::string(", ") + f->encodings + ",";
+        if (list.find(", " + e + ",") == std::string::npos)
+            throw InputError(path + ": " + f->name + " files are written " + f->encodings + ", not " + e);
+    }
+    f->write(m, out, o);
 }
 
 }  // namespace hexnode

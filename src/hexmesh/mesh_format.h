@@ -1,15 +1,20 @@
 // mesh_format.h - the hex mesh formats hexnode reads and writes, by file
 // extension: the one registry every command uses.
 //
-//   name   extension  first vertex  reader              writer
-//   VTK    .vtk       0             read_vtk (legacy    write_vtk (legacy ASCII,
-//                                   ASCII, cell 12)     cell type 12)
-//   MEDIT  .mesh      1             read_medit          write_medit
-//   Gmsh   .msh       1             read_gmsh (MSH 4.1  write_gmsh (MSH 4.1
-//                                   ASCII, type 5)      ASCII; gmsh_mesh.h)
+//   name     extension  first   reader, writer          encodings written     point and
+//                       vertex                                                  cell data
+//   VTK      .vtk       0       read_vtk, write_vtk     ascii (default),      yes
+//                               (legacy; vtk_mesh.h)    binary
+//   VTK XML  .vtu       0       read_vtu, write_vtu     zlib (default),       yes
+//                               (vtk_mesh.h)            binary, ascii
+//   MEDIT    .mesh      1       read_medit, write_medit ascii                 no
+//                               (hex_mesh.h)
+//   Gmsh     .msh       1       read_gmsh, write_gmsh   ascii                 no
+//                               (MSH 4.1; gmsh_mesh.h)
 //
-// Adding a format means one row in mesh_format.cpp and its reader and
-// writer (hex_mesh.h, or a header of its own as gmsh_mesh.h).
+// Every reader reads every encoding its format has (vtk_mesh.h). Adding a
+// format means one row in mesh_format.cpp and its reader and writer (a
+// header of its own, as gmsh_mesh.h).
 #pragma once
 
 #include <iosfwd>
@@ -17,15 +22,27 @@
 #include <vector>
 
 #include "hex_mesh.h"
+#include "vtk_mesh.h"
 
 namespace hexnode {
+
+/// What a writer is asked for besides the mesh.
+struct MeshWriteOptions {
+    std::string title;                                 ///< the file's title or comment line
+    MeshEncoding encoding = MeshEncoding::automatic;   ///< the format's default unless set
+    const MeshFields* fields = nullptr;                ///< point and cell data (VTK formats only)
+};
 
 struct MeshFormat {
     const char* name;       ///< "VTK"
     const char* extension;  ///< ".vtk" (lower case, with the dot)
     int first_vertex_number;  ///< what the file calls its first vertex (HexMesh::first_index)
     HexMesh (*read)(const std::string& path, bool strict);
-    void (*write)(const HexMesh& m, std::ostream& out, const std::string& title);
+    /// Writes m; the encoding is one of `encodings` (or automatic), the
+    /// fields only where `fields` says the format carries them.
+    void (*write)(const HexMesh& m, std::ostream& out, const MeshWriteOptions& o);
+    const char* encodings;  ///< "ascii, binary": the encodings written, the default first
+    bool fields;            ///< point and cell data written
 };
 
 /// Every format, in the table's order.
@@ -45,8 +62,10 @@ std::string mesh_extensions_text();
 HexMesh read_hex_mesh(const std::string& path, bool strict = false);
 
 /// Write m in the format the extension of `path` names (the stream is the
-/// caller's, e.g. an AtomicFile's). Throws InputError for an unknown
-/// extension.
+/// caller's, e.g. an AtomicFile's). Throws InputError, before writing
+/// anything, for an unknown extension, an encoding the format does not
+/// have, or fields given to a format that carries none.
 void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const std::string& title);
+void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const MeshWriteOptions& o);
 
 }  // namespace hexnode

@@ -76,9 +76,12 @@ QualityReport quality_report(HexMesh& m, QualityMetric metric, int worst) {
         }
     }
     r.mean = sum / r.hexes;
+    // The `worst` lowest, ties in hex order: O(hexes log worst).
     std::vector<int> order(m.hexes.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return r.per_hex[a] < r.per_hex[b]; });
+    const auto k = static_cast<long>(std::min(order.size(), static_cast<size_t>(std::max(worst, 0))));
+    std::partial_sort(order.begin(), order.begin() + k, order.end(),
+                      [&](int a, int b) { return r.per_hex[a] < r.per_hex[b] || (r.per_hex[a] == r.per_hex[b] && a < b); });
     for (int i = 0; i < worst && i < static_cast<int>(order.size()); ++i) {
         QualityReport::Worst w;
         w.hex = order[i];

@@ -77,7 +77,7 @@ struct QualityReport {
 /// corner order is mirrored as a whole), each hex's corner order is flipped
 /// (bottom and top swapped) in m first, and `flipped` says so. Keeps the
 /// `worst` lowest hexes. Throws InputError for a mesh without hexes. Cost
-/// O(hexes log hexes).
+/// O(hexes log worst).
 QualityReport quality_report(HexMesh& m, QualityMetric metric, int worst = 10);
 
 }  // namespace hexnode

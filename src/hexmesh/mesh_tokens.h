@@ -85,6 +85,22 @@ public:
         return v;
     }
     long line() const { return line_; }
+    /// The byte offset of the next unread line (for binary data's messages).
+    long offset() { return static_cast<long>(in_.tellg()); }
+    /// n raw bytes of binary data, which start right after the current
+    /// line's end (legacy binary VTK): fails when anything else is left on
+    /// that line or the file ends first, naming the byte offset.
+    std::string raw(size_t n, const std::string& what) {
+        if (const std::string rest = skip_line(); !rest.empty()) fail("\"" + rest + "\" before the binary data of " + what);
+        const long at = offset();
+        std::string out(n, '\0');
+        in_.read(out.data(), static_cast<std::streamsize>(n));
+        if (static_cast<size_t>(in_.gcount()) != n)
+            fail("the file ends inside the binary data of " + what + " (byte " + std::to_string(at) + ": " + std::to_string(in_.gcount()) + " of " +
+                 std::to_string(n) + " bytes)");
+        in_.clear();
+        return out;
+    }
     [[noreturn]] void fail(const std::string& what) const {
         throw InputError(path_ + ":" + std::to_string(line_) + ": " + what);
     }

@@ -29,6 +29,7 @@
 #include "recipe_tree.h"
 #include "signature.h"
 #include "singular_graph.h"
+#include "vtk_mesh.h"
 
 namespace fs = std::filesystem;
 

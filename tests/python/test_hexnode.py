@@ -9,6 +9,7 @@ Tests on ../shared/meshes say that they were skipped where it is absent.
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -313,21 +314,137 @@ def test_meshio_round_trip(tmp_path):
     assert np.array_equal(back_hexes, hexes)
     assert np.allclose(back_points, points)
     assert np.allclose(meshio.read(path).cell_data["scaled_jacobian"][0], q["per_hex"])
+    # meshio's own writers (the reference): every encoding it has, read by hexnode.
+    mesh = meshio.Mesh(points, [("hexahedron", hexes)])
+    for ext, options in ((".vtu", {"binary": False}), (".vtu", {"binary": True, "compression": None}), (".vtu", {"binary": True, "compression": "zlib"}),
+                         (".vtk", {"binary": True}), (".vtk", {"binary": False})):
+        path = str(tmp_path / ("meshio" + ext))
+        meshio.write(path, mesh, **options)
+        p, h = hexnode.read_mesh(path)
+        assert np.array_equal(h, hexes) and np.allclose(p, points), (ext, options)
+    # And meshio reads hexnode's, with their data.
+    for ext, encoding in ((".vtk", "ascii"), (".vtk", "binary"), (".vtu", "ascii"), (".vtu", "binary"), (".vtu", "zlib")):
+        path = str(tmp_path / ("hexnode" + ext))
+        hexnode.write_mesh(path, points, hexes, encoding=encoding, cell_data={"scaled_jacobian": q["per_hex"]})
+        back = meshio.read(path)
+        assert np.array_equal(back.cells[0].data, hexes) and np.allclose(back.points, points), (ext, encoding)
+        assert np.allclose(np.ravel(back.cell_data["scaled_jacobian"][0]), q["per_hex"]), (ext, encoding)
     with pytest.raises(ValueError, match="no hexahedron"):
         hexnode.from_meshio(meshio.Mesh(points[:4], [("tetra", np.array([[0, 1, 2, 3]]))]))
 
 
 def test_read_and_write_every_format(tmp_path):
     points, hexes = grid(2, jitter=0.2)
-    for ext in (".vtk", ".mesh", ".msh"):
+    for ext, encoding in ((".vtk", "auto"), (".vtk", "binary"), (".vtu", "auto"), (".vtu", "ascii"), (".vtu", "binary"), (".mesh", "auto"), (".msh", "ascii")):
         path = str(tmp_path / ("grid" + ext))
-        hexnode.write_mesh(path, points, hexes)
+        hexnode.write_mesh(path, points, hexes, encoding=encoding)
         p, h = hexnode.read_mesh(path)
-        assert np.array_equal(h, hexes) and np.array_equal(p, points)
+        assert np.array_equal(h, hexes) and np.array_equal(p, points), (ext, encoding)
+    with pytest.raises(ValueError, match="VTK files are written ascii, binary, not zlib"):
+        hexnode.write_mesh(str(tmp_path / "grid.vtk"), points, hexes, encoding="zlib")
+    with pytest.raises(ValueError, match="MEDIT files carry no point or cell data"):
+        hexnode.write_mesh(str(tmp_path / "grid.mesh"), points, hexes, cell_data={"q": np.zeros(len(hexes))})
+    with pytest.raises(ValueError, match="one value per cell"):
+        hexnode.write_mesh(str(tmp_path / "grid.vtu"), points, hexes, cell_data={"q": np.zeros(3)})
     with pytest.raises(ValueError, match="expected"):
         hexnode.write_mesh(str(tmp_path / "grid.stl"), points, hexes)
     with pytest.raises(ValueError, match="cannot open|No such file|does not exist"):
         hexnode.read_mesh(str(tmp_path / "missing.vtk"))
+
+
+def test_vtk_reads_and_writes_what_hexnode_does(tmp_path):
+    vtk = pytest.importorskip("vtk", reason="skipped: VTK's Python module (python3-vtk9) is not installed")
+    from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+    points, hexes = grid(2, jitter=0.2)
+    annotations = hexnode.annotate(points, hexes)
+    for ext, encoding in ((".vtk", "ascii"), (".vtk", "binary"), (".vtu", "ascii"), (".vtu", "binary"), (".vtu", "zlib")):
+        path = str(tmp_path / ("hexnode" + ext))
+        hexnode.write_mesh(path, points, hexes, encoding=encoding, point_data=annotations["point_data"], cell_data=annotations["cell_data"])
+        reader = vtk.vtkUnstructuredGridReader() if ext == ".vtk" else vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(path)
+        if ext == ".vtk":
+            reader.ReadAllScalarsOn()
+        reader.Update()
+        g = reader.GetOutput()
+        assert np.array_equal(vtk_to_numpy(g.GetPoints().GetData()), points), (ext, encoding)
+        assert np.array_equal(vtk_to_numpy(g.GetCells().GetConnectivityArray()).reshape(-1, 8), hexes)
+        assert {g.GetCellType(i) for i in range(g.GetNumberOfCells())} == {12}
+        assert np.allclose(vtk_to_numpy(g.GetCellData().GetArray("scaled_jacobian")), annotations["cell_data"]["scaled_jacobian"])
+        assert np.array_equal(vtk_to_numpy(g.GetPointData().GetArray("node_type")), annotations["point_data"]["node_type"])
+    grid_vtk = vtk.vtkUnstructuredGrid()
+    vtk_points = vtk.vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(points.copy()))
+    grid_vtk.SetPoints(vtk_points)
+    for cell in hexes:
+        ids = vtk.vtkIdList()
+        for v in cell:
+            ids.InsertNextId(int(v))
+        grid_vtk.InsertNextCell(12, ids)
+    written = []
+    for mode in ("ascii", "binary", "appended raw", "appended base64"):
+        for compressed in (False, True):
+            w = vtk.vtkXMLUnstructuredGridWriter()
+            path = str(tmp_path / ("vtk-%s-%d.vtu" % (mode.replace(" ", "-"), compressed)))
+            w.SetFileName(path)
+            w.SetInputData(grid_vtk)
+            {"ascii": w.SetDataModeToAscii, "binary": w.SetDataModeToBinary}.get(mode, w.SetDataModeToAppended)()
+            w.SetEncodeAppendedData(mode == "appended base64")
+            w.SetCompressorTypeToZLib() if compressed else w.SetCompressorTypeToNone()
+            w.Write()
+            written.append(path)
+    for version in (42, 51):
+        for binary in (False, True):
+            w = vtk.vtkUnstructuredGridWriter()
+            path = str(tmp_path / ("vtk-%d-%d.vtk" % (version, binary)))
+            w.SetFileName(path)
+            w.SetInputData(grid_vtk)
+            if version == 42:
+                w.SetFileVersion(42)
+            if binary:
+                w.SetFileTypeToBinary()
+            w.Write()
+            written.append(path)
+    for path in written:
+        p, h = hexnode.read_mesh(path)
+        assert np.array_equal(h, hexes), path
+        assert np.allclose(p, points, rtol=0, atol=1e-6), path  # VTK's legacy ASCII writer keeps fewer digits
+
+
+def test_gmsh_writes_what_hexnode_reads(tmp_path):
+    if not shutil.which("gmsh"):
+        pytest.skip("skipped: gmsh is not installed")
+    geo = tmp_path / "box.geo"
+    geo.write_text(
+        "Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};\n"
+        "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+        "Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};\n"
+        "Transfinite Curve {1, 2, 3, 4} = 4; Transfinite Surface {1}; Recombine Surface {1};\n"
+        "Extrude {0, 0, 1} { Surface{1}; Layers{3}; Recombine; }\n"
+    )
+    for fmt, ext in (("msh41", ".msh"), ("vtk", ".vtk")):
+        out = str(tmp_path / ("box" + ext))
+        subprocess.run(["gmsh", "-3", str(geo), "-format", fmt, "-o", out, "-v", "1"], check=True, capture_output=True, timeout=120)
+        if ext == ".msh":
+            points, hexes = hexnode.read_mesh(out)  # points, lines and quadrangles dropped silently
+        else:
+            with pytest.warns(UserWarning, match="ignored 98 cells that are not hexahedra"):
+                points, hexes = hexnode.read_mesh(out)
+        assert hexes.shape == (27, 8) and points.shape[1] == 3
+        q = hexnode.quality(points, hexes)
+        assert q["inverted"] == 0 and q["min"] == pytest.approx(1.0)
+        assert hexnode.scan(points, hexes)["nodes"] == []
+
+
+def test_annotate_marks_nodes_and_curves():
+    points, hexes = hexnode.local_mesh("(2,2,2)")
+    a = hexnode.annotate(points, hexes)
+    assert a["legend"] == ["(2,2,2)"]
+    node_type = a["point_data"]["node_type"]
+    assert node_type.dtype == np.int32 and sorted(np.flatnonzero(node_type)) == [hexnode.scan(points, hexes)["nodes"][0]["vertex"]]
+    valence = a["point_data"]["curve_valence"]
+    assert sorted(valence[valence > 0]) == [3, 3, 5, 5]  # the four curves' boundary ends: two of valence 3, two of 5
+    assert np.array_equal(a["cell_data"]["scaled_jacobian"], hexnode.quality(points, hexes)["per_hex"])
 
 
 # --- the shared meshes ---------------------------------------------------------
@@ -351,6 +468,7 @@ SHARED_NODES = {
 
 
 @needs_shared
+@pytest.mark.filterwarnings("ignore:.*carry a cell type other than 12")
 @pytest.mark.parametrize("name", sorted(SHARED_NODES))
 def test_shared_mesh_nodes_as_the_command_line_scans_them(name):
     path = os.path.join(SHARED, name)
