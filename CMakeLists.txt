@@ -111,7 +111,7 @@ hexnode_library(certify
 # graph, the base complex.
 hexnode_library(hexmesh
   SOURCES base_complex.cpp gmsh_mesh.cpp hex_mesh.cpp hex_refinement.cpp hex_topology.cpp mesh_format.cpp
-          mesh_quality.cpp singular_graph.cpp vtk_mesh.cpp
+          mesh_quality.cpp ovm_mesh.cpp singular_graph.cpp vtk_mesh.cpp
   USES hexnode_sphere
   PRIVATE ZLIB::ZLIB
 )
@@ -231,6 +231,7 @@ add_executable(hexnode_tests
   tests/hex_mesh.cpp
   tests/gmsh_mesh.cpp
   tests/vtk_mesh.cpp
+  tests/ovm_mesh.cpp
   tests/hex_refinement.cpp
   tests/memory_budget.cpp
   tests/quality_table.cpp

@@ -326,7 +326,7 @@ TEST_CASE("cli: decompose a local mesh, and an incomplete one", "[cli][decomposi
     CHECK(fixtures::run("cd '" + src + "' && " + bin + once + " --partial 2>&1", out) == 3);
     CHECK(std::filesystem::exists(dir + "/x.vtk"));
     CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/x.stl 2>&1", out) == 2);
-    CHECK(out.find("x.stl: unknown mesh format (expected .vtk, .vtu, .mesh or .msh)") != std::string::npos);
+    CHECK(out.find("x.stl: unknown mesh format (expected .vtk, .vtu, .mesh, .msh or .ovm)") != std::string::npos);
     // A --json-log path that cannot be created fails before the run, and
     // the mesh is not written either.
     CHECK(fixtures::run(bin + " decompose " + dir + "/n.vtk -o " + dir + "/y.vtk --json-log " + dir + "/no/such/dir/log.json 2>&1", out) == 2);

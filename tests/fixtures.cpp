@@ -235,4 +235,18 @@ hexnode::HexMesh grid(int nx, int ny, int nz) {
     return m;
 }
 
+bool same_hexes_up_to_turn(const std::vector<std::array<int, 8>>& a, const std::vector<std::array<int, 8>>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+        bool turned = false;
+        for (int r = 0; r < 4 && !turned; ++r) {
+            bool all = true;
+            for (int c = 0; c < 4; ++c) all = all && b[i][c] == a[i][(c + r) % 4] && b[i][c + 4] == a[i][(c + r) % 4 + 4];
+            turned = all;
+        }
+        if (!turned) return false;
+    }
+    return true;
+}
+
 }  // namespace fixtures

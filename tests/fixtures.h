@@ -53,6 +53,10 @@ hexnode::HexMesh pad(const hexnode::HexMesh& m);
 
 /// The nx x ny x nz grid of unit cubes, corner (0,0,0), VTK corner order.
 hexnode::HexMesh grid(int nx, int ny, int nz);
+/// Whether b's hexes are a's, each perhaps turned about its axis from face
+/// 0 1 2 3 to 4 5 6 7 (formats that do not keep a hex's first corner:
+/// OpenVolumeMesh, ovm_mesh.h).
+bool same_hexes_up_to_turn(const std::vector<std::array<int, 8>>& a, const std::vector<std::array<int, 8>>& b);
 
 /// Run a shell command, capture stdout, return exit status.
 int run(const std::string& cmd, std::string& out);

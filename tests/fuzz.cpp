@@ -222,7 +222,7 @@ void run_all_targets(long runs) {
     // Hex meshes: read, then scanned (with the committed database, so that
     // node types need no search).
     CertificateDb db(std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", DbAccess::read_only);
-    for (const std::string ext : {".vtk", ".mesh", ".msh"}) {
+    for (const std::string ext : {".vtk", ".mesh", ".msh", ".ovm"}) {
         const std::string p = dir + "/mutant" + ext;
         CHECK(fuzz("mesh reader " + ext, mesh_seeds(dir, ext), runs / 2, 7, [&](const std::string& s) {
                   spit(p, s);
@@ -313,6 +313,7 @@ void run_programs(long runs) {
         {"scan msh", mesh_seeds(dir, ".msh"), bin + " scan FILE", ".msh"},
         {"convert msh", mesh_seeds(dir, ".msh"), bin + " convert FILE -o OUT.vtk", ".msh"},
         {"scan vtu", mesh_seeds(dir, ".vtu"), bin + " scan FILE --annotate OUT.vtu", ".vtu"},
+        {"convert ovm", mesh_seeds(dir, ".ovm"), bin + " convert FILE -o OUT.vtk", ".ovm"},
         {"convert binary vtk", mesh_seeds(dir, ".vtk", MeshEncoding::binary), bin + " convert FILE -o OUT.vtu --encoding binary", ".vtk"},
         {"query", {"(0,0,12)", "(0,4,4)", "(2,0,6)"}, bin + " query \"$(cat FILE)\""},
         {"check-recipe", {"(0,3,6)=(0,4,4)+5(0,4,4)"}, bin + " check-recipe \"$(cat FILE)\""},

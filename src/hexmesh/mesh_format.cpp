@@ -5,6 +5,7 @@
 
 #include "error.h"
 #include "gmsh_mesh.h"
+#include "ovm_mesh.h"
 
 namespace hexnode {
 
@@ -21,6 +22,8 @@ const std::vector<MeshFormat>& mesh_formats() {
         {"MEDIT", ".mesh", 1, read_medit, [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_medit(m, out, o.title); }, "ascii",
          false},
         {"Gmsh", ".msh", 1, read_gmsh, [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_gmsh(m, out, o.title); }, "ascii", false},
+        {"OpenVolumeMesh", ".ovm", 0, read_ovm, [](const HexMesh& m, std::ostream& out, const MeshWriteOptions& o) { write_ovm(m, out, o.title); }, "ascii",
+         false},
     };
     return formats;
 }

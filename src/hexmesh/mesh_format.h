@@ -11,6 +11,8 @@
 //                               (hex_mesh.h)
 //   Gmsh     .msh       1       read_gmsh, write_gmsh   ascii                 no
 //                               (MSH 4.1; gmsh_mesh.h)
+//   OpenVolumeMesh .ovm 0       read_ovm, write_ovm     ascii                 no
+//                               (OVM ASCII; ovm_mesh.h)
 //
 // Every reader reads every encoding its format has (vtk_mesh.h). Adding a
 // format means one row in mesh_format.cpp and its reader and writer (a

@@ -340,6 +340,11 @@ def test_read_and_write_every_format(tmp_path):
         hexnode.write_mesh(path, points, hexes, encoding=encoding)
         p, h = hexnode.read_mesh(path)
         assert np.array_equal(h, hexes) and np.array_equal(p, points), (ext, encoding)
+    path = str(tmp_path / "grid.ovm")  # OpenVolumeMesh keeps no first corner: each hex may come back turned about its axis
+    hexnode.write_mesh(path, points, hexes)
+    p, h = hexnode.read_mesh(path)
+    assert np.array_equal(p, points) and sorted(map(sorted, h.tolist())) == sorted(map(sorted, hexes.tolist()))
+    assert np.array_equal(hexnode.quality(p, h)["per_hex"], hexnode.quality(points, hexes)["per_hex"])
     with pytest.raises(ValueError, match="VTK files are written ascii, binary, not zlib"):
         hexnode.write_mesh(str(tmp_path / "grid.vtk"), points, hexes, encoding="zlib")
     with pytest.raises(ValueError, match="MEDIT files carry no point or cell data"):
