@@ -133,7 +133,7 @@ hexnode_library(decompose
 )
 # report/: the paper's tables, drawings, Table 1 measured, the atlas.
 hexnode_library(report
-  SOURCES atlas.cpp drawing.cpp paper_tables.cpp quality_plot.cpp quality_table.cpp recipe_drawing.cpp
+  SOURCES atlas.cpp drawing.cpp mesh_picture.cpp paper_tables.cpp quality_plot.cpp quality_table.cpp recipe_drawing.cpp
   USES hexnode_decompose
   PRIVATE PkgConfig::GVC Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json

@@ -89,7 +89,7 @@ TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
         ids.insert(t["id"].get<std::string>());
         keys.insert(t["key"].get<std::string>());
         for (auto& s : t["sources"]) tags_of[t["signature"].get<std::string>()].insert(s["tag"].get<std::string>());
-        for (const char* f : {"page", "drawing", "local_mesh"})
+        for (const char* f : {"page", "drawing", "local_mesh", "local_mesh_picture"})
             if (!t[f].is_null()) CHECK(fs::exists(atlas_dir() + "/" + t[f].get<std::string>()));
     }
     CHECK(ids.size() == 78);
@@ -108,6 +108,11 @@ TEST_CASE("atlas: the types, their reasons and files, exactly", "[atlas]") {
     }
     CHECK(fs::exists(atlas_dir() + "/types/n07-1.3.3-1.html"));
     CHECK(fs::exists(atlas_dir() + "/types/n12-0.0.12-1.vtk"));
+    // The icosahedron's local mesh, rendered: its twelve valence-5 edges and the node.
+    const std::string picture = slurp(atlas_dir() + "/types/n12-0.0.12-1-mesh.svg");
+    CHECK(count(picture, "<title>valence 5</title>") == 12);
+    CHECK(count(picture, "<circle ") == 1);
+    CHECK(count(picture, "<polygon ") == 60);  // 20 hexes x 3 boundary faces each
 }
 
 TEST_CASE("atlas: the index lists every type once, pages show drawing and tree", "[atlas]") {

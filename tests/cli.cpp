@@ -230,7 +230,7 @@ TEST_CASE("cli: the main job writes into its own folder and reproduces the commi
     CHECK(std::filesystem::exists(first + "/results/certificates-n10.sqlite"));
     CHECK(std::filesystem::exists(first + "/paper_tables/table2_valence6.md"));
     const auto& c = j["stages"]["compare"];
-    CHECK(c["identical"] == 252);
+    CHECK(c["identical"] == 330);  // 252 files, and the 78 local meshes' pictures
     CHECK(c["not_regenerated"] == nlohmann::json{"paper_tables/table1_scaled_jacobian.csv", "paper_tables/table1_scaled_jacobian.md",
                                                  "paper_tables/table1_scaled_jacobian.tex"});
     CHECK(c["differ"] == nlohmann::json{"results/atlas/atlas.json", "results/atlas/index.html", "results/atlas/types/n04-4.0.0-1.html",

@@ -10,6 +10,7 @@
 #include "local_mesh.h"
 #include "mesh_format.h"
 #include "mesh_quality.h"
+#include "mesh_scan.h"
 #include "ovm_mesh.h"
 
 using namespace hexnode;
@@ -158,9 +159,12 @@ TEST_CASE("ovm_mesh: every shared mesh is the same mesh through .ovm (each hex u
         const HexMesh m = read_hex_mesh(f.path().string());
         std::ostringstream out;
         write_ovm(m, out, "");
-        const HexMesh r = read_ovm(write_file(dir, out.str()));
+        HexMesh r = read_ovm(write_file(dir, out.str()));
         CHECK(r.points == m.points);
         CHECK(fixtures::same_hexes_up_to_turn(m.hexes, r.hexes));
+        HexMesh same = m;
+        same.first_index = 0;
+        CHECK(scan_hex_mesh(r, "", nullptr)["nodes"] == scan_hex_mesh(same, "", nullptr)["nodes"]);
         ++meshes;
     }
     CHECK(meshes >= 14);

@@ -90,6 +90,7 @@ const Example kExamples[] = {
     {R"~(build/hexnode scan ../shared/meshes/lever_arm.mesh)~", 0, "818 hexes, 1231 vertices, 170 singular edges, 24 nodes, 64 curves (0 closed)"},
     {R"~(build/hexnode local-mesh "(0,4,4)" -o /tmp/node044.vtk)~", 0, "local mesh of (0,4,4): 12 hexes, 39 points -> "},
     {R"~(build/hexnode local-mesh "(2,2,2,2)" --key "G@lv]{" -o /tmp/node2222.vtk)~", 0, "local mesh of (2,2,2,2): 12 hexes, 39 points -> "},
+    {R"~(build/hexnode local-mesh "(0,0,12)" -o /tmp/ico-star.vtk --picture /tmp/ico-star.svg)~", 0, "local mesh of (0,0,12): 20 hexes, 63 points -> "},
     {R"~(build/hexnode scan /tmp/node044.vtk --json --vtk /tmp/singular044.vtk)~", 0, R"~("signature": "(0,4,4)")~"},
     {R"~(build/hexnode convert /tmp/node044.vtk -o /tmp/node044.msh)~", 0, "node044.vtk (VTK): 39 points, 12 hexes -> "},
     {R"~(build/hexnode scan /tmp/node044.msh)~", 0, "12 hexes, 39 vertices, 4 singular edges, 1 nodes, 4 curves (0 closed)"},

@@ -21,6 +21,7 @@
 #include "generator.h"
 #include "hex_mesh.h"
 #include "local_mesh.h"
+#include "mesh_picture.h"
 #include "mesh_format.h"
 #include "markup.h"
 #include "paper_tables.h"
@@ -357,6 +358,9 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
         std::ostringstream vtk;
         write_vtk(m, vtk, "hexnode local mesh of " + e.signature + " key " + e.key);
         write_text(td / (e.id + ".vtk"), vtk.str());
+        MeshPictureOptions po;
+        po.size = 320;
+        write_text(td / (e.id + "-mesh.svg"), svg_mesh_picture(m, po));
         have_vtk = true;
         hexes = static_cast<long>(m.hexes.size());
         ++rep_.local_meshes;
@@ -463,7 +467,10 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
     }
     b += "</ul>\n<h2>Local mesh</h2>\n";
     if (have_vtk)
-        b += "<p><a href=\"" + h(e.id) + ".vtk\" download>" + h(e.id) + ".vtk</a>: the star of a node of this type, " + std::to_string(hexes) +
+        b += "<figure class=\"drawing\"><img src=\"" + h(e.id) + "-mesh.svg\" width=\"320\" height=\"344\" alt=\"the local mesh of " + h(e.signature) +
+             "\"><figcaption>Its boundary shaded, the singular edges through the centre coloured by valence as the drawing colours degrees; the "
+             "front faces translucent.</figcaption></figure>\n<p><a href=\"" + h(e.id) + ".vtk\" download>" + h(e.id) +
+             ".vtk</a>: the star of a node of this type, " + std::to_string(hexes) +
              " hexahedra (one per triangle), legacy VTK for ParaView; hexnode scan finds this node in it.</p>\n";
     else
         b += "<p>No local mesh: " + h(vtk_error) + "</p>\n";
@@ -480,6 +487,7 @@ nlohmann::json Builder::write_type(const fs::path& td, size_t idx) {
     j["splits"] = e.tree.found() ? nlohmann::json(e.tree.splits()) : nlohmann::json(nullptr);
     j["tree_source"] = e.tree.source;
     j["local_mesh"] = have_vtk ? nlohmann::json("types/" + e.id + ".vtk") : nlohmann::json(nullptr);
+    j["local_mesh_picture"] = have_vtk ? nlohmann::json("types/" + e.id + "-mesh.svg") : nlohmann::json(nullptr);
     j["sources"] = nlohmann::json::array();
     for (auto& s : e.sources)
         j["sources"].push_back({{"tag", s.tag}, {"text", s.text + (s.link_key.empty() ? "" : types_.at(s.link_key).signature)}});

@@ -12,6 +12,7 @@
 //                         (inline SVG), where the type is met, commands
 //   types/<id>.svg        its drawing (drawing.h)
 //   types/<id>.vtk        its local hex mesh (local_mesh.h), when one was found
+//   types/<id>-mesh.svg   that mesh rendered (mesh_picture.h), on the page
 //
 // <id> = n<n, two digits>-<signature counts joined by '.'>-<i>, e.g.
 // n07-1.3.3-1, where i numbers the types of one signature by key (keys are

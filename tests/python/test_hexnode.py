@@ -211,6 +211,8 @@ def test_recipe_from_the_database_and_on_the_fly():
     assert stored["splits"] == 9 and stored["depth"] == 4
     assert stored["leaf_valences"] == [5] * 10
     assert stored["tree"]["k"] == 6 and stored["tree"]["left"]["signature"] == "(0,2,8,1)"
+    assert hexnode.CertificateDb(DB).recipe(hexnode.types("(0,0,12)")[0])["lines"] == ICOSAHEDRON_RECIPE
+    assert hexnode.CertificateDb(DB).count_types() == 9150
     fly = hexnode.recipe(hexnode.types("(2,2,2)")[0], db=None)
     assert fly["source"] == "on the fly" and fly["splits"] == 1
 
