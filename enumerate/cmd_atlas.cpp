@@ -31,7 +31,7 @@ std::vector<std::string> mesh_files(const std::vector<std::string>& given) {
 
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper,
                            const std::vector<std::string>& meshes) {
-    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist (run hexnode certify or hexnode run)");
+    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist: " + database_advice());
     CertificateDb db(db_path, DbAccess::read_only);
     AtlasOptions a;
     a.max_n = max_n;
@@ -57,7 +57,7 @@ nlohmann::json build_atlas(const std::string& db_path, const std::string& out, i
 void add_atlas(CLI::App& app) {
     auto* cmd = app.add_subcommand("atlas", "Write a static HTML atlas: every type with n <= N, the paper's and the meshes' types, with drawings, recipe trees and local meshes");
     struct Opt {
-        std::string db = kDefaultDb, out;
+        std::string db = default_database(), out;
         int max_n = 9;
         bool no_paper = false, json = false;
         std::vector<std::string> meshes;

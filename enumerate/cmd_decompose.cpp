@@ -1,5 +1,7 @@
 // hexnode decompose: remove every singular node of a hex mesh by sheet
 // inflations (decomposition.h).
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,12 +19,28 @@
 
 namespace hexnode::cli {
 
+namespace {
+
+/// With --partial, SIGINT and SIGTERM ask the search to stop (it then
+/// writes the mesh as far as it got, and the log); a second signal ends the
+/// process as before (temporaries removed, atomic_file.h).
+std::atomic<bool> g_stop{false};
+
+extern "C" void stop_on_signal(int sig) {
+    if (g_stop.exchange(true)) {
+        remove_temporaries_on_signals();  // the first signal's handlers again: clean up and end
+        std::raise(sig);
+    }
+}
+
+}  // namespace
+
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
-        std::string in, out, db = kDefaultDb, json_log, plot;
+        std::string in, out, db = default_database(), json_log, plot;
         DecomposeOptions d;  // the library's defaults, set by the options below
-        bool json = false, partial = false, strict = false, no_crossing = false, free_boundary = false, no_optimize = false;
+        bool json = false, partial = false, strict = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (" + mesh_extensions() + ")")->required();
@@ -57,7 +75,10 @@ void add_decompose(CLI::App& app) {
     cmd->add_flag("--keep-inverted", o->d.keep_inverted, "decompose an input with inverted hexes as it is (they stay inverted: for studying the search, not for a solver)")
         ->excludes("--untangle");
     cmd->add_option("--plot", o->plot, "draw the histograms of the scaled Jacobian of the input and of the result on the same axes (SVG)");
-    cmd->add_flag("--partial", o->partial, "when nodes are left, write the mesh as far as it got (exit code 3 all the same)");
+    cmd->add_flag("--partial", o->partial,
+                  "when nodes are left, write the mesh as far as it got (exit code 3 all the same); SIGINT or SIGTERM (Ctrl-C, timeout, a batch "
+                  "system's limit) then stop the search at its next inflation and write the mesh and the log as far as they got");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--json", o->json, "the log as JSON");
     cmd->add_option("--json-log", o->json_log, "also write the JSON log to this file (atomically), the report staying text");
@@ -67,7 +88,7 @@ void add_decompose(CLI::App& app) {
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         std::unique_ptr<CertificateDb> db;
         if (database_exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);
-        else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly\n";
+        else std::cerr << "hexnode: warning: database " << o->db << " not found: recipes are found on the fly (" << database_advice() << ")\n";
         // The log's file is created before the run: a bad --json-log path
         // fails at once and leaves nothing behind (not even the mesh).
         std::unique_ptr<AtomicFile> log;
@@ -76,10 +97,16 @@ void add_decompose(CLI::App& app) {
         d.crossing = !o->no_crossing;
         d.keep_shape = !o->free_boundary;
         d.optimize = !o->no_optimize;
-        const bool tty = stderr_is_terminal();
-        if (tty) d.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+        Progress progress(o->quiet);
+        d.progress = progress.callback();
+        if (o->partial) {
+            d.stop = &g_stop;
+            std::signal(SIGINT, stop_on_signal);
+            std::signal(SIGTERM, stop_on_signal);
+        }
         auto r = decompose(m, db.get(), d);
-        if (tty) std::cerr << "\r\033[K";
+        if (o->partial) remove_temporaries_on_signals();
+        progress.done();
         const bool write = r.complete || o->partial;
         if (write) {
             AtomicFile f(o->out);

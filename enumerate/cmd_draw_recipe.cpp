@@ -15,7 +15,7 @@ namespace hexnode::cli {
 void add_draw_recipe(CLI::App& app) {
     auto* cmd = app.add_subcommand("draw-recipe", "The decomposition tree of a type as one SVG: each split a box with the parent's drawing and cycle, arrows to the children");
     struct Opt {
-        std::string what, out, key, db = kDefaultDb;
+        std::string what, out, key, db = default_database();
         double box = 200;
     };
     auto o = std::make_shared<Opt>();

@@ -55,6 +55,27 @@ std::pair<int, int> parse_part(const std::string& s) {
 
 bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
+Progress::Progress(bool quiet) : tty_(stderr_is_terminal()), quiet_(quiet), start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+std::function<void(const std::string&)> Progress::callback() {
+    if (quiet_) return nullptr;
+    return [this](const std::string& s) {
+        if (tty_) {
+            std::cerr << "\r\033[K" << s << std::flush;
+            return;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        if (printed_ && std::chrono::duration<double>(now - last_).count() < kProgressSeconds) return;
+        printed_ = true;
+        last_ = now;
+        std::cerr << s << " (" << static_cast<long>(std::chrono::duration<double>(now - start_).count()) << " s)\n" << std::flush;
+    };
+}
+
+void Progress::done() {
+    if (tty_ && !quiet_) std::cerr << "\r\033[K" << std::flush;
+}
+
 void check_mesh_output(const std::string& out) {
     if (!mesh_format_of(out)) throw InputError("-o " + out + ": unknown mesh format (" + mesh_extensions_text() + ")");
     check_output_path(out);

@@ -19,7 +19,7 @@ namespace {
 
 struct Opt {
     std::string in, out, onto;
-    bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false;
+    bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false, quiet = false;
     double feature_angle = 30;
     int max_iterations = 2000, stages = 10;
 };
@@ -31,10 +31,10 @@ void pull_back(const Opt& o, HexMesh& m) {
     PullbackOptions p;
     p.stages = o.stages;
     p.max_iterations = o.max_iterations;
-    const bool tty = stderr_is_terminal();
-    if (tty) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+    Progress progress(o.quiet);
+    p.progress = progress.callback();
     const PullbackResult r = pull_back_boundary(m, surface, p);
-    if (tty) std::cerr << "\r\033[K";
+    progress.done();
     AtomicFile f(o.out);
     write_hex_mesh(m, o.out, f.stream(), "hexnode optimize of " + o.in + " onto " + o.onto);
     f.commit();
@@ -71,10 +71,10 @@ void keep_shape(const Opt& o, HexMesh& m) {
     const BoundaryFeatures features(m, o.feature_angle);
     features.label(m);
     ShapeOptimizeOptions so;
-    const bool tty = stderr_is_terminal();
-    if (tty) so.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+    Progress progress(o.quiet);
+    so.progress = progress.callback();
     const ShapeOptimizeResult r = optimize_keeping_shape(m, features, so);
-    if (tty) std::cerr << "\r\033[K";
+    progress.done();
     const ShapeComparison c = compare_shapes(input, m, o.feature_angle);
     AtomicFile f(o.out);
     write_hex_mesh(m, o.out, f.stream(), "hexnode optimize --keep-shape of " + o.in);
@@ -132,6 +132,7 @@ void add_optimize(CLI::App& app) {
     cmd->add_option("--stages", o->stages, "with --onto: the stages")->capture_default_str()->check(in_range(kPullbackStages));
     cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str()->check(in_range(kOptimizeMaxIterations));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
@@ -142,10 +143,10 @@ void add_optimize(CLI::App& app) {
         p.fixed_boundary = o->fixed;
         p.sliding_boundary = o->sliding;
         p.max_iterations = o->max_iterations;
-        const bool tty = stderr_is_terminal();
-        if (tty) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+        Progress progress(o->quiet);
+        p.progress = progress.callback();
         auto r = optimize_mesh(m, p);
-        if (tty) std::cerr << "\r\033[K";
+        progress.done();
         AtomicFile f(o->out);
         write_hex_mesh(m, o->out, f.stream(), "hexnode optimize of " + o->in);
         f.commit();

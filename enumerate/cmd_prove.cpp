@@ -47,7 +47,7 @@ void add_prove(CLI::App& app) {
     auto* cmd = app.add_subcommand("prove", "Check that every node type with n <= N is decomposable (streaming, chunked, resumable)");
     struct Opt {
         int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
-        std::string part = "1/1", checkpoint, out, certificates, db = kDefaultDb;
+        std::string part = "1/1", checkpoint, out, certificates, db = default_database();
         std::vector<std::string> merge;
         bool json = false;
     };

@@ -18,10 +18,13 @@ namespace hexnode::cli {
 
 namespace {
 
+/// The default database, or the n <= 10 one where only that is there (a
+/// clone after hexnode run --out .).
 std::string default_db() {
-    for (const char* p : {kDefaultDb, "results/certificates-n10.sqlite"})
-        if (std::error_code ec; std::filesystem::exists(p, ec)) return p;
-    return kDefaultDb;
+    const std::string d = default_database();
+    if (std::error_code ec; !std::filesystem::exists(d, ec) && std::filesystem::exists("results/certificates-n10.sqlite", ec))
+        return "results/certificates-n10.sqlite";
+    return d;
 }
 
 }  // namespace
@@ -41,7 +44,7 @@ void add_query(CLI::App& app) {
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         const std::string path = o->db.empty() ? default_db() : o->db;
-        if (!database_exists(path)) throw InputError("database " + path + " does not exist (run hexnode certify or hexnode run)");
+        if (!database_exists(path)) throw InputError("database " + path + " does not exist: " + database_advice());
         CertificateDb db(path, DbAccess::read_only);
         std::vector<TypeRow> rows;
         if (looks_like_signature(o->what)) {

@@ -15,7 +15,7 @@ namespace hexnode::cli {
 void add_scan(CLI::App& app) {
     auto* cmd = app.add_subcommand("scan", "Find the singular nodes of a hex mesh (" + mesh_extensions() + "), their types and recipes");
     struct Opt {
-        std::string file, db = kDefaultDb, vtk, annotate;
+        std::string file, db = default_database(), vtk, annotate;
         std::string encoding = "auto";
         bool json = false, strict = false;
     };

@@ -16,7 +16,7 @@ namespace hexnode::cli {
 
 TablesWritten write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir,
                            const std::optional<std::string>& meshes) {
-    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist");
+    if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist: " + database_advice());
     CertificateDb db(db_path, DbAccess::read_only);
     nlohmann::json prove;
     bool have_prove = false;
@@ -64,7 +64,7 @@ TablesWritten write_tables(const std::string& db_path, const std::string& prove_
 void add_tables(CLI::App& app) {
     auto* cmd = app.add_subcommand("tables", "Regenerate the paper's tables (Markdown, LaTeX, CSV) from the database and the theorem run");
     struct Opt {
-        std::string db = kDefaultDb, prove = "results/prove-n17.json", out = "paper_tables";
+        std::string db = default_database(), prove = "results/prove-n17.json", out = "paper_tables";
         std::string meshes = "../shared/meshes";
         bool json = false, no_table1 = false;
     };

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,9 +21,19 @@
 
 namespace hexnode::cli {
 
-/// The committed certificate database, the default --db of every command
-/// that reads one (relative to the working folder: a clone's root).
+/// The committed certificate database, relative to a clone's root.
 inline constexpr const char* kDefaultDb = "results/certificates-n12.sqlite";
+
+/// The default --db of every command that reads a database: $HEXNODE_DB
+/// when it is set; else the first of kDefaultDb under the working folder
+/// and kDefaultDb under the program's folder's parent (build/hexnode sits
+/// in the clone, so the committed database is found from anywhere) that
+/// exists; else kDefaultDb, which the command then reports missing with
+/// database_advice(). Cost: two stat calls.
+std::string default_database();
+/// "pass --db PATH or set HEXNODE_DB (looked for ... in ... and ...)":
+/// advice for a missing database that works from any folder.
+std::string database_advice();
 
 /// An option's range (option_range.h) as a CLI11 check: the command line
 /// refuses a value outside it before the library sees it, naming the flag,
@@ -124,6 +136,24 @@ nlohmann::json describe(const Triangulation& t);
 
 /// True when standard error is a terminal (progress lines go there then).
 bool stderr_is_terminal();
+
+/// Progress on stderr for the library's one-line status callbacks: on a
+/// terminal one line rewritten in place; elsewhere (a log file, a batch
+/// job) plain lines, the first at once and then at most one every
+/// kProgressSeconds, with the seconds since the start; none when quiet.
+class Progress {
+public:
+    static constexpr double kProgressSeconds = 10;
+    explicit Progress(bool quiet);
+    /// The callback to hand to the library (empty when quiet).
+    std::function<void(const std::string&)> callback();
+    /// Clear a terminal's line (before the report is printed).
+    void done();
+
+private:
+    bool tty_, quiet_, printed_ = false;
+    std::chrono::steady_clock::time_point start_, last_;
+};
 
 /// A mesh output given with -o, checked before any work: a known format
 /// (by extension) at a path that can be written (check_output_path).

@@ -1,6 +1,7 @@
 // The type arguments that several subcommands share (commands.h): a
 // signature or a file of triangulations, and the default thread count.
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 #include <vector>
@@ -13,6 +14,34 @@
 #include "signature.h"
 
 namespace hexnode::cli {
+
+namespace {
+
+/// kDefaultDb beside the program: its folder's parent (the clone's root for
+/// build/hexnode), or "" when /proc/self/exe cannot be read.
+std::string database_beside_program() {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec || exe.empty()) return "";
+    return (exe.parent_path().parent_path() / kDefaultDb).string();
+}
+
+}  // namespace
+
+std::string default_database() {
+    if (const char* env = std::getenv("HEXNODE_DB"); env && *env) return env;
+    std::error_code ec;
+    if (std::filesystem::exists(kDefaultDb, ec)) return kDefaultDb;
+    if (const std::string beside = database_beside_program(); !beside.empty() && std::filesystem::exists(beside, ec)) return beside;
+    return kDefaultDb;
+}
+
+std::string database_advice() {
+    if (const char* env = std::getenv("HEXNODE_DB"); env && *env) return "HEXNODE_DB names " + std::string(env) + ", which is not there: fix it or pass --db PATH";
+    const std::string beside = database_beside_program();
+    return "pass --db PATH or set HEXNODE_DB (looked for " + std::string(kDefaultDb) + " in the working folder" +
+           (beside.empty() ? std::string() : " and at " + beside) + "; the repository commits it)";
+}
 
 /// "(0,0,12)", or "0,0,12" when no file has that name: a signature.
 bool looks_like_signature(const std::string& s) {

@@ -707,6 +707,7 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
             o.keep_shape = keep_shape, o.feature_angle = feature_angle, o.optimize = optimize, o.untangle = untangle, o.keep_inverted = keep_inverted;
             auto [r, report] = run_released([&](const std::atomic<bool>& stop) {
                 o.progress = checkpoint(stop);
+                o.stop = &stop;
                 DecomposeResult r = decompose(m, a.db, o);
                 const nlohmann::json result = scan_hex_mesh(r.mesh, "(numpy arrays)", a.db);
                 nlohmann::json report = decompose_report(r, "(numpy arrays)", "", result, o.keep_shape);

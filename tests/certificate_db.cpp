@@ -155,10 +155,11 @@ TEST_CASE("certificate_db: a path that is no database file, a file cut short, an
         {fifo, ": is a FIFO (a named pipe), not a database file"},
         {folder, ": is a folder, not a database file"},
         {loop, ": cannot be examined: Too many levels of symbolic links"},
-        {dir + "/missing.sqlite", " does not exist (run hexnode certify or hexnode run)"}};
+        {dir + "/missing.sqlite", " does not exist: pass --db PATH or set HEXNODE_DB (looked for results/certificates-n12.sqlite in the working folder and at "}};
     for (const auto& [path, why] : cases) {
         CHECK(fixtures::run("timeout 20 " + bin + " query '(0,4,4)' --db " + path + " 2>&1", out) == 2);
-        CHECK(out == "hexnode: error: database " + path + why + "\n");
+        CHECK(out.rfind("hexnode: error: database " + path + why, 0) == 0);
+        CHECK(std::count(out.begin(), out.end(), '\n') == 1);
         CHECK(fixtures::run("timeout 20 " + verifier + " " + path + " 2>&1", out) == 1);
         CHECK(out.rfind("NOT VERIFIED: 1 failure\n  cannot open " + path + ": ", 0) == 0);
     }

@@ -210,6 +210,55 @@ TEST_CASE("cli: the paper's recipes are confirmed by check-recipe", "[cli][certi
     CHECK(out.find("has no triangulation") != std::string::npos);
 }
 
+TEST_CASE("cli: the committed database is found from any folder, or HEXNODE_DB names another", "[cli]") {
+    // Issue 44: from outside the repository, query said the database did not
+    // exist and advised hexnode run (which makes the n <= 10 one).
+    const auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run("cd " + dir + " && " + bin + " query '(0,0,12)' 2>&1", out) == 0);
+    CHECK(out.find("(0,0,12) = (0,2,8,1) +6 (0,4,4,1)") != std::string::npos);
+    CHECK(fixtures::run("cd " + dir + " && HEXNODE_DB=" + dir + "/none.sqlite " + bin + " query '(0,0,12)' 2>&1", out) == 2);
+    CHECK(out == "hexnode: error: database " + dir + "/none.sqlite does not exist: HEXNODE_DB names " + dir + "/none.sqlite, which is not there: fix it or pass --db PATH\n");
+    REQUIRE(fixtures::run("cd " + dir + " && HEXNODE_DB=" + std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite " + bin + " query '(0,4,4)' 2>&1", out) == 0);
+    CHECK(out.find("(0,4,4) = (0,5,2) +4 (0,5,2)") != std::string::npos);
+    // decompose and scan find it too: the recipes come from the database, not on the fly.
+    REQUIRE(fixtures::run("cd " + dir + " && " + bin + " local-mesh '(2,2,2)' -o star.vtk > /dev/null && " + bin + " scan star.vtk 2>&1", out) == 0);
+    CHECK(out.find("(database)") != std::string::npos);
+    CHECK(out.find("warning") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps what a signal interrupted", "[cli]") {
+    // Issue 44: under a batch system's time limit the run ended silent, with
+    // no mesh and no log.
+    const auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run("cd " + dir + " && " + bin + " local-mesh '(0,0,12)' -o ico.vtk", out) == 0);
+    REQUIRE(fixtures::run("cd " + dir + " && " + bin + " decompose ico.vtk -o out.vtk 2> err.txt > /dev/null", out) == 0);
+    const std::string err = fixtures::slurp(dir + "/err.txt");
+    CHECK(err.rfind("decompose: 1 inflations, ", 0) == 0);  // the first line at once, the next ones 10 s apart
+    CHECK(err.find(" s)\n") != std::string::npos);
+    REQUIRE(fixtures::run("cd " + dir + " && " + bin + " decompose ico.vtk -o out.vtk --quiet 2> err.txt > /dev/null", out) == 0);
+    CHECK(fixtures::slurp(dir + "/err.txt").empty());
+    // SIGTERM half way: exit 3, the mesh and the log as far as they got.
+    const int rc = fixtures::run("cd " + dir + " && timeout --preserve-status -s TERM 0.5 " + bin +
+                                     " decompose ico.vtk -o part.vtk --partial --quiet --json-log log.json > report.txt 2> err.txt",
+                                 out);
+    CHECK(rc == 3);
+    CHECK(std::filesystem::exists(dir + "/part.vtk"));
+    const auto log = nlohmann::json::parse(fixtures::slurp(dir + "/log.json"));
+    CHECK(log["interrupted"] == true);
+    CHECK(log["complete"] == false);
+    CHECK(log["inflations"].size() < 8);
+    CHECK(fixtures::slurp(dir + "/err.txt").find("interrupted after ") != std::string::npos);
+    // Without --partial a signal ends the run as before: nothing written, no temporaries left.
+    CHECK(fixtures::run("cd " + dir + " && timeout -s TERM 0.5 " + bin + " decompose ico.vtk -o none.vtk --json-log none.json > /dev/null 2>&1", out) == 124);
+    CHECK(!std::filesystem::exists(dir + "/none.vtk"));
+    CHECK(!std::filesystem::exists(dir + "/none.json"));
+    for (const auto& f : std::filesystem::directory_iterator(dir)) CHECK(f.path().string().find(".tmp-") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: the main job writes into its own folder and reproduces the committed results", "[cli]") {
     // Issue 18: run used to rewrite committed files. It writes into --out,
     // in the repository's layout, and compares every file with the committed

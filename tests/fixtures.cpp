@@ -1,10 +1,13 @@
 #include "fixtures.h"
 
+#include "mesh_format.h"
+
 #include <catch2/catch.hpp>
 #include <map>
 #include <regex>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <algorithm>
@@ -192,6 +195,21 @@ std::string shared_meshes_or_skip() {
     if (std::filesystem::is_directory(dir)) return dir;
     skip(dir + " is absent: the tests on the shared meshes did not run");
     return "";
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::vector<std::string> shared_mesh_files_or_skip() {
+    std::vector<std::string> files;
+    const std::string dir = shared_meshes_or_skip();
+    if (dir.empty()) return files;
+    for (const auto& f : std::filesystem::directory_iterator(dir))
+        if (hexnode::mesh_format_of(f.path().string())) files.push_back(f.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 hexnode::HexMesh pad(const hexnode::HexMesh& m) {

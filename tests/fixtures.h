@@ -79,5 +79,10 @@ void skip(const std::string& reason);
 
 /// ../shared/meshes next to the source tree, or "" (and a skip) when absent.
 std::string shared_meshes_or_skip();
+/// A file's bytes ("" when it cannot be read).
+std::string slurp(const std::string& path);
+/// The mesh files of ../shared/meshes (any extension of mesh_format.h),
+/// sorted; empty, saying the tests were skipped, where it is absent.
+std::vector<std::string> shared_mesh_files_or_skip();
 
 }  // namespace fixtures

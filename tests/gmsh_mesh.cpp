@@ -154,19 +154,16 @@ TEST_CASE("gmsh_mesh: bad files are named, with the line", "[gmsh_mesh][errors]"
 }
 
 TEST_CASE("gmsh_mesh: every shared mesh reads back the same through .msh", "[gmsh_mesh]") {
-    const std::string shared = fixtures::shared_meshes_or_skip();
-    if (shared.empty()) return;
+    const auto files = fixtures::shared_mesh_files_or_skip();
+    if (files.empty()) return;
     const std::string dir = fixtures::temp_dir();
-    int meshes = 0;
-    for (const auto& f : std::filesystem::directory_iterator(shared)) {
-        if (!mesh_format_of(f.path().string()) || f.path().extension() == ".msh") continue;
-        INFO(f.path().string());
-        const HexMesh m = read_hex_mesh(f.path().string());
+    for (const std::string& path : files) {
+        INFO(path);
+        const HexMesh m = read_hex_mesh(path);
         const HexMesh r = read_text(dir, written(m));
         CHECK(r.points == m.points);  // 17 significant digits: every double exactly
         CHECK(r.hexes == m.hexes);
-        ++meshes;
     }
-    CHECK(meshes >= 14);
+    CHECK(files.size() >= 14);
     std::filesystem::remove_all(dir);
 }

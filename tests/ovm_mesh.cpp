@@ -149,14 +149,12 @@ TEST_CASE("ovm_mesh: bad files are named with the line and refused", "[ovm_mesh]
 }
 
 TEST_CASE("ovm_mesh: every shared mesh is the same mesh through .ovm (each hex up to a turn about its axis)", "[ovm_mesh][shared]") {
-    const std::string shared = fixtures::shared_meshes_or_skip();
-    if (shared.empty()) return;
+    const auto files = fixtures::shared_mesh_files_or_skip();
+    if (files.empty()) return;
     const std::string dir = fixtures::temp_dir();
-    int meshes = 0;
-    for (const auto& f : std::filesystem::directory_iterator(shared)) {
-        if (!mesh_format_of(f.path().string())) continue;
-        INFO(f.path().string());
-        const HexMesh m = read_hex_mesh(f.path().string());
+    for (const std::string& path : files) {
+        INFO(path);
+        const HexMesh m = read_hex_mesh(path);
         std::ostringstream out;
         write_ovm(m, out, "");
         HexMesh r = read_ovm(write_file(dir, out.str()));
@@ -165,8 +163,7 @@ TEST_CASE("ovm_mesh: every shared mesh is the same mesh through .ovm (each hex u
         HexMesh same = m;
         same.first_index = 0;
         CHECK(scan_hex_mesh(r, "", nullptr)["nodes"] == scan_hex_mesh(same, "", nullptr)["nodes"]);
-        ++meshes;
     }
-    CHECK(meshes >= 14);
+    CHECK(files.size() >= 14);
     std::filesystem::remove_all(dir);
 }

@@ -256,14 +256,12 @@ TEST_CASE("vtk_mesh: bad files are named with the line or byte and refused", "[v
 }
 
 TEST_CASE("vtk_mesh: every shared mesh is the same mesh, with the same nodes, through every new encoding", "[vtk_mesh][shared]") {
-    const std::string shared = fixtures::shared_meshes_or_skip();
-    if (shared.empty()) return;
+    const auto files = fixtures::shared_mesh_files_or_skip();
+    if (files.empty()) return;
     const std::string dir = fixtures::temp_dir();
-    int meshes = 0;
-    for (const auto& f : std::filesystem::directory_iterator(shared)) {
-        if (!mesh_format_of(f.path().string())) continue;
-        INFO(f.path().string());
-        HexMesh m = read_hex_mesh(f.path().string());
+    for (const std::string& path : files) {
+        INFO(path);
+        HexMesh m = read_hex_mesh(path);
         m.first_index = 0;
         m.warnings.clear();
         const auto nodes = scan_hex_mesh(m, "", nullptr)["nodes"];
@@ -275,8 +273,7 @@ TEST_CASE("vtk_mesh: every shared mesh is the same mesh, with the same nodes, th
             CHECK(r.hexes == m.hexes);
             CHECK(scan_hex_mesh(r, "", nullptr)["nodes"] == nodes);
         }
-        ++meshes;
     }
-    CHECK(meshes >= 14);
+    CHECK(files.size() >= 14);
     std::filesystem::remove_all(dir);
 }

@@ -62,6 +62,7 @@ nlohmann::json decompose_report(const DecomposeResult& r, const std::string& inp
                                {"base_complex_blocks", s.blocks},
                                {"seconds", s.seconds}});
     j["keep_shape"] = keep_shape;
+    if (r.interrupted) j["interrupted"] = true;  // only where DecomposeOptions::stop ended it
     if (r.relaxations) j["relaxations"] = r.relaxations;  // only with --relax: the other logs stay as they were
     if (r.placement_relaxations) j["placement_relaxations"] = r.placement_relaxations;  // only where a dead end tried them
     if (r.boundary_distance > 0) j["boundary_distance"] = r.boundary_distance;            // only where the boundary moved

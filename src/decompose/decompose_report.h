@@ -22,7 +22,7 @@ namespace hexnode {
 /// input_to_boundary, input_features, input_features_kept,
 /// base_complex_blocks, seconds}], keep_shape} and, only where nonzero,
 /// relaxations, placement_relaxations, boundary_distance,
-/// placements_too_far. `result_scan` is scan_hex_mesh's report of r.mesh
+/// placements_too_far, interrupted. `result_scan` is scan_hex_mesh's report of r.mesh
 /// (mesh_scan.h). Cost O(size of r).
 nlohmann::json decompose_report(const DecomposeResult& r, const std::string& input, const std::string& output, const nlohmann::json& result_scan,
                                 bool keep_shape);

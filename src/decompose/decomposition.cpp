@@ -291,7 +291,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         r = std::move(found);
     }
     if (staged) r.stages.push_back(measure("inflations", input, r.mesh, db, o.feature_angle, since(t0)));
-    if (features && o.optimize && staged) {
+    if (features && o.optimize && staged && !r.interrupted) {
         t0 = std::chrono::steady_clock::now();
         ShapeOptimizeOptions so;
         if (o.progress) so.progress = o.progress;
@@ -338,6 +338,11 @@ public:
             remember();
             if (cur_.nodes.empty()) {
                 res_.complete = true;
+                break;
+            }
+            if (o_.stop && o_.stop->load()) {
+                res_.interrupted = true;
+                res_.stop_reason = "interrupted after " + std::to_string(res_.steps.size()) + " inflations";
                 break;
             }
             if (static_cast<int>(res_.steps.size()) >= o_.max_inflations) {

@@ -38,6 +38,7 @@
 // logged per candidate.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -152,6 +153,11 @@ struct DecomposeOptions {
     /// on tangled meshes, never a mesh for a solver. Ignored with untangle.
     bool keep_inverted = false;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
+    /// Set (by a signal handler, another thread) to stop: the search ends
+    /// before its next step with the mesh as far as it got
+    /// (DecomposeResult::interrupted), and the later stages are skipped.
+    /// May be null.
+    const std::atomic<bool>* stop = nullptr;
 };
 
 /// A stage of the pipeline, as measured at its end.
@@ -213,6 +219,7 @@ struct DecomposeResult {
     long nodes_before = 0, potential_before = 0;
     std::vector<int> nodes_left;   ///< empty when complete
     bool complete = false;
+    bool interrupted = false;      ///< DecomposeOptions::stop was set
     std::string stop_reason;       ///< when not complete
     std::vector<std::string> rejected;  ///< when not complete: every candidate of the last step, with the reason
     long candidates_tried = 0;
