@@ -19,7 +19,7 @@ void add_compare(CLI::App& app) {
     struct Opt {
         std::string a, b;
         double angle = 30, tolerance = 0.005;
-        bool json = false, strict = false;
+        bool json = false, strict = false, drop_cells = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("reference", o->a, "the reference mesh (the input of a decomposition)")->required();
@@ -31,9 +31,10 @@ void add_compare(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::Range(0.0, 1.0));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        const HexMesh a = read_hex_mesh(o->a, o->strict), b = read_hex_mesh(o->b, o->strict);
+        const HexMesh a = read_hex_mesh(o->a, o->strict, o->drop_cells), b = read_hex_mesh(o->b, o->strict, o->drop_cells);
         for (const HexMesh* m : {&a, &b})
             for (auto& w : m->warnings) std::cerr << "hexnode: warning: " << w << "\n";
         if (a.hexes.empty() || b.hexes.empty()) throw InputError((a.hexes.empty() ? o->a : o->b) + ": the mesh has no hexes");

@@ -12,7 +12,7 @@ void add_convert(CLI::App& app) {
     auto* cmd = app.add_subcommand("convert", "Write a hex mesh in another format (by extension: " + mesh_extensions() + ")");
     struct Opt {
         std::string in, out, encoding = "auto";
-        bool strict = false, json = false;
+        bool strict = false, drop_cells = false, json = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
@@ -21,11 +21,12 @@ void add_convert(CLI::App& app) {
                     "auto (the format's default: ASCII .vtk, zlib-compressed .vtu), ascii, binary (.vtk, .vtu) or zlib (.vtu)")
         ->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
         const MeshEncoding encoding = parse_mesh_encoding(o->encoding);
-        const HexMesh m = read_hex_mesh(o->in, o->strict);
+        const HexMesh m = read_hex_mesh(o->in, o->strict, o->drop_cells);
         AtomicFile f(o->out);
         write_hex_mesh(m, o->out, f.stream(), MeshWriteOptions{"hexnode convert of " + o->in, encoding, nullptr});
         f.commit();

@@ -40,7 +40,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = default_database(), json_log, plot;
         DecomposeOptions d;  // the library's defaults, set by the options below
-        bool json = false, partial = false, strict = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
+        bool json = false, partial = false, strict = false, drop_cells = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (" + mesh_extensions() + ")")->required();
@@ -80,11 +80,12 @@ void add_decompose(CLI::App& app) {
                   "system's limit) then stop the search at its next inflation and write the mesh and the log as far as they got");
     cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "the log as JSON");
     cmd->add_option("--json-log", o->json_log, "also write the JSON log to this file (atomically), the report staying text");
     cmd->callback([o] {
         check_mesh_output(o->out);
-        HexMesh m = read_hex_mesh(o->in, o->strict);
+        HexMesh m = read_hex_mesh(o->in, o->strict, o->drop_cells);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         std::unique_ptr<CertificateDb> db;
         if (database_exists(o->db)) db = std::make_unique<CertificateDb>(o->db, DbAccess::read_only);

@@ -19,7 +19,7 @@ namespace {
 
 struct Opt {
     std::string in, out, onto;
-    bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false, quiet = false;
+    bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false, drop_cells = false, quiet = false;
     double feature_angle = 30;
     int max_iterations = 2000, stages = 10;
 };
@@ -27,7 +27,7 @@ struct Opt {
 /// optimize --onto: the pull-back (boundary_pullback.h), its report, exit 3
 /// when it stopped early.
 void pull_back(const Opt& o, HexMesh& m) {
-    const BoundarySurface surface(read_hex_mesh(o.onto, o.strict));
+    const BoundarySurface surface(read_hex_mesh(o.onto, o.strict, o.drop_cells));
     PullbackOptions p;
     p.stages = o.stages;
     p.max_iterations = o.max_iterations;
@@ -132,11 +132,12 @@ void add_optimize(CLI::App& app) {
     cmd->add_option("--stages", o->stages, "with --onto: the stages")->capture_default_str()->check(in_range(kPullbackStages));
     cmd->add_option("--max-iterations", o->max_iterations, "L-BFGS evaluations per continuation step")->capture_default_str()->check(in_range(kOptimizeMaxIterations));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
-        HexMesh m = read_hex_mesh(o->in, o->strict);
+        HexMesh m = read_hex_mesh(o->in, o->strict, o->drop_cells);
         if (!o->onto.empty()) return pull_back(*o, m);
         if (o->keep_shape) return keep_shape(*o, m);
         OptimizeOptions p;

@@ -18,7 +18,7 @@ void add_quality(CLI::App& app) {
     struct Opt {
         std::string mesh, per_hex, metric = "corners", plot, against, encoding = "auto";
         int worst = 10;
-        bool json = false, strict = false;
+        bool json = false, strict = false, drop_cells = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->mesh, "a hex mesh (" + mesh_extensions() + ")")->required();
@@ -31,12 +31,13 @@ void add_quality(CLI::App& app) {
     cmd->add_option("--plot", o->plot, "draw the histogram of the scaled Jacobian as an SVG picture");
     cmd->add_option("--against", o->against, "with --plot: a second mesh (e.g. the decomposed one) whose histogram shares the axes");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         if (!o->per_hex.empty()) check_mesh_output(o->per_hex);
         if (!o->against.empty() && o->plot.empty()) throw InputError("--against draws a second histogram: it needs --plot FILE.svg");
         const MeshEncoding encoding = parse_mesh_encoding(o->encoding);
-        HexMesh m = read_hex_mesh(o->mesh, o->strict);
+        HexMesh m = read_hex_mesh(o->mesh, o->strict, o->drop_cells);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         const QualityMetric metric = o->metric == "verdict" ? QualityMetric::verdict : QualityMetric::corners;
         auto r = quality_report(m, metric, o->worst);
@@ -51,7 +52,7 @@ void add_quality(CLI::App& app) {
         if (!o->plot.empty()) {
             std::vector<QualitySeries> series{{o->mesh, r.per_hex}};
             if (!o->against.empty()) {
-                HexMesh other = read_hex_mesh(o->against, o->strict);
+                HexMesh other = read_hex_mesh(o->against, o->strict, o->drop_cells);
                 series.push_back({o->against, quality_report(other, metric, 0).per_hex});
             }
             AtomicFile f(o->plot);

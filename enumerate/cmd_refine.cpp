@@ -44,18 +44,19 @@ void add_refine(CLI::App& app) {
     struct Opt {
         std::string in, out;
         int levels = 1;
-        bool strict = false, json = false;
+        bool strict = false, drop_cells = false, json = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
     cmd->add_option("-o,--output", o->out, "the refined mesh (" + mesh_extensions() + " by extension), written atomically")->required();
     cmd->add_option("--levels", o->levels, "refinement levels, 0..4 (8^levels times the hexes; refused up front when the result will not fit in memory or on disk)")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
         refinement_size(HexMesh{}, o->levels);  // the range, before the mesh is read
-        const HexMesh m = read_hex_mesh(o->in, o->strict);
+        const HexMesh m = read_hex_mesh(o->in, o->strict, o->drop_cells);
         check_refinement_fits(m, o->levels, o->in, o->out);
         const HexMesh r = refine_hex_mesh(m, o->levels);
         AtomicFile f(o->out);

@@ -17,7 +17,7 @@ void add_scan(CLI::App& app) {
     struct Opt {
         std::string file, db = default_database(), vtk, annotate;
         std::string encoding = "auto";
-        bool json = false, strict = false;
+        bool json = false, strict = false, drop_cells = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->file, "a hex mesh (" + mesh_extensions() + ")")->required();
@@ -28,12 +28,13 @@ void add_scan(CLI::App& app) {
                     "in the legend printed) and curve_valence, cell data scaled_jacobian");
     cmd->add_option("--encoding", o->encoding, "with --annotate: auto, ascii, binary or zlib (.vtu)")->capture_default_str();
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
-        auto j = scan_mesh(o->file, o->strict, o->db);
+        auto j = scan_mesh(o->file, o->strict, o->db, o->drop_cells);
         for (auto& w : j["warnings"]) std::cerr << "hexnode: warning: " << w.get<std::string>() << "\n";
         if (!o->vtk.empty()) {
-            HexMesh m = read_hex_mesh(o->file, o->strict);
+            HexMesh m = read_hex_mesh(o->file, o->strict, o->drop_cells);
             AtomicFile f(o->vtk);
             write_singular_graph_vtk(m, singular_graph(m), f.stream(), "singular graph of " + o->file);
             f.commit();
@@ -42,7 +43,7 @@ void add_scan(CLI::App& app) {
         if (!o->annotate.empty()) {
             check_mesh_output(o->annotate);
             const MeshEncoding encoding = parse_mesh_encoding(o->encoding);
-            HexMesh m = read_hex_mesh(o->file, o->strict);
+            HexMesh m = read_hex_mesh(o->file, o->strict, o->drop_cells);
             const ScanFields sf = scan_fields(m, j);
             legend = "0 none";
             for (size_t i = 0; i < sf.legend.size(); ++i) legend += ", " + std::to_string(i + 1) + " " + sf.legend[i];

@@ -18,7 +18,7 @@ namespace hexnode::cli {
 void add_untangle(CLI::App& app) {
     struct Opt {
         std::string in, out;
-        bool fixed = false, json = false, strict = false;
+        bool fixed = false, json = false, strict = false, drop_cells = false;
         double feature_angle = 30;
     };
     auto* cmd = app.add_subcommand("untangle", "Move vertices until no hex is inverted (the elliptic untangler; the mesh's shape kept)");
@@ -28,10 +28,11 @@ void add_untangle(CLI::App& app) {
     cmd->add_flag("--fixed-boundary", o->fixed, "keep every boundary vertex in place (default: they slide on the mesh's own patches and feature curves)");
     cmd->add_option("--feature-angle", o->feature_angle, "feature edges meet at this angle or more (degrees)")->capture_default_str()->check(CLI::Range(0.001, 179.999));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
+    cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "JSON output");
     cmd->callback([o] {
         check_mesh_output(o->out);
-        HexMesh m = read_hex_mesh(o->in, o->strict);
+        HexMesh m = read_hex_mesh(o->in, o->strict, o->drop_cells);
         for (auto& w : m.warnings) std::cerr << "hexnode: warning: " << w << "\n";
         if (m.hexes.empty()) throw InputError(o->in + ": the mesh has no hexes");
         const HexMesh input = m;

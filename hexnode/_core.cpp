@@ -595,14 +595,15 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
     // --- Hex meshes -----------------------------------------------------------
     mod.def(
         "read_mesh",
-        [](const std::string& path, bool strict) {
-            HexMesh m = read_hex_mesh(path, strict);
+        [](const std::string& path, bool strict, bool drop_cells) {
+            HexMesh m = read_hex_mesh(path, strict, drop_cells);
             warn_all(m.warnings);
             return py::make_tuple(points_array(std::move(m.points)), hexes_array(std::move(m.hexes)));
         },
-        py::arg("path"), py::arg("strict") = false,
-        "(points, hexes) of a hex mesh file (.vtk, .mesh, .msh by extension), 0-based whatever the file's numbering; other cells dropped with a warning, "
-        "or ValueError when strict. ValueError naming the file and line for a malformed file.");
+        py::arg("path"), py::arg("strict") = false, py::arg("drop_cells") = false,
+        "(points, hexes) of a hex mesh file (.vtk, .vtu, .mesh, .msh, .ovm by extension), 0-based whatever the file's numbering. Boundary faces, "
+        "lines and points are dropped; other volume cells (tetrahedra, prisms) raise ValueError unless drop_cells (with a warning); strict refuses "
+        "every cell that is not a hexahedron. ValueError naming the file and line for a malformed file.");
     mod.def(
         "local_mesh",
         [](const py::object& type, bool optimised) {

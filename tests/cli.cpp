@@ -259,6 +259,28 @@ TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps wha
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: volume cells that are not hexahedra are refused, by name, unless --drop-cells", "[cli]") {
+    // Issue 44: a mixed mesh came back from decompose without its tetrahedra, exit 0.
+    const auto dir = fixtures::temp_dir();
+    std::ofstream(dir + "/mixed.vtk") << "# vtk DataFile Version 3.0\nmixed\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9 double\n"
+                                         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n0.5 0.5 2\n"
+                                         "CELLS 3 19\n8 0 1 2 3 4 5 6 7\n5 4 5 6 7 8\n4 0 1 2 3\nCELL_TYPES 3\n12\n14\n9\n";
+    std::string out;
+    for (const std::string& cmd : std::vector<std::string>{"scan", "quality", "convert", "decompose"}) {
+        INFO(cmd);
+        const std::string output = cmd == "convert" ? " -o " + dir + "/x.vtu" : cmd == "decompose" ? " -o " + dir + "/y.vtk" : "";
+        CHECK(fixtures::run(bin + " " + cmd + " " + dir + "/mixed.vtk" + output + " 2>&1", out) == 2);
+        CHECK(out == "hexnode: error: " + dir + "/mixed.vtk: 1 volume cells are not hexahedra (ignored 1 volume cells that are not hexahedra (cell 1 of type 14)): "
+                     "hexnode reads hex meshes, and dropping them changes the part; --drop-cells reads the hexahedra alone\n");
+    }
+    CHECK(!std::filesystem::exists(dir + "/x.vtu"));
+    // Asked for: the pyramid is dropped with a warning; the boundary quad (type 9) silently.
+    REQUIRE(fixtures::run(bin + " quality " + dir + "/mixed.vtk --drop-cells 2>&1", out) == 0);
+    CHECK(out.find("hexnode: warning: " + dir + "/mixed.vtk: ignored 1 volume cells that are not hexahedra (cell 1 of type 14)\n") != std::string::npos);
+    CHECK(out.find("1 hexes, scaled Jacobian") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: the main job writes into its own folder and reproduces the committed results", "[cli]") {
     // Issue 18: run used to rewrite committed files. It writes into --out,
     // in the repository's layout, and compares every file with the committed

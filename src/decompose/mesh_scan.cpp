@@ -48,8 +48,8 @@ Recipe1 recipe_of(CertificateDb* db, const Triangulation& t) {
 
 }  // namespace
 
-nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path) {
-    HexMesh m = read_hex_mesh(path, strict);
+nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path, bool drop_cells) {
+    HexMesh m = read_hex_mesh(path, strict, drop_cells);
     std::unique_ptr<CertificateDb> db;
     if (!db_path.empty() && database_exists(db_path)) db = std::make_unique<CertificateDb>(db_path, DbAccess::read_only);
     else if (!db_path.empty()) m.warnings.push_back("database " + db_path + " not found: every recipe is certified on the fly");

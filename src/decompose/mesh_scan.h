@@ -28,7 +28,7 @@ namespace hexnode {
 /// pair of kinds ("boundary-node", "node-node", "closed", ...). Throws InputError for
 /// an unreadable mesh or a face shared by more than two hexes. Cost: the
 /// mesh's size, plus one canonical form and one recipe per node.
-nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path);
+nlohmann::json scan_mesh(const std::string& path, bool strict, const std::string& db_path, bool drop_cells = false);
 
 class CertificateDb;
 

@@ -31,7 +31,7 @@ namespace hexnode {
 struct HexMesh {
     std::vector<std::array<double, 3>> points;
     std::vector<std::array<int, 8>> hexes;  ///< 0-based corner indices, VTK order
-    long ignored_cells = 0;                 ///< cells of other types (warned about)
+    long ignored_cells = 0;                 ///< volume cells that are not hexahedra, dropped (warned about)
     /// The number the file gives its first vertex: 0 in VTK and in meshes
     /// built in code, 1 in MEDIT. `points` and `hexes` are always 0-based;
     /// reports and messages add this to a vertex index, so that they name

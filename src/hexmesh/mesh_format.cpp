@@ -47,10 +47,18 @@ std::string mesh_extensions() {
 
 std::string mesh_extensions_text() { return "expected " + mesh_extensions(); }
 
-HexMesh read_hex_mesh(const std::string& path, bool strict) {
+HexMesh read_hex_mesh(const std::string& path, bool strict, bool drop_cells) {
     const MeshFormat* f = mesh_format_of(path);
     if (!f) throw InputError(path + ": unknown mesh format (" + mesh_extensions_text() + ")");
-    return f->read(path, strict);
+    HexMesh m = f->read(path, strict);
+    if (m.ignored_cells && !drop_cells) {
+        std::string which;  // the reader's warning, without the path
+        for (const auto& w : m.warnings)
+            if (w.find(" ignored ") != std::string::npos) which = w.substr(w.find(": ignored ") + 2);
+        throw InputError(path + ": " + std::to_string(m.ignored_cells) + " volume cells are not hexahedra (" + which +
+                         "): hexnode reads hex meshes, and dropping them changes the part; --drop-cells reads the hexahedra alone");
+    }
+    return m;
 }
 
 void write_hex_mesh(const HexMesh& m, const std::string& path, std::ostream& out, const std::string& title) {

@@ -59,9 +59,13 @@ std::string mesh_extensions();
 /// "expected .vtk, .mesh or .msh": the extensions, for messages.
 std::string mesh_extensions_text();
 
-/// Read a hex mesh in the format its extension names. Throws InputError
-/// naming the path for an unknown extension, and the reader's errors.
-HexMesh read_hex_mesh(const std::string& path, bool strict = false);
+/// Read a hex mesh in the format its extension names. A mesh with volume
+/// cells that are not hexahedra (tetrahedra, prisms, ...) is refused
+/// unless drop_cells: dropping them changes the part (InputError naming the
+/// path, the count and the first cells); with strict, any cell that is not
+/// a hexahedron is refused by its reader. Throws InputError naming the
+/// path for an unknown extension, and the reader's errors.
+HexMesh read_hex_mesh(const std::string& path, bool strict = false, bool drop_cells = false);
 
 /// Write m in the format the extension of `path` names (the stream is the
 /// caller's, e.g. an AtomicFile's). Throws InputError, before writing

@@ -172,6 +172,11 @@ std::string base64_decode(const std::string& text, size_t begin, size_t end, con
 // ---------------------------------------------------------------------------
 // Hexahedra from VTK cells (both formats).
 
+/// VTK's cells of dimension 0 to 2 (vertex, poly-vertex, line, poly-line,
+/// triangle, strip, polygon, pixel, quad, and their quadratic forms): a
+/// mesh's boundary faces, feature edges or marked points, not its volume.
+bool lower_dimensional(long type) { return (type >= 1 && type <= 9) || (type >= 21 && type <= 23) || type == 28 || type == 30 || type == 36 || type == 37; }
+
 /// Cells as VTK lays them out: cell i's corners are conn[start[i]] up to
 /// conn[start[i + 1]], its type types[i] (flat: a million cells are three
 /// arrays, not a million vectors).
@@ -185,6 +190,7 @@ struct CellList {
 /// m.hexes from the cells and their VTK types: see vtk_mesh.h.
 void keep_hexahedra(CellList& cells, bool strict, const Fail& fail, HexMesh& m, const std::string& path) {
     long relabelled = 0, voxels = 0;
+    std::string examples;  // the first volume cells dropped
     const long np = static_cast<long>(m.points.size());
     m.hexes.reserve(cells.size());
     for (size_t i = 0; i < cells.size(); ++i) {
@@ -207,6 +213,8 @@ void keep_hexahedra(CellList& cells, bool strict, const Fail& fail, HexMesh& m, 
         }
         if (type != kHexahedron) {
             if (strict) fail("cell " + std::to_string(i) + " has type " + std::to_string(type) + ", not 12 (hexahedron), and --strict is on");
+            if (lower_dimensional(type)) continue;  // a boundary face, edge or point: not part of the volume
+            if (m.ignored_cells < 3) examples += (examples.empty() ? "" : ", ") + std::string("cell ") + std::to_string(i) + " of type " + std::to_string(type);
             ++m.ignored_cells;
             continue;
         }
@@ -221,7 +229,9 @@ void keep_hexahedra(CellList& cells, bool strict, const Fail& fail, HexMesh& m, 
         }
         m.hexes.push_back(h);
     }
-    if (m.ignored_cells) m.warnings.push_back(path + ": ignored " + std::to_string(m.ignored_cells) + " cells that are not hexahedra");
+    if (m.ignored_cells)
+        m.warnings.push_back(path + ": ignored " + std::to_string(m.ignored_cells) + " volume cells that are not hexahedra (" + examples +
+                             (m.ignored_cells > 3 ? ", ..." : "") + ")");
     if (voxels) m.warnings.push_back(path + ": read " + std::to_string(voxels) + " voxels (cell type 11) as hexahedra, in the voxel's corner order");
     if (relabelled)
         m.warnings.push_back(path + ": " + std::to_string(relabelled) +

@@ -14,8 +14,10 @@
 //
 // Cells: hexahedra (VTK_HEXAHEDRON = 12) are kept; voxels (11) are read as
 // hexahedra in the voxel's corner order; other cells with 8 corners are read
-// as hexahedra (a warning says so) unless strict; any other cell is counted
-// in HexMesh::ignored_cells with a warning, or refused when strict. Point,
+// as hexahedra (a warning says so) unless strict; cells of lower dimension
+// (points, lines, triangles, quads: boundary annotations) are dropped; any
+// other cell (a tetrahedron, a prism) is counted in HexMesh::ignored_cells
+// with a warning naming the first ones, or refused when strict. Point,
 // cell and field data are skipped on reading. Every failure is an InputError
 // naming the file and the line (legacy, XML markup) or the byte offset
 // (binary data).

@@ -15,6 +15,7 @@ import subprocess
 import sys
 import threading
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -432,15 +433,26 @@ def test_gmsh_writes_what_hexnode_reads(tmp_path):
     for fmt, ext in (("msh41", ".msh"), ("vtk", ".vtk")):
         out = str(tmp_path / ("box" + ext))
         subprocess.run(["gmsh", "-3", str(geo), "-format", fmt, "-o", out, "-v", "1"], check=True, capture_output=True, timeout=120)
-        if ext == ".msh":
-            points, hexes = hexnode.read_mesh(out)  # points, lines and quadrangles dropped silently
-        else:
-            with pytest.warns(UserWarning, match="ignored 98 cells that are not hexahedra"):
-                points, hexes = hexnode.read_mesh(out)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # its points, lines and boundary quads are dropped silently: no warning
+            points, hexes = hexnode.read_mesh(out)
         assert hexes.shape == (27, 8) and points.shape[1] == 3
         q = hexnode.quality(points, hexes)
         assert q["inverted"] == 0 and q["min"] == pytest.approx(1.0)
         assert hexnode.scan(points, hexes)["nodes"] == []
+
+
+def test_volume_cells_that_are_not_hexahedra_are_refused_unless_dropped(tmp_path):
+    points, hexes = grid(1)
+    path = tmp_path / "mixed.vtk"
+    hexnode.write_mesh(str(path), points, hexes)
+    text = path.read_text().replace("CELLS 1 9\n", "CELLS 2 14\n4 0 1 2 4\n").replace("CELL_TYPES 1\n", "CELL_TYPES 2\n10\n")
+    path.write_text(text)
+    with pytest.raises(ValueError, match=r"1 volume cells are not hexahedra \(ignored 1 volume cells that are not hexahedra \(cell 0 of type 10\)\).*--drop-cells"):
+        hexnode.read_mesh(str(path))
+    with pytest.warns(UserWarning, match="cell 0 of type 10"):
+        p, h = hexnode.read_mesh(str(path), drop_cells=True)
+    assert h.shape == (1, 8)
 
 
 def test_annotate_marks_nodes_and_curves():
