@@ -178,14 +178,16 @@ TEST_CASE("vtk_mesh: files laid out as VTK, ParaView and meshio write them", "[v
 
 TEST_CASE("vtk_mesh: bad files are named with the line or byte and refused", "[vtk_mesh]") {
     const std::string dir = fixtures::temp_dir();
-    auto vtu_error = [&](const std::string& text) {
+    // The reader's message on `text` written to `name`, or "(accepted)".
+    auto error_of = [&](HexMesh (*read)(const std::string&, bool), const std::string& name, const std::string& text) {
         try {
-            read_vtu(write_file(dir, "bad.vtu", text));
+            read(write_file(dir, name, text), false);
         } catch (const InputError& e) {
             return std::string(e.what());
         }
         return std::string("(accepted)");
     };
+    auto vtu_error = [&](const std::string& text) { return error_of(read_vtu, "bad.vtu", text); };
     const std::string head = "version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"";
     auto base64 = [](const std::string& bytes) {  // the test's own encoder (the library's is not public)
         static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -233,14 +235,7 @@ TEST_CASE("vtk_mesh: bad files are named with the line or byte and refused", "[v
     CHECK(vtu_error(cube_vtu(head, "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\" " + std::string(kCubePoints) + "</DataArray>\n", kAsciiCells))
               .find("of <DataArray> has no value") != std::string::npos);
     // Legacy files.
-    auto vtk_error = [&](const std::string& text) {
-        try {
-            read_vtk(write_file(dir, "bad.vtk", text));
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string("(accepted)");
-    };
+    auto vtk_error = [&](const std::string& text) { return error_of(read_vtk, "bad.vtk", text); };
     const std::string bin_head = "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n";
     CHECK(vtk_error(bin_head + std::string(40, '\0')) == dir + "/bad.vtk:5: the point count is 8, but only 40 bytes are left in the file");
     CHECK(vtk_error(bin_head + std::string(100, '\0')) == dir + "/bad.vtk:5: the file ends inside the binary data of POINTS (byte 78: 100 of 192 bytes)");
