@@ -340,7 +340,7 @@ public:
                 res_.complete = true;
                 break;
             }
-            if (o_.stop && o_.stop->load()) {
+            if (stopping()) {
                 res_.interrupted = true;
                 res_.stop_reason = "interrupted after " + std::to_string(res_.steps.size()) + " inflations";
                 break;
@@ -352,7 +352,8 @@ public:
             const bool done = step();
             if (o_.progress)
                 o_.progress("decompose: " + std::to_string(res_.steps.size()) + " inflations, " + std::to_string(cur_.nodes.size()) + " nodes left");
-            if (done || restart() || place_by_relaxation() || relax() || take_escape()) continue;
+            // A stop request ends a step between candidates: the top of the loop reports it.
+            if (done || stopping() || restart() || place_by_relaxation() || relax() || take_escape()) continue;
             stop();
             break;
         }
@@ -390,6 +391,10 @@ private:
         kDecomposeMaxBoundaryDistance.check(o.max_boundary_distance);
         kDecomposeRings.check(o.rings);
     }
+
+    /// A stop was asked for (DecomposeOptions::stop): checked between steps
+    /// and between a step's candidates, so it is heeded within one candidate.
+    bool stopping() const { return o_.stop && o_.stop->load(); }
 
     /// No restart is left to take instead of a dead end's other policies.
     bool at_dead_end() const { return restarts_left_ == 0 || path_.empty(); }
@@ -585,7 +590,7 @@ private:
         unplaced_.clear();
         bool taken = false;
         std::vector<char> retry;  // by candidate of pass 0, in order: its sheet did not grow
-        for (int pass = 0; pass < kPasses && !taken; ++pass) {
+        for (int pass = 0; pass < kPasses && !taken && !stopping(); ++pass) {
             if ((pass == 1 && o_.backtracks == 0) || (pass == 2 && !o_.crossing)) continue;
             size_t index = 0;  // candidates of this pass, in order
             for (int ni : order_) {
@@ -593,7 +598,7 @@ private:
                 auto cands = recipe_candidate(n, db_);
                 bool others_added = cands.empty();
                 if (others_added) cands = other_candidates(n, costs_, {}, o_.max_candidates);
-                for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o_.max_candidates) && !taken; ++ci) {
+                for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o_.max_candidates) && !taken && !stopping(); ++ci) {
                     const size_t i = index++;
                     if (pass == 0) retry.push_back(1);
                     // Skipped: used before the search restarted here, or not to retry.
@@ -608,7 +613,7 @@ private:
                         for (auto& x : other_candidates(n, costs_, skip, o_.max_candidates - 1)) cands.push_back(std::move(x));
                     }
                 }
-                if (taken) break;
+                if (taken || stopping()) break;
             }
         }
         singular_ = nullptr;
@@ -638,6 +643,7 @@ private:
         if (unplaced_.empty()) return false;
         if (!input_surface_) input_surface_ = std::make_unique<BoundarySurface>(input_);
         for (auto& u : unplaced_) {
+            if (stopping()) break;
             const auto [before, after, drift] = relax_mesh(u.mesh);
             ++res_.placement_relaxations;
             if (o_.progress)
