@@ -154,6 +154,7 @@ add_executable(hexnode
   enumerate/cmd_minimal.cpp
   enumerate/type_arguments.cpp
   enumerate/cmd_decompose.cpp
+  enumerate/shape_figures.cpp
   enumerate/cmd_enumerate.cpp
   enumerate/cmd_info.cpp
   enumerate/cmd_optimize.cpp

@@ -18,7 +18,7 @@ namespace hexnode::cli {
 namespace {
 
 struct Opt {
-    std::string in, out, onto;
+    std::string in, out, onto, reference;
     bool fixed = false, sliding = false, keep_shape = false, json = false, strict = false, drop_cells = false, quiet = false;
     double feature_angle = 30;
     int max_iterations = 2000, stages = 10;
@@ -27,7 +27,8 @@ struct Opt {
 /// optimize --onto: the pull-back (boundary_pullback.h), its report, exit 3
 /// when it stopped early.
 void pull_back(const Opt& o, HexMesh& m) {
-    const BoundarySurface surface(read_hex_mesh(o.onto, o.strict, o.drop_cells));
+    const HexMesh target = read_hex_mesh(o.onto, o.strict, o.drop_cells);
+    const BoundarySurface surface(target);
     PullbackOptions p;
     p.stages = o.stages;
     p.max_iterations = o.max_iterations;
@@ -38,6 +39,8 @@ void pull_back(const Opt& o, HexMesh& m) {
     AtomicFile f(o.out);
     write_hex_mesh(m, o.out, f.stream(), "hexnode optimize of " + o.in + " onto " + o.onto);
     f.commit();
+    // Measured from the --onto mesh (the original part), unless --reference names another.
+    const ShapeFigures shape = shape_figures(o.onto, target, o.reference, m, o.feature_angle, o.strict, o.drop_cells);
     if (o.json) {
         nlohmann::json j{{"input", o.in},          {"output", o.out},
                          {"onto", o.onto},         {"hexes", m.hexes.size()},
@@ -47,6 +50,7 @@ void pull_back(const Opt& o, HexMesh& m) {
                          {"min_sj_after", r.min_after}, {"evaluations", r.evaluations},
                          {"seconds", r.seconds}};
         if (!r.complete) j["stopped"] = r.stopped;
+        add_shape_json(j, shape);
         std::cout << j.dump(2) << "\n";
     } else {
         const std::string how = r.complete ? "onto " + o.onto + "'s surface in " + std::to_string(o.stages) + " stages"
@@ -54,9 +58,9 @@ void pull_back(const Opt& o, HexMesh& m) {
                                                  " stages done (stopped: " + r.stopped + ")";
         std::cout << format(
                       "%s: %zu hexes, the boundary pulled %s: farthest boundary vertex %.3f%% -> %.3f%% of the diagonal, "
-                      "minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.1f s) -> %s\n",
+                      "minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.1f s; %s) -> %s\n",
                       o.in.c_str(), m.hexes.size(), how.c_str(), 100 * r.distance_before, 100 * r.distance_after, r.min_before, r.min_after, r.evaluations,
-                      r.seconds, o.out.c_str());
+                      r.seconds, shape_text(shape).c_str(), o.out.c_str());
     }
     if (!r.complete) {
         std::cerr << "hexnode: optimize --onto stopped: " << r.stopped << "\n";
@@ -75,12 +79,12 @@ void keep_shape(const Opt& o, HexMesh& m) {
     so.progress = progress.callback();
     const ShapeOptimizeResult r = optimize_keeping_shape(m, features, so);
     progress.done();
-    const ShapeComparison c = compare_shapes(input, m, o.feature_angle);
+    const ShapeFigures shape = shape_figures(o.in, input, o.reference, m, o.feature_angle, o.strict, o.drop_cells);
     AtomicFile f(o.out);
     write_hex_mesh(m, o.out, f.stream(), "hexnode optimize --keep-shape of " + o.in);
     f.commit();
     if (o.json) {
-        std::cout << nlohmann::json{{"input", o.in},
+        nlohmann::json j{{"input", o.in},
                                     {"output", o.out},
                                     {"hexes", m.hexes.size()},
                                     {"keep_shape", true},
@@ -90,20 +94,16 @@ void keep_shape(const Opt& o, HexMesh& m) {
                                     {"corners", r.corners_fixed},
                                     {"curve_vertices", r.curve_vertices},
                                     {"surface_vertices", r.surface_vertices},
-                                    {"boundary_to_input", c.b_to_a},
-                                    {"input_to_boundary", c.a_to_b},
-                                    {"input_features", c.a_features},
-                                    {"input_features_kept", c.a_features_kept},
-                                    {"seconds", r.seconds}}
-                         .dump(2)
-                  << "\n";
+                                    {"seconds", r.seconds}};
+        add_shape_json(j, shape);
+        std::cout << j.dump(2) << "\n";
         return;
     }
     std::cout << format(
                   "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f with its shape kept (%d rounds, %.2f s; %ld corners fixed, %ld vertices on "
-                  "curves, %ld on patches; boundary %.3f%% / %.3f%% off, features %ld of %ld kept) -> %s\n",
-                  o.in.c_str(), m.hexes.size(), r.before, r.after, r.rounds, r.seconds, r.corners_fixed, r.curve_vertices, r.surface_vertices, 100 * c.b_to_a,
-                  100 * c.a_to_b, c.a_features_kept, c.a_features, o.out.c_str());
+                  "curves, %ld on patches; %s) -> %s\n",
+                  o.in.c_str(), m.hexes.size(), r.before, r.after, r.rounds, r.seconds, r.corners_fixed, r.curve_vertices, r.surface_vertices,
+                  shape_text(shape).c_str(), o.out.c_str());
 }
 
 }  // namespace
@@ -126,7 +126,10 @@ void add_optimize(CLI::App& app) {
         ->excludes("--fixed-boundary")
         ->excludes("--sliding-boundary")
         ->excludes("--onto");
-    cmd->add_option("--feature-angle", o->feature_angle, "with --keep-shape: feature edges meet at this angle or more (degrees)")
+    cmd->add_option("--reference", o->reference,
+                    "measure the boundary, both ways, from this mesh (the original part, before decompose; default: the input, or with --onto "
+                    "the --onto mesh)");
+    cmd->add_option("--feature-angle", o->feature_angle, "feature edges meet at this angle or more (degrees; --keep-shape's features, and the report's)")
         ->capture_default_str()
         ->check(CLI::Range(0.001, 179.999));
     cmd->add_option("--stages", o->stages, "with --onto: the stages")->capture_default_str()->check(in_range(kPullbackStages));
@@ -146,8 +149,10 @@ void add_optimize(CLI::App& app) {
         p.max_iterations = o->max_iterations;
         Progress progress(o->quiet);
         p.progress = progress.callback();
+        const HexMesh input = m;
         auto r = optimize_mesh(m, p);
         progress.done();
+        const ShapeFigures shape = shape_figures(o->in, input, o->reference, m, o->feature_angle, o->strict, o->drop_cells);
         AtomicFile f(o->out);
         write_hex_mesh(m, o->out, f.stream(), "hexnode optimize of " + o->in);
         f.commit();
@@ -164,17 +169,19 @@ void add_optimize(CLI::App& app) {
                              {"boundary_drift", r.boundary_drift},
                              {"seconds", r.seconds}};
             if (o->sliding) j["sliding_boundary"] = true, j["surface_distance"] = r.surface_distance, j["fixed_features"] = r.fixed_features;
+            add_shape_json(j, shape);
             std::cout << j.dump(2) << "\n";
             return;
         }
         std::string moved;
         if (o->sliding)
-            moved = format("; the boundary slid up to %.2f%% of the diagonal, %.3f%% off its surface (%ld corner and edge vertices fixed)",
+            moved = format("; the boundary slid up to %.2f%% of the diagonal, %.3f%% off this mesh's surface (%ld corner and edge vertices fixed)",
                           100 * r.boundary_drift, 100 * r.surface_distance, r.fixed_features);
         else if (!o->fixed)
             moved = format("; the boundary moved up to %.2f%% of the diagonal", 100 * r.boundary_drift);
-        std::cout << format("%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s) -> %s\n",
-                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, moved.c_str(), o->out.c_str());
+        std::cout << format("%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f (%ld evaluations, %.2f s; shortest edge %.3g of its length%s; %s) -> %s\n",
+                      o->in.c_str(), m.hexes.size(), r.before, r.after, r.evaluations, r.seconds, r.shortest_edge_ratio, moved.c_str(),
+                      shape_text(shape).c_str(), o->out.c_str());
     });
 }
 

@@ -17,7 +17,7 @@ namespace hexnode::cli {
 
 void add_untangle(CLI::App& app) {
     struct Opt {
-        std::string in, out;
+        std::string in, out, reference;
         bool fixed = false, json = false, strict = false, drop_cells = false;
         double feature_angle = 30;
     };
@@ -26,6 +26,7 @@ void add_untangle(CLI::App& app) {
     cmd->add_option("mesh", o->in, "a hex mesh (" + mesh_extensions() + ")")->required();
     cmd->add_option("-o,--output", o->out, "the untangled mesh (" + mesh_extensions() + " by extension), written atomically; nothing is written when it fails")->required();
     cmd->add_flag("--fixed-boundary", o->fixed, "keep every boundary vertex in place (default: they slide on the mesh's own patches and feature curves)");
+    cmd->add_option("--reference", o->reference, "measure the boundary, both ways, from this mesh (the original part; default: the input)");
     cmd->add_option("--feature-angle", o->feature_angle, "feature edges meet at this angle or more (degrees)")->capture_default_str()->check(CLI::Range(0.001, 179.999));
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
@@ -46,26 +47,23 @@ void add_untangle(CLI::App& app) {
             r = untangle_keeping_shape(m, features);
         }
         const long left = static_cast<long>(inverted_hexes(m).size());
-        const ShapeComparison c = compare_shapes(input, m, o->feature_angle);
+        const ShapeFigures shape = shape_figures(o->in, input, o->reference, m, o->feature_angle, o->strict, o->drop_cells);
         if (r.ok) {
             AtomicFile f(o->out);
             write_hex_mesh(m, o->out, f.stream(), "hexnode untangle of " + o->in);
             f.commit();
         }
         if (o->json) {
-            std::cout << nlohmann::json{{"input", o->in},          {"output", r.ok ? o->out : ""},  {"hexes", m.hexes.size()},
+            nlohmann::json j{{"input", o->in},          {"output", r.ok ? o->out : ""},  {"hexes", m.hexes.size()},
                                         {"fixed_boundary", o->fixed}, {"inverted_before", inverted}, {"inverted_after", left},
                                         {"min_sj_before", r.before}, {"min_sj_after", r.after},     {"steps", r.steps},
-                                        {"evaluations", r.evaluations}, {"boundary_to_input", c.b_to_a}, {"input_to_boundary", c.a_to_b},
-                                        {"input_features", c.a_features}, {"input_features_kept", c.a_features_kept}, {"untangled", r.ok}}
-                             .dump(2)
-                      << "\n";
+                                        {"evaluations", r.evaluations}, {"untangled", r.ok}};
+            add_shape_json(j, shape);
+            std::cout << j.dump(2) << "\n";
         } else {
-            std::cout << format("%s: %zu hexes, %ld -> %ld inverted, minimum scaled Jacobian %.4f -> %.4f (%d steps, %ld evaluations; %s; boundary "
-                                "%.3f%% / %.3f%% off, features %ld of %ld kept)%s%s\n",
+            std::cout << format("%s: %zu hexes, %ld -> %ld inverted, minimum scaled Jacobian %.4f -> %.4f (%d steps, %ld evaluations; %s; %s)%s%s\n",
                                 o->in.c_str(), m.hexes.size(), inverted, left, r.before, r.after, r.steps, r.evaluations,
-                                o->fixed ? "boundary fixed" : "its shape kept", 100 * c.b_to_a, 100 * c.a_to_b, c.a_features_kept, c.a_features,
-                                r.ok ? " -> " : "", r.ok ? o->out.c_str() : "");
+                                o->fixed ? "boundary fixed" : "its shape kept", shape_text(shape).c_str(), r.ok ? " -> " : "", r.ok ? o->out.c_str() : "");
         }
         if (!r.ok) {
             std::cerr << "hexnode: untangle: " << left << " hexes are still inverted; nothing written"

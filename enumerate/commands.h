@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "certificate_db.h"
+#include "hex_mesh.h"
 #include "generator.h"
 #include "option_range.h"
 #include "reader.h"
+#include "shape_comparison.h"
 #include "signature.h"
 #include "triangulation.h"
 
@@ -159,6 +161,25 @@ private:
 /// (by extension) at a path that can be written (check_output_path).
 /// InputError otherwise.
 void check_mesh_output(const std::string& out);
+
+/// The boundary of a command's result measured against a reference mesh
+/// (the command's input, or the original part given with --reference):
+/// both ways and the reference's feature edges (shape_comparison.h). Issue
+/// 44: every report measures from the original, both ways.
+struct ShapeFigures {
+    std::string reference;  ///< the reference's path, as given
+    ShapeComparison c;      ///< compare_shapes(reference, result)
+};
+/// Measures `result` against `reference` (read from reference_path when
+/// that is not empty, else `input`, whose path is input_path). Throws
+/// InputError for a reference that cannot be read or has no boundary.
+ShapeFigures shape_figures(const std::string& input_path, const HexMesh& input, const std::string& reference_path, const HexMesh& result,
+                           double feature_angle, bool strict, bool drop_cells);
+/// "boundary 0.426% / 0.359% off (to / from bone.mesh), features 162 of 173 kept".
+std::string shape_text(const ShapeFigures& f);
+/// Adds "reference", "boundary_to_input", "input_to_boundary",
+/// "input_features" and "input_features_kept" ("input": the reference).
+void add_shape_json(nlohmann::json& j, const ShapeFigures& f);
 
 /// printf into a std::string of whatever length it needs (a report line
 /// holding a long path or long coordinates is never cut).

@@ -497,7 +497,10 @@ TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimi
     REQUIRE(fixtures::run(bin + " local-mesh '(1,3,3)' --placed -o " + dir + "/t.vtk", out) == 0);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/o.vtk", out) == 0);
     CHECK(out.find("10 hexes, minimum scaled Jacobian 0.5231 -> 0.8371 (") != std::string::npos);
-    CHECK(out.find("; the boundary moved up to 18.48% of the diagonal) -> " + dir + "/o.vtk") != std::string::npos);
+    // Issue 44: the boundary measured both ways from the input (here the
+    // mesh given), with its feature edges.
+    CHECK(out.find("; the boundary moved up to 18.48% of the diagonal; boundary 7.162% / 15.884% off (to / from " + dir + "/t.vtk), features 0 of 40 kept) -> " +
+                   dir + "/o.vtk") != std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/f.vtk --fixed-boundary", out) == 0);
     CHECK(out.find("minimum scaled Jacobian 0.5231 -> 0.5314 (") != std::string::npos);
     CHECK(out.find("boundary moved") == std::string::npos);
@@ -510,7 +513,8 @@ TEST_CASE("cli: optimize says how far a free boundary moved", "[cli][mesh_optimi
     // and how far off its surface it went.
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/s.vtk --sliding-boundary", out) == 0);
     CHECK(out.find("minimum scaled Jacobian 0.5231 -> 0.6790 (") != std::string::npos);
-    CHECK(out.find("; the boundary slid up to 7.32% of the diagonal, 2.975% off its surface (25 corner and edge vertices fixed)) -> ") != std::string::npos);
+    CHECK(out.find("; the boundary slid up to 7.32% of the diagonal, 2.975% off this mesh's surface (25 corner and edge vertices fixed); boundary 2.975% / "
+                   "2.586% off (to / from " + dir + "/t.vtk), features 31 of 40 kept) -> ") != std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/t.vtk -o " + dir + "/s.vtk --sliding-boundary --json", out) == 0);
     const auto k = nlohmann::json::parse(out);
     CHECK(k["sliding_boundary"] == true);
@@ -530,12 +534,27 @@ TEST_CASE("cli: optimize --onto pulls a moved boundary back onto the input's sur
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk", out) == 0);
     CHECK(out.find("12 hexes, the boundary pulled onto " + dir + "/t.vtk's surface in 10 stages: farthest boundary vertex 7.755% -> 0.000% of the "
                    "diagonal, minimum scaled Jacobian 0.9079 -> 0.5934 (") != std::string::npos);
+    // Every vertex is back on the surface, but not the edges and faces
+    // between them: the two-sided figures from the --onto mesh say so.
+    CHECK(out.find(" s; boundary 5.223% / 13.120% off (to / from " + dir + "/t.vtk), features 4 of 42 kept) -> " + dir + "/p.vtk") != std::string::npos);
     REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --onto " + dir + "/t.vtk -o " + dir + "/p.vtk --json", out) == 0);
     const auto j = nlohmann::json::parse(out);
     CHECK(j["complete"] == true);
     CHECK(j["stages_done"] == 10);
     CHECK(j["distance_after"].get<double>() < 1e-12);
+    CHECK(j["reference"] == dir + "/t.vtk");
+    CHECK(j["boundary_to_input"].get<double>() == Approx(0.05223).margin(1e-5));
+    CHECK(j["input_to_boundary"].get<double>() == Approx(0.13120).margin(1e-5));
     CHECK_FALSE(j.contains("stopped"));
+    // --reference measures from another mesh: the free optimisation's
+    // result slid, measured from the part before it moved.
+    REQUIRE(fixtures::run(bin + " optimize " + dir + "/o.vtk --sliding-boundary --reference " + dir + "/t.vtk -o " + dir + "/r.vtk --json", out) == 0);
+    const auto k = nlohmann::json::parse(out);
+    CHECK(k["reference"] == dir + "/t.vtk");
+    CHECK(k["boundary_to_input"].get<double>() == Approx(0.07755).margin(1e-5));  // not the 0.02% it slid off its own surface
+    CHECK(k["surface_distance"].get<double>() < 0.001);
+    CHECK(k["input_features_kept"] == 0);
+    CHECK(fixtures::run(bin + " optimize " + dir + "/o.vtk --reference " + dir + "/absent.vtk -o " + dir + "/x.vtk 2>&1", out) == 2);
     REQUIRE(fixtures::run(bin + " quality " + dir + "/p.vtk", out) == 0);
     CHECK(out.find("min 0.5934") != std::string::npos);
     CHECK(out.find(", 0 inverted") != std::string::npos);

@@ -128,7 +128,7 @@ const Example kExamples[] = {
      "'s surface in 10 stages: farthest boundary vertex 0.115% -> 0.000% of the diagonal, minimum scaled Jacobian 0.9365 -> 0.9365"},
     {R"~(build/hexnode refine /tmp/decomposed.vtk -o /tmp/fine.vtk --levels 1)~", 0, "36 hexes -> 288 hexes, 469 points -> "},
     {R"~(build/hexnode untangle /tmp/decomposed.vtk -o /tmp/untangled.vtk)~", 0,
-     "/tmp/decomposed.vtk: 36 hexes, 0 -> 0 inverted, minimum scaled Jacobian 0.9249 -> 0.9249 (0 steps, 0 evaluations; its shape kept; boundary 0.000% / 0.000% off, features 57 of 57 kept) -> "},
+     "/tmp/decomposed.vtk: 36 hexes, 0 -> 0 inverted, minimum scaled Jacobian 0.9249 -> 0.9249 (0 steps, 0 evaluations; its shape kept; boundary 0.000% / 0.000% off (to / from "},
     {R"~(build/hexnode decompose ../shared/meshes/Lpadded.vtk -o /tmp/L.vtk)~", 0,
      "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7179, boundary 0.468% / 0.617% off (to / from the input), features 52 of 60 kept, "},
     {R"~(build/hexnode compare ../shared/meshes/Lpadded.vtk /tmp/L.vtk)~", 0,
