@@ -910,7 +910,8 @@ public:
     }
 
     /// 6. Positions: each copy moves 0.3 of the way towards the centroid of
-    /// its region's hexes (a boundary copy then onto its constraint); where
+    /// its region's hexes (keeping the shape, a boundary copy instead along
+    /// its region's boundary, 6a, then onto its constraint); where
     /// that inverts a hex, the vertices of the touched hexes (the sheet's
     /// vertices, their copies and their neighbours; corners stay) are
     /// untangled, each judged by all of its hexes: the vertex search, then,
@@ -983,6 +984,7 @@ public:
                         }
                     }
             index_movable();
+            slide_boundary_copies();
             for (int i = 0; i < ns_; ++i)
                 for (int x : copy_id_[i])
                     if (constrained(x)) out_.points[x] = features_->project(constraint_[x], out_.points[x]);
@@ -1015,6 +1017,89 @@ public:
         return placed;
     }
 
+    /// 6a. Keeping the shape. The region's centroid, projected onto a curve
+    /// or a patch, can land on the other side of the sheet or back on the
+    /// sheet vertex itself (where a curve crossing the sheet bends, or
+    /// ends): two corners of a new hex then coincide and no search
+    /// unflattens it (bone, knob: "scaled Jacobian -0.000"). There a
+    /// boundary copy slides along the boundary of its own region instead:
+    /// kOffset of the way towards the mean of its boundary neighbours off
+    /// the sheet (on a curve, of those along the same curve), projected.
+    /// A copy on a curve with no edge of it in its region (the curve runs
+    /// along the sheet, or ends at it) leaves the curve for its patch while
+    /// another copy keeps the curve (the first side's vertex, where none
+    /// has an edge of it).
+    void slide_boundary_copies() {
+        std::vector<std::vector<int>> around(out_.points.size());  // boundary neighbours of the copies
+        std::vector<std::vector<int>> patches(out_.points.size());  // the patches of their boundary faces
+        std::vector<char> is_copy(out_.points.size(), 0);
+        for (int i = 0; i < ns_; ++i)
+            for (int x : copy_id_[i]) is_copy[x] = 1;
+        for (size_t h = 0; h < out_.hexes.size(); ++h)
+            for (int f = 0; f < 6; ++f) {
+                if (out_.face_patch[h][f] < 0) continue;
+                for (int k = 0; k < 4; ++k) {
+                    const int x = out_.hexes[h][kHexFace[f][k]];
+                    if (!is_copy[x]) continue;
+                    patches[x].push_back(out_.face_patch[h][f]);
+                    for (int y : {out_.hexes[h][kHexFace[f][(k + 1) % 4]], out_.hexes[h][kHexFace[f][(k + 3) % 4]]})
+                        if (!is_copy[y]) around[x].push_back(y);
+                }
+            }
+        // Whether the boundary edge from sheet vertex v (at p) to y runs along
+        // x's curve: a crease a|a through the edge's midpoint, or a curve
+        // a|b to a vertex on both patches.
+        auto along_curve = [&](int x, const vec3::V3& p, int y) {
+            const auto& c = constraint_[x];
+            if (c.a == c.b) return features_->on_crease(c.a, vec3::scale(vec3::add(p, out_.points[y]), 0.5));
+            const auto& at = patches_at_[y];
+            return std::binary_search(at.begin(), at.end(), c.a) && std::binary_search(at.begin(), at.end(), c.b);
+        };
+        for (int i = 0; i < ns_; ++i) {
+            const auto& p = m_.points[sheet_vertices_[i]];
+            std::vector<int> off_curve;  // copies on a curve without an edge of it in their region
+            bool curve_kept = false;
+            std::vector<std::pair<int, std::vector<int>>> targets;  // copy, the neighbours it slides towards
+            for (int x : copy_id_[i]) {
+                if (!constrained(x) || pinned(x) || around[x].empty()) continue;
+                auto& near = around[x];
+                std::sort(near.begin(), near.end());
+                near.erase(std::unique(near.begin(), near.end()), near.end());
+                std::vector<int> along;
+                if (constraint_[x].kind == VertexConstraint::Kind::curve) {
+                    for (int y : near)
+                        if (along_curve(x, p, y)) along.push_back(y);
+                    if (along.empty()) {
+                        off_curve.push_back(x);
+                    } else {
+                        curve_kept = true;
+                    }
+                }
+                targets.emplace_back(x, along.empty() ? near : along);
+            }
+            // Where no copy has an edge of the curve (it runs along the sheet,
+            // or ends at v), the first side's vertex keeps it.
+            if (!curve_kept) off_curve.erase(std::remove(off_curve.begin(), off_curve.end(), sheet_vertices_[i]), off_curve.end());
+            for (int x : off_curve) {
+                auto& at = patches[x];
+                std::sort(at.begin(), at.end());
+                at.erase(std::unique(at.begin(), at.end()), at.end());
+                if (at.size() == 1) constraint_[x] = {VertexConstraint::Kind::surface, at[0], -1, {0, 0, 0}};
+            }
+            // The slide replaces the centroid's move only where that one is
+            // short or goes the other way: elsewhere the boundary keeps closer
+            // to the input's vertices (a slide cuts more of its kinks).
+            for (auto& [x, to] : targets) {
+                vec3::V3 c{0, 0, 0};
+                for (int y : to) c = vec3::add(c, out_.points[y]);
+                c = vec3::scale(c, 1.0 / to.size());
+                const vec3::V3 slide = vec3::sub(features_->project(constraint_[x], vec3::add(p, vec3::scale(vec3::sub(c, p), kOffset))), p);
+                const vec3::V3 moved = vec3::sub(features_->project(constraint_[x], out_.points[x]), p);
+                if (vec3::dot(moved, slide) < kShortMove * vec3::dot(slide, slide)) out_.points[x] = vec3::add(p, slide);
+            }
+        }
+    }
+
     /// For each sheet vertex v, its copies (Inflated::copies).
     std::vector<std::pair<int, int>> copies() const {
         std::vector<std::pair<int, int>> c;
@@ -1030,6 +1115,7 @@ public:
     HexMesh& mesh() { return out_; }
 
     static constexpr double kOffset = 0.3;  // how far a copy moves towards its region's centroid
+    static constexpr double kShortMove = 0.25;  // 6a: a boundary copy slides where its move along the slide is shorter than this part of it
     int crossing_hexes = 0, triple_hexes = 0, rings_used = 1;
     std::string placement_failure;
 
