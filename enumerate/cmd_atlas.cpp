@@ -30,16 +30,17 @@ std::vector<std::string> mesh_files(const std::vector<std::string>& given) {
 }
 
 nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper,
-                           const std::vector<std::string>& meshes) {
+                           const std::vector<std::string>& meshes, bool quiet) {
     if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist: " + database_advice());
     CertificateDb db(db_path, DbAccess::read_only);
     AtlasOptions a;
     a.max_n = max_n;
     a.paper = paper;
     a.meshes = mesh_files(meshes);
-    if (stderr_is_terminal()) a.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+    Progress progress(quiet);
+    a.progress = progress.callback();
     auto r = write_atlas(db, out, a);
-    if (a.progress) std::cerr << "\r\033[K";
+    progress.done();
     for (auto& w : r.warnings) std::cerr << "hexnode: warning: " << w << "\n";
     return {{"dir", out},
             {"types", r.types},
@@ -59,7 +60,7 @@ void add_atlas(CLI::App& app) {
     struct Opt {
         std::string db = default_database(), out;
         int max_n = 9;
-        bool no_paper = false, json = false;
+        bool no_paper = false, json = false, quiet = false;
         std::vector<std::string> meshes;
     };
     auto o = std::make_shared<Opt>();
@@ -69,8 +70,9 @@ void add_atlas(CLI::App& app) {
     cmd->add_option("--meshes", o->meshes, "hex meshes (.vtk, .mesh) or folders of them whose node types are added");
     cmd->add_flag("--no-paper", o->no_paper, "leave out the paper's types");
     cmd->add_flag("--json", o->json, "the report as JSON");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->callback([o] {
-        auto j = build_atlas(o->db, o->out, o->max_n, !o->no_paper, o->meshes);
+        auto j = build_atlas(o->db, o->out, o->max_n, !o->no_paper, o->meshes, o->quiet);
         if (o->json) {
             std::cout << j.dump(2) << "\n";
             return;

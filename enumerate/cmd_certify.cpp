@@ -18,7 +18,7 @@ void add_certify(CLI::App& app) {
     struct Opt {
         int max_n = 0, max_valence = 0, slack = 2, explore_slack = 0, threads = 0, max_leaf_valence = 0;
         double commit_seconds = 5;
-        bool minimal = false, resume = false, json = false;
+        bool minimal = false, resume = false, json = false, quiet = false;
         std::string db, order = "best";
     };
     auto o = std::make_shared<Opt>();
@@ -42,6 +42,7 @@ void add_certify(CLI::App& app) {
         ->check(CLI::Range(0.0, 3600.0));
     cmd->add_option("--threads", o->threads, "threads for the enumeration (default: all cores)")->check(in_range(kThreads));
     cmd->add_flag("--json", o->json, "the report as JSON");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->callback([o] {
         CertifyOptions c;
         c.max_n = o->max_n;
@@ -57,8 +58,8 @@ void add_certify(CLI::App& app) {
         const bool fresh = !database_exists(o->db);
         if (!fresh && !o->resume) throw InputError(o->db + " exists: pass --resume to continue it, or remove it to start afresh");
         CertificateDb db(o->db, DbAccess::create);
-        const bool tty = stderr_is_terminal();
-        if (tty) c.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+        Progress progress(o->quiet);
+        c.progress = progress.callback();
         const std::string bounds = class_bounds(c);
         CertifyReport rep;
         try {
@@ -69,7 +70,7 @@ void add_certify(CLI::App& app) {
             if (fresh && db.count_types() == 0) std::filesystem::remove(o->db);
             throw;
         }
-        if (tty) std::cerr << "\r\033[K";
+        progress.done();
         if (o->json) {
             std::cout << certify_report_json(rep, c, o->db).dump(2) << "\n";
         } else {

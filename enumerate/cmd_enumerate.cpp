@@ -81,7 +81,7 @@ void add_enumerate(CLI::App& app) {
                                    "one per isomorphism class, M <= n <= N");
     struct Opt {
         int max_n = 0, min_n = 4, max_valence = 0, threads = 0;
-        bool oriented = false, json = false, yes = false;
+        bool oriented = false, json = false, yes = false, quiet = false;
         std::string part = "1/1", format = "planar_code", out = "-";
     };
     auto o = std::make_shared<Opt>();
@@ -94,6 +94,7 @@ void add_enumerate(CLI::App& app) {
     cmd->add_option("-o,--output", o->out, "output file (written atomically), - for standard output")->capture_default_str();
     cmd->add_option("--threads", o->threads, "worker threads (default: all cores); the output order does not depend on it")->check(in_range(kThreads));
     cmd->add_flag("--json", o->json, "counts as JSON (on standard output with --format count, else on standard error)");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_flag("--yes", o->yes, "run even when the estimate is more than a day of work");
     cmd->callback([o] {
         GeneratorOptions g;
@@ -127,18 +128,15 @@ void add_enumerate(CLI::App& app) {
             };
         const auto t0 = std::chrono::steady_clock::now();
         auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-        const bool tty = stderr_is_terminal();
+        Progress lines(o->quiet);
         std::function<void(uint64_t)> progress;
-        if (tty)
-            progress = [&](uint64_t k) {
-                std::cerr << "\renumerate: " << k << " classes, " << static_cast<long>(seconds()) << " s" << std::flush;
-            };
+        if (auto say = lines.callback()) progress = [say](uint64_t k) { say("enumerate: " + std::to_string(k) + " classes"); };
         auto counts = f == Format::count
                           ? generate(g, nullptr, progress)
                           : generate_serialised(
                                 g, ser, [&](const std::string& s) { out.write(s.data(), static_cast<std::streamsize>(s.size())); },
                                 progress);
-        if (tty) std::cerr << "\r\033[K";
+        lines.done();
         const double secs = seconds();
         nlohmann::json j;
         j["max_vertices"] = g.max_n;
@@ -160,7 +158,7 @@ void add_enumerate(CLI::App& app) {
             }
         } else if (o->json) {
             std::cerr << j.dump(2) << "\n";
-        } else if (!to_stdout || tty) {
+        } else if (!to_stdout || stderr_is_terminal()) {
             std::cerr << "enumerate: " << counts.total() << " classes in " << secs << " s\n";
         }
         file.commit();

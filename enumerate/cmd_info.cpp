@@ -60,6 +60,7 @@ Progress::Progress(bool quiet) : tty_(stderr_is_terminal()), quiet_(quiet), star
 std::function<void(const std::string&)> Progress::callback() {
     if (quiet_) return nullptr;
     return [this](const std::string& s) {
+        std::lock_guard<std::mutex> lock(mu_);
         if (tty_) {
             std::cerr << "\r\033[K" << s << std::flush;
             return;

@@ -39,7 +39,7 @@ void add_minimal(CLI::App& app) {
         int slack = 2, universe = 0, max_splits = 12;
         double time_limit = 0, min_quality = 0;
         long max_memory = 0;
-        bool json = false, all = false;
+        bool json = false, all = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("type", o->what, "a signature or a file")->required();
@@ -53,6 +53,7 @@ void add_minimal(CLI::App& app) {
     cmd->add_option("--time-limit", o->time_limit, "seconds per search (0: none)");
     cmd->add_option("--max-memory", o->max_memory, "MB of resident memory (default: half of the machine)");
     cmd->add_flag("--json", o->json, "JSON output");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->callback([o] {
         const TreeOrder order = parse_tree_order(o->order);
         if (order == TreeOrder::first) throw InputError("minimal: --order first is not an order (use splits or best)");
@@ -60,7 +61,7 @@ void add_minimal(CLI::App& app) {
         if (types.empty()) throw InputError("no type with signature " + o->what);
         nlohmann::json all = nlohmann::json::array();
         bool all_found = true, any_limit = false;
-        const bool tty = stderr_is_terminal();
+        Progress progress(o->quiet);
         for (auto& t : types) {
             MinimalOptions mo;
             mo.max_vertices = o->universe > 0 ? o->universe : t.n() + o->slack;
@@ -68,7 +69,7 @@ void add_minimal(CLI::App& app) {
             mo.min_quality = o->min_quality;
             mo.time_limit = o->time_limit;
             mo.max_memory_mb = o->max_memory > 0 ? o->max_memory : machine_memory_mb() / 2;
-            if (tty) mo.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+            mo.progress = progress.callback();
             std::vector<ParetoPoint> points;
             MinimalTree m;
             if (o->all || order == TreeOrder::best) {
@@ -78,7 +79,7 @@ void add_minimal(CLI::App& app) {
             } else {
                 m = minimal_tree(t, mo);
             }
-            if (tty) std::cerr << "\r\033[K";
+            progress.done();
             nlohmann::json j = minimal_json(t, m, mo);
             j["order"] = name(order);
             // On a limit, the best tree at hand: the quick one (Proposition 1, then any shrinking split).

@@ -49,7 +49,7 @@ void add_prove(CLI::App& app) {
         int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
         std::string part = "1/1", checkpoint, out, certificates, db = default_database();
         std::vector<std::string> merge;
-        bool json = false;
+        bool json = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--max-vertices,-N", o->max_n, "N")->check(in_range(kProveMaxN));
@@ -65,6 +65,7 @@ void add_prove(CLI::App& app) {
     cmd->add_option("-o,--output", o->out, "write the report (JSON) here, atomically");
     cmd->add_option("--merge", o->merge, "merge part reports (written with --part) instead of running");
     cmd->add_flag("--json", o->json, "print the report as JSON");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->callback([o] {
         nlohmann::json j;
         if (!o->merge.empty()) {
@@ -93,10 +94,11 @@ void add_prove(CLI::App& app) {
             p.checkpoint = o->checkpoint;
             if (o->certificates == "-") throw InputError("--certificates needs a file name: each chunk's frame is written beside it first");
             p.certificates = o->certificates;
-            if (stderr_is_terminal()) p.progress = [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; };
+            Progress progress(o->quiet);
+            p.progress = progress.callback();
             const auto t0 = std::chrono::steady_clock::now();
             j = prove(p);
-            if (stderr_is_terminal()) std::cerr << "\r\033[K";
+            progress.done();
             j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             j["threads"] = p.threads;
             j["command"] = "hexnode prove --max-vertices " + std::to_string(o->max_n) + " --min-vertices " + std::to_string(o->min_n) +

@@ -15,7 +15,7 @@
 namespace hexnode::cli {
 
 TablesWritten write_tables(const std::string& db_path, const std::string& prove_path, const std::string& out_dir,
-                           const std::optional<std::string>& meshes) {
+                           const std::optional<std::string>& meshes, bool quiet) {
     if (!database_exists(db_path)) throw InputError("database " + db_path + " does not exist: " + database_advice());
     CertificateDb db(db_path, DbAccess::read_only);
     nlohmann::json prove;
@@ -36,12 +36,9 @@ TablesWritten write_tables(const std::string& db_path, const std::string& prove_
                                std::max(1u, std::thread::hardware_concurrency()));
     TablesWritten w;
     if (meshes) {
-        const bool tty = stderr_is_terminal();
-        auto rows = measure_table1(&db, *meshes,
-                                   tty ? [](const std::string& s) { std::cerr << "\r\033[K" << s << std::flush; }
-                                       : std::function<void(const std::string&)>(),
-                                   static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u)));
-        if (tty) std::cerr << "\r\033[K";
+        Progress progress(quiet);
+        auto rows = measure_table1(&db, *meshes, progress.callback(), static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u)));
+        progress.done();
         Table t = table1_scaled_jacobian(rows, *meshes);
         t.notes.push_back("source: database " + db_path + ", meshes " + *meshes + "; regenerate with: hexnode tables --db " + db_path +
                           " --meshes " + *meshes + " --out paper_tables");
@@ -66,7 +63,7 @@ void add_tables(CLI::App& app) {
     struct Opt {
         std::string db = default_database(), prove = "results/prove-n17.json", out = "paper_tables";
         std::string meshes = "../shared/meshes";
-        bool json = false, no_table1 = false;
+        bool json = false, no_table1 = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("--db", o->db, "certificate database")->capture_default_str();
@@ -77,8 +74,9 @@ void add_tables(CLI::App& app) {
         ->capture_default_str();
     cmd->add_flag("--no-table1", o->no_table1, "skip table1_scaled_jacobian (about a minute of optimisation)");
     cmd->add_flag("--json", o->json, "list the files written as JSON");
+    cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->callback([o] {
-        auto w = write_tables(o->db, o->prove, o->out, o->no_table1 ? std::nullopt : std::optional<std::string>(o->meshes));
+        auto w = write_tables(o->db, o->prove, o->out, o->no_table1 ? std::nullopt : std::optional<std::string>(o->meshes), o->quiet);
         if (o->json) {
             std::cout << nlohmann::json{{"files", w.files}, {"table1_scaled_jacobian", w.table1}}.dump(2) << "\n";
             return;

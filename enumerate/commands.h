@@ -6,6 +6,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -76,7 +77,9 @@ void add_untangle(CLI::App& app);
 void add_refine(CLI::App& app);
 void add_convert(CLI::App& app);
 /// The atlas (atlas.h) from a database path and mesh files or folders; the report as JSON.
-nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes);
+/// Progress lines as Progress prints them, none when quiet.
+nlohmann::json build_atlas(const std::string& db_path, const std::string& out, int max_n, bool paper, const std::vector<std::string>& meshes,
+                           bool quiet = false);
 /// What write_tables wrote: the files, and Table 1's measurements (seconds
 /// included; null when it was not regenerated).
 struct TablesWritten {
@@ -85,9 +88,10 @@ struct TablesWritten {
 };
 /// Write every table (.md, .tex, .csv) into out_dir. Table 1
 /// (quality_table.h) takes its whole meshes from `meshes`; without a value
-/// it is not regenerated (the committed files stay).
+/// it is not regenerated (the committed files stay). Progress lines while
+/// Table 1 is measured, none when quiet.
 TablesWritten write_tables(const std::string& db, const std::string& prove, const std::string& out_dir,
-                           const std::optional<std::string>& meshes);
+                           const std::optional<std::string>& meshes, bool quiet = false);
 
 /// The exit codes of build/hexnode (docs/architecture.md, "Exit codes"); main() alone
 /// returns them.
@@ -155,6 +159,7 @@ public:
 private:
     bool tty_, quiet_, printed_ = false;
     std::chrono::steady_clock::time_point start_, last_;
+    std::mutex mu_;  // the library may report from worker threads (prove)
 };
 
 /// A mesh output given with -o, checked before any work: a known format

@@ -259,6 +259,24 @@ TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps wha
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: the other long commands show progress off a terminal too, and --quiet silences it", "[cli]") {
+    // Issue 44: only decompose and optimize printed progress elsewhere than
+    // on a terminal. enumerate reports once a second, certify per level.
+    const auto dir = fixtures::temp_dir();
+    std::string out;
+    REQUIRE(fixtures::run(bin + " enumerate -N 16 --format count --threads 1 2> " + dir + "/err.txt", out) == 0);
+    const std::string err = fixtures::slurp(dir + "/err.txt");
+    CHECK(err.rfind("enumerate: ", 0) == 0);
+    CHECK(err.find(" classes (1 s)\n") != std::string::npos);
+    REQUIRE(fixtures::run(bin + " enumerate -N 16 --format count --threads 1 --quiet 2> " + dir + "/err.txt", out) == 0);
+    CHECK(fixtures::slurp(dir + "/err.txt").empty());
+    REQUIRE(fixtures::run(bin + " certify -N 8 --db " + dir + "/c.sqlite 2> " + dir + "/err.txt", out) == 0);
+    CHECK(fixtures::slurp(dir + "/err.txt").rfind("certify: ", 0) == 0);
+    REQUIRE(fixtures::run(bin + " certify -N 8 --db " + dir + "/q.sqlite --quiet 2> " + dir + "/err.txt", out) == 0);
+    CHECK(fixtures::slurp(dir + "/err.txt").empty());
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: volume cells that are not hexahedra are refused, by name, unless --drop-cells", "[cli]") {
     // Issue 44: a mixed mesh came back from decompose without its tetrahedra, exit 0.
     const auto dir = fixtures::temp_dir();
