@@ -3,7 +3,9 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -33,14 +35,81 @@ extern "C" void stop_on_signal(int sig) {
     }
 }
 
+/// The input's fingerprint in a checkpoint: FNV-1a over its points' and
+/// hexes' bytes (a checkpoint of another mesh is refused).
+std::string fingerprint(const HexMesh& m) {
+    uint64_t h = 1469598103934665603ull;
+    auto add = [&](const void* p, size_t n) {
+        const auto* b = static_cast<const unsigned char*>(p);
+        for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    for (auto& p : m.points) add(p.data(), sizeof p);
+    for (auto& x : m.hexes) add(x.data(), sizeof x);
+    return format("%016llx", static_cast<unsigned long long>(h));
+}
+
+/// A checkpoint (decompose --checkpoint): the run's mesh after its last
+/// step, with the boundary patch labels, and its steps as the report gives
+/// them. Written atomically after every step; removed when a run completes.
+struct Checkpoint {
+    HexMesh mesh;
+    nlohmann::json inflations = nlohmann::json::array();
+};
+
+void write_checkpoint(const std::string& path, const std::string& input, const std::string& print, bool free_boundary, const HexMesh& m,
+                      const nlohmann::json& inflations) {
+    nlohmann::json j{{"hexnode_checkpoint", 1}, {"input", input}, {"input_fingerprint", print}, {"free_boundary", free_boundary},
+                     {"inflations", inflations}};
+    auto& mesh = j["mesh"];
+    mesh["points"] = m.points;
+    mesh["hexes"] = m.hexes;
+    mesh["face_patch"] = m.face_patch;
+    AtomicFile f(path);
+    f.stream() << j.dump() << "\n";
+    f.commit();
+}
+
+/// Reads a checkpoint of a run on `input` (fingerprint `print`). InputError
+/// naming the file and what is wrong: not JSON, not a checkpoint, another
+/// input or boundary mode, a malformed mesh.
+Checkpoint read_checkpoint(const std::string& path, const std::string& print, bool free_boundary) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("checkpoint " + path + ": cannot be read");
+    Checkpoint c;
+    try {
+        const nlohmann::json j = nlohmann::json::parse(in);
+        if (j.value("hexnode_checkpoint", 0) != 1) throw InputError("checkpoint " + path + ": not a hexnode decompose checkpoint");
+        if (j.at("input_fingerprint").get<std::string>() != print)
+            throw InputError("checkpoint " + path + ": written for another input (" + j.at("input").get<std::string>() + ", fingerprint " +
+                             j.at("input_fingerprint").get<std::string>() + ", not " + print + ")");
+        if (j.at("free_boundary").get<bool>() != free_boundary)
+            throw InputError("checkpoint " + path + ": written " + (free_boundary ? "with the shape kept" : "with --free-boundary") + ": resume it the same way");
+        c.inflations = j.at("inflations");
+        if (!c.inflations.is_array()) throw InputError("checkpoint " + path + ": \"inflations\" is not a list");
+        const auto& mesh = j.at("mesh");
+        c.mesh.points = mesh.at("points").get<std::vector<vec3::V3>>();
+        c.mesh.hexes = mesh.at("hexes").get<std::vector<std::array<int, 8>>>();
+        c.mesh.face_patch = mesh.at("face_patch").get<std::vector<std::array<int, 6>>>();
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError("checkpoint " + path + ": malformed (" + e.what() + ")");
+    }
+    const int n = static_cast<int>(c.mesh.points.size());
+    for (size_t h = 0; h < c.mesh.hexes.size(); ++h)
+        for (int x : c.mesh.hexes[h])
+            if (x < 0 || x >= n) throw InputError("checkpoint " + path + ": hex " + std::to_string(h) + " has corner " + std::to_string(x) + ", not a point");
+    if (!c.mesh.face_patch.empty() && c.mesh.face_patch.size() != c.mesh.hexes.size())
+        throw InputError("checkpoint " + path + ": " + std::to_string(c.mesh.face_patch.size()) + " patch label rows for " + std::to_string(c.mesh.hexes.size()) + " hexes");
+    return c;
+}
+
 }  // namespace
 
 void add_decompose(CLI::App& app) {
     auto* cmd = app.add_subcommand("decompose", "Remove every singular node of a hex mesh by sheet inflations (the paper's Algorithms 1 and 2)");
     struct Opt {
-        std::string in, out, db = default_database(), json_log, plot;
+        std::string in, out, db = default_database(), json_log, plot, checkpoint;
         DecomposeOptions d;  // the library's defaults, set by the options below
-        bool json = false, partial = false, strict = false, drop_cells = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
+        bool json = false, partial = false, resume = false, strict = false, drop_cells = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (" + mesh_extensions() + ")")->required();
@@ -79,6 +148,10 @@ void add_decompose(CLI::App& app) {
                   "when nodes are left, write the mesh as far as it got (exit code 3 all the same); SIGINT or SIGTERM (Ctrl-C, timeout, a batch "
                   "system's limit) then stop the search at its next inflation and write the mesh and the log as far as they got");
     cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
+    cmd->add_option("--checkpoint", o->checkpoint,
+                    "after every inflation, write the run's state to this file (atomically; removed when the run completes)");
+    cmd->add_flag("--resume", o->resume, "with --checkpoint: where the file exists, go on from it (the same input and options); else start afresh")
+        ->needs("--checkpoint");
     cmd->add_flag("--strict", o->strict, "reject cells that are not hexahedra");
     cmd->add_flag("--drop-cells", o->drop_cells, "read the hexahedra alone, dropping the other volume cells (tetrahedra, prisms, ...), which are refused by default: the part then changes");
     cmd->add_flag("--json", o->json, "the log as JSON");
@@ -98,6 +171,21 @@ void add_decompose(CLI::App& app) {
         d.crossing = !o->no_crossing;
         d.keep_shape = !o->free_boundary;
         d.optimize = !o->no_optimize;
+        std::optional<Checkpoint> resumed;
+        const std::string print = fingerprint(m);
+        if (o->resume && std::filesystem::exists(o->checkpoint)) {
+            resumed = read_checkpoint(o->checkpoint, print, o->free_boundary);
+            d.resume = &resumed->mesh;
+        }
+        const nlohmann::json before = resumed ? resumed->inflations : nlohmann::json::array();
+        if (!o->checkpoint.empty()) {
+            check_output_path(o->checkpoint);
+            d.checkpoint = [&](const HexMesh& mesh, const std::vector<DecomposeStep>& steps) {
+                nlohmann::json all = before;
+                for (auto& s : steps) all.push_back(step_report(s));
+                write_checkpoint(o->checkpoint, o->in, print, o->free_boundary, mesh, all);
+            };
+        }
         Progress progress(o->quiet);
         d.progress = progress.callback();
         if (o->partial) {
@@ -107,11 +195,13 @@ void add_decompose(CLI::App& app) {
         }
         auto r = decompose(m, db.get(), d);
         if (o->partial) remove_temporaries_on_signals();
+        if (r.complete && !o->checkpoint.empty()) std::filesystem::remove(o->checkpoint);
+        const long earlier = static_cast<long>(before.size());  // inflations before the checkpoint resumed
         progress.done();
         const bool write = r.complete || o->partial;
         if (write) {
             AtomicFile f(o->out);
-            write_hex_mesh(r.mesh, o->out, f.stream(), "hexnode decompose of " + o->in + ": " + std::to_string(r.steps.size()) + " inflations");
+            write_hex_mesh(r.mesh, o->out, f.stream(), "hexnode decompose of " + o->in + ": " + std::to_string(earlier + static_cast<long>(r.steps.size())) + " inflations");
             f.commit();
         }
         if (!o->plot.empty()) {
@@ -127,7 +217,13 @@ void add_decompose(CLI::App& app) {
         r.mesh.first_index = mesh_format_of(o->out)->first_vertex_number;
         auto result = scan_hex_mesh(r.mesh, write ? o->out : "(not written)", db.get());
         if (o->json || !o->json_log.empty()) {
-            const nlohmann::json j = decompose_report(r, o->in, write ? o->out : "", result, d.keep_shape);
+            nlohmann::json j = decompose_report(r, o->in, write ? o->out : "", result, d.keep_shape);
+            if (resumed) {
+                nlohmann::json all = before;
+                for (auto& s : j["inflations"]) all.push_back(s);
+                j["inflations"] = all;
+                j["resumed_from"] = {{"checkpoint", o->checkpoint}, {"inflations", earlier}};
+            }
             if (o->json) std::cout << j.dump(2) << "\n";
             if (log) {
                 log->stream() << j.dump(2) << "\n";
@@ -135,8 +231,10 @@ void add_decompose(CLI::App& app) {
             }
         }
         if (!o->json) {
-            std::cout << "decompose " << o->in << ": " << r.nodes_before << " nodes (potential " << r.potential_before << " splits)\n";
-            int i = 0;
+            std::cout << "decompose " << o->in << ": " << r.nodes_before << " nodes (potential " << r.potential_before << " splits)";
+            if (resumed) std::cout << ", resumed from " << o->checkpoint << " after " << earlier << " inflations";
+            std::cout << "\n";
+            long i = earlier;
             for (auto& s : r.steps) {
                 if (s.relaxed) {
                     std::cout << format("  (the mesh relaxed at a dead end: minimum scaled Jacobian %.4f -> %.4f, the boundary moved up to %.2f%% of the diagonal)\n",

@@ -259,6 +259,46 @@ TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps wha
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("cli: decompose --checkpoint and --resume go on where a run stopped, to the same mesh and log", "[cli]") {
+    // Issue 44: a kill lost everything a long decomposition had done.
+    const auto dir = fixtures::temp_dir();
+    std::string out;
+    const std::string in = "cd " + dir + " && " + bin;
+    REQUIRE(fixtures::run(in + " local-mesh '(0,2,8)' -o a.vtk", out) == 0);
+    REQUIRE(fixtures::run(in + " decompose a.vtk -o full.vtk --quiet --json-log full.json", out) == 0);
+    // Stopped after 2 of its 5 inflations: the checkpoint stays.
+    CHECK(fixtures::run(in + " decompose a.vtk -o p.vtk --quiet --checkpoint ck.json --max-inflations 2 2>&1", out) == 3);
+    REQUIRE(std::filesystem::exists(dir + "/ck.json"));
+    CHECK(nlohmann::json::parse(fixtures::slurp(dir + "/ck.json"))["inflations"].size() == 2);
+    // A checkpoint of another input, and a damaged one, are refused by name.
+    REQUIRE(fixtures::run(in + " local-mesh '(0,3,6)' -o b.vtk", out) == 0);
+    CHECK(fixtures::run(in + " decompose b.vtk -o x.vtk --quiet --checkpoint ck.json --resume 2>&1", out) == 2);
+    CHECK(out.find("checkpoint ck.json: written for another input (a.vtk, fingerprint ") != std::string::npos);
+    CHECK(fixtures::run(in + " decompose a.vtk -o x.vtk --quiet --checkpoint ck.json --resume --free-boundary 2>&1", out) == 2);
+    CHECK(out.find("checkpoint ck.json: written with the shape kept: resume it the same way") != std::string::npos);
+    REQUIRE(fixtures::run("cd " + dir + " && head -c 100 ck.json > bad.json", out) == 0);
+    CHECK(fixtures::run(in + " decompose a.vtk -o x.vtk --quiet --checkpoint bad.json --resume 2>&1", out) == 2);
+    CHECK(out.find("checkpoint bad.json: malformed (") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir + "/x.vtk"));
+    CHECK(fixtures::run(in + " decompose a.vtk -o x.vtk --resume 2>&1", out) == 2);  // --resume needs --checkpoint
+    // Resumed: inflations 3 to 5, the same mesh and the same log as the run
+    // that was not stopped; the checkpoint is removed once complete.
+    REQUIRE(fixtures::run(in + " decompose a.vtk -o r.vtk --quiet --checkpoint ck.json --resume --json-log r.json", out) == 0);
+    CHECK(out.find("resumed from ck.json after 2 inflations\n  3. node ") != std::string::npos);
+    const auto full = nlohmann::json::parse(fixtures::slurp(dir + "/full.json"));
+    const auto resumed = nlohmann::json::parse(fixtures::slurp(dir + "/r.json"));
+    CHECK(resumed["inflations"] == full["inflations"]);
+    CHECK(resumed["resumed_from"]["inflations"] == 2);
+    const hexnode::HexMesh a = hexnode::read_hex_mesh(dir + "/full.vtk"), b = hexnode::read_hex_mesh(dir + "/r.vtk");
+    CHECK(a.hexes == b.hexes);
+    CHECK(a.points == b.points);
+    CHECK_FALSE(std::filesystem::exists(dir + "/ck.json"));
+    // Without a checkpoint file, --resume starts afresh.
+    REQUIRE(fixtures::run(in + " decompose a.vtk -o s.vtk --quiet --checkpoint ck.json --resume", out) == 0);
+    CHECK(out.find("resumed") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("cli: the other long commands show progress off a terminal too, and --quiet silences it", "[cli]") {
     // Issue 44: only decompose and optimize printed progress elsewhere than
     // on a terminal. enumerate reports once a second, certify per level.

@@ -3,9 +3,7 @@
 
 namespace hexnode {
 
-namespace {
-
-nlohmann::json step_json(const DecomposeStep& s) {
+nlohmann::json step_report(const DecomposeStep& s) {
     nlohmann::json passed = nlohmann::json::array();
     for (auto& p : s.passed) passed.push_back({{"vertex", p.vertex}, {"before", p.before}, {"after", p.after}});
     nlohmann::json j{{"node", s.node},           {"signature", s.signature}, {"key", s.key},
@@ -30,8 +28,6 @@ nlohmann::json step_json(const DecomposeStep& s) {
     return j;
 }
 
-}  // namespace
-
 nlohmann::json decompose_report(const DecomposeResult& r, const std::string& input, const std::string& output, const nlohmann::json& result_scan,
                                 bool keep_shape) {
     nlohmann::json j{{"input", input},
@@ -47,7 +43,7 @@ nlohmann::json decompose_report(const DecomposeResult& r, const std::string& inp
                      {"restarts", r.restarts},
                      {"result", {{"hexes", result_scan["hexes"]}, {"vertices", result_scan["vertices"]}, {"nodes", result_scan["nodes"].size()},
                                  {"curves", result_scan["curves"].size()}, {"summary", result_scan["summary"]}}}};
-    for (auto& s : r.steps) j["inflations"].push_back(step_json(s));
+    for (auto& s : r.steps) j["inflations"].push_back(step_report(s));
     j["stages"] = nlohmann::json::array();
     for (auto& s : r.stages)
         j["stages"].push_back({{"stage", s.name},

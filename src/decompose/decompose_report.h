@@ -24,6 +24,9 @@ namespace hexnode {
 /// relaxations, placement_relaxations, boundary_distance,
 /// placements_too_far, interrupted. `result_scan` is scan_hex_mesh's report of r.mesh
 /// (mesh_scan.h). Cost O(size of r).
+/// One step as the report's "inflations" list gives it.
+nlohmann::json step_report(const DecomposeStep& s);
+
 nlohmann::json decompose_report(const DecomposeResult& r, const std::string& input, const std::string& output, const nlohmann::json& result_scan,
                                 bool keep_shape);
 

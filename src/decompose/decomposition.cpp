@@ -263,8 +263,15 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
     const bool staged = !input.hexes.empty();
     DecomposeResult r;
     if (staged) r.stages.push_back(measure("input", input, input, db, o.feature_angle, since(t0)));
+    if (o.resume) {  // a checkpoint: valid, labelled, and not to be untangled again
+        check_faces(*o.resume);
+        if (const std::string why = invalid_vertex(*o.resume, singular_graph(*o.resume)); !why.empty())
+            throw InputError("the checkpoint's mesh is not valid: " + why);
+        if (features && o.resume->face_patch.size() != o.resume->hexes.size())
+            throw InputError("the checkpoint's mesh carries no boundary patch labels (it was written with the boundary free: resume it with --free-boundary)");
+    }
     HexMesh untangled;  // the input untangled, where it had inverted hexes
-    if (const std::vector<int> bad = inverted_hexes(input); !bad.empty() && (o.untangle || !o.keep_inverted)) {
+    if (const std::vector<int> bad = inverted_hexes(input); !o.resume && !bad.empty() && (o.untangle || !o.keep_inverted)) {
         std::string which;
         for (size_t i = 0; i < bad.size() && i < 5; ++i) which += (i ? ", " : "") + std::to_string(bad[i] + input.first_index);
         const std::string what = "the input has " + std::to_string(bad.size()) + " inverted or flat hex" + (bad.size() == 1 ? "" : "es") + " (hex " +
@@ -283,7 +290,7 @@ DecomposeResult decompose(const HexMesh& input, CertificateDb* db, const Decompo
         untangled.face_patch.clear();
         r.stages.push_back(measure("untangling", input, untangled, db, o.feature_angle, since(t0)));
     }
-    const HexMesh& start = untangled.hexes.empty() ? input : untangled;
+    const HexMesh& start = o.resume ? *o.resume : untangled.hexes.empty() ? input : untangled;
     t0 = std::chrono::steady_clock::now();
     {
         DecomposeResult found = search(start, db, o, features.get());
@@ -327,7 +334,8 @@ public:
         check_options();
         check_faces(input);
         res_.mesh = input;
-        if (features) features->label(res_.mesh);
+        // A resumed mesh keeps the labels its run gave it (DecomposeOptions::resume).
+        if (features && res_.mesh.face_patch.size() != res_.mesh.hexes.size()) features->label(res_.mesh);
         cur_ = scan(input, costs_, false);  // decompose checked that every interior vertex's link is a sphere
         res_.nodes_before = static_cast<long>(cur_.nodes.size());
         res_.potential_before = cur_.potential;
@@ -466,6 +474,7 @@ private:
         cur_ = std::move(next);
         resume_ = 0;
         relaxed_here_ = false;
+        if (o_.checkpoint) o_.checkpoint(res_.mesh, res_.steps);
     }
 
     /// How a sheet is closed at singular vertex v along `around`: the cost
@@ -633,6 +642,7 @@ private:
         resume_ = path_.front().resume;
         path_.clear();
         res_.steps.clear();
+        if (o_.checkpoint) o_.checkpoint(res_.mesh, res_.steps);
         return true;
     }
 

@@ -49,6 +49,7 @@
 namespace hexnode {
 
 class CertificateDb;
+struct DecomposeStep;
 
 /// The accepted ranges of DecomposeOptions' numbers: decompose() throws
 /// InputError naming the field outside them (option_range.h).
@@ -158,6 +159,18 @@ struct DecomposeOptions {
     /// (DecomposeResult::interrupted), and the later stages are skipped.
     /// May be null.
     const std::atomic<bool>* stop = nullptr;
+    /// Resume from this mesh (may be null): a checkpoint of an earlier run
+    /// on the same input with the same options, carrying that run's
+    /// HexMesh::face_patch labels when the shape is kept (else InputError).
+    /// The search starts there (a restart goes back to it, not to the
+    /// input; the input is not untangled again); the stages are measured
+    /// from the input as before. The result's steps are the new ones only.
+    const HexMesh* resume = nullptr;
+    /// Called with the search's state after every step taken and every
+    /// restart (the mesh, with its labels, and the steps from the start or
+    /// from `resume`): what a checkpoint file needs (may be null). Cost:
+    /// whatever it does.
+    std::function<void(const HexMesh&, const std::vector<DecomposeStep>&)> checkpoint;
 };
 
 /// A stage of the pipeline, as measured at its end.
