@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,14 +26,23 @@ namespace {
 
 /// With --partial, SIGINT and SIGTERM ask the search to stop (it then
 /// writes the mesh as far as it got, and the log); a second signal ends the
-/// process as before (temporaries removed, atomic_file.h).
+/// process as before (temporaries removed, atomic_file.h). A second signal
+/// within 2 s of the first is the same request delivered twice: `timeout`
+/// signals its command and then the command's process group, and a batch
+/// system may signal every process of a job.
 std::atomic<bool> g_stop{false};
+std::atomic<long> g_first_signal{0};  // CLOCK_MONOTONIC seconds of the first signal
 
 extern "C" void stop_on_signal(int sig) {
-    if (g_stop.exchange(true)) {
-        remove_temporaries_on_signals();  // the first signal's handlers again: clean up and end
-        std::raise(sig);
+    timespec now{};
+    ::clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+    if (!g_stop.exchange(true)) {
+        g_first_signal.store(static_cast<long>(now.tv_sec));
+        return;
     }
+    if (now.tv_sec - g_first_signal.load() <= 2) return;
+    remove_temporaries_on_signals();  // the first signal's handlers again: clean up and end
+    std::raise(sig);
 }
 
 /// The input's fingerprint in a checkpoint: FNV-1a over its points' and
@@ -146,7 +156,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--plot", o->plot, "draw the histograms of the scaled Jacobian of the input and of the result on the same axes (SVG)");
     cmd->add_flag("--partial", o->partial,
                   "when nodes are left, write the mesh as far as it got (exit code 3 all the same); SIGINT or SIGTERM (Ctrl-C, timeout, a batch "
-                  "system's limit) then stop the search at its next inflation and write the mesh and the log as far as they got");
+                  "system's limit) then stop the search within one candidate and write the mesh and the log as far as they got");
     cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
     cmd->add_option("--checkpoint", o->checkpoint,
                     "after every inflation, write the run's state to this file (atomically; removed when the run completes)");
