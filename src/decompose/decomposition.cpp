@@ -360,8 +360,10 @@ public:
             const bool done = step();
             if (o_.progress)
                 o_.progress("decompose: " + std::to_string(res_.steps.size()) + " inflations, " + std::to_string(cur_.nodes.size()) + " nodes left");
-            // A stop request ends a step between candidates: the top of the loop reports it.
-            if (done || stopping() || restart() || place_by_relaxation() || relax() || take_escape()) continue;
+            // A stop request ends a step between candidates (and the relaxed
+            // placements between two): the top of the loop reports it.
+            if (done || stopping() || restart() || place_by_relaxation()) continue;
+            if (stopping() || relax() || take_escape()) continue;
             stop();
             break;
         }

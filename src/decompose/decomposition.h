@@ -155,8 +155,9 @@ struct DecomposeOptions {
     bool keep_inverted = false;
     std::function<void(const std::string&)> progress;  ///< one-line status (may be null)
     /// Set (by a signal handler, another thread) to stop: the search ends
-    /// before its next step with the mesh as far as it got
-    /// (DecomposeResult::interrupted), and the later stages are skipped.
+    /// within one candidate (or one relaxed placement) with the mesh as far
+    /// as it got (DecomposeResult::interrupted), and the later stages are
+    /// skipped.
     /// May be null.
     const std::atomic<bool>* stop = nullptr;
     /// Resume from this mesh (may be null): a checkpoint of an earlier run
