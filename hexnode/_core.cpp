@@ -725,7 +725,7 @@ numbers 0..n-1, every edge in two triangles, every vertex's triangles one fan
         "Remove every singular node by sheet inflations (hexnode decompose; the same defaults, the options named as DecomposeOptions' fields: "
         "keep_shape=False is --free-boundary, crossing=False --no-crossing, optimize=False --no-optimize). Returns (points, hexes, report), the "
         "report as decompose --json's (report[\"complete\"] False when nodes are left: the mesh is then as far as it got). ValueError for an invalid "
-        "input mesh or an option out of range. Ctrl-C stops it at the next inflation.");
+        "input mesh or an option out of range. Ctrl-C stops it within one candidate sheet.");
     mod.def(
         "optimize",
         [](const PointArray& points, const IndexArray& hexes, const std::string& boundary, int max_iterations, double feature_angle) {
