@@ -205,7 +205,6 @@ void add_decompose(CLI::App& app) {
         }
         auto r = decompose(m, db.get(), d);
         if (o->partial) remove_temporaries_on_signals();
-        if (r.complete && !o->checkpoint.empty()) std::filesystem::remove(o->checkpoint);
         const long earlier = static_cast<long>(before.size());  // inflations before the checkpoint resumed
         progress.done();
         const bool write = r.complete || o->partial;
@@ -290,6 +289,8 @@ void add_decompose(CLI::App& app) {
             for (auto& [k, v] : result["summary"]["curves_per_valence"].items()) std::cout << "  " << k << ": " << v;
             std::cout << (write ? "\n  -> " + o->out : std::string("\n  (nothing written)")) << "\n";
         }
+        // Only once the mesh and the log are written: a failed write keeps the checkpoint.
+        if (r.complete && !o->checkpoint.empty()) std::filesystem::remove(o->checkpoint);
         if (!r.complete) {
             std::string left;
             for (int v : r.nodes_left) left += " " + std::to_string(v);
