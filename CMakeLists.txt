@@ -255,6 +255,7 @@ add_executable(hexnode_tests
   tests/recipe.cpp
   tests/recipe_drawing.cpp
   tests/readme.cpp
+  tests/documents.cpp
   tests/recipe_tree.cpp
   tests/scan.cpp
   tests/sheet.cpp

@@ -52,6 +52,12 @@ run_step() {
 
 # section TITLE N SHOWN: a step's command as shown, its report and, when it
 # printed any, its stderr.
+# The commit the figures are measured at (the documents' rule:
+# tests/documents.cpp), as the last line of a report's first paragraph.
+measured_at() {
+    echo "Measured at commit $(git rev-parse --short=7 HEAD)$(git diff --quiet HEAD -- src enumerate || echo ' with uncommitted changes') on a machine of $(nproc) cores."
+}
+
 section() {
     echo "## $1 (exit $(cat "$tmp/$2.rc"))"
     echo
@@ -104,6 +110,7 @@ rescue_knob() {
         echo "another way, with those pinned off: escapes, then a free-boundary optimisation, which"
         echo "moves the boundary (by how much is in step 2's line). Vertex numbers in each report"
         echo "are those of its own input."
+        measured_at
         echo
         section "1. decompose --escapes 8 --partial" 1 "hexnode decompose ../shared/meshes/knob.mesh -o knob-1.vtk --escapes 8 --relax-placements 0 --partial --free-boundary --json-log logs/knob-1.json"
         section "2. optimize (free boundary)" 2 "hexnode optimize knob-1.vtk -o knob-2.vtk"
@@ -126,6 +133,7 @@ rescue_lever_arm() {
         echo "moves (by how much is in the step's line). Escapes leave the dead ends between. The"
         echo "default \`decompose\` does both in one run (summary.md). Vertex numbers in each report"
         echo "are those of its own input."
+        measured_at
         echo
         section "1. decompose --partial (the search alone)" 1 "hexnode decompose ../shared/meshes/lever_arm.mesh -o lever_arm-1.vtk --relax-placements 0 --escapes 0 --partial --free-boundary --json-log logs/lever_arm-1.json"
         section "2. decompose --restarts 0 --relax-placements 4 --escapes 6" 2 "hexnode decompose lever_arm-1.vtk -o lever_arm.vtk --restarts 0 --relax-placements 4 --escapes 6 --free-boundary --json-log logs/lever_arm-2.json"

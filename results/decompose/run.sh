@@ -92,6 +92,8 @@ row_job() {  # writes $tmp/$name.row
     echo "swept from the singular curves, cut the mesh into; base_complex.h) of the input and of the result;"
     echo "wall seconds of the decompose run (one core each, $JOBS at a time)."
     [ "$TIMEOUT" -gt 0 ] && echo "A run was cut off after $TIMEOUT s (exit 124: no result)."
+    # The commit the figures were measured at (docs' rule: tests/documents.cpp).
+    echo "Measured at commit $(git rev-parse --short=7 HEAD)$(git diff --quiet HEAD -- src enumerate || echo ' with uncommitted changes') on a machine of $(nproc) cores."
     echo
     echo "| mesh | input hexes | nodes | input min SJ | optimised input, shape kept | inflations | paper's | hexes | nodes left | min SJ | boundary off (to / from input) | features kept | base-complex blocks | seconds | complete |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
