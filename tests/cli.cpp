@@ -240,10 +240,14 @@ TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps wha
     CHECK(err.find(" s)\n") != std::string::npos);
     REQUIRE(fixtures::run("cd " + dir + " && " + bin + " decompose ico.vtk -o out.vtk --quiet 2> err.txt > /dev/null", out) == 0);
     CHECK(fixtures::slurp(dir + "/err.txt").empty());
-    // SIGTERM half way: exit 3, the mesh and the log as far as they got.
-    const int rc = fixtures::run("cd " + dir + " && timeout --preserve-status -s TERM 0.5 " + bin +
-                                     " decompose ico.vtk -o part.vtk --partial --quiet --json-log log.json > report.txt 2> err.txt",
-                                 out);
+    // SIGTERM half way (once the first inflation is reported; the rest takes
+    // tenths of a second): exit 3, the mesh and the log as far as they got.
+    auto stopped_after_first = [&](const std::string& options) {
+        return "cd " + dir + " && (" + bin + " decompose ico.vtk " + options +
+               " > report.txt 2> err.txt & p=$!; for i in $(seq 2000); do grep -q inflations err.txt 2> /dev/null && break; sleep 0.005; done;"
+               " kill -TERM $p; wait $p) 2> /dev/null";
+    };
+    const int rc = fixtures::run(stopped_after_first("-o part.vtk --partial --json-log log.json"), out);
     CHECK(rc == 3);
     CHECK(std::filesystem::exists(dir + "/part.vtk"));
     const auto log = nlohmann::json::parse(fixtures::slurp(dir + "/log.json"));
@@ -252,7 +256,7 @@ TEST_CASE("cli: decompose shows progress off a terminal, and --partial keeps wha
     CHECK(log["inflations"].size() < 8);
     CHECK(fixtures::slurp(dir + "/err.txt").find("interrupted after ") != std::string::npos);
     // Without --partial a signal ends the run as before: nothing written, no temporaries left.
-    CHECK(fixtures::run("cd " + dir + " && timeout -s TERM 0.5 " + bin + " decompose ico.vtk -o none.vtk --json-log none.json > /dev/null 2>&1", out) == 124);
+    CHECK(fixtures::run(stopped_after_first("-o none.vtk --json-log none.json"), out) == 128 + 15);
     CHECK(!std::filesystem::exists(dir + "/none.vtk"));
     CHECK(!std::filesystem::exists(dir + "/none.json"));
     for (const auto& f : std::filesystem::directory_iterator(dir)) CHECK(f.path().string().find(".tmp-") == std::string::npos);

@@ -23,6 +23,9 @@ TEST_CASE("hex_topology: the 2 x 2 x 2 grid", "[hex_topology]") {
     }
     CHECK(regular == 6);  // the six half-axes at the centre
     CHECK(boundary_edges == 48);
+    // Each face's edges, side by side with its corners.
+    for (auto& f : t.faces)
+        for (int i = 0; i < 4; ++i) CHECK(f.e[i] == t.edge_between(f.v[i], f.v[(i + 1) % 4]));
     // The centre (vertex 13): interior, six edges, eight hexes.
     CHECK_FALSE(t.boundary_vertex[13]);
     CHECK(t.vertex_edges[13].size() == 6);

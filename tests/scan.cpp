@@ -50,6 +50,13 @@ TEST_CASE("scan: the local mesh of every type with n <= 9 scans back to its type
             ++nodes;
             REQUIRE(g.nodes == std::vector<int>{0});
             CHECK(canonical_key(vertex_link(m, g, 0)) == canonical_key(t));
+            // The same link from the hexes at the vertex alone (in reverse
+            // order: any order will do).
+            std::vector<int> hexes(g.vertex_hexes[0].rbegin(), g.vertex_hexes[0].rend());
+            std::vector<int> ends, ends_from_graph;
+            CHECK(canonical_key(vertex_link(m, hexes, 0, &ends)) == canonical_key(t));
+            vertex_link(m, g, 0, &ends_from_graph);
+            CHECK(ends == ends_from_graph);
         } else {
             ++leaves;
             CHECK(g.nodes.empty());

@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <tuple>
 
 #include "base_complex.h"
@@ -130,6 +133,77 @@ Scan scan(const HexMesh& m, Costs& costs, bool check) {
         s.nodes.push_back(std::move(n));
     }
     std::sort(s.multiset.rbegin(), s.multiset.rend());
+    return s;
+}
+
+/// The scan of `after`, an inflation of the mesh scanned as `before` whose
+/// topology is `t`, found from the links of the vertices the inflation
+/// changed: the sheet's vertices and their copies (`copies`, as
+/// Inflated::copies). Every other vertex keeps its hexes, renamed at most
+/// (the hexes around an edge from a vertex off the sheet lie in one region
+/// of its sheet end, so they take the same copy), and so its link. Gives
+/// `invalid`, `potential` and `multiset` (one entry per node), not
+/// `nodes`. Cost: the hexes at the sheet, not the mesh.
+Scan rescan_changed(const HexMesh& after, const HexTopology& t, const std::vector<std::pair<int, int>>& copies, const Scan& before,
+                    Costs& costs) {
+    std::vector<int> changed, sheet;
+    for (auto [v, c] : copies) changed.push_back(v), changed.push_back(c), sheet.push_back(v);
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    std::sort(sheet.begin(), sheet.end());
+    sheet.erase(std::unique(sheet.begin(), sheet.end()), sheet.end());
+    auto index = [&](int x) {
+        auto it = std::lower_bound(changed.begin(), changed.end(), x);
+        return it != changed.end() && *it == x ? static_cast<int>(it - changed.begin()) : -1;
+    };
+    // The hexes at each changed vertex: among the old hexes at the sheet's
+    // vertices and the new hexes.
+    std::vector<int> hexes;
+    for (int v : sheet) hexes.insert(hexes.end(), t.vertex_hexes[v].begin(), t.vertex_hexes[v].end());
+    for (size_t h = t.hex_faces.size(); h < after.hexes.size(); ++h) hexes.push_back(static_cast<int>(h));
+    std::sort(hexes.begin(), hexes.end());
+    hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    std::vector<std::vector<int>> at(changed.size());
+    for (int h : hexes)
+        for (int x : after.hexes[h])
+            if (int i = index(x); i >= 0) at[i].push_back(h);
+    Scan s;
+    s.potential = before.potential;
+    std::vector<std::pair<long, int>> removed, added;
+    for (const Node& n : before.nodes)
+        if (std::binary_search(sheet.begin(), sheet.end(), n.v)) s.potential -= n.cost, removed.emplace_back(n.cost, n.t.n());
+    for (size_t i = 0; i < changed.size(); ++i) {
+        // Interior: every face at the vertex is in two of its hexes.
+        std::map<std::array<int, 4>, int> faces;
+        for (int h : at[i])
+            for (const auto& f : kHexFace) {
+                std::array<int, 4> q{after.hexes[h][f[0]], after.hexes[h][f[1]], after.hexes[h][f[2]], after.hexes[h][f[3]]};
+                if (std::find(q.begin(), q.end(), changed[i]) == q.end()) continue;
+                std::sort(q.begin(), q.end());
+                ++faces[q];
+            }
+        bool interior = !at[i].empty();
+        for (auto& [q, k] : faces) interior = interior && k == 2;
+        if (!interior) continue;
+        Triangulation link;
+        try {
+            link = vertex_link(after, at[i], changed[i]);
+        } catch (const InputError& e) {
+            s.invalid = e.what();
+            return s;
+        }
+        if (classify(link).kind != TypeClass::node) continue;
+        const long cost = costs.of(link, canonical_key(link));
+        s.potential += cost;
+        added.emplace_back(cost, link.n());
+    }
+    // The multiset: before's, less the removed nodes', with the added ones.
+    std::sort(removed.rbegin(), removed.rend());
+    std::sort(added.rbegin(), added.rend());
+    std::vector<std::pair<long, int>> kept;
+    std::set_difference(before.multiset.begin(), before.multiset.end(), removed.begin(), removed.end(), std::back_inserter(kept),
+                        std::greater<>());
+    std::merge(kept.begin(), kept.end(), added.begin(), added.end(), std::back_inserter(s.multiset), std::greater<>());
     return s;
 }
 
@@ -549,30 +623,45 @@ private:
             reject("sheet: " + grown.failure);
             return false;
         }
-        Inflated inf = inflate_sheet(res_.mesh, topo, grown.faces, o_.minimise, o_.rings, features_);
-        if (!inf.ok) {
-            reject("inflation: " + inf.failure);
-            if (inf.unplaced && at_dead_end() && static_cast<int>(unplaced_.size()) < o_.relax_placements)
-                if (Scan s = scan(inf.mesh, costs_, true); s.invalid.empty() && s.lower_than(cur_)) {
-                    DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
-                    unplaced_.push_back({std::move(st), std::move(inf.mesh), std::move(s)});
-                }
+        // The node types after an inflation depend on its connectivity only:
+        // scanned before the copies are placed, a candidate that would not
+        // lower the potential is placed only to be kept as this dead end's
+        // escape.
+        // The potential comes from the links the inflation changed; the whole
+        // scan (the nodes, for the step this may become) only where it is
+        // placed, and there the two must agree.
+        std::optional<Scan> next;
+        auto worth_placing = [&](const HexMesh& connected, const std::vector<std::pair<int, int>>& copies) {
+            next = rescan_changed(connected, topo, copies, cur_, costs_);
+            if (!next->invalid.empty()) return false;
+            if (!next->lower_than(cur_) && !(at_dead_end() && escapes_left_ > 0 && (!escape_ || next->lower_than(escape_->scan)))) return false;
+            Scan whole = scan(connected, costs_, true);
+            if (!whole.invalid.empty() || whole.potential != next->potential || whole.multiset != next->multiset)
+                throw std::logic_error("decompose: the potential found from the changed links (" + std::to_string(next->potential) +
+                                       ") is not the whole mesh's (" + std::to_string(whole.potential) + ")" +
+                                       (whole.invalid.empty() ? "" : ": " + whole.invalid));
+            next = std::move(whole);
             return true;
-        }
-        Scan next = scan(inf.mesh, costs_, true);
-        if (!next.invalid.empty()) {
-            reject("inflated mesh invalid: " + next.invalid);
-        } else if (!next.lower_than(cur_)) {
-            reject("no progress: potential " + std::to_string(cur_.potential) + " -> " + std::to_string(next.potential) + ", nodes " +
-                   std::to_string(cur_.nodes.size()) + " -> " + std::to_string(next.nodes.size()));
-            // Kept as this step's escape if no candidate makes progress.
-            if (at_dead_end() && escapes_left_ > 0 && (!escape_ || next.lower_than(escape_->scan))) {
+        };
+        Inflated inf = inflate_sheet(res_.mesh, topo, grown.faces, o_.minimise, o_.rings, features_, worth_placing);
+        if (next && !next->invalid.empty()) {
+            reject("inflated mesh invalid: " + next->invalid);
+        } else if (next && !next->lower_than(cur_)) {
+            reject("no progress: potential " + std::to_string(cur_.potential) + " -> " + std::to_string(next->potential) + ", nodes " +
+                   std::to_string(cur_.nodes.size()) + " -> " + std::to_string(next->multiset.size()));
+            if (inf.ok) {
                 DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
-                escape_ = Kept{std::move(st), std::move(inf.mesh), std::move(next)};
+                escape_ = Kept{std::move(st), std::move(inf.mesh), std::move(*next)};
+            }
+        } else if (!inf.ok) {
+            reject("inflation: " + inf.failure);
+            if (inf.unplaced && at_dead_end() && static_cast<int>(unplaced_.size()) < o_.relax_placements) {
+                DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
+                unplaced_.push_back({std::move(st), std::move(inf.mesh), std::move(*next)});
             }
         } else {
             DecomposeStep st = make_step(n, c, grown, inf);  // before inf.mesh is moved
-            take(std::move(st), std::move(inf.mesh), std::move(next));
+            take(std::move(st), std::move(inf.mesh), std::move(*next));
             taken = true;
         }
         return true;

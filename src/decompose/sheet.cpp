@@ -32,7 +32,7 @@ std::string edge_name(const HexTopology& t, int e) { return std::to_string(t.edg
 std::array<int, 2> edges_at(const HexTopology& t, int f, int v) {
     const auto& q = t.faces[f].v;
     for (int i = 0; i < 4; ++i)
-        if (q[i] == v) return {t.edge_between(v, q[(i + 3) % 4]), t.edge_between(v, q[(i + 1) % 4])};
+        if (q[i] == v) return {t.faces[f].e[(i + 3) % 4], t.faces[f].e[i]};
     return {-1, -1};
 }
 
@@ -208,7 +208,7 @@ private:
         r.crossed_at.clear();
         for (int f : r.faces)
             for (int i = 0; i < 4; ++i)
-                if (const int e = t_.edge_between(t_.faces[f].v[i], t_.faces[f].v[(i + 1) % 4]); s_.count[e] == 4) r.crossed_at.push_back(e);
+                if (const int e = t_.faces[f].e[i]; s_.count[e] == 4) r.crossed_at.push_back(e);
         std::sort(r.crossed_at.begin(), r.crossed_at.end());
         r.crossed_at.erase(std::unique(r.crossed_at.begin(), r.crossed_at.end()), r.crossed_at.end());
         return r;
@@ -237,14 +237,19 @@ private:
         for (;;) {
             if (!propagate()) return false;
             if (s_.dirty_list.empty()) return true;
+            // In order of (not next to a closed vertex, index): sorted as one
+            // integer key each (the rounds sort often; a pair comparison was
+            // a seventh of a dead end's time).
             pending_.clear();
+            const auto& nc = s_.next_to_closed;
+            constexpr unsigned kFar = 1u << 31;
             for (int v : s_.dirty_list) {
                 s_.dirty[v] = 0;
-                pending_.push_back(v);
+                pending_.push_back(static_cast<int>(static_cast<unsigned>(v) | (nc[v] ? 0u : kFar)));
             }
             s_.dirty_list.clear();
-            const auto& nc = s_.next_to_closed;
-            std::sort(pending_.begin(), pending_.end(), [&](int a, int b) { return std::pair(!nc[a], a) < std::pair(!nc[b], b); });
+            std::sort(pending_.begin(), pending_.end(), [](int a, int b) { return static_cast<unsigned>(a) < static_cast<unsigned>(b); });
+            for (int& v : pending_) v = static_cast<int>(static_cast<unsigned>(v) & ~kFar);
             for (at_ = 0; at_ < pending_.size(); ++at_) {
                 const int added = close_at(pending_[at_]);
                 if (added < 0) return false;
@@ -317,7 +322,7 @@ private:
         s_.in[f] = 1;
         s_.out.faces.push_back(f);
         for (int i = 0; i < 4; ++i) {
-            const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
+            const int e = t_.faces[f].e[i];
             ++s_.count[e];
             if (!cross_ && s_.count[e] > 2) return fail("edge " + edge_name(t_, e) + " has three sheet faces (the sheet is not manifold there)", q[i]);
             if (s_.count[e] > 4) return fail("edge " + edge_name(t_, e) + " has five sheet faces (more than two layers cross there)", q[i]);
@@ -333,9 +338,8 @@ private:
     /// sheet faces (five when crossing), or a boundary edge two.
     bool fits(int f) const {
         if (s_.in[f] || t_.faces[f].boundary()) return false;
-        const auto& q = t_.faces[f].v;
         for (int i = 0; i < 4; ++i) {
-            const int e = t_.edge_between(q[i], q[(i + 1) % 4]);
+            const int e = t_.faces[f].e[i];
             if (s_.count[e] >= (cross_ ? 4 : 2) || (t_.edges[e].boundary && s_.count[e] >= 1)) return false;
         }
         return true;
@@ -647,7 +651,7 @@ public:
         fedges_.resize(t.faces.size());
         for (int f : faces)
             for (int i = 0; i < 4; ++i) {
-                fedges_[f][i] = t.edge_between(t.faces[f].v[i], t.faces[f].v[(i + 1) % 4]);
+                fedges_[f][i] = t.faces[f].e[i];
                 ++count_[fedges_[f][i]];
             }
         for (int f : faces)
@@ -1187,7 +1191,7 @@ private:
 }  // namespace
 
 Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise, int rings,
-                       const BoundaryFeatures* features) {
+                       const BoundaryFeatures* features, const PlacementGate& place_if) {
     if (rings < 1 || rings > 16) throw InputError("inflate_sheet: rings = " + std::to_string(rings) + " (1..16)");
     Inflated r;
     Inflation inf(m, t, faces, features);
@@ -1204,6 +1208,13 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
     r.triple_hexes = inf.triple_hexes;
     if (!why.empty()) {
         r.failure = why;
+        return r;
+    }
+    r.copies = inf.copies();
+    if (place_if && !place_if(inf.mesh(), r.copies)) {
+        r.gated = r.unplaced = true;
+        r.failure = "not placed (its connectivity was not wanted)";
+        r.mesh = std::move(inf.mesh());
         return r;
     }
     inf.constrain_boundary();

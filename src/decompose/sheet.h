@@ -110,7 +110,20 @@ struct Inflated {
     /// connectivity is a valid mesh, and `mesh` holds it at the
     /// untangling's last positions (some hex inverted), `copies` as above.
     bool unplaced = false;
+    /// Not placed because the gate (inflate_sheet's `place_if`) said no:
+    /// `mesh` holds the valid inflated connectivity with every copy where
+    /// its vertex is (without patch labels), and `unplaced` is set too.
+    bool gated = false;
 };
+
+/// Asked with the inflated connectivity (a valid mesh, every copy at its
+/// vertex's position) and the copies (as Inflated::copies) before the
+/// copies are placed: whether to place them. The mesh's connectivity is the
+/// result's, so a caller that needs only its topology (node types, say) can
+/// decide before paying for the placement. Only the sheet's vertices and
+/// their copies have hexes other than before (the old hexes keep their
+/// indices, the new ones come after them), so only their links can differ.
+using PlacementGate = std::function<bool(const HexMesh& connected, const std::vector<std::pair<int, int>>& copies)>;
 
 /// Inflate a sheet (grow_sheet's faces): cut the hexes at each sheet vertex
 /// into regions (connected through faces not in the sheet), give every
@@ -146,7 +159,11 @@ struct Inflated {
 /// its constraint (a patch, a feature curve or a corner of the reference,
 /// boundary_features.h) and the untangling's trial positions too, corners
 /// never move, and the untangler holds the others on their constraints.
+///
+/// `place_if` (may be empty: always place): called once the connectivity is
+/// valid, before the placement; where it returns false nothing is placed
+/// and the result is `gated` (the placement is most of the cost).
 Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector<int>& faces, bool minimise = false, int rings = 1,
-                       const BoundaryFeatures* features = nullptr);
+                       const BoundaryFeatures* features = nullptr, const PlacementGate& place_if = {});
 
 }  // namespace hexnode

@@ -19,7 +19,7 @@ BaseComplex base_complex(const HexMesh& m, const HexTopology& t) {
         const int f = todo.back();
         todo.pop_back();
         for (int k = 0; k < 4; ++k) {
-            const int e = t.edge_between(t.faces[f].v[k], t.faces[f].v[(k + 1) % 4]);
+            const int e = t.faces[f].e[k];
             if (e < 0 || singular(e)) continue;
             const int g = t.opposite_face(f, e);
             if (g >= 0 && !t.faces[g].boundary() && !cut[g]) cut[g] = 1, todo.push_back(g);

@@ -60,6 +60,7 @@ HexTopology hex_topology(const HexMesh& m) {
                 t.vertex_edges[a].push_back(id);
                 t.vertex_edges[b].push_back(id);
             }
+            t.faces[f].e[i] = id;
             auto& e = t.edges[id];
             e.faces.push_back(static_cast<int>(f));
             if (t.faces[f].boundary()) {

@@ -19,6 +19,7 @@ struct HexTopology {
     struct Face {
         std::array<int, 4> v;      ///< mesh vertices, outward for hexes[0]
         std::array<int, 2> hexes;  ///< hexes[1] = -1 on the boundary
+        std::array<int, 4> e{};    ///< e[i]: the edge from v[i] to v[(i + 1) % 4]
         bool boundary() const { return hexes[1] < 0; }
     };
     struct Edge {

@@ -100,9 +100,13 @@ SingularGraph singular_graph(const HexMesh& m) {
 }
 
 Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::vector<int>* ends) {
+    return vertex_link(m, g.vertex_hexes.at(v), v, ends);
+}
+
+Triangulation vertex_link(const HexMesh& m, const std::vector<int>& hexes, int v, std::vector<int>* ends) {
     std::vector<std::array<int, 3>> tri;
     std::vector<int> others;
-    for (int hi : g.vertex_hexes.at(v)) {
+    for (int hi : hexes) {
         const auto& h = m.hexes[hi];
         int c = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
         std::array<int, 3> t{h[kCornerFrame[c][0]], h[kCornerFrame[c][1]], h[kCornerFrame[c][2]]};

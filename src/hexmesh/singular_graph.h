@@ -47,6 +47,10 @@ SingularGraph singular_graph(const HexMesh& m);
 /// HexMesh::first_index) when the hexes around v
 /// do not close into a sphere (a boundary or non-manifold vertex).
 Triangulation vertex_link(const HexMesh& m, const SingularGraph& g, int v, std::vector<int>* ends = nullptr);
+/// The same from `hexes`, every hex of m at v (each once, in any order):
+/// for a caller that knows them without a SingularGraph of the whole mesh.
+/// Cost O(k log k) for k hexes.
+Triangulation vertex_link(const HexMesh& m, const std::vector<int>& hexes, int v, std::vector<int>* ends = nullptr);
 
 /// The singular graph as legacy VTK POLYDATA for ParaView: all of m's points,
 /// one VERTEX cell per node (cell data valence 0) and one LINE per singular
