@@ -623,13 +623,12 @@ private:
             reject("sheet: " + grown.failure);
             return false;
         }
-        // The node types after an inflation depend on its connectivity only:
-        // scanned before the copies are placed, a candidate that would not
-        // lower the potential is placed only to be kept as this dead end's
-        // escape.
-        // The potential comes from the links the inflation changed; the whole
-        // scan (the nodes, for the step this may become) only where it is
-        // placed, and there the two must agree.
+        // The node types after an inflation depend on its connectivity only,
+        // so the potential is known before the copies are placed, from the
+        // links the inflation changed: a candidate that would not lower it
+        // is placed only to be kept as this dead end's escape. Where one is
+        // placed, the whole mesh is scanned too (the nodes, for the step it
+        // may become), and the two potentials must agree.
         std::optional<Scan> next;
         auto worth_placing = [&](const HexMesh& connected, const std::vector<std::pair<int, int>>& copies) {
             next = rescan_changed(connected, topo, copies, cur_, costs_);
