@@ -26,6 +26,16 @@ TEST_CASE("hex_topology: the 2 x 2 x 2 grid", "[hex_topology]") {
     // Each face's edges, side by side with its corners.
     for (auto& f : t.faces)
         for (int i = 0; i < 4; ++i) CHECK(f.e[i] == t.edge_between(f.v[i], f.v[(i + 1) % 4]));
+    // The faces at each vertex, in increasing order: the centre has the 12
+    // interior faces, a corner of the grid 3, the middle of a side (vertex 4)
+    // 8: its 4 boundary quads and the 4 interior faces through it.
+    for (size_t v = 0; v < t.vertex_faces.size(); ++v) {
+        CHECK(std::is_sorted(t.vertex_faces[v].begin(), t.vertex_faces[v].end()));
+        for (int f : t.vertex_faces[v]) CHECK(std::count(t.faces[f].v.begin(), t.faces[f].v.end(), static_cast<int>(v)) == 1);
+    }
+    CHECK(t.vertex_faces[13].size() == 12);
+    CHECK(t.vertex_faces[0].size() == 3);
+    CHECK(t.vertex_faces[4].size() == 8);
     // The centre (vertex 13): interior, six edges, eight hexes.
     CHECK_FALSE(t.boundary_vertex[13]);
     CHECK(t.vertex_edges[13].size() == 6);

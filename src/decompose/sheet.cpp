@@ -36,16 +36,6 @@ std::array<int, 2> edges_at(const HexTopology& t, int f, int v) {
     return {-1, -1};
 }
 
-/// The faces containing v, sorted.
-std::vector<int> faces_at(const HexTopology& t, int v) {
-    std::vector<int> out;
-    for (int e : t.vertex_edges[v])
-        for (int f : t.edges[e].faces) out.push_back(f);
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-}
-
 /// The regions of the hexes at v that the sheet's faces (`in`, by face id)
 /// cut them into: connected through the faces at v that are neither in the
 /// sheet nor on the boundary. Fills `reg` with hex -> region, the regions
@@ -397,7 +387,7 @@ private:
         const auto& ve = t_.vertex_edges[v];
         std::map<int, int> local;  // edge id -> link vertex
         for (size_t i = 0; i < ve.size(); ++i) local[ve[i]] = static_cast<int>(i);
-        const auto fs = faces_at(t_, v);
+        const auto& fs = t_.vertex_faces[v];
         // Components of the sheet at v (union-find over link vertices).
         std::vector<int> parent(ve.size());
         std::iota(parent.begin(), parent.end(), 0);
@@ -718,7 +708,7 @@ public:
             // the copy nv + i, further regions the copies after all those.
             int keep = -1, second = -1;
             std::vector<char> met(regions, 0);
-            for (int f : faces_at(t_, v)) {
+            for (int f : t_.vertex_faces[v]) {
                 if (!in_[f]) continue;
                 const int a = reg[first_side(f)], b = reg[second_side(f)];
                 if (a == b) return "the sheet does not separate the hexes at vertex " + std::to_string(v);

@@ -12,6 +12,7 @@ HexTopology hex_topology(const HexMesh& m) {
     const int nv = static_cast<int>(m.points.size());
     t.vertex_hexes.assign(nv, {});
     t.vertex_edges.assign(nv, {});
+    t.vertex_faces.assign(nv, {});
     t.boundary_vertex.assign(nv, 0);
     t.hex_faces.assign(m.hexes.size(), {});
     // Faces and edges are found through their smallest vertex (a dozen
@@ -51,6 +52,7 @@ HexTopology hex_topology(const HexMesh& m) {
     }
     for (size_t f = 0; f < t.faces.size(); ++f) {
         const auto& q = t.faces[f].v;
+        for (int x : q) t.vertex_faces[x].push_back(static_cast<int>(f));
         for (int i = 0; i < 4; ++i) {
             const auto [a, b] = std::minmax(q[i], q[(i + 1) % 4]);
             int id = edge_id(a, b);

@@ -33,6 +33,7 @@ struct HexTopology {
     std::vector<std::array<int, 6>> hex_faces;    ///< face ids of each hex, by local face
     std::vector<std::vector<int>> vertex_hexes;   ///< hexes at each vertex
     std::vector<std::vector<int>> vertex_edges;   ///< edges at each vertex
+    std::vector<std::vector<int>> vertex_faces;   ///< faces at each vertex, in increasing order
     std::vector<char> boundary_vertex;
 
     /// The edge joining a and b, or -1. Cost O(degree of a).
