@@ -100,6 +100,20 @@ TEST_CASE("sheet: where the sheet's own hexes cannot be untangled, a second ring
     auto three = inflate_sheet(m, t, s.faces, false, 3);  // the second ring is enough: no third is tried
     REQUIRE(three.ok);
     CHECK(three.rings == 2);
+    // A gate that says no: the connectivity, asked about once, nothing placed.
+    int asked = 0;
+    auto gated = inflate_sheet(m, t, s.faces, false, 2, nullptr, [&](const HexMesh& connected, const std::vector<std::pair<int, int>>& copies) {
+        ++asked;
+        CHECK(connected.hexes.size() == 64 + 16);
+        CHECK(copies.size() == 25);
+        return false;
+    });
+    CHECK(asked == 1);
+    CHECK(gated.gated);
+    CHECK_FALSE(gated.ok);
+    CHECK_FALSE(gated.unplaced);
+    CHECK(gated.mesh.hexes == two.mesh.hexes);
+    for (auto [v, c] : gated.copies) CHECK(gated.mesh.points[c] == m.points[v]);
     CHECK_THROWS_AS(inflate_sheet(m, t, s.faces, false, 0), InputError);
     CHECK_THROWS_AS(inflate_sheet(m, t, s.faces, false, 17), InputError);
 }

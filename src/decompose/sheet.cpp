@@ -1201,8 +1201,10 @@ Inflated inflate_sheet(const HexMesh& m, const HexTopology& t, const std::vector
         return r;
     }
     r.copies = inf.copies();
+    // Until they are placed, the copies stand where their vertices do.
+    for (auto [v, c] : r.copies) inf.mesh().points[c] = m.points[v];
     if (place_if && !place_if(inf.mesh(), r.copies)) {
-        r.gated = r.unplaced = true;
+        r.gated = true;
         r.failure = "not placed (its connectivity was not wanted)";
         r.mesh = std::move(inf.mesh());
         return r;

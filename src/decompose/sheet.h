@@ -112,7 +112,8 @@ struct Inflated {
     bool unplaced = false;
     /// Not placed because the gate (inflate_sheet's `place_if`) said no:
     /// `mesh` holds the valid inflated connectivity with every copy where
-    /// its vertex is (without patch labels), and `unplaced` is set too.
+    /// its vertex is (without patch labels), `copies` as above; not
+    /// `unplaced` (no placement was tried).
     bool gated = false;
 };
 
