@@ -296,19 +296,20 @@ add_dependencies(bench_enumerate hexnode)
 set_target_properties(bench_enumerate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # build/hexnode-verify: the independent checker. Its own sources only, plus
-# SQLite to read the file: it links neither nauty nor the library above.
-add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp)
-target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
+# SQLite to read the file, zstd for the streams, nlohmann-json (header-only) to
+# read the buckets' reports: it links neither nauty nor the library above.
+add_executable(hexnode-verify verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp verify/sha256.cpp verify/join.cpp)
+target_link_libraries(hexnode-verify PRIVATE SQLite::SQLite3 PkgConfig::ZSTD nlohmann_json::nlohmann_json)
 set_target_properties(hexnode-verify PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The same checker under AddressSanitizer and UndefinedBehaviorSanitizer,
 # whatever the build type (issue 40): the suite has it verify the committed
 # n <= 12 database and an n <= 12 stream, so that the trusted base is run
 # under the sanitizers on every test run, not only in a sanitizer build.
 set(HEXNODE_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-add_executable(hexnode-verify-sanitized verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp)
+add_executable(hexnode-verify-sanitized verify/main.cpp verify/sphere.cpp verify/reference.cpp verify/theorem.cpp verify/counts.cpp verify/sha256.cpp verify/join.cpp)
 target_compile_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
 target_link_options(hexnode-verify-sanitized PRIVATE ${HEXNODE_SANITIZER_FLAGS})
-target_link_libraries(hexnode-verify-sanitized PRIVATE SQLite::SQLite3 PkgConfig::ZSTD)
+target_link_libraries(hexnode-verify-sanitized PRIVATE SQLite::SQLite3 PkgConfig::ZSTD nlohmann_json::nlohmann_json)
 set_target_properties(hexnode-verify-sanitized PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_executable(bench_decompose tests/bench_decompose.cpp)
 target_link_libraries(bench_decompose PRIVATE hexnode_decompose)

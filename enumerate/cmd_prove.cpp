@@ -1,4 +1,5 @@
 // hexnode prove: every node type up to a vertex bound is decomposable.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -10,44 +11,65 @@
 #include "commands.h"
 #include "error.h"
 #include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
+#include "certificate_stream.h"
+#include "option_range.h"
 #include "prover.h"
 
 namespace hexnode::cli {
 
 namespace {
 
-void print_table(const nlohmann::json& j) {
-    std::cout << "   n        total     leaf   base       prop1   shrinking  exceptions  unresolved   (prop1: no path, not shrinking)   seconds\n";
+void print_table(const nlohmann::json& j, std::ostream& out) {
+    out << "   n        total     leaf   base       prop1   shrinking  exceptions  unresolved   (prop1: no path, not shrinking)   seconds\n";
     for (auto& r : j.at("rows"))
-        std::cout << std::setw(4) << r.at("n").get<int>() << std::setw(13) << r.at("total").get<long>() << std::setw(9)
+        out << std::setw(4) << r.at("n").get<int>() << std::setw(13) << r.at("total").get<long>() << std::setw(9)
                   << r.at("leaf").get<long>() << std::setw(7) << r.at("base").get<long>() << std::setw(12) << r.at("prop1").get<long>()
                   << std::setw(12) << r.at("shrinking").get<long>() << std::setw(12) << r.at("exceptions").get<long>()
                   << std::setw(12) << r.at("unresolved").get<long>() << "   (" << r.at("prop1_no_path").get<long>() << ", "
                   << r.at("prop1_not_shrinking").get<long>() << ")" << std::setw(20) << std::fixed << std::setprecision(1)
                   << r.at("seconds").get<double>() << "\n";
-    std::cout << "exceptions (no leaf, base or shrinking split): " << j.at("exceptions").size() << "\n";
+    out << "exceptions (no leaf, base or shrinking split): " << j.at("exceptions").size() << "\n";
     for (auto& e : j.at("exceptions")) {
-        std::cout << "  " << e.at("signature").get<std::string>() << "  key=" << e.at("key").get<std::string>() << "  "
+        out << "  " << e.at("signature").get<std::string>() << "  key=" << e.at("key").get<std::string>() << "  "
                   << (e.at("resolved").get<bool>() ? "resolved with " + std::to_string(e.at("splits").get<int>()) + " splits" : "UNRESOLVED")
                   << "\n";
-        for (auto& l : e.at("recipe")) std::cout << "      " << l.get<std::string>() << "\n";
+        for (auto& l : e.at("recipe")) out << "      " << l.get<std::string>() << "\n";
     }
     if (j.contains("certificates")) {
         const auto& c = j["certificates"];
-        std::cout << "certificates: " << c.at("path").get<std::string>() << ", " << c.at("records").get<long>() << " records, ";
-        if (c.at("bytes").is_null()) std::cout << "written into a file that is not a regular one (no size)";
-        else std::cout << c.at("bytes").get<long>() << " bytes (" << std::setprecision(1) << c.at("bytes_per_type").get<double>() << " per type)";
-        std::cout << "; check them with hexnode-verify --theorem " << c.at("path").get<std::string>() << " --db DB\n";
+        const std::string path = c.at("path").get<std::string>();
+        const int m = c.at("buckets").get<int>();
+        out << "certificates: " << (path == "-" ? "standard output" : path) << ", ";
+        if (c.contains("only_bucket"))
+            out << "the records of bucket " << c["only_bucket"].get<int>() << " of " << m << " (of " << c.at("types").get<long>() << " types)";
+        else out << c.at("records").get<long>() << " records" << (m > 0 ? " in " + std::to_string(m) + " buckets" : "");
+        if (m > 0) out << " (run " << c.at("run_id").get<std::string>() << ")";
+        if (c.at("bytes").is_null()) out << (path == "-" ? "" : ", written into a file that is not a regular one (no size)");
+        else out << ", " << c.at("bytes").get<long>() << " bytes (" << std::setprecision(1) << c.at("bytes_per_type").get<double>() << " per type)";
+        if (path == "-") out << "\n";
+        else if (m == 0) out << "; check them with hexnode-verify --theorem " << path << " --db DB\n";
+        else out << "; check each bucket b with hexnode-verify --theorem " << path << ".bucket-b --bucket b/" << m
+                 << " --db DB --json, then the reports with hexnode-verify --join\n";
     }
 }
 
 }  // namespace
 
+/// "b/m" (0 <= b < m <= kMaxBuckets) as (b, m); InputError naming --bucket otherwise.
+std::pair<int, int> parse_bucket(const std::string& text) {
+    int b = -1, m = 0;
+    char slash = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &b, &slash, &m, &extra) != 3 || slash != '/' || m < 1 || m > kMaxBuckets || b < 0 || b >= m)
+        throw InputError("--bucket " + text + ": expected b/m with 0 <= b < m <= " + std::to_string(kMaxBuckets));
+    return {b, m};
+}
+
 void add_prove(CLI::App& app) {
     auto* cmd = app.add_subcommand("prove", "Check that every node type with n <= N is decomposable (streaming, chunked, resumable)");
     struct Opt {
         int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
-        std::string part = "1/1", checkpoint, out, certificates, db = default_database();
+        int buckets = 0;
+        std::string part = "1/1", checkpoint, out, certificates, db = default_database(), bucket, run_id;
         std::vector<std::string> merge;
         bool json = false, quiet = false;
     };
@@ -60,6 +82,11 @@ void add_prove(CLI::App& app) {
     cmd->add_option("--checkpoint", o->checkpoint, "checkpoint file: completed chunks are kept there and skipped on restart");
     cmd->add_option("--certificates", o->certificates,
                     "write the certificate stream (zstd, one record per type; check it with hexnode-verify --theorem) here");
+    cmd->add_option("--buckets", o->buckets,
+                    "write the stream in m buckets by the records' hashes (files <stream>.bucket-<b>), each verified alone")
+        ->check(in_range(OptionRange<int>{"--buckets", 1, kMaxBuckets}));
+    cmd->add_option("--bucket", o->bucket, "write bucket b of m alone (b/m, 0-based; with --certificates -: into a pipe)");
+    cmd->add_option("--run-id", o->run_id, "the run's identifier (16 hex digits), the same for every part (default: the checkpoint's, or random)");
     cmd->add_option("--slack", o->slack, "exception search universe: n + slack vertices")->capture_default_str();
     cmd->add_option("--db", o->db, "database certifying the base types")->capture_default_str();
     cmd->add_option("-o,--output", o->out, "write the report (JSON) here, atomically");
@@ -92,8 +119,15 @@ void add_prove(CLI::App& app) {
             p.threads = o->threads > 0 ? o->threads : std::max(1u, std::thread::hardware_concurrency());
             std::tie(p.part, p.parts) = parse_part(o->part);
             p.checkpoint = o->checkpoint;
-            if (o->certificates == "-") throw InputError("--certificates needs a file name: each chunk's frame is written beside it first");
             p.certificates = o->certificates;
+            p.buckets = o->buckets;
+            if (!o->bucket.empty()) {
+                const auto [b, m] = parse_bucket(o->bucket);
+                if (o->buckets != 0 && o->buckets != m) throw InputError("--bucket " + o->bucket + " and --buckets " + std::to_string(o->buckets) + " disagree");
+                p.buckets = m, p.only_bucket = b;
+            }
+            if ((p.buckets > 0 || !o->run_id.empty()) && p.certificates.empty()) throw InputError("--buckets, --bucket and --run-id need --certificates");
+            if (!o->run_id.empty()) p.run_id = parse_run_id(o->run_id, "--run-id");
             Progress progress(o->quiet);
             p.progress = progress.callback();
             const auto t0 = std::chrono::steady_clock::now();
@@ -114,8 +148,10 @@ void add_prove(CLI::App& app) {
             f.stream() << j.dump(2) << "\n";
             f.commit();
         }
-        if (o->json) std::cout << j.dump(2) << "\n";
-        else print_table(j);
+        // A stream on standard output leaves the report to standard error.
+        std::ostream& report = o->certificates == "-" ? std::cerr : std::cout;
+        if (o->json) report << j.dump(2) << "\n";
+        else print_table(j, report);
         if (unresolved) throw ExitCode{kExitOpen};
     });
 }

@@ -219,7 +219,7 @@ TEST_CASE("certificate stream: forged records are rejected, each by its own chec
     auto write = [&](const std::string& name, const std::vector<Rec>& recs) {
         const std::string p = d.path + "/" + name + ".zst";
         {
-            CertificateStream s(certificate_chunk_path(p, 0), 0, 1, 6, 4);
+            CertificateStream s(p, 0, 1, 6, 4);
             for (auto& r : recs) {
                 if (r.kind == 0) s.leaf(r.t);
                 else if (r.kind == 1) s.split(r.t, r.cycle);
@@ -227,7 +227,7 @@ TEST_CASE("certificate stream: forged records are rejected, each by its own chec
             }
             s.commit();
         }
-        assemble_certificate_stream(p, {0});
+        assemble_certificate_stream({p}, {0});
         return p;
     };
     // The degree-3 vertex of (2,2,2) and its link: cutting it off leaves a
@@ -282,11 +282,11 @@ TEST_CASE("certificate stream: a record cut short or mislabelled is rejected, na
     const std::string db = make_db(d.path, 6);
     const std::string good = d.path + "/good.zst";
     {
-        CertificateStream s(certificate_chunk_path(good, 0), 0, 1, 6, 4);
+        CertificateStream s(good, 0, 1, 6, 4);
         s.database(tetrahedron()), s.leaf(bipyramid()), s.leaf(octahedron()), s.database(t222());
         s.commit();
     }
-    assemble_certificate_stream(good, {0});
+    assemble_certificate_stream({good}, {0});
     const std::string raw = unzstd(read_all(good));
     REQUIRE(raw[0] == 'H');
     REQUIRE(raw[11] == 'T');

@@ -26,6 +26,7 @@
 //                            under a real bound D and n <= 16, plantri's count with maximum degree <= D, and the types
 //                            are pairwise non-isomorphic
 #include <sqlite3.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -45,6 +46,8 @@
 #include "counts.h"
 #include "reference.h"
 #include "sphere.h"
+#include "join.h"
+#include "sha256.h"
 #include "theorem.h"
 
 using verify::Rotation;
@@ -654,11 +657,31 @@ long complete_up_to(std::vector<Claim> claims) {
 
 }  // namespace
 
+/// The SHA-256 of a file's bytes ("" when it cannot be read).
+std::string file_sha256(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return "";
+    verify::Sha256 h;
+    std::vector<char> buf(1 << 16);
+    for (size_t k; (k = std::fread(buf.data(), 1, buf.size(), f)) > 0;) h.update(buf.data(), k);
+    std::fclose(f);
+    return h.hex();
+}
+
+/// This process's CPU seconds (user and system) and peak resident memory in bytes.
+std::pair<double, long> resources() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    const double cpu = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    return {cpu, u.ru_maxrss * 1024L};
+}
+
 /// --theorem: the database first (the stream's base types and exceptions
 /// point into it), then the stream. Prints the verdict; returns the exit code.
-int verify_theorem_run(const std::vector<std::string>& streams, const std::string& db, bool json, size_t max_failures, int threads) {
+int verify_theorem_run(const std::vector<std::string>& streams, const std::string& db, bool json, const verify::TheoremOptions& opt) {
+    const size_t max_failures = opt.max_failures;
     State st;
-    st.threads = threads;
+    st.threads = opt.threads;
     verify_database(st, db);
     std::set<std::string> certified;
     for (auto& [k, t] : st.types)
@@ -668,22 +691,36 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
             certified.insert(std::string(c.begin(), c.end()));
         }
     verify::TheoremReport rep;
-    if (st.failures.empty()) rep = verify::check_theorem(streams, certified, max_failures, threads);
+    if (st.failures.empty()) rep = verify::check_theorem(streams, certified, opt);
     std::vector<std::string> failures;
     for (auto& f : st.failures) failures.push_back("database " + db + ": " + f);
     failures.insert(failures.end(), rep.failures.begin(), rep.failures.end());
     const bool ok = failures.empty();
+    const bool bucket = opt.bucket >= 0;
     const double rate = rep.seconds > 0 ? rep.records / rep.seconds : 0;
+    const auto [cpu, peak] = resources();
     if (json) {
-        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"theorem_up_to\": " << (ok ? rep.max_n : 0) << ", \"types\": " << rep.records
+        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"theorem_up_to\": " << (ok && !bucket ? rep.max_n : 0) << ", \"types\": " << rep.records
                   << ", \"leaves\": " << rep.leaves << ", \"splits\": " << rep.splits << ", \"database\": " << rep.database
                   << ", \"chunks\": " << rep.chunks << ", \"per_n\": [";
         for (size_t n = 4; n < rep.per_n.size(); ++n) std::cout << (n > 4 ? ", " : "") << "{\"n\": " << n << ", \"types\": " << rep.per_n[n] << "}";
         std::cout << "], \"compressed_bytes\": " << rep.compressed_bytes << ", \"bytes_per_type\": "
                   << (rep.records ? static_cast<double>(rep.compressed_bytes) / rep.records : 0) << ", \"seconds\": " << rep.seconds
-                  << ", \"types_per_second\": " << rate << ", \"failures\": [";
+                  << ", \"types_per_second\": " << rate << ", \"max_vertices\": " << rep.max_n << ", \"format\": \""
+                  << (rep.format ? std::string(1, rep.format) : std::string()) << "\"";
+        if (rep.format == 'B') std::cout << ", \"run_id\": \"" << verify::run_id_text(rep.run_id) << "\", \"buckets\": " << rep.buckets;
+        if (bucket) std::cout << ", \"bucket\": " << opt.bucket << ", \"database_records\": " << rep.database;
+        std::cout << ", \"collisions_resolved\": " << rep.collisions << ", \"files\": [";
+        for (size_t i = 0; i < rep.files.size(); ++i)
+            std::cout << (i ? ", " : "") << "{\"path\": \"" << escape(rep.files[i].path) << "\", \"bytes\": " << rep.files[i].bytes
+                      << ", \"sha256\": \"" << rep.files[i].sha256 << "\"}";
+        std::cout << "], \"database\": {\"path\": \"" << escape(db) << "\", \"sha256\": \"" << file_sha256(db) << "\"}, \"cpu_seconds\": " << cpu
+                  << ", \"peak_memory_bytes\": " << peak << ", \"memory_bound_bytes\": " << opt.memory << ", \"failures\": [";
         for (size_t i = 0; i < failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(failures[i]) << "\"";
         std::cout << "], \"failure_count\": " << failures.size() << "}\n";
+    } else if (ok && bucket) {
+        std::cout << "VERIFIED: bucket " << opt.bucket << " of " << rep.buckets << " (run " << verify::run_id_text(rep.run_id) << ", n <= " << rep.max_n
+                  << "): " << rep.records << " distinct types, each decomposable; join the buckets' --json reports with hexnode-verify --join\n";
     } else if (ok) {
         std::cout << "VERIFIED: theorem for n <= " << rep.max_n << ": " << rep.records << " distinct types, each decomposable ("
                   << rep.leaves << " leaves, " << rep.splits << " split into smaller types, " << rep.database
@@ -695,19 +732,80 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
     return ok ? 0 : 1;
 }
 
+/// --join: the buckets' reports add up to the theorem. Exit 0 only when they do.
+int join_run(const std::vector<std::string>& reports, bool json, size_t max_failures) {
+    const verify::JoinReport r = verify::join_bucket_reports(reports);
+    const bool ok = r.failures.empty();
+    if (json) {
+        std::cout << "{\"verified\": " << (ok ? "true" : "false") << ", \"theorem_up_to\": " << (ok ? r.max_n : 0) << ", \"types\": " << r.types
+                  << ", \"leaves\": " << r.leaves << ", \"splits\": " << r.splits << ", \"database\": " << r.database << ", \"chunks\": " << r.chunks
+                  << ", \"per_n\": [";
+        for (size_t n = 4; n < r.per_n.size(); ++n) std::cout << (n > 4 ? ", " : "") << "{\"n\": " << n << ", \"types\": " << r.per_n[n] << "}";
+        std::cout << "], \"run_id\": \"" << escape(r.run_id) << "\", \"buckets\": " << r.buckets << ", \"reports\": " << reports.size()
+                  << ", \"collisions_resolved\": " << r.collisions << ", \"database_sha256\": \"" << escape(r.database_sha256)
+                  << "\", \"cpu_seconds\": " << r.cpu_seconds << ", \"peak_memory_bytes\": " << r.peak_memory_bytes << ", \"failures\": [";
+        for (size_t i = 0; i < r.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(r.failures[i]) << "\"";
+        std::cout << "], \"failure_count\": " << r.failures.size() << "}\n";
+    } else if (ok) {
+        std::cout << "VERIFIED: theorem for n <= " << r.max_n << ": " << r.types << " distinct types, each decomposable (" << r.buckets
+                  << " buckets of run " << r.run_id << ", " << r.collisions << " hash collisions resolved; " << r.cpu_seconds << " CPU-s)\n";
+    } else {
+        std::cout << "NOT VERIFIED: " << r.failures.size() << " failure" << (r.failures.size() == 1 ? "" : "s") << "\n";
+        for (size_t i = 0; i < r.failures.size() && i < max_failures; ++i) std::cout << "  " << r.failures[i] << "\n";
+    }
+    return ok ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
     std::string path, db;
-    std::vector<std::string> streams;
+    std::vector<std::string> streams, reports;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool json = false, stats = false, reference = false;
     size_t max_failures = 20;
+    verify::TheoremOptions topt;
     const char* usage =
         "usage: hexnode-verify DB [--threads T] [--json] [--stats] [--max-failures N] [--reference]\n"
-        "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--threads T] [--json] [--max-failures N] [--reference]\n";
+        "       hexnode-verify --theorem STREAM [--theorem STREAM ...] --db DB [--bucket b/m] [--memory MB] [--threads T] [--json]\n"
+        "                      [--max-failures N] [--reference]   (STREAM - : standard input)\n"
+        "       hexnode-verify --join REPORT [REPORT ...] [--json]   (the --json reports of every bucket b/m)\n";
+    // A whole number in lo..hi, or exit 2 naming the option.
+    auto number = [](const std::string& option, const char* text, long lo, long hi, long& out) {
+        char* end = nullptr;
+        errno = 0;
+        out = std::strtol(text, &end, 10);
+        if (errno != 0 || end == text || *end != '\0' || out < lo || out > hi) {
+            std::cerr << "hexnode-verify: " << option << " " << text << ": expected a whole number in " << lo << ".." << hi << "\n";
+            return false;
+        }
+        return true;
+    };
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--json") json = true;
         else if (a == "--theorem" && i + 1 < argc) streams.push_back(argv[++i]);
+        else if (a == "--join") {
+            while (i + 1 < argc && argv[i + 1][0] != '-') reports.push_back(argv[++i]);
+            if (reports.empty()) {
+                std::cerr << "hexnode-verify: --join needs the buckets' reports\n" << usage;
+                return 2;
+            }
+        } else if (a == "--bucket" && i + 1 < argc) {
+            const std::string v = argv[++i];
+            const auto slash = v.find('/');
+            long b = -1, m = 0;
+            if (slash == std::string::npos || !number("--bucket's m", v.substr(slash + 1).c_str(), 1, 4096, m) ||
+                !number("--bucket's b", v.substr(0, slash).c_str(), 0, m - 1, b))
+                return 2;
+            topt.bucket = static_cast<int>(b), topt.buckets = static_cast<int>(m);
+        } else if (a == "--memory" && i + 1 < argc) {
+            long mb = 0;
+            if (!number("--memory", argv[++i], 1, 1L << 30, mb)) return 2;
+            topt.memory = static_cast<size_t>(mb) << 20;
+        } else if (a == "--hash-bits" && i + 1 < argc) {
+            long bits = 0;
+            if (!number("--hash-bits", argv[++i], 1, 64, bits)) return 2;
+            topt.hash_bits = static_cast<int>(bits);
+        }
         else if (a == "--db" && i + 1 < argc) db = argv[++i];
         else if (a == "--threads" && i + 1 < argc) {
             threads = std::atoi(argv[++i]);
@@ -723,7 +821,8 @@ int main(int argc, char** argv) {
             std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n"
                       << "--reference: the plain checks (reference.h) on one thread, without the fast paths; the same verdict, slower.\n";
             return 0;
-        } else if (a == "--theorem" || a == "--db" || a == "--threads" || a == "--max-failures") {
+        } else if (a == "--theorem" || a == "--db" || a == "--threads" || a == "--max-failures" || a == "--bucket" || a == "--memory" ||
+                   a == "--hash-bits") {
             std::cerr << "hexnode-verify: " << a << " needs a value\n" << usage;
             return 2;
         } else if (!a.empty() && a[0] == '-') {
@@ -736,12 +835,33 @@ int main(int argc, char** argv) {
         }
     }
     if (reference) verify::use_reference(true), threads = 1;
+    if (!reports.empty()) {
+        if (!streams.empty() || !db.empty() || !path.empty()) {
+            std::cerr << "hexnode-verify: --join reads the buckets' reports alone (no stream, no database)\n" << usage;
+            return 2;
+        }
+        try {
+            return join_run(reports, json, max_failures);
+        } catch (const std::exception& e) {
+            std::cerr << "hexnode-verify: " << e.what() << "\n";
+            return 2;
+        }
+    }
+    if ((topt.bucket >= 0 || topt.memory > 0 || topt.hash_bits != 64) && streams.empty()) {
+        std::cerr << "hexnode-verify: --bucket, --memory and --hash-bits apply to --theorem\n" << usage;
+        return 2;
+    }
+    if (std::count(streams.begin(), streams.end(), "-") > 1) {
+        std::cerr << "hexnode-verify: standard input (--theorem -) can be read once\n";
+        return 2;
+    }
     if (!streams.empty() || !db.empty()) {
         if (streams.empty() || db.empty() || !path.empty()) {
             std::cerr << "hexnode-verify: --theorem needs its streams and --db DB, and no other database\n" << usage;
             return 2;
         }
-        return verify_theorem_run(streams, db, json, max_failures, threads);
+        topt.threads = threads, topt.max_failures = max_failures;
+        return verify_theorem_run(streams, db, json, topt);
     }
     if (path.empty()) {
         std::cerr << usage;

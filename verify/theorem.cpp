@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <tuple>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -18,6 +20,7 @@
 
 #include "counts.h"
 #include "reference.h"
+#include "sha256.h"
 #include "sphere.h"
 
 namespace verify {
@@ -25,8 +28,9 @@ namespace verify {
 
 namespace {
 
-/// The most chunks a stream may have (hexnode prove --chunks allows 1..100000).
-constexpr long kMaxChunks = 100000;
+/// The most chunks a stream may have (hexnode prove --chunks allows 1..100000),
+/// and the most buckets (hexnode prove --buckets allows 1..4096).
+constexpr long kMaxChunks = 100000, kMaxBuckets = 4096;
 
 std::string S(long x) { return std::to_string(x); }
 
@@ -34,9 +38,11 @@ std::string S(long x) { return std::to_string(x); }
 /// next n bytes in place (no copy), valid until the next call.
 class Reader {
 public:
-    explicit Reader(const std::string& path) : f_(std::fopen(path.c_str(), "rb")), d_(ZSTD_createDCtx()), in_(ZSTD_DStreamInSize()) {}
+    /// "-" reads standard input.
+    explicit Reader(const std::string& path)
+        : f_(path == "-" ? stdin : std::fopen(path.c_str(), "rb")), own_(path != "-"), d_(ZSTD_createDCtx()), in_(ZSTD_DStreamInSize()) {}
     ~Reader() {
-        if (f_) std::fclose(f_);
+        if (f_ && own_) std::fclose(f_);
         ZSTD_freeDCtx(d_);
     }
     bool opened() const { return f_ != nullptr; }
@@ -55,9 +61,13 @@ public:
     }
     const std::string& error() const { return error_; }
     long compressed() const { return compressed_; }
+    /// The SHA-256 of the bytes read (all of them once at_end()).
+    std::string sha256() { return sha_.hex(); }
 
 private:
     FILE* f_;
+    bool own_;
+    Sha256 sha_;
     ZSTD_DCtx* d_;
     std::vector<unsigned char> in_, out_;  // out_[pos_, size_): decompressed, not yet taken
     size_t in_pos_ = 0, in_size_ = 0, pos_ = 0, size_ = 0;
@@ -74,6 +84,7 @@ private:
             in_size_ = std::fread(in_.data(), 1, in_.size(), f_);
             in_pos_ = 0;
             compressed_ += static_cast<long>(in_size_);
+            sha_.update(in_.data(), in_size_);
             if (in_size_ == 0) {
                 if (frame_left_ != 0) error_ = "the last zstd frame is truncated";
                 return false;
@@ -109,6 +120,7 @@ struct Record {
     size_t cycle_at = 0, cycle_len = 0;  // kind 1
     int kind = 0;
     int file = 0;                        // index into the files
+    int bucket = 0;                      // its header's (format 'B')
     long chunk = 0, number = 0;
 };
 
@@ -127,11 +139,19 @@ struct Findings {
     std::vector<std::string> failures;
 };
 
+/// What every record is held to, fixed by the first header before any
+/// record is checked: n in min_n..max_n, its bucket (buckets > 0), and the
+/// hash bits the duplicate check keeps (hash >> shift).
+struct Rules {
+    int min_n = 4, max_n = 20, buckets = 0, shift = 0;
+};
+
 /// The checks of one record (the header's list, first half).
 /// `where` names the record (called only on a failure).
 template <class Where>
-void check_record(const Batch& batch, const Record& r, const Where& where, const std::set<std::string>& certified, int min_n,
-                  int max_n, Findings& out) {
+void check_record(const Batch& batch, const Record& r, const Where& where, const std::set<std::string>& certified, const Rules& rules,
+                  Findings& out) {
+    const int min_n = rules.min_n, max_n = rules.max_n;
     auto fail = [&](const std::string& s) { out.failures.push_back(where(r) + ": " + s); };
     thread_local Rotation rot;  // its lists keep their storage from record to record
     thread_local std::vector<int> cycle;
@@ -171,7 +191,11 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     } else {
         return fail("unknown kind " + S(r.kind));
     }
-    out.batch_hashes[n].push_back(code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len));
+    const uint64_t h = code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len);
+    if (rules.buckets > 0 && static_cast<long>(h % static_cast<uint64_t>(rules.buckets)) != r.bucket)
+        return fail("belongs in bucket " + S(static_cast<long>(h % static_cast<uint64_t>(rules.buckets))) + " of " + S(rules.buckets) +
+                    " (its code's hash), not in bucket " + S(r.bucket));
+    out.batch_hashes[n].push_back(h >> rules.shift);
     ++out.per_n[n];
 }
 
@@ -182,16 +206,24 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
 /// batch's hashes take the next free range (`used`, atomic); what would
 /// run past the end (a stream with too many records, or an allocation
 /// that failed) stays with its worker.
+/// Under a memory bound (TheoremOptions::memory) what does not fit counts
+/// against `spare` (shared by every n), and once that is spent the hashes
+/// are dropped and `exceeded` is set: the check then fails, saying so.
 struct SharedHashes {
     std::unique_ptr<uint64_t[]> data;
     size_t capacity = 0;
     std::atomic<size_t> used{0};
+    std::atomic<long>* spare = nullptr;  // hashes the bound still allows beyond the arrays (null: no bound)
+    std::atomic<bool>* exceeded = nullptr;
     /// Moves `from` into the next free range, or what of it fits; the rest
     /// is appended to `overflow`. `from` is left empty.
     void take(std::vector<uint64_t>& from, std::vector<uint64_t>& overflow) {
         const size_t k = from.size(), at = used.fetch_add(k), fits = at >= capacity ? 0 : std::min(k, capacity - at);
         if (fits) std::memcpy(data.get() + at, from.data(), fits * sizeof(uint64_t));
-        overflow.insert(overflow.end(), from.begin() + static_cast<long>(fits), from.end());
+        const long rest = static_cast<long>(k - fits);
+        // The overflow vector may double its capacity: twice its entries count.
+        if (spare && rest > 0 && spare->fetch_sub(2 * rest) < 2 * rest) *exceeded = true;
+        if (!exceeded || !*exceeded) overflow.insert(overflow.end(), from.begin() + static_cast<long>(fits), from.end());
         from.clear();
     }
     size_t size() const { return std::min(used.load(), capacity); }
@@ -245,7 +277,7 @@ public:
     Workers(const Workers&) = delete;
     Workers& operator=(const Workers&) = delete;
 
-    std::atomic<int> min_n{4}, max_n{20};  ///< the run's bounds, set from the first header before any batch
+    Rules rules;  ///< set from the first header, before any batch (the queue's lock orders it before the workers read it)
 
     /// Queue `batch` (waiting while the queue is full) and give back an
     /// empty one, reusing a spare batch's storage (a fresh 400 KB buffer
@@ -277,7 +309,7 @@ private:
     /// Checks every record of the batch into `out`; the batch's hashes go
     /// to the shared arrays (inline: to out's own lists).
     void check_batch(const Batch& batch, Findings& out) {
-        for (const Record& r : batch.records) check_record(batch, r, name_, certified_, min_n, max_n, out);
+        for (const Record& r : batch.records) check_record(batch, r, name_, certified_, rules, out);
         for (int n = 0; n <= header_n_; ++n) {
             auto& h = out.batch_hashes[n];
             if (inline_) out.hashes[n].insert(out.hashes[n].end(), h.begin(), h.end()), h.clear();
@@ -333,60 +365,155 @@ private:
     std::vector<std::thread> pool_;  // last: started when everything above exists
 };
 
+/// A chunk header as read: 'H' (11 bytes: chunk, K, N, M) or 'B' (27: also
+/// the bucket, m and the run id).
+struct Header {
+    char format = 0;
+    long chunk = 0, chunks = 0, bucket = 0, buckets = 0;
+    int max_n = 0, min_n = 0;
+    uint64_t run_id = 0;
+};
+
+/// The second pass, where hashes repeated: per n the repeated hashes
+/// (sorted), and every record found with one of them.
+struct Collisions {
+    std::vector<std::vector<uint64_t>> keys;
+    struct Found {
+        uint64_t key;
+        std::string code, where;
+    };
+    std::vector<Found> found;
+};
+
 /// The reader's side of check_theorem: the chunks seen and the report's
 /// counts, as the files are read.
 struct StreamReading {
     TheoremReport& rep;
+    const TheoremOptions& opt;
     const RecordName& name;
     std::vector<SharedHashes>& shared;
     Workers& workers;
     int header_n;
-    std::map<long, std::string> seen_chunks;  // chunk -> file
+    std::atomic<long>& spare;      // SharedHashes::spare
+    std::atomic<bool>& exceeded;   // SharedHashes::exceeded
+    std::map<std::pair<long, long>, std::string> seen_chunks;  // (bucket, chunk) -> file
     bool header_known = false;
-    Batch batch;  // the batch being filled
+    Batch batch;                   // the batch being filled
+    Collisions* collect = nullptr;  // the second pass: records are matched against collect->keys, not checked
+    bool unusable = false;          // the first header cannot be used: nothing more is read
     void fail(const std::string& s) { rep.failures.push_back(s); }
 };
 
-/// Read and check the header (b, 11 bytes) of chunk k of `file`. The first header fixes
-/// K, N and M (bounded before any count is used: a header claiming 2^31 - 1
-/// chunks made one message per missing chunk) and allocates the shared
-/// hash arrays; the later ones must agree. Returns false when the stream
-/// cannot be read on (N, M or K out of range).
-bool check_chunk_header(StreamReading& st, const unsigned char* b, const std::string& file, const std::string& where, long k) {
+/// The hashes of one n that one bucket of m can be expected to hold: its
+/// share of A000109(n) and 8 standard deviations more (the records fall
+/// into buckets as a uniform hash puts them).
+size_t bucket_capacity(int n, long m) {
+    const double share = static_cast<double>(a000109(n)) / static_cast<double>(m);
+    return std::min(static_cast<size_t>(a000109(n)), static_cast<size_t>(share + 8 * std::sqrt(share) + 64));
+}
+
+std::string megabytes(double bytes) { return S(static_cast<long>(std::ceil(bytes / (1 << 20)))) + " MB"; }
+
+/// The first header: fixes the format, K, N, M (bounded before any count is
+/// used: a header claiming 2^31 - 1 chunks made one message per missing
+/// chunk), m and the run id, sets the workers' rules, and allocates the
+/// hash arrays within the memory bound. Returns false when the stream
+/// cannot be read on.
+bool take_first_header(StreamReading& st, const Header& h, const std::string& where) {
     TheoremReport& rep = st.rep;
-    const long K = static_cast<long>(le(b, 5, 4));
-    const int N = b[9], M = b[10];
-    if (!st.header_known) {
-        st.header_known = true;
-        rep.chunks = static_cast<int>(K), rep.max_n = N, rep.min_n = M;
-        if (N < 4 || N > 20 || M != 4 || K < 1 || K > kMaxChunks) {
-            st.fail(where + ": N = " + S(N) + ", M = " + S(M) + ", K = " + S(K) + " (the theorem needs M = 4, 4 <= N <= 20, 1 <= K <= " +
-                    S(kMaxChunks) + ")");
-            rep.chunks = 0, rep.max_n = 0;  // nothing of this header is used
+    const TheoremOptions& opt = st.opt;
+    rep.format = h.format, rep.chunks = static_cast<int>(h.chunks), rep.max_n = h.max_n, rep.min_n = h.min_n;
+    rep.buckets = static_cast<int>(h.buckets), rep.run_id = h.run_id;
+    if (h.max_n < 4 || h.max_n > 20 || h.min_n != 4 || h.chunks < 1 || h.chunks > kMaxChunks) {
+        st.fail(where + ": N = " + S(h.max_n) + ", M = " + S(h.min_n) + ", K = " + S(h.chunks) +
+                " (the theorem needs M = 4, 4 <= N <= 20, 1 <= K <= " + S(kMaxChunks) + ")");
+        rep.chunks = 0, rep.max_n = 0;  // nothing of this header is used
+        return false;
+    }
+    if (h.format == 'B' && (h.buckets < 1 || h.buckets > kMaxBuckets)) {
+        st.fail(where + ": m = " + S(h.buckets) + " buckets (1 <= m <= " + S(kMaxBuckets) + ")");
+        rep.chunks = 0, rep.max_n = 0;
+        return false;
+    }
+    if (opt.bucket >= 0 && h.format != 'B') {
+        st.fail(where + ": a stream without buckets (its headers are 'H'); --bucket " + S(opt.bucket) + "/" + S(opt.buckets) +
+                " checks one bucket of a bucketed stream (hexnode prove --buckets m)");
+        rep.chunks = 0, rep.max_n = 0;
+        return false;
+    }
+    Rules& rules = st.workers.rules;
+    rules.min_n = h.min_n, rules.max_n = std::min(h.max_n, st.header_n);
+    rules.buckets = h.format == 'B' ? static_cast<int>(h.buckets) : 0;
+    rules.shift = 64 - opt.hash_bits;
+    // The hash arrays: the whole stream's A000109(n) per n, or one bucket's share.
+    const long share = opt.bucket >= 0 ? h.buckets : 1;
+    std::vector<size_t> capacity(st.header_n + 1, 0);
+    double bytes = static_cast<double>(kFixedMemory + kThreadMemory * static_cast<size_t>(std::max(1, opt.threads)));
+    for (int n = h.min_n; n <= rules.max_n; ++n) capacity[n] = bucket_capacity(n, share), bytes += 8.0 * static_cast<double>(capacity[n]);
+    if (opt.memory > 0) {
+        if (bytes > static_cast<double>(opt.memory)) {
+            const double hashes = bytes - static_cast<double>(kFixedMemory + kThreadMemory * static_cast<size_t>(std::max(1, opt.threads)));
+            st.fail(where + ": " + (opt.bucket >= 0 ? "bucket " + S(opt.bucket) + " of " + S(h.buckets) : std::string("the stream")) +
+                    " (n <= " + S(h.max_n) + ") needs about " + megabytes(bytes) + " (" + megabytes(hashes) +
+                    " of hashes), more than --memory " + megabytes(static_cast<double>(opt.memory)) + " allows: take more buckets");
+            rep.chunks = 0, rep.max_n = 0;
             return false;
         }
-        st.workers.min_n = M;
-        st.workers.max_n = std::min(N, st.header_n);
-        // Before any record is handed to a worker.
-        for (int n = M; n <= st.workers.max_n; ++n) try {
-                st.shared[n].data.reset(new uint64_t[static_cast<size_t>(a000109(n))]);
-                st.shared[n].capacity = static_cast<size_t>(a000109(n));
-            } catch (const std::bad_alloc&) {
-                st.shared[n].capacity = 0;  // too large here: the workers keep the hashes of this n
-            }
-    } else if (K != rep.chunks || N != rep.max_n || M != rep.min_n) {
-        st.fail(where + ": N, M, K = " + S(N) + ", " + S(M) + ", " + S(K) + " differ from the first chunk's " + S(rep.max_n) + ", " +
-                S(rep.min_n) + ", " + S(rep.chunks));
+        st.spare = static_cast<long>((static_cast<double>(opt.memory) - bytes) / 8);
     }
-    if (k >= K) st.fail(where + ": chunk number outside 0.." + S(K - 1));
-    else if (!st.seen_chunks.emplace(k, file).second) st.fail(where + ": occurs twice (also in " + st.seen_chunks[k] + ")");
+    // Before any record is handed to a worker.
+    for (int n = h.min_n; n <= rules.max_n; ++n) {
+        if (opt.memory > 0) st.shared[n].spare = &st.spare, st.shared[n].exceeded = &st.exceeded;
+        try {
+            st.shared[n].data.reset(new uint64_t[capacity[n]]);
+            st.shared[n].capacity = capacity[n];
+        } catch (const std::bad_alloc&) {
+            st.shared[n].capacity = 0;  // too large here: the workers keep the hashes of this n
+        }
+    }
+    return true;
+}
+
+/// Check the header h of `file` (its first, or one that must agree with
+/// the first) and register its (bucket, chunk). Returns false when the file
+/// cannot be read on.
+bool check_chunk_header(StreamReading& st, const Header& h, const std::string& file, const std::string& where) {
+    TheoremReport& rep = st.rep;
+    if (!st.header_known) {
+        st.header_known = true;
+        if (!take_first_header(st, h, where)) return !(st.unusable = true);
+    } else if (h.format != rep.format) {
+        st.fail(where + ": a chunk of the " + (h.format == 'B' ? "bucketed" : "unbucketed") + " format in a stream whose first chunk is " +
+                (rep.format == 'B' ? "bucketed" : "unbucketed"));
+        return false;
+    } else if (h.chunks != rep.chunks || h.max_n != rep.max_n || h.min_n != rep.min_n) {
+        st.fail(where + ": N, M, K = " + S(h.max_n) + ", " + S(h.min_n) + ", " + S(h.chunks) + " differ from the first chunk's " + S(rep.max_n) +
+                ", " + S(rep.min_n) + ", " + S(rep.chunks));
+    } else if (h.format == 'B' && (h.buckets != rep.buckets || h.run_id != rep.run_id)) {
+        st.fail(where + ": of prove run " + run_id_text(h.run_id) + " in " + S(h.buckets) + " buckets, but the first chunk is of run " +
+                run_id_text(rep.run_id) + " in " + S(rep.buckets) + ": buckets of different runs");
+        return false;
+    }
+    if (h.format == 'B' && st.opt.bucket >= 0 && (h.bucket != st.opt.bucket || h.buckets != st.opt.buckets)) {
+        st.fail(where + ": bucket " + S(h.bucket) + " of " + S(h.buckets) + ", not the bucket checked (--bucket " + S(st.opt.bucket) + "/" +
+                S(st.opt.buckets) + ")");
+        return false;
+    }
+    if (h.format == 'B' && h.bucket >= h.buckets) {
+        st.fail(where + ": bucket number outside 0.." + S(h.buckets - 1));
+        return false;
+    }
+    if (h.chunk >= h.chunks) st.fail(where + ": chunk number outside 0.." + S(h.chunks - 1));
+    else if (!st.seen_chunks.emplace(std::make_pair(h.bucket, h.chunk), file).second)
+        st.fail(where + ": occurs twice (also in " + st.seen_chunks[{h.bucket, h.chunk}] + ")");
     return true;
 }
 
 /// Read a chunk's records up to its end record into batches for the
 /// workers; each record's code and cycle bytes go straight into the batch.
 /// Returns false when the chunk is broken (the file cannot be read on).
-bool read_chunk_records(StreamReading& st, Reader& rd, int file, long k, const std::string& where) {
+bool read_chunk_records(StreamReading& st, Reader& rd, int file, const Header& h, const std::string& where) {
+    const long k = h.chunk;
     long records = 0;
     const unsigned char* b;
     bool ok = true;
@@ -411,7 +538,7 @@ bool read_chunk_records(StreamReading& st, Reader& rd, int file, long k, const s
             break;
         }
         Record r;
-        r.file = file, r.chunk = k, r.number = ++records;
+        r.file = file, r.chunk = k, r.number = ++records, r.bucket = static_cast<int>(h.bucket);
         auto append = [&](size_t& at, size_t& len) {
             const unsigned char* l = rd.take(1);
             const unsigned char* p = l ? rd.take(len = *l) : nullptr;
@@ -429,10 +556,19 @@ bool read_chunk_records(StreamReading& st, Reader& rd, int file, long k, const s
             ok = false;
             break;
         }
+        if (st.collect) {  // the second pass: only records whose hash repeated are kept, with their names
+            const unsigned char* code = reinterpret_cast<const unsigned char*>(st.batch.bytes.data() + r.code_at);
+            const int n = r.code_len > 0 ? code[0] : 0;
+            const uint64_t key = code_hash(code, r.code_len) >> st.workers.rules.shift;
+            if (n < static_cast<int>(st.collect->keys.size()) && std::binary_search(st.collect->keys[n].begin(), st.collect->keys[n].end(), key))
+                st.collect->found.push_back({key, std::string(reinterpret_cast<const char*>(code), r.code_len), st.name(r)});
+            st.batch.bytes.clear();
+            continue;
+        }
         st.batch.records.push_back(r);
         if (st.batch.records.size() == 4096) st.workers.hand_over(st.batch);
     }
-    st.rep.records += records;
+    if (!st.collect) st.rep.records += records;
     return ok;
 }
 
@@ -443,32 +579,50 @@ void read_stream_file(StreamReading& st, int fi) {
     if (!rd.opened()) return st.fail(file + ": cannot be opened");
     while (!rd.at_end()) {
         const unsigned char* b = rd.take(11);
-        if (!b || b[0] != 'H') {
+        if (!b || (b[0] != 'H' && b[0] != 'B')) {
             if (b && b[0] == 'C')
                 st.fail(file + ": a chunk header of the first stream format ('C'), whose records are not in canonical labelling; "
-                               "this verifier reads the second ('H'): write the stream again with this version's hexnode prove --certificates");
+                               "this verifier reads the second ('H') and the third ('B'): write the stream again with this version's hexnode prove --certificates");
             else
                 st.fail(file + ": expected a chunk header" + (rd.error().empty() ? "" : " (" + rd.error() + ")"));
             break;
         }
-        const long k = static_cast<long>(le(b, 1, 4));
-        const std::string where = file + ", chunk " + S(k);
-        if (!check_chunk_header(st, b, file, where, k) || !read_chunk_records(st, rd, fi, k, where)) break;
+        Header h;
+        h.format = static_cast<char>(b[0]);
+        h.chunk = static_cast<long>(le(b, 1, 4)), h.chunks = static_cast<long>(le(b, 5, 4)), h.max_n = b[9], h.min_n = b[10];
+        if (h.format == 'B') {
+            if (!(b = rd.take(16))) {
+                st.fail(file + ": a bucketed chunk header cut short");
+                break;
+            }
+            h.bucket = static_cast<long>(le(b, 0, 4)), h.buckets = static_cast<long>(le(b, 4, 4)), h.run_id = le(b, 8, 8);
+        }
+        const std::string where = file + (h.format == 'B' ? ", bucket " + S(h.bucket) : std::string()) + ", chunk " + S(h.chunk);
+        if (!st.collect && !check_chunk_header(st, h, file, where)) break;
+        if (!read_chunk_records(st, rd, fi, h, where)) break;
     }
+    if (st.collect) return;
     if (!rd.error().empty()) st.fail(file + ": " + rd.error());
     st.rep.compressed_bytes += rd.compressed();
+    st.rep.files.push_back({file, rd.compressed(), rd.sha256()});
 }
 
-/// Whether the hashes of one n, the shared array's and each worker's
-/// overflow, hold a value twice: each sorted in place, then one merged
-/// pass over them all (no copy: the hashes are the verifier's largest
-/// memory).
-bool has_duplicate(SharedHashes& shared, std::vector<Findings>& found, int n) {
+/// The hashes of one n that occur more than once, the shared array's and
+/// each worker's overflow together: each list sorted in place, then one
+/// merged pass over them all (no copy: the hashes are the verifier's
+/// largest memory). Sorted.
+std::vector<uint64_t> repeated_hashes(SharedHashes& shared, std::vector<Findings>& found, int n) {
+    std::vector<uint64_t> repeated;
+    auto note = [&](uint64_t h) {
+        if (repeated.empty() || repeated.back() != h) repeated.push_back(h);
+    };
     if (reference()) {  // one list, std::sort, neighbours compared
         std::vector<uint64_t> all(shared.data.get(), shared.data.get() + shared.size());
         for (auto& f : found) all.insert(all.end(), f.hashes[n].begin(), f.hashes[n].end());
         std::sort(all.begin(), all.end());
-        return std::adjacent_find(all.begin(), all.end()) != all.end();
+        for (size_t i = 1; i < all.size(); ++i)
+            if (all[i] == all[i - 1]) note(all[i]);
+        return repeated;
     }
     struct Span {
         uint64_t* data;
@@ -478,7 +632,7 @@ bool has_duplicate(SharedHashes& shared, std::vector<Findings>& found, int n) {
     for (auto& f : found) lists.push_back({f.hashes[n].data(), f.hashes[n].size()});
     for (const Span& l : lists) sort_hashes(l.data, l.size);
     std::vector<size_t> at(lists.size(), 0);
-    bool duplicate = false, first = true;
+    bool first = true;
     uint64_t last = 0;
     for (;;) {
         int pick = -1;
@@ -486,18 +640,28 @@ bool has_duplicate(SharedHashes& shared, std::vector<Findings>& found, int n) {
             if (at[i] < lists[i].size && (pick < 0 || lists[i].data[at[i]] < lists[pick].data[at[pick]])) pick = static_cast<int>(i);
         if (pick < 0) break;
         const uint64_t h = lists[pick].data[at[pick]++];
-        if (!first && h == last) duplicate = true;
+        if (!first && h == last) note(h);
         first = false;
         last = h;
     }
-    return duplicate;
+    return repeated;
+}
+
+/// The buckets whose chunks a check must see: the one asked for, every one
+/// of a bucketed stream, or the single one of an unbucketed stream.
+std::vector<long> buckets_checked(const TheoremReport& rep, const TheoremOptions& opt) {
+    if (opt.bucket >= 0) return {opt.bucket};
+    std::vector<long> all;
+    for (long b = 0; b < (rep.format == 'B' ? rep.buckets : 1); ++b) all.push_back(b);
+    return all;
 }
 
 /// The whole-run checks, once every record is checked: the workers'
-/// findings merged, every chunk present, per n no duplicate and A000109's
-/// count.
-void check_run(TheoremReport& rep, const std::map<long, std::string>& seen_chunks, std::vector<SharedHashes>& shared, std::vector<Findings>& found,
-               int header_n) {
+/// findings merged, every chunk present, per n A000109's count (without a
+/// bucket). Returns per n the hashes that repeated (the shared arrays are
+/// freed).
+std::vector<std::vector<uint64_t>> check_run(TheoremReport& rep, const TheoremOptions& opt, const std::map<std::pair<long, long>, std::string>& seen_chunks,
+                                             std::vector<SharedHashes>& shared, std::vector<Findings>& found, int header_n) {
     auto fail = [&](const std::string& s) { rep.failures.push_back(s); };
     rep.per_n.assign(header_n + 1, 0);
     for (auto& f : found) {
@@ -506,36 +670,83 @@ void check_run(TheoremReport& rep, const std::map<long, std::string>& seen_chunk
         for (int n = 0; n <= header_n; ++n) rep.per_n[n] += f.per_n[n];
     }
     long missing = 0;  // named up to 10, then counted
-    for (long k = 0; k < rep.chunks; ++k)
-        if (!seen_chunks.count(k) && ++missing <= 10) fail("chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
-    if (missing > 10) fail(S(missing - 10) + " more of the " + S(rep.chunks) + " chunks are missing");
+    const std::vector<long> buckets = buckets_checked(rep, opt);
+    for (long b : buckets)
+        for (long k = 0; k < rep.chunks; ++k)
+            if (!seen_chunks.count({b, k}) && ++missing <= 10)
+                fail((rep.format == 'B' ? "bucket " + S(b) + ", " : std::string()) + "chunk " + S(k) + " of " + S(rep.chunks) + " is missing");
+    if (missing > 10) fail(S(missing - 10) + " more of the " + S(rep.chunks * static_cast<long>(buckets.size())) + " chunks are missing");
+    std::vector<std::vector<uint64_t>> repeated(header_n + 1);
     for (int n = 4; n <= std::min(rep.max_n, header_n); ++n) {
-        if (has_duplicate(shared[n], found, n)) fail("n = " + S(n) + ": two records are the same type (equal 64-bit hashes of their canonical codes)");
-        if (rep.per_n[n] != a000109(n))
+        repeated[n] = repeated_hashes(shared[n], found, n);
+        if (opt.bucket < 0 && rep.per_n[n] != a000109(n))
             fail("n = " + S(n) + ": " + S(rep.per_n[n]) + " types, but there are " + S(a000109(n)) + " (OEIS A000109)");
         shared[n].data.reset();
         for (auto& f : found) std::vector<uint64_t>().swap(f.hashes[n]);
     }
     rep.per_n.resize(std::max(rep.max_n, 4) + 1);
+    return repeated;
+}
+
+/// Where hashes repeated: read the files again, keep the records with those
+/// hashes, and compare their codes. Equal codes are a duplicate (named);
+/// distinct codes are a collision, resolved (counted in rep.collisions).
+void resolve_repeated(StreamReading& st, std::vector<std::vector<uint64_t>> repeated) {
+    long keys = 0;
+    for (auto& r : repeated) keys += static_cast<long>(r.size());
+    if (keys == 0) return;
+    for (const auto& f : st.name.files)
+        if (f == "-")
+            return st.fail(S(keys) + " hashes occur more than once; the stream read from standard input cannot be read again to compare "
+                                     "those records: verify it from files");
+    Collisions c;
+    c.keys = std::move(repeated);
+    st.collect = &c;
+    for (size_t fi = 0; fi < st.name.files.size(); ++fi) read_stream_file(st, static_cast<int>(fi));
+    std::sort(c.found.begin(), c.found.end(), [](const Collisions::Found& a, const Collisions::Found& b) {
+        return std::tie(a.key, a.code) < std::tie(b.key, b.code);
+    });
+    for (size_t i = 0; i < c.found.size(); ++i) {
+        if (i == 0 || c.found[i].key != c.found[i - 1].key) continue;
+        if (c.found[i].code == c.found[i - 1].code)
+            st.fail("n = " + S(static_cast<unsigned char>(c.found[i].code[0])) + ": two records are the same type (" + c.found[i - 1].where + " and " +
+                    c.found[i].where + ")");
+        else
+            ++st.rep.collisions;
+    }
 }
 
 }  // namespace
 
-TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, size_t max_failures, int threads) {
+std::string run_id_text(uint64_t id) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(id));
+    return buf;
+}
+
+TheoremReport check_theorem(const std::vector<std::string>& files, const std::set<std::string>& certified, const TheoremOptions& opt) {
     const auto t0 = std::chrono::steady_clock::now();
     TheoremReport rep;
+    rep.bucket = opt.bucket, rep.memory_bound = opt.memory;
     const int header_n = 20;  // hashes are indexed up to the largest N allowed
     const RecordName name{files};
+    std::atomic<long> spare{0};
+    std::atomic<bool> exceeded{false};
     std::vector<SharedHashes> shared(header_n + 1);
-    Workers workers(threads, name, certified, shared, header_n);
-    StreamReading st{rep, name, shared, workers, header_n, {}, false, {}};
-    for (size_t fi = 0; fi < files.size(); ++fi) read_stream_file(st, static_cast<int>(fi));
+    Workers workers(opt.threads, name, certified, shared, header_n);
+    StreamReading st{rep, opt, name, shared, workers, header_n, spare, exceeded, {}, false, {}, nullptr};
+    for (size_t fi = 0; fi < files.size() && !st.unusable; ++fi) read_stream_file(st, static_cast<int>(fi));
     workers.hand_over(st.batch);
-    check_run(rep, st.seen_chunks, shared, workers.finish(), header_n);
+    auto repeated = check_run(rep, opt, st.seen_chunks, shared, workers.finish(), header_n);
+    if (exceeded)
+        rep.failures.push_back("the records hold more hashes than --memory " + megabytes(static_cast<double>(opt.memory)) +
+                               " allows (some were dropped, so the duplicate check is incomplete): take more buckets");
+    else if (!st.unusable)
+        resolve_repeated(st, std::move(repeated));
     if (!st.header_known) rep.failures.push_back("the stream holds no chunk");
-    if (rep.failures.size() > max_failures) {
-        const size_t more = rep.failures.size() - max_failures;
-        rep.failures.resize(max_failures);
+    if (rep.failures.size() > opt.max_failures) {
+        const size_t more = rep.failures.size() - opt.max_failures;
+        rep.failures.resize(opt.max_failures);
         rep.failures.push_back("... and " + S(static_cast<long>(more)) + " more failures");
     }
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,7 +1,9 @@
 #include "certificate_stream.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include <zstd.h>
 
@@ -14,58 +16,82 @@
 
 namespace hexnode {
 
-struct CertificateStream::Impl {
-    AtomicFile file;
-    ZSTD_CCtx* cctx = nullptr;
-    std::string pending;  // uncompressed bytes not yet handed to zstd
-    std::string out;      // compressed output buffer
-    explicit Impl(const std::string& path) : file(path, true) {
-        cctx = ZSTD_createCCtx();
-        if (!cctx) throw std::bad_alloc();
-        ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
-        ZSTD_CCtx_setParameter(cctx, ZSTD_c_checksumFlag, 1);
-        // Compress on a zstd worker thread, while the caller goes on
-        // deciding types (the same frame format; where the library was
-        // built without threads this fails and compression stays inline).
-        ZSTD_CCtx_setParameter(cctx, ZSTD_c_nbWorkers, 1);
-        // Jobs of 512 KB (zstd's least), so that the worker starts well
-        // before the chunk ends (a chunk is a few MB; the default job is 8).
-        ZSTD_CCtx_setParameter(cctx, ZSTD_c_jobSize, 512 * 1024);
-        out.resize(ZSTD_CStreamOutSize());
-    }
-    ~Impl() { ZSTD_freeCCtx(cctx); }
-    /// Compress `pending` (and with end, finish the frame).
-    void flush(bool end) {
-        ZSTD_inBuffer in{pending.data(), pending.size(), 0};
-        for (;;) {
-            ZSTD_outBuffer o{out.data(), out.size(), 0};
-            const size_t left = ZSTD_compressStream2(cctx, &o, &in, end ? ZSTD_e_end : ZSTD_e_continue);
-            if (ZSTD_isError(left)) throw InputError(std::string("zstd: ") + ZSTD_getErrorName(left));
-            file.stream().write(out.data(), static_cast<std::streamsize>(o.pos));
-            if (end ? left == 0 : in.pos == in.size) break;
-        }
-        pending.clear();
-    }
-};
-
 namespace {
 
 void put_le(std::string& s, uint64_t x, int bytes) {
     for (int i = 0; i < bytes; ++i) s.push_back(static_cast<char>((x >> (8 * i)) & 0xff));
 }
 
+/// Standard output carries whole chunks, one writer at a time.
+std::mutex stdout_lock;
+
 }  // namespace
 
-CertificateStream::CertificateStream(const std::string& path, int chunk, int chunks, int max_n, int min_n)
-    : impl_(std::make_unique<Impl>(path)) {
+/// One bucket of the chunk: its records not yet compressed (`pending`), and
+/// its finished frames (`frames`).
+struct BucketBuffer {
+    std::string pending, frames;
+    long records = 0;
+};
+
+struct CertificateStream::Impl {
+    std::string path;
+    StreamLayout layout;
+    int chunk = 0;
+    size_t frame = 0;                  // frame_bytes(m)
+    std::vector<BucketBuffer> buckets;  // one per bucket written (one for 'H' or `only`)
+    ZSTD_CCtx* cctx = nullptr;
+    Impl() {
+        cctx = ZSTD_createCCtx();
+        if (!cctx) throw std::bad_alloc();
+        ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
+        ZSTD_CCtx_setParameter(cctx, ZSTD_c_checksumFlag, 1);
+    }
+    ~Impl() { ZSTD_freeCCtx(cctx); }
+    /// The buffer of bucket b, or null when the layout drops it.
+    BucketBuffer* buffer(int b) {
+        if (layout.only >= 0) return b == layout.only ? &buckets[0] : nullptr;
+        return &buckets[static_cast<size_t>(b)];
+    }
+    /// Compress `pending` into one whole frame appended to `frames`.
+    void compress(BucketBuffer& bb) {
+        if (bb.pending.empty()) return;
+        const size_t at = bb.frames.size();
+        bb.frames.resize(at + ZSTD_compressBound(bb.pending.size()));
+        const size_t k = ZSTD_compress2(cctx, bb.frames.data() + at, bb.frames.size() - at, bb.pending.data(), bb.pending.size());
+        if (ZSTD_isError(k)) throw InputError(std::string("zstd: ") + ZSTD_getErrorName(k));
+        bb.frames.resize(at + k);
+        bb.pending.clear();
+    }
+};
+
+CertificateStream::CertificateStream(const std::string& path, int chunk, int chunks, int max_n, int min_n, const StreamLayout& layout)
+    : impl_(std::make_unique<Impl>()) {
     if (max_n < 4 || max_n > 255 || min_n < 4 || min_n > max_n || chunk < 0 || chunk >= chunks)
         throw InputError("certificate stream " + path + ": bad chunk header");
-    std::string& p = impl_->pending;
-    p.push_back('H');
-    put_le(p, static_cast<uint64_t>(chunk), 4);
-    put_le(p, static_cast<uint64_t>(chunks), 4);
-    p.push_back(static_cast<char>(max_n));
-    p.push_back(static_cast<char>(min_n));
+    if (layout.buckets < 0 || layout.buckets > kMaxBuckets || layout.only < -1 || layout.only >= std::max(1, layout.buckets) ||
+        (layout.buckets == 0 && layout.only > 0))
+        throw InputError("certificate stream " + path + ": buckets = " + std::to_string(layout.buckets) + ", only = " +
+                         std::to_string(layout.only) + " (expected 0..." + std::to_string(kMaxBuckets) + " buckets and one of them)");
+    Impl& I = *impl_;
+    I.path = path, I.layout = layout, I.chunk = chunk, I.frame = frame_bytes(std::max(1, layout.buckets));
+    const int m = std::max(1, layout.buckets);
+    I.buckets.resize(layout.only >= 0 ? 1 : static_cast<size_t>(m));
+    for (int b = 0; b < m; ++b) {
+        BucketBuffer* bb = I.buffer(b);
+        if (!bb) continue;
+        std::string& p = bb->pending;
+        p.push_back(layout.buckets == 0 ? 'H' : 'B');
+        put_le(p, static_cast<uint64_t>(chunk), 4);
+        put_le(p, static_cast<uint64_t>(chunks), 4);
+        p.push_back(static_cast<char>(max_n));
+        p.push_back(static_cast<char>(min_n));
+        if (layout.buckets > 0) {
+            put_le(p, static_cast<uint64_t>(b), 4);
+            put_le(p, static_cast<uint64_t>(layout.buckets), 4);
+            put_le(p, layout.run_id, 8);
+        }
+    }
 }
 
 CertificateStream::~CertificateStream() = default;
@@ -187,21 +213,26 @@ void canonical_record_code(const GeneratedMap& m, char* out, uint8_t* label) {
 }
 
 void CertificateStream::record(const GeneratedMap& m, int kind, const std::vector<int>& cycle) {
-    std::string& p = impl_->pending;
-    const size_t at = p.size(), len = record_code_size(m.n);
+    Impl& I = *impl_;
+    const size_t len = record_code_size(m.n);
+    char code[kGeneratorMaxN * 7];
     uint8_t label[kGeneratorMaxN];
-    p.resize(at + 2 + len);
-    p[at] = 'T';
-    p[at + 1] = static_cast<char>(len);
-    canonical_record_code(m, p.data() + at + 2, label);
+    canonical_record_code(m, code, label);
+    ++records_;
+    BucketBuffer* bb = I.buffer(I.layout.buckets == 0 ? 0 : record_bucket(code, len, I.layout.buckets));
+    if (!bb) return;
+    std::string& p = bb->pending;
+    p.push_back('T');
+    p.push_back(static_cast<char>(len));
+    p.append(code, len);
     p.push_back(static_cast<char>(kind));
     if (kind == kSplit) {
         if (cycle.size() > 255) throw std::logic_error("certificate stream: a cycle longer than 255");
         p.push_back(static_cast<char>(cycle.size()));
         for (int v : cycle) p.push_back(static_cast<char>(label[v]));
     }
-    ++records_;
-    if (p.size() >= (1u << 16)) impl_->flush(false);
+    ++bb->records;
+    if (p.size() >= I.frame) I.compress(*bb);
 }
 
 void CertificateStream::record(const Triangulation& t, int kind, const std::vector<int>& cycle) {
@@ -211,32 +242,91 @@ void CertificateStream::record(const Triangulation& t, int kind, const std::vect
 }
 
 void CertificateStream::commit() {
-    std::string& p = impl_->pending;
-    p.push_back('E');
-    put_le(p, static_cast<uint64_t>(records_), 8);
-    impl_->flush(true);
-    impl_->file.commit();
+    Impl& I = *impl_;
+    const int m = std::max(1, I.layout.buckets);
+    for (int b = 0; b < m; ++b) {
+        BucketBuffer* bb = I.buffer(b);
+        if (!bb) continue;
+        bb->pending.push_back('E');
+        put_le(bb->pending, static_cast<uint64_t>(bb->records), 8);
+        I.compress(*bb);
+    }
+    if (I.path == "-") {
+        std::lock_guard<std::mutex> lock(stdout_lock);
+        for (auto& bb : I.buckets)
+            if (std::fwrite(bb.frames.data(), 1, bb.frames.size(), stdout) != bb.frames.size())
+                throw InputError("certificate stream: cannot write to standard output");
+        if (std::fflush(stdout) != 0) throw InputError("certificate stream: cannot write to standard output");
+        return;
+    }
+    const auto files = certificate_files(I.path, I.layout);
+    for (size_t i = 0; i < files.size(); ++i) {
+        const std::string chunk_file = certificate_chunk_path(files[i], I.chunk);
+        remove_stale_temporaries(chunk_file);
+        AtomicFile f(chunk_file, true);
+        f.stream().write(I.buckets[i].frames.data(), static_cast<std::streamsize>(I.buckets[i].frames.size()));
+        f.commit();
+    }
 }
+
+int record_bucket(const char* code, size_t size, int m) {
+    // The verifier's code_hash (verify/sphere.cpp), by its definition in
+    // verify/README.md: 8 bytes at a time, little-endian, the last word
+    // padded with zeros, the length mixed in first; then a final mix.
+    const auto* c = reinterpret_cast<const unsigned char*>(code);
+    auto word = [&](size_t at, size_t len) {
+        uint64_t w = 0;
+        for (size_t j = 0; j < len; ++j) w |= uint64_t{c[at + j]} << (8 * j);
+        return w;
+    };
+    uint64_t h = 1469598103934665603ull ^ size;
+    size_t i = 0;
+    for (; i + 8 <= size; i += 8) {
+        h = (h ^ word(i, 8)) * 0x9e3779b97f4a7c15ull;
+        h ^= h >> 29;
+    }
+    h = (h ^ word(i, size - i)) * 0x9e3779b97f4a7c15ull;
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return static_cast<int>(h % static_cast<uint64_t>(m));
+}
+
+size_t frame_bytes(int buckets) { return std::clamp<size_t>((size_t{32} << 20) / static_cast<size_t>(std::max(1, buckets)), 16 << 10, 1 << 20); }
 
 std::string certificate_chunk_path(const std::string& path, int chunk) { return path + ".chunk-" + std::to_string(chunk); }
 
-void assemble_certificate_stream(const std::string& path, const std::vector<int>& chunks) {
-    for (int k : chunks)
-        if (!std::filesystem::is_regular_file(certificate_chunk_path(path, k)))
-            throw InputError("certificate stream " + path + ": the file of chunk " + std::to_string(k) + " (" +
-                             certificate_chunk_path(path, k) + ") is missing");
-    AtomicFile out(path, true);
+std::string certificate_bucket_path(const std::string& path, int bucket) { return path + ".bucket-" + std::to_string(bucket); }
+
+std::vector<std::string> certificate_files(const std::string& path, const StreamLayout& layout) {
+    if (layout.buckets == 0) return {path};
+    if (layout.only >= 0) return {certificate_bucket_path(path, layout.only)};
+    std::vector<std::string> files;
+    for (int b = 0; b < layout.buckets; ++b) files.push_back(certificate_bucket_path(path, b));
+    return files;
+}
+
+void assemble_certificate_stream(const std::vector<std::string>& files, const std::vector<int>& chunks) {
+    for (const auto& path : files)
+        for (int k : chunks)
+            if (!std::filesystem::is_regular_file(certificate_chunk_path(path, k)))
+                throw InputError("certificate stream " + path + ": the file of chunk " + std::to_string(k) + " (" +
+                                 certificate_chunk_path(path, k) + ") is missing");
     std::vector<char> buf(1 << 20);
-    for (int k : chunks) {
-        std::ifstream in(certificate_chunk_path(path, k), std::ios::binary);
-        if (!in) throw InputError("cannot read " + certificate_chunk_path(path, k));
-        while (in) {
-            in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-            out.stream().write(buf.data(), in.gcount());
+    for (const auto& path : files) {
+        AtomicFile out(path, true);
+        for (int k : chunks) {
+            std::ifstream in(certificate_chunk_path(path, k), std::ios::binary);
+            if (!in) throw InputError("cannot read " + certificate_chunk_path(path, k));
+            while (in) {
+                in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+                out.stream().write(buf.data(), in.gcount());
+            }
         }
+        out.commit();
     }
-    out.commit();
-    for (int k : chunks) std::filesystem::remove(certificate_chunk_path(path, k));
+    for (const auto& path : files)
+        for (int k : chunks) std::filesystem::remove(certificate_chunk_path(path, k));
 }
 
 }  // namespace hexnode

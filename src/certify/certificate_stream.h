@@ -4,8 +4,8 @@
 // The format is specified with its checker, in verify/README.md ("The
 // stream format"): zstd frames (Debian's libzstd: the records compress
 // about 4x, frames concatenate, and each frame carries a content checksum,
-// so damage is detected before any record is believed), one per chunk of
-// the run (prover.h); in each a header ('H', k, K, N, M), one record per
+// so damage is detected before any record is believed); per chunk of the
+// run (prover.h) one or more frames, holding a header ('H', k, K, N, M), one record per
 // type in the generator's order ('T', the type's canonical code in 6n - 10
 // bytes, its kind, and a split's cycle in the code's labels), and an end
 // ('E', the record count). Where the least code came from a clockwise
@@ -13,9 +13,21 @@
 // type. The compact code is 6n - 10 bytes (a planar code is 7n - 11), and
 // its small, repetitive entries compress better.
 //
-// A chunk's frame is written to "<stream>.chunk-<k>" (atomically) when the
-// chunk completes; a finished part concatenates them, in chunk order, into
-// the stream and removes them.
+// The third format ('B' headers) partitions the records into m buckets by
+// a hash of the record's code (record_bucket: the verifier's code_hash), so
+// that two records of one type always share a bucket and each bucket can be
+// verified alone (hexnode-verify --theorem ... --bucket b/m). Its header
+// adds the bucket, m and the run's identifier.
+//
+// A chunk's records are compressed into frames of at most
+// frame_bytes(m) bytes per bucket as they come and kept in memory until the
+// chunk completes (a chunk's share of the stream: about 14 bytes a type);
+// commit() then writes each bucket's frames, atomically, to
+// "<bucket file>.chunk-<k>" (the bucket file: the stream itself, or
+// "<stream>.bucket-<b>"), or, for the stream "-", to standard output
+// under a lock, whole chunks one after another. A finished part
+// concatenates its chunk files, in chunk order, into the bucket files and
+// removes them.
 #pragma once
 
 #include <cstdint>
@@ -28,13 +40,28 @@
 
 namespace hexnode {
 
-/// The records of one chunk, compressed as they come (zstd level 3, with a
-/// content checksum) into "<path>.tmp-<pid>", renamed to path by commit().
-/// Throws InputError when the file cannot be written (naming it). Cost per
-/// record O(n), plus the compression.
+/// How a run's records are laid out: buckets = 0 is the second format ('H'
+/// headers, one file), 1..kMaxBuckets the third ('B', one file per bucket,
+/// the run's identifier in every header); `only` >= 0 keeps bucket `only`
+/// alone (the others' records are dropped: a run that writes one bucket to
+/// a pipe).
+struct StreamLayout {
+    int buckets = 0;
+    int only = -1;
+    uint64_t run_id = 0;
+};
+inline constexpr int kMaxBuckets = 4096;
+
+/// The records of one chunk k of the stream at `path` (certificate_chunk_path
+/// files, or "-"), compressed as they come (zstd level 3, frames with
+/// content checksums), written by commit(). Throws InputError for a bad
+/// header (N outside 4..255, M outside 4..N, k outside 0..chunks-1, a
+/// layout outside its ranges) and, at commit(), when a file cannot be
+/// written (naming it). Memory: the chunk's compressed records, plus up
+/// to frame_bytes(m) per bucket. Cost per record O(n), plus the compression.
 class CertificateStream {
 public:
-    CertificateStream(const std::string& path, int chunk, int chunks, int max_n, int min_n);
+    CertificateStream(const std::string& path, int chunk, int chunks, int max_n, int min_n, const StreamLayout& layout = {});
     ~CertificateStream();
     CertificateStream(const CertificateStream&) = delete;
     CertificateStream& operator=(const CertificateStream&) = delete;
@@ -54,7 +81,8 @@ public:
     /// frame. Cost O(n + E) per root of least key tried (1.2 on average at
     /// n = 15), plus the compression.
     void record(const GeneratedMap& m, int kind, const std::vector<int>& cycle);
-    /// Write the chunk end, finish the frame, rename into place.
+    /// Write each bucket's chunk end, finish its frames and write them out
+    /// (files renamed into place; "-": standard output, one chunk whole).
     void commit();
     long records() const { return records_; }
 
@@ -78,12 +106,28 @@ constexpr size_t record_code_size(int n) { return static_cast<size_t>(6 * n - 10
 /// only while it is not larger than the least so far.
 void canonical_record_code(const GeneratedMap& m, char* out, uint8_t* label);
 
-/// The file of chunk k of the stream at `path`: "<path>.chunk-<k>".
-std::string certificate_chunk_path(const std::string& path, int chunk);
+/// The bucket (0..m-1) of a record's code: the verifier's code_hash of its
+/// bytes (verify/README.md, "The stream format") modulo m, computed here on
+/// its own (the library does not link the verifier; tests/certificate_stream.cpp
+/// checks that the two agree). Precondition m >= 1. Cost O(size).
+int record_bucket(const char* code, size_t size, int m);
 
-/// Concatenate the chunk files `chunks` (in the order given) into `path`,
-/// atomically, then remove them. Throws InputError naming a missing or
-/// unreadable chunk file (nothing is then written or removed).
-void assemble_certificate_stream(const std::string& path, const std::vector<int>& chunks);
+/// The uncompressed bytes per frame of each bucket: 1 MB for m = 1, less
+/// for more buckets (32 MB in all), at least 16 KB.
+size_t frame_bytes(int buckets);
+
+/// The file of chunk k of the stream (or bucket file) at `path`: "<path>.chunk-<k>".
+std::string certificate_chunk_path(const std::string& path, int chunk);
+/// The file of bucket b of the stream at `path`: "<path>.bucket-<b>".
+std::string certificate_bucket_path(const std::string& path, int bucket);
+/// The files the layout writes for `path`: the stream itself (buckets = 0),
+/// or the bucket files (every bucket, or `only`'s).
+std::vector<std::string> certificate_files(const std::string& path, const StreamLayout& layout);
+
+/// Concatenate the chunk files `chunks` (in the order given) of each of
+/// `files` into that file, atomically, then remove them. Throws InputError
+/// naming a missing or unreadable chunk file (nothing is then written or
+/// removed).
+void assemble_certificate_stream(const std::vector<std::string>& files, const std::vector<int>& chunks);
 
 }  // namespace hexnode

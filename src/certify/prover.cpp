@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <random>
 #include <thread>
 
 #include "atomic_file.h"
@@ -91,14 +93,36 @@ static int chunk_split_level(const ProveOptions& o) {
 std::string prove_chunk_checksum(const nlohmann::json& c, const ProveOptions& o) {
     nlohmann::json x = c;
     x.erase("checksum");
+    // A bucketed run's chunks write other files: its bucket count is salted
+    // in (only then, so that earlier runs' checksums still hold).
     const std::string text = std::to_string(o.max_n) + " " + std::to_string(o.min_n) + " " + std::to_string(o.chunks) + " " +
                              std::to_string(o.slack) + " " + std::to_string(o.max_splits) + " L" + std::to_string(chunk_split_level(o)) +
-                             "|" + x.dump();
+                             (o.buckets > 0 ? " B" + std::to_string(o.buckets) : std::string()) + "|" + x.dump();
     uint64_t h = 1469598103934665603ull;
     for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
     char buf[17];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;
+}
+
+std::string format_run_id(uint64_t id) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(id));
+    return buf;
+}
+
+uint64_t parse_run_id(const std::string& text, const std::string& where) {
+    const bool hex = text.size() == 16 && std::all_of(text.begin(), text.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+    const uint64_t id = hex ? std::stoull(text, nullptr, 16) : 0;
+    if (id == 0) throw InputError(where + ": run id \"" + text + "\" is not 16 hex digits (and not all zero)");
+    return id;
+}
+
+uint64_t random_run_id() {
+    std::random_device rd;
+    uint64_t id = 0;
+    while (id == 0) id = uint64_t{rd()} << 32 ^ rd();
+    return id;
 }
 
 ProveVerdict prove_one(const Triangulation& t) {
@@ -290,12 +314,23 @@ void check_counts(const nlohmann::json& j, const std::string& what) {
 
 }  // namespace
 
-nlohmann::json prove(const ProveOptions& o) {
+nlohmann::json prove(const ProveOptions& options) {
+    ProveOptions o = options;  // the run id may be filled in
     kProveMaxN.check(o.max_n);
     OptionRange<int>{"ProveOptions::min_n", 4, o.max_n}.check(o.min_n, " (4..max_n)");
     kProveChunks.check(o.chunks);
     if (o.parts < 1 || o.part < 0 || o.part >= o.parts)
         throw InputError("ProveOptions::part = " + std::to_string(o.part) + " of parts = " + std::to_string(o.parts) + ": expected 0 <= part < parts");
+    OptionRange<int>{"ProveOptions::buckets", 0, kMaxBuckets}.check(o.buckets);
+    if (o.only_bucket < -1 || o.only_bucket >= std::max(1, o.buckets) || (o.buckets == 0 && o.only_bucket >= 0))
+        throw InputError("ProveOptions::only_bucket = " + std::to_string(o.only_bucket) + ": expected -1 or a bucket 0.." +
+                         std::to_string(std::max(1, o.buckets) - 1) + " of a bucketed stream");
+    const bool piped = o.certificates == "-";
+    if (piped && !o.checkpoint.empty())
+        throw InputError("a checkpoint with the certificate stream \"-\": the records of completed chunks are gone with the pipe, so the run cannot resume");
+    if (piped && o.buckets > 1 && o.only_bucket < 0)
+        throw InputError("the certificate stream \"-\" with " + std::to_string(o.buckets) + " buckets: standard output takes one bucket (--bucket b/m)");
+    const StreamLayout layout{o.buckets, o.only_bucket, 0};
     if (!o.certificates.empty() && std::filesystem::is_directory(o.certificates))
         throw InputError("the certificate stream " + o.certificates + " is a directory: give a file name");  // before any chunk file is written beside it
     std::map<int, nlohmann::json> done;
@@ -309,9 +344,17 @@ nlohmann::json prove(const ProveOptions& o) {
                 throw InputError("checkpoint " + o.checkpoint + " is not valid JSON: " + e.what());
             }
             if (!cp.is_object() || cp.value("max_vertices", -1) != o.max_n || cp.value("min_vertices", -1) != o.min_n ||
-                cp.value("chunks", -1) != o.chunks || cp.value("slack", -1) != o.slack || cp.value("max_splits", -1) != o.max_splits)
+                cp.value("chunks", -1) != o.chunks || cp.value("slack", -1) != o.slack || cp.value("max_splits", -1) != o.max_splits ||
+                cp.value("buckets", 0) != o.buckets)
                 throw InputError("checkpoint " + o.checkpoint +
-                                 " belongs to another run (different N, M, chunks, slack or split budget)");
+                                 " belongs to another run (different N, M, chunks, slack, split budget or buckets)");
+            if (cp.contains("run_id")) {
+                const uint64_t id = parse_run_id(cp["run_id"].is_string() ? cp["run_id"].get<std::string>() : "", "checkpoint " + o.checkpoint);
+                if (o.run_id != 0 && o.run_id != id)
+                    throw InputError("checkpoint " + o.checkpoint + " is of run " + format_run_id(id) + ", not of the run id given, " +
+                                     format_run_id(o.run_id));
+                o.run_id = id;
+            }
             if (!cp.contains("completed") || !cp["completed"].is_array())
                 throw InputError("checkpoint " + o.checkpoint + ": no \"completed\" list");
             for (auto& c : cp["completed"]) {
@@ -328,14 +371,19 @@ nlohmann::json prove(const ProveOptions& o) {
     std::vector<int> todo, mine;
     for (int k = o.part; k < o.chunks; k += o.parts) {
         mine.push_back(k);
-        if (done.count(k) && !o.certificates.empty() && !std::filesystem::is_regular_file(certificate_chunk_path(o.certificates, k))) {
-            warn("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " has no certificate file (" +
-                 certificate_chunk_path(o.certificates, k) + "); it is run again");
-            done.erase(k);
-        }
+        if (done.count(k) && !o.certificates.empty())
+            for (const auto& f : certificate_files(o.certificates, layout))
+                if (done.count(k) && !std::filesystem::is_regular_file(certificate_chunk_path(f, k))) {
+                    warn("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " has no certificate file (" +
+                         certificate_chunk_path(f, k) + "); it is run again");
+                    done.erase(k);
+                }
         if (!done.count(k)) todo.push_back(k);
     }
-    if (!o.certificates.empty()) remove_stale_temporaries(o.certificates);
+    if (o.buckets > 0 && o.run_id == 0) o.run_id = random_run_id();
+    const StreamLayout out_layout{o.buckets, o.only_bucket, o.run_id};
+    if (!o.certificates.empty() && !piped)
+        for (const auto& f : certificate_files(o.certificates, layout)) remove_stale_temporaries(f);
     std::mutex mu;
     std::atomic<size_t> next{0};
     std::exception_ptr failure;
@@ -343,6 +391,7 @@ nlohmann::json prove(const ProveOptions& o) {
         if (o.checkpoint.empty()) return;
         nlohmann::json cp{{"max_vertices", o.max_n}, {"min_vertices", o.min_n}, {"chunks", o.chunks}, {"slack", o.slack},
                           {"max_splits", o.max_splits}, {"completed", nlohmann::json::array()}};
+        if (o.buckets > 0) cp["buckets"] = o.buckets, cp["run_id"] = format_run_id(o.run_id);
         for (auto& [k, c] : done) cp["completed"].push_back(c);
         AtomicFile f(o.checkpoint);
         f.stream() << cp.dump() << "\n";
@@ -363,10 +412,7 @@ nlohmann::json prove(const ProveOptions& o) {
                 std::vector<Row> rows(o.max_n + 1);
                 nlohmann::json exc = nlohmann::json::array();
                 std::unique_ptr<CertificateStream> certs;
-                if (!o.certificates.empty()) {
-                    remove_stale_temporaries(certificate_chunk_path(o.certificates, k));
-                    certs = std::make_unique<CertificateStream>(certificate_chunk_path(o.certificates, k), k, o.chunks, o.max_n, o.min_n);
-                }
+                if (!o.certificates.empty()) certs = std::make_unique<CertificateStream>(o.certificates, k, o.chunks, o.max_n, o.min_n, out_layout);
                 Triangulation t;  // reused by every type of the chunk that prove_fast leaves
                 ProveVerdict v;
                 v.cycle.reserve(kGeneratorMaxN);
@@ -426,20 +472,32 @@ nlohmann::json prove(const ProveOptions& o) {
     if (failure) std::rethrow_exception(failure);
     auto j = summarise(o, done);
     if (o.parts == 1) check_counts(j, "the run (with its checkpoint)");
+    if (o.buckets > 0) j["buckets"] = o.buckets, j["run_id"] = format_run_id(o.run_id);
     if (!o.certificates.empty()) {
-        assemble_certificate_stream(o.certificates, mine);
         long types = 0;
         for (auto& r : j["rows"]) types += r["total"].get<long>();
-        std::error_code ec;  // a FIFO or a device has no size: the report says so
-        const auto size = std::filesystem::is_regular_file(o.certificates) ? std::filesystem::file_size(o.certificates, ec) : 0;
-        j["certificates"] = {{"path", o.certificates}, {"records", types}};
-        if (std::filesystem::is_regular_file(o.certificates) && !ec) {
-            const long bytes = static_cast<long>(size);
-            j["certificates"]["bytes"] = bytes;
-            j["certificates"]["bytes_per_type"] = types ? static_cast<double>(bytes) / types : 0.0;
-        } else {
-            j["certificates"]["bytes"] = nullptr;  // not a regular file
+        // Written records: every type's, unless one bucket alone is kept (the verifier counts those).
+        nlohmann::json c{{"path", o.certificates}, {"types", types}, {"buckets", o.buckets}, {"files", nlohmann::json::array()}};
+        if (o.only_bucket < 0) c["records"] = types;
+        if (o.buckets > 0) c["run_id"] = format_run_id(o.run_id);
+        if (o.only_bucket >= 0) c["only_bucket"] = o.only_bucket;
+        long bytes = 0;
+        bool sized = !piped;
+        if (!piped) {
+            const auto files = certificate_files(o.certificates, layout);
+            assemble_certificate_stream(files, mine);
+            for (const auto& f : files) {
+                std::error_code ec;  // a FIFO or a device has no size: the report says so
+                const bool regular = std::filesystem::is_regular_file(f);
+                const auto size = regular ? std::filesystem::file_size(f, ec) : 0;
+                sized = sized && regular && !ec;
+                c["files"].push_back({{"path", f}, {"bytes", regular && !ec ? nlohmann::json(static_cast<long>(size)) : nlohmann::json()}});
+                bytes += static_cast<long>(size);
+            }
         }
+        c["bytes"] = sized ? nlohmann::json(bytes) : nlohmann::json();
+        if (sized) c["bytes_per_type"] = types ? static_cast<double>(bytes) / types : 0.0;
+        j["certificates"] = c;
     }
     return j;
 }
@@ -458,9 +516,15 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
     o.max_splits = p0["max_splits"];
     if (o.max_n < 4 || o.max_n > 20 || o.min_n < 4 || o.min_n > o.max_n || o.chunks < 1 || o.chunks > 100000)
         throw InputError("merging part reports: part 1 has bounds out of range");
+    o.buckets = p0.value("buckets", 0);
+    const std::string run = p0.value("run_id", "");
     std::map<int, nlohmann::json> done;
     for (size_t i = 0; i < parts.size(); ++i) {
         const auto& p = parts[i];
+        if (p.is_object() && (p.value("buckets", 0) != o.buckets || p.value("run_id", "") != run))
+            throw InputError("merging part reports: part " + std::to_string(i + 1) + " is of run " + p.value("run_id", "(unbucketed)") +
+                             " with " + std::to_string(p.value("buckets", 0)) + " buckets, part 1 of run " + (run.empty() ? "(unbucketed)" : run) +
+                             " with " + std::to_string(o.buckets));
         if (!p.is_object() || p.value("max_vertices", -1) != o.max_n || p.value("min_vertices", -1) != o.min_n ||
             p.value("chunks", -1) != o.chunks || p.value("slack", -1) != o.slack || p.value("max_splits", -1) != o.max_splits)
             throw InputError("merging part reports: part " + std::to_string(i + 1) +
@@ -479,6 +543,7 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
     o.parts = 1;
     auto j = summarise(o, done);
     check_counts(j, "the merged parts");
+    if (o.buckets > 0) j["buckets"] = o.buckets, j["run_id"] = run;
     return j;
 }
 

@@ -16,6 +16,7 @@
 // chunk and part files can be merged.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -74,7 +75,18 @@ struct ProveOptions {
     /// none): each chunk's frame goes to "<path>.chunk-<k>" when it
     /// completes, and the part's frames are assembled into path at the end.
     /// A chunk in the checkpoint whose frame file is missing is run again.
+    /// "-": standard output, each chunk whole when it completes (no
+    /// checkpoint: a pipe cannot resume).
     std::string certificates;
+    /// The stream's layout (certificate_stream.h): buckets = 0 the second
+    /// format; 1..kMaxBuckets one file per bucket ("<path>.bucket-<b>", or
+    /// only bucket `only_bucket` when >= 0).
+    int buckets = 0, only_bucket = -1;
+    /// The run's identifier, written into every bucketed header, so that the
+    /// verifier can tell the buckets of one run from another's: every part
+    /// of a run must be given the same. 0 = the checkpoint's, or else a
+    /// random one.
+    uint64_t run_id = 0;
     std::function<void(const std::string&)> progress;
 };
 
@@ -85,14 +97,26 @@ struct ProveOptions {
 /// of that n, each from the previous type's end to its own, generation
 /// included), exceptions: [{key, signature, n,
 /// resolved, splits, recipe}], chunks_done: [k...]}; with certificates
-/// also certificates: {path, bytes, records, bytes_per_type}. Throws InputError for
-/// bad options or an unreadable/mismatched checkpoint.
+/// also certificates: {path, types, records (unless only_bucket), buckets,
+/// only_bucket, run_id (16 hex digits, with buckets), files: [{path,
+/// bytes}], bytes, bytes_per_type} (bytes null
+/// for a stream that is not a regular file). Throws InputError for bad
+/// options (a checkpoint with the stream "-", buckets outside
+/// 0..kMaxBuckets, a run id that differs from the checkpoint's) or an
+/// unreadable/mismatched checkpoint.
 nlohmann::json prove(const ProveOptions& o);
 
 /// The induction's base: the database at db_path must hold all 11 base
 /// types (every degree <= 5), each a leaf or certified. Throws InputError
 /// naming the database and what is missing. Cost: one read of every type.
 void check_base_types(const std::string& db_path);
+
+/// A run id as 16 lower-case hex digits; parse_run_id reads them back
+/// (InputError naming `where` unless exactly 16 hex digits, not all zero);
+/// random_run_id draws one from std::random_device (never 0).
+std::string format_run_id(uint64_t id);
+uint64_t parse_run_id(const std::string& text, const std::string& where);
+uint64_t random_run_id();
 
 /// Sum part reports of one run; throws InputError unless they share N, M, K
 /// and cover every chunk exactly once.
