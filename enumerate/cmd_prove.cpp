@@ -1,4 +1,6 @@
 // hexnode prove: every node type up to a vertex bound is decomposable.
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -134,6 +136,10 @@ void add_prove(CLI::App& app) {
             j = prove(p);
             progress.done();
             j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            rusage u{};
+            getrusage(RUSAGE_SELF, &u);
+            j["cpu_seconds"] = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+            j["peak_memory_bytes"] = u.ru_maxrss * 1024L;
             j["threads"] = p.threads;
             j["command"] = "hexnode prove --max-vertices " + std::to_string(o->max_n) + " --min-vertices " + std::to_string(o->min_n) +
                            " --chunks " + std::to_string(o->chunks) + " --part " + o->part;

@@ -266,7 +266,10 @@ TEST_CASE("certificate stream: a resumed run rewrites chunks whose frames are go
     prove_with(certs, 8, 0, 1, cp);
     std::vector<std::string> warnings;
     set_warning_handler([&](const std::string& w) { warnings.push_back(w); });
-    prove_with(certs, 8, 0, 1, cp);  // every chunk is in the checkpoint, no frame is left: all run again
+    prove_with(certs, 8, 0, 1, cp);  // the checkpoint knows the stream is assembled: nothing runs again
+    CHECK(warnings.empty());
+    std::filesystem::remove(certs);  // the stream gone, no frame left: every chunk runs again
+    prove_with(certs, 8, 0, 1, cp);
     set_warning_handler({});
     CHECK(warnings.size() == 4);
     std::string out;
@@ -531,4 +534,292 @@ TEST_CASE("certificate stream: the verifier built with the sanitizers checks the
     CHECK(fixtures::run(env + sanitized + " --theorem " + d.path + "/bad.zst --db " + n12 + " 2>&1", out) == 1);
     CHECK(out.rfind("NOT VERIFIED", 0) == 0);
     CHECK(out.find("Sanitizer") == std::string::npos);
+}
+
+// ---------------------------------------------------------------------------
+// Bucketed streams (issue 43): each bucket verified alone, the reports joined.
+
+namespace {
+
+/// A bucketed run of n <= max_n in K = 4 chunks, `parts` parts, m buckets,
+/// run id `run`; returns the stream's path (its buckets: path.bucket-<b>).
+std::string prove_buckets(const std::string& dir, const std::string& name, int max_n, int parts, int m, uint64_t run) {
+    const std::string p = dir + "/" + name;
+    for (int part = 0; part < parts; ++part) {
+        ProveOptions o;
+        o.max_n = max_n, o.chunks = 4, o.part = part, o.parts = parts, o.threads = 2, o.buckets = m, o.run_id = run;
+        o.certificates = parts == 1 ? p : p + "-" + std::to_string(part);
+        prove(o);
+    }
+    return p;
+}
+
+/// The --theorem arguments of bucket b of a run written by prove_buckets.
+std::string bucket_args(const std::string& p, int parts, int b) {
+    std::string a;
+    for (int part = 0; part < parts; ++part)
+        a += " --theorem '" + certificate_bucket_path(parts == 1 ? p : p + "-" + std::to_string(part), b) + "'";
+    return a;
+}
+
+/// One decompressed chunk of the third format: its 27-byte header and its
+/// records, each whole ('T' to its last cycle byte).
+struct RawChunk {
+    std::string header;
+    std::vector<std::string> records;
+    std::string bytes() const {
+        std::string s = header;
+        for (auto& r : records) s += r;
+        s += 'E';
+        for (int i = 0; i < 8; ++i) s += static_cast<char>((records.size() >> (8 * i)) & 0xff);
+        return s;
+    }
+};
+std::vector<RawChunk> parse_bucketed(const std::string& raw) {
+    std::vector<RawChunk> chunks;
+    size_t at = 0;
+    while (at < raw.size()) {
+        REQUIRE(raw[at] == 'B');
+        RawChunk c;
+        c.header = raw.substr(at, 27);
+        at += 27;
+        while (raw[at] == 'T') {
+            const size_t start = at, len = static_cast<unsigned char>(raw[at + 1]);
+            at += 2 + len;
+            const int kind = raw[at++];
+            if (kind == 1) at += 1 + static_cast<unsigned char>(raw[at]);
+            c.records.push_back(raw.substr(start, at - start));
+        }
+        REQUIRE(raw[at] == 'E');
+        at += 9;
+        chunks.push_back(c);
+    }
+    return chunks;
+}
+std::string join_all(const std::vector<RawChunk>& chunks) {
+    std::string s;
+    for (auto& c : chunks) s += c.bytes();
+    return s;
+}
+
+/// The committed database of every type with n <= 10 (the base types of an
+/// n <= 10 stream reach n = 10).
+std::string n10_db() { return std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n10.sqlite"; }
+
+/// A one-line JSON report.
+nlohmann::json parse_report(const std::string& out) { return nlohmann::json::parse(out); }
+
+}  // namespace
+
+TEST_CASE("bucketed stream: the library's bucket of a record is the verifier's code_hash modulo m", "[certificate_stream]") {
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::string code(static_cast<size_t>(rng() % 120), '\0');
+        for (auto& c : code) c = static_cast<char>(rng());
+        const uint64_t h = verify::code_hash(reinterpret_cast<const uint8_t*>(code.data()), code.size());
+        for (int m : {1, 2, 7, 16, 4096}) REQUIRE(record_bucket(code.data(), code.size(), m) == static_cast<int>(h % static_cast<uint64_t>(m)));
+    }
+}
+
+TEST_CASE("bucketed stream: 2 parts in 4 buckets, each bucket verified alone, joined into the theorem for n <= 10", "[certificate_stream]") {
+    Dir d;
+    const std::string db = n10_db();
+    const std::string p = prove_buckets(d.path, "run", 10, 2, 4, 0x1234);
+    std::vector<std::string> reports;
+    long types = 0;
+    for (int b = 0; b < 4; ++b) {
+        std::string out;
+        REQUIRE(fixtures::run_verifier(verifier, bucket_args(p, 2, b) + " --bucket " + std::to_string(b) + "/4 --db '" + db + "' --json", out) == 0);
+        const auto j = parse_report(out);
+        CHECK(j["verified"] == true);
+        CHECK(j["theorem_up_to"] == 0);  // a bucket alone proves nothing
+        CHECK(j["bucket"] == b);
+        CHECK(j["run_id"] == "0000000000001234");
+        CHECK(j["files"].size() == 2);
+        CHECK(j["files"][0]["sha256"].get<std::string>().size() == 64);
+        CHECK(j["peak_memory_bytes"].get<long>() > 0);
+        types += j["types"].get<long>();
+        reports.push_back(d.path + "/r" + std::to_string(b) + ".json");
+        write_all(reports.back(), out);
+    }
+    CHECK(types == 306);  // A000109, n = 4..10
+    std::string all, out;
+    for (auto& r : reports) all += " '" + r + "'";
+    CHECK(fixtures::run_verifier(verifier, " --join" + all, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 10: 306 distinct types, each decomposable (4 buckets of run 0000000000001234", 0) == 0);
+    // The file's digest is that of sha256sum.
+    const auto j0 = parse_report(read_all(reports[0]));
+    std::string sum;
+    REQUIRE(fixtures::run("sha256sum '" + j0["files"][0]["path"].get<std::string>() + "'", sum) == 0);
+    CHECK(sum.substr(0, 64) == j0["files"][0]["sha256"].get<std::string>());
+    // All buckets at once, without --bucket: the whole theorem.
+    std::string every;
+    for (int b = 0; b < 4; ++b) every += bucket_args(p, 2, b);
+    CHECK(fixtures::run_verifier(verifier, every + " --db '" + db + "'", out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 10: 306 distinct types", 0) == 0);
+
+    SECTION("the join refuses a missing bucket, a bucket of another run, a count that does not add up, an unverified bucket") {
+        CHECK(fixtures::run_verifier(verifier, " --join '" + reports[0] + "' '" + reports[1] + "' '" + reports[3] + "'", out) == 1);
+        CHECK(out.find("bucket 2 of 4 is missing") != std::string::npos);
+        CHECK(out.find("(OEIS A000109)") != std::string::npos);
+        CHECK(fixtures::run_verifier(verifier, " --join '" + reports[0] + "' '" + reports[1] + "' '" + reports[1] + "' '" + reports[3] + "'", out) == 1);
+        CHECK(out.find("bucket 1 occurs twice") != std::string::npos);
+
+        const std::string other = prove_buckets(d.path, "other", 10, 1, 4, 0x9999);
+        REQUIRE(fixtures::run_verifier(verifier, bucket_args(other, 1, 2) + " --bucket 2/4 --db '" + db + "' --json", out) == 0);
+        write_all(d.path + "/other2.json", out);
+        CHECK(fixtures::run_verifier(verifier, " --join '" + reports[0] + "' '" + reports[1] + "' '" + d.path + "/other2.json' '" + reports[3] + "'", out) == 1);
+        CHECK(out.find("other2.json: bucket 2 was verified against prove run 0000000000009999, the first report's is run 0000000000001234") !=
+              std::string::npos);
+
+        auto forged = parse_report(read_all(reports[2]));
+        forged["per_n"][6]["types"] = forged["per_n"][6]["types"].get<long>() + 1;  // n = 10
+        write_all(d.path + "/forged.json", forged.dump());
+        CHECK(fixtures::run_verifier(verifier, " --join '" + reports[0] + "' '" + reports[1] + "' '" + d.path + "/forged.json' '" + reports[3] + "'", out) == 1);
+        CHECK(out.find("n = 10: the buckets hold 234 types, but there are 233 (OEIS A000109)") != std::string::npos);
+
+        auto failed = parse_report(read_all(reports[2]));
+        failed["verified"] = false, failed["failure_count"] = 1;
+        write_all(d.path + "/failed.json", failed.dump());
+        CHECK(fixtures::run_verifier(verifier, " --join" + all + " '" + d.path + "/failed.json'", out) == 1);
+        CHECK(out.find("failed.json: bucket 2 was not verified (1 failures)") != std::string::npos);
+
+        write_all(d.path + "/junk.json", "{\"verified\": true}");
+        CHECK(fixtures::run_verifier(verifier, " --join '" + d.path + "/junk.json' 2>&1", out) == 2);
+        CHECK(out.find("junk.json: not the report of one bucket") != std::string::npos);
+    }
+    SECTION("a bucket check refuses records in the wrong bucket, duplicates, another bucket's file and another run's") {
+        // Part 1 (chunks 0 and 2) of buckets 0 and 1, decompressed.
+        auto b0 = parse_bucketed(unzstd(read_all(certificate_bucket_path(p + "-0", 0))));
+        auto b1 = parse_bucketed(unzstd(read_all(certificate_bucket_path(p + "-0", 1))));
+        REQUIRE(!b0[0].records.empty());
+        const std::string part2 = " --theorem '" + certificate_bucket_path(p + "-1", 1) + "'";
+        auto check_bucket1 = [&](const std::vector<RawChunk>& chunks, std::string& o) {
+            write_all(d.path + "/tampered", zstd(join_all(chunks)));
+            return fixtures::run_verifier(verifier, " --theorem '" + d.path + "/tampered'" + part2 + " --bucket 1/4 --db '" + db + "'", o);
+        };
+        REQUIRE(check_bucket1(b1, out) == 0);  // rewritten untouched: still verified
+        auto moved = b1;
+        moved[0].records.push_back(b0[0].records[0]);
+        CHECK(check_bucket1(moved, out) == 1);
+        CHECK(out.find("tampered, chunk 0, record " + std::to_string(moved[0].records.size()) + ": belongs in bucket 0 of 4 (its code's hash), not in bucket 1") !=
+              std::string::npos);
+        auto doubled = b1;
+        doubled[1].records.push_back(b1[0].records[0]);
+        CHECK(check_bucket1(doubled, out) == 1);
+        CHECK(out.find("two records are the same type (" + d.path + "/tampered, chunk 0, record 1 and " + d.path + "/tampered, chunk 2, record " +
+                       std::to_string(doubled[1].records.size()) + ")") != std::string::npos);
+        CHECK(fixtures::run_verifier(verifier, bucket_args(p, 2, 0) + " --bucket 1/4 --db '" + db + "'", out) == 1);
+        CHECK(out.find("bucket 0 of 4, not the bucket checked (--bucket 1/4)") != std::string::npos);
+        const std::string other = prove_buckets(d.path, "other", 10, 1, 4, 0x9999);
+        CHECK(fixtures::run_verifier(verifier, " --theorem '" + certificate_bucket_path(p + "-0", 1) + "' --theorem '" +
+                                                   certificate_bucket_path(other, 1) + "' --bucket 1/4 --db '" + db + "'", out) == 1);
+        CHECK(out.find("of prove run 0000000000009999 in 4 buckets, but the first chunk is of run 0000000000001234 in 4: buckets of different runs") !=
+              std::string::npos);
+        CHECK(fixtures::run_verifier(verifier, " --theorem '" + certificate_bucket_path(p + "-0", 1) + "' --bucket 1/4 --db '" + db + "'", out) == 1);
+        CHECK(out.find("bucket 1, chunk 1 of 4 is missing") != std::string::npos);
+        CHECK(out.find("bucket 1, chunk 3 of 4 is missing") != std::string::npos);
+        prove_with(d.path + "/plain.zst", 8, 0, 1);
+        CHECK(fixtures::run_verifier(verifier, " --theorem '" + d.path + "/plain.zst' --bucket 0/4 --db '" + db + "'", out) == 1);
+        CHECK(out.find("a stream without buckets (its headers are 'H')") != std::string::npos);
+    }
+    SECTION("equal hashes of distinct records are resolved by comparing the records; equal records are a duplicate") {
+        // --hash-bits 4 keeps 4 bits of each hash: a bucket of ~80 records
+        // then has many equal hashes, all of distinct types. Expected: the
+        // records less the distinct 4-bit hashes among them (per n).
+        std::set<std::pair<int, uint64_t>> keys;
+        long records = 0;
+        for (int part = 0; part < 2; ++part)
+            for (const auto& c : parse_bucketed(unzstd(read_all(certificate_bucket_path(p + "-" + std::to_string(part), 3)))))
+                for (const auto& r : c.records) {
+                    const size_t len = static_cast<unsigned char>(r[1]);
+                    keys.insert({r[2], verify::code_hash(reinterpret_cast<const uint8_t*>(r.data() + 2), len) >> 60});
+                    ++records;
+                }
+        const long expected = records - static_cast<long>(keys.size());
+        REQUIRE(expected > 10);
+        CHECK(fixtures::run_verifier(verifier, bucket_args(p, 2, 3) + " --bucket 3/4 --hash-bits 4 --db '" + db + "' --json", out) == 0);
+        CHECK(parse_report(out)["collisions_resolved"] == expected);
+        CHECK(parse_report(out)["types"] == records);
+        // A record twice: the same hash, the same code.
+        auto b3 = parse_bucketed(unzstd(read_all(certificate_bucket_path(p + "-0", 3))));
+        b3[0].records.push_back(b3[0].records[0]);
+        write_all(d.path + "/twice", zstd(join_all(b3)));
+        CHECK(fixtures::run_verifier(verifier, " --theorem '" + d.path + "/twice' --theorem '" + certificate_bucket_path(p + "-1", 3) +
+                                                   "' --bucket 3/4 --hash-bits 4 --db '" + db + "' --json", out) == 1);
+        CHECK(parse_report(out)["collisions_resolved"] == expected);
+        CHECK(out.find("two records are the same type (" + d.path + "/twice, chunk 0, record 1 and " + d.path + "/twice, chunk 0, record " +
+                       std::to_string(b3[0].records.size()) + ")") != std::string::npos);
+        // From a pipe the records cannot be read again: equal hashes fail, saying so.
+        CHECK(fixtures::run("cat '" + certificate_bucket_path(p + "-0", 3) + "' '" + certificate_bucket_path(p + "-1", 3) + "' | " + verifier +
+                                " --theorem - --bucket 3/4 --hash-bits 4 --db '" + db + "'", out) == 1);
+        CHECK(out.find("hashes occur more than once; the stream read from standard input cannot be read again") != std::string::npos);
+    }
+    SECTION("--memory: refused before reading when the bucket needs more, else the peak stays below it") {
+        // (Not run_verifier: --reference takes one thread, so 4 MB less.)
+        CHECK(fixtures::run(verifier + bucket_args(p, 2, 0) + " --bucket 0/4 --memory 40 --threads 2 --db '" + db + "'", out) == 1);
+        CHECK(out.find("bucket 0 of 4 (n <= 10) needs about 57 MB (1 MB of hashes)") != std::string::npos);
+        CHECK(out.find("more than --memory 40 MB allows: take more buckets") != std::string::npos);
+        REQUIRE(fixtures::run_verifier(verifier, bucket_args(p, 2, 0) + " --bucket 0/4 --memory 64 --threads 2 --db '" + db + "' --json", out) == 0);
+        const auto j = parse_report(out);
+        CHECK(j["memory_bound_bytes"] == 64L << 20);
+        CHECK(j["peak_memory_bytes"].get<long>() <= 64L << 20);
+    }
+}
+
+TEST_CASE("bucketed stream: prove --certificates - piped into hexnode-verify --theorem -, whole and bucket by bucket", "[certificate_stream]") {
+    Dir d;
+    // The command line wants all 11 base types (the icosahedron has n = 12).
+    const std::string db = std::string(HEXNODE_SOURCE_DIR) + "/results/certificates-n12.sqlite", bin = HEXNODE_BINARY;
+    std::string out;
+    REQUIRE(fixtures::run(bin + " prove -N 10 --chunks 4 --threads 2 --quiet --db '" + db + "' --certificates - 2>/dev/null | " + verifier +
+                              " --theorem - --db '" + db + "'", out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 10: 306 distinct types", 0) == 0);
+    std::string all;
+    for (int b = 0; b < 3; ++b) {
+        const std::string r = d.path + "/r" + std::to_string(b) + ".json";
+        REQUIRE(fixtures::run(bin + " prove -N 10 --chunks 4 --threads 2 --quiet --run-id 00000000000000aa --bucket " + std::to_string(b) +
+                                  "/3 --db '" + db + "' --certificates - 2>/dev/null | " + verifier + " --theorem - --bucket " + std::to_string(b) +
+                                  "/3 --json --db '" + db + "' > '" + r + "'", out) == 0);
+        all += " '" + r + "'";
+    }
+    CHECK(fixtures::run_verifier(verifier, " --join" + all, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 10: 306 distinct types, each decomposable (3 buckets of run 00000000000000aa", 0) == 0);
+    // A pipe cannot resume, and holds one bucket.
+    CHECK(fixtures::run(bin + " prove -N 8 --db '" + db + "' --certificates - --checkpoint '" + d.path + "/ck' 2>&1 >/dev/null", out) == 2);
+    CHECK(out.find("the records of completed chunks are gone with the pipe") != std::string::npos);
+    CHECK(fixtures::run(bin + " prove -N 8 --db '" + db + "' --certificates - --buckets 4 2>&1 >/dev/null", out) == 2);
+    CHECK(out.find("standard output takes one bucket (--bucket b/m)") != std::string::npos);
+    CHECK(fixtures::run(bin + " prove -N 8 --db '" + db + "' --certificates x --bucket 4/4 2>&1", out) == 2);
+    CHECK(out.find("--bucket 4/4: expected b/m with 0 <= b < m <= 4096") != std::string::npos);
+    CHECK(fixtures::run(bin + " prove -N 8 --db '" + db + "' --certificates x --buckets 2 --run-id 12 2>&1", out) == 2);
+    CHECK(out.find("--run-id: run id \"12\" is not 16 hex digits") != std::string::npos);
+}
+
+TEST_CASE("bucketed stream: a resumed part keeps its run id and rewrites a chunk whose bucket file is gone", "[certificate_stream]") {
+    Dir d;
+    const std::string db = n10_db(), p = d.path + "/s", ck = d.path + "/ck";
+    ProveOptions o;
+    o.max_n = 9, o.chunks = 4, o.threads = 1, o.buckets = 2, o.certificates = p, o.checkpoint = ck;
+    o.progress = [](const std::string&) { throw std::runtime_error("interrupted"); };  // after the first chunk
+    CHECK_THROWS_WITH(prove(o), "interrupted");
+    const std::string id = nlohmann::json::parse(read_all(ck))["run_id"];  // drawn at random, kept in the checkpoint
+    const int k = nlohmann::json::parse(read_all(ck))["completed"][0]["chunk"];
+    REQUIRE(std::filesystem::remove(certificate_chunk_path(certificate_bucket_path(p, 1), k)));
+    o.progress = nullptr;
+    o.run_id = parse_run_id(id, "test") ^ 1;
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("is of run " + id + ", not of the run id given"));
+    o.buckets = 4;
+    CHECK_THROWS_WITH(prove(o), Catch::Contains("belongs to another run (different N, M, chunks, slack, split budget or buckets)"));
+    o.buckets = 2, o.run_id = 0;
+    const auto j = prove(o);
+    CHECK(j["run_id"] == id);
+    std::string out, all;
+    for (int b = 0; b < 2; ++b) {
+        REQUIRE(fixtures::run_verifier(verifier, " --theorem '" + certificate_bucket_path(p, b) + "' --bucket " + std::to_string(b) + "/2 --json --db '" +
+                                                     db + "' > '" + d.path + "/r" + std::to_string(b) + "'", out) == 0);
+        all += " '" + d.path + "/r" + std::to_string(b) + "'";
+    }
+    CHECK(fixtures::run_verifier(verifier, " --join" + all, out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 9: 73 distinct types, each decomposable (2 buckets of run " + id, 0) == 0);
 }

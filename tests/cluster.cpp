@@ -1,9 +1,11 @@
 // The theorem run on a cluster, for real: enumerate/cluster/prove-slurm.sh
 // on a single-node Slurm started here (slurmctld, slurmd and munged in the
 // foreground under this test's own configuration), and
-// enumerate/cluster/prove-parallel.sh with GNU parallel. Each runs n <= 13
-// in 4 parts; the merged report must equal a single run's, and the
-// verifier must accept the stream parts. Where a tool or daemon is missing,
+// enumerate/cluster/prove-parallel.sh with GNU parallel. Each runs n <= 14
+// in 4 prove parts and 8 buckets (map: the parts; reduce: each bucket
+// verified alone; then the join); the merged report must equal a single
+// run's, every bucket must be verified, and the join must give the theorem
+// with a single run's counts. Where a tool or daemon is missing,
 // the test says "[skipped] <reason>".
 #include <catch2/catch.hpp>
 #include <unistd.h>
@@ -34,10 +36,10 @@ nlohmann::json read_json(const std::string& p) {
     return nlohmann::json::parse(in);
 }
 
-/// The merged report and the verdict against a single run of n <= 13.
+/// The merged report and the verdict against a single run of n <= 14.
 void check_run(const std::string& dir) {
     ProveOptions o;
-    o.max_n = 13;
+    o.max_n = 14;
     o.threads = 2;
     const auto single = prove(o);
     const auto merged = read_json(dir + "/prove.json");
@@ -49,9 +51,21 @@ void check_run(const std::string& dir) {
     CHECK(merged["theorem_holds"] == true);
     const auto v = read_json(dir + "/verify.json");
     CHECK(v["verified"] == true);
-    CHECK(v["theorem_up_to"] == 13);
-    CHECK(v["types"] == 58716);  // OEIS A000109, n = 4..13
+    CHECK(v["theorem_up_to"] == 14);
+    CHECK(v["types"] == 398438);  // OEIS A000109, n = 4..14
     CHECK(v["chunks"] == 64);
+    CHECK(v["buckets"] == 8);
+    CHECK(v["run_id"] == merged["run_id"]);
+    for (size_t i = 0; i < single["rows"].size(); ++i) CHECK(v["per_n"][i]["types"] == single["rows"][i]["total"]);
+    long types = 0;
+    for (int b = 0; b < 8; ++b) {
+        const auto r = read_json(dir + "/bucket-" + std::to_string(b) + ".json");
+        CHECK(r["verified"] == true);
+        CHECK(r["bucket"] == b);
+        CHECK(r["files"].size() == 4);  // one per part
+        types += r["types"].get<long>();
+    }
+    CHECK(types == 398438);
 }
 
 /// A single-node Slurm under dir: munged, slurmctld and slurmd, stopped by
@@ -119,18 +133,18 @@ private:
 
 }  // namespace
 
-TEST_CASE("cluster: GNU parallel runs the theorem in 4 parts, merged and verified as one run (n <= 13)", "[cluster]") {
+TEST_CASE("cluster: GNU parallel runs the theorem in 4 parts and 8 buckets, merged and joined as one run (n <= 14)", "[cluster]") {
     if (!have("parallel")) return fixtures::skip("GNU parallel is not installed (Debian package parallel)");
     const std::string dir = fixtures::temp_dir();
     std::string out;
     INFO(out);
-    REQUIRE(fixtures::run("cd '" + source + "' && bash enumerate/cluster/prove-parallel.sh -N 13 -p 4 -j 2 -o '" + dir + "/run' 2>&1", out) == 0);
-    CHECK(out.find("\"verified\": true, \"theorem_up_to\": 13, \"types\": 58716") != std::string::npos);
+    REQUIRE(fixtures::run("cd '" + source + "' && bash enumerate/cluster/prove-parallel.sh -N 14 -p 4 -b 8 -j 2 -o '" + dir + "/run' 2>&1", out) == 0);
+    CHECK(out.find("\"verified\": true, \"theorem_up_to\": 14, \"types\": 398438") != std::string::npos);
     check_run(dir + "/run");
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a dependent merge and verify job (n <= 13)", "[cluster]") {
+TEST_CASE("cluster: Slurm job arrays run the theorem in 4 parts and 8 buckets, then a dependent join (n <= 14)", "[cluster]") {
     for (const char* tool : {"munged", "slurmctld", "slurmd", "sbatch", "sinfo", "scontrol"})
         if (!have(tool)) return fixtures::skip(std::string(tool) + " is not installed (Debian packages slurm-wlm and munge)");
     const std::string dir = fixtures::temp_dir();
@@ -140,7 +154,7 @@ TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a depend
         std::string out;
         // A % in the folder is the folder's (sbatch reads %a, %j ... in
         // --output as replacement symbols), and a space and $ are plain.
-        REQUIRE(fixtures::run("cd '" + source + "' && " + slurm.env() + "bash enumerate/cluster/prove-slurm.sh -N 13 -p 4 -c 1 -o '" + dir +
+        REQUIRE(fixtures::run("cd '" + source + "' && " + slurm.env() + "bash enumerate/cluster/prove-slurm.sh -N 14 -p 4 -b 8 -c 1 -o '" + dir +
                                   "/run 100%j $x' 2>&1",
                               out) == 0);
         INFO(out);
@@ -155,7 +169,8 @@ TEST_CASE("cluster: a Slurm job array runs the theorem in 4 parts, then a depend
     }
     const std::string run = dir + "/run 100%j $x";
     check_run(run);
-    for (const char* log : {"/logs/part-1.out", "/logs/part-4.err", "/logs/merge.out"}) CHECK(std::filesystem::exists(run + log));
+    for (const char* log : {"/logs/part-1.out", "/logs/part-4.err", "/logs/bucket-0.out", "/logs/bucket-7.err", "/logs/merge.out"})
+        CHECK(std::filesystem::exists(run + log));
     std::filesystem::remove_all(dir);
 }
 

@@ -172,7 +172,8 @@ int run_verifier(const std::string& verifier, const std::string& args, std::stri
     const int fast = run(verifier + " " + args, out);
     std::string plain;
     const int reference = run(verifier + " --reference " + args, plain);
-    static const std::regex speed(R"re([0-9.e+]+ types/s|"(seconds|types_per_second|splits_per_second)": [0-9.e+-]+)re");
+    // What the machine decides: speed, CPU time, memory.
+    static const std::regex speed(R"re([0-9.e+]+ (types/s|CPU-s)|"(seconds|types_per_second|splits_per_second|cpu_seconds|peak_memory_bytes)": [0-9.e+-]+)re");
     INFO("hexnode-verify [--reference] " << args);
     CHECK(reference == fast);
     CHECK(std::regex_replace(plain, speed, "*") == std::regex_replace(out, speed, "*"));

@@ -20,7 +20,7 @@ struct BucketReport {
     bool verified = false;
     int bucket = -1, buckets = 0, max_n = 0, chunks = 0;
     std::string run_id, database_sha256;
-    long types = 0, leaves = 0, splits = 0, database = 0, collisions = 0, peak_memory = 0, failure_count = 0;
+    long types = 0, leaves = 0, splits = 0, database = 0, collisions = 0, peak_memory = 0, failure_count = 0, bytes = 0;
     double cpu_seconds = 0;
     std::map<int, long> per_n;
 };
@@ -45,7 +45,7 @@ BucketReport read_report(const std::string& path) {
         r.types = j.at("types").get<long>(), r.leaves = j.at("leaves").get<long>(), r.splits = j.at("splits").get<long>();
         r.database = j.at("database_records").get<long>(), r.collisions = j.at("collisions_resolved").get<long>();
         r.cpu_seconds = j.at("cpu_seconds").get<double>(), r.peak_memory = j.at("peak_memory_bytes").get<long>();
-        r.failure_count = j.at("failure_count").get<long>();
+        r.failure_count = j.at("failure_count").get<long>(), r.bytes = j.at("compressed_bytes").get<long>();
         for (const auto& e : j.at("per_n")) {
             const int n = e.at("n").get<int>();
             if (n < 4 || n > 20 || !r.per_n.emplace(n, e.at("types").get<long>()).second) throw std::runtime_error("per_n lists n = " + S(n) + " wrongly");
@@ -92,7 +92,7 @@ JoinReport join_bucket_reports(const std::vector<std::string>& paths) {
             else out.per_n[n] += c;
         }
         out.types += r.types, out.leaves += r.leaves, out.splits += r.splits, out.database += r.database, out.collisions += r.collisions;
-        out.cpu_seconds += r.cpu_seconds;
+        out.cpu_seconds += r.cpu_seconds, out.compressed_bytes += r.bytes;
         out.peak_memory_bytes = std::max(out.peak_memory_bytes, r.peak_memory);
     }
     long missing = 0;

@@ -15,6 +15,7 @@ struct JoinReport {
     std::vector<long> per_n;        ///< summed over the buckets (index n)
     double cpu_seconds = 0;         ///< summed
     long peak_memory_bytes = 0;     ///< the largest bucket's
+    long compressed_bytes = 0;      ///< the buckets' files, summed
     std::vector<std::string> failures;
 };
 

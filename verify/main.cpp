@@ -743,7 +743,8 @@ int join_run(const std::vector<std::string>& reports, bool json, size_t max_fail
         for (size_t n = 4; n < r.per_n.size(); ++n) std::cout << (n > 4 ? ", " : "") << "{\"n\": " << n << ", \"types\": " << r.per_n[n] << "}";
         std::cout << "], \"run_id\": \"" << escape(r.run_id) << "\", \"buckets\": " << r.buckets << ", \"reports\": " << reports.size()
                   << ", \"collisions_resolved\": " << r.collisions << ", \"database_sha256\": \"" << escape(r.database_sha256)
-                  << "\", \"cpu_seconds\": " << r.cpu_seconds << ", \"peak_memory_bytes\": " << r.peak_memory_bytes << ", \"failures\": [";
+                  << "\", \"compressed_bytes\": " << r.compressed_bytes << ", \"cpu_seconds\": " << r.cpu_seconds
+                  << ", \"peak_memory_bytes\": " << r.peak_memory_bytes << ", \"failures\": [";
         for (size_t i = 0; i < r.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(r.failures[i]) << "\"";
         std::cout << "], \"failure_count\": " << r.failures.size() << "}\n";
     } else if (ok) {

@@ -703,11 +703,12 @@ void resolve_repeated(StreamReading& st, std::vector<std::vector<uint64_t>> repe
     c.keys = std::move(repeated);
     st.collect = &c;
     for (size_t fi = 0; fi < st.name.files.size(); ++fi) read_stream_file(st, static_cast<int>(fi));
-    std::sort(c.found.begin(), c.found.end(), [](const Collisions::Found& a, const Collisions::Found& b) {
-        return std::tie(a.key, a.code) < std::tie(b.key, b.code);
+    std::stable_sort(c.found.begin(), c.found.end(), [](const Collisions::Found& a, const Collisions::Found& b) {  // stable: in reading order
+        return std::make_tuple(a.code[0], a.key, std::string_view(a.code)) < std::make_tuple(b.code[0], b.key, std::string_view(b.code));
     });
+    // Within each n (a code's first byte) and hash: equal neighbours are a duplicate, the others a collision.
     for (size_t i = 0; i < c.found.size(); ++i) {
-        if (i == 0 || c.found[i].key != c.found[i - 1].key) continue;
+        if (i == 0 || c.found[i].key != c.found[i - 1].key || c.found[i].code[0] != c.found[i - 1].code[0]) continue;
         if (c.found[i].code == c.found[i - 1].code)
             st.fail("n = " + S(static_cast<unsigned char>(c.found[i].code[0])) + ": two records are the same type (" + c.found[i - 1].where + " and " +
                     c.found[i].where + ")");

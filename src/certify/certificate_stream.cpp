@@ -312,21 +312,28 @@ void assemble_certificate_stream(const std::vector<std::string>& files, const st
             if (!std::filesystem::is_regular_file(certificate_chunk_path(path, k)))
                 throw InputError("certificate stream " + path + ": the file of chunk " + std::to_string(k) + " (" +
                                  certificate_chunk_path(path, k) + ") is missing");
+    // Each chunk file is removed once it is copied, so that the disk holds
+    // the stream once (and a chunk), not twice. Interrupted, the run loses
+    // the file being assembled and the chunk files copied into it; the
+    // checkpoint then finds those chunks' files missing and runs them again.
     std::vector<char> buf(1 << 20);
     for (const auto& path : files) {
         AtomicFile out(path, true);
         for (int k : chunks) {
-            std::ifstream in(certificate_chunk_path(path, k), std::ios::binary);
-            if (!in) throw InputError("cannot read " + certificate_chunk_path(path, k));
-            while (in) {
-                in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-                out.stream().write(buf.data(), in.gcount());
+            {
+                std::ifstream in(certificate_chunk_path(path, k), std::ios::binary);
+                if (!in) throw InputError("cannot read " + certificate_chunk_path(path, k));
+                while (in) {
+                    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+                    out.stream().write(buf.data(), in.gcount());
+                }
             }
+            out.stream().flush();
+            if (!out.stream()) throw InputError("certificate stream " + path + ": cannot write (disk full?)");
+            std::filesystem::remove(certificate_chunk_path(path, k));
         }
         out.commit();
     }
-    for (const auto& path : files)
-        for (int k : chunks) std::filesystem::remove(certificate_chunk_path(path, k));
 }
 
 }  // namespace hexnode

@@ -125,9 +125,12 @@ std::string certificate_bucket_path(const std::string& path, int bucket);
 std::vector<std::string> certificate_files(const std::string& path, const StreamLayout& layout);
 
 /// Concatenate the chunk files `chunks` (in the order given) of each of
-/// `files` into that file, atomically, then remove them. Throws InputError
-/// naming a missing or unreadable chunk file (nothing is then written or
-/// removed).
+/// `files` into that file, atomically, removing each chunk file once it is
+/// copied (the disk holds the stream once). Throws InputError naming a
+/// missing chunk file (checked first: nothing is then written or removed)
+/// or a failed write (the file being assembled is then removed, and with
+/// the chunk files already copied into it: the checkpoint runs those chunks
+/// again).
 void assemble_certificate_stream(const std::vector<std::string>& files, const std::vector<int>& chunks);
 
 }  // namespace hexnode

@@ -334,6 +334,9 @@ nlohmann::json prove(const ProveOptions& options) {
     if (!o.certificates.empty() && std::filesystem::is_directory(o.certificates))
         throw InputError("the certificate stream " + o.certificates + " is a directory: give a file name");  // before any chunk file is written beside it
     std::map<int, nlohmann::json> done;
+    // The stream files already assembled from this part's chunk files
+    // (their chunk files are gone): kept while the file is there.
+    std::set<std::string> assembled;
     if (!o.checkpoint.empty()) {
         std::ifstream in(o.checkpoint);
         if (in) {
@@ -355,6 +358,9 @@ nlohmann::json prove(const ProveOptions& options) {
                                      format_run_id(o.run_id));
                 o.run_id = id;
             }
+            if (cp.contains("assembled") && cp["assembled"].is_array())
+                for (auto& f : cp["assembled"])
+                    if (f.is_string()) assembled.insert(f.get<std::string>());
             if (!cp.contains("completed") || !cp["completed"].is_array())
                 throw InputError("checkpoint " + o.checkpoint + ": no \"completed\" list");
             for (auto& c : cp["completed"]) {
@@ -368,22 +374,23 @@ nlohmann::json prove(const ProveOptions& options) {
             }
         }
     }
+    const std::vector<std::string> files = o.certificates.empty() || piped ? std::vector<std::string>{} : certificate_files(o.certificates, layout);
+    for (auto it = assembled.begin(); it != assembled.end();)
+        it = std::count(files.begin(), files.end(), *it) && std::filesystem::is_regular_file(*it) ? std::next(it) : assembled.erase(it);
     std::vector<int> todo, mine;
     for (int k = o.part; k < o.chunks; k += o.parts) {
         mine.push_back(k);
-        if (done.count(k) && !o.certificates.empty())
-            for (const auto& f : certificate_files(o.certificates, layout))
-                if (done.count(k) && !std::filesystem::is_regular_file(certificate_chunk_path(f, k))) {
-                    warn("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " has no certificate file (" +
-                         certificate_chunk_path(f, k) + "); it is run again");
-                    done.erase(k);
-                }
+        for (const auto& f : files)
+            if (done.count(k) && !assembled.count(f) && !std::filesystem::is_regular_file(certificate_chunk_path(f, k))) {
+                warn("checkpoint " + o.checkpoint + ": chunk " + std::to_string(k) + " has no certificate file (" + certificate_chunk_path(f, k) +
+                     "); it is run again");
+                done.erase(k);
+            }
         if (!done.count(k)) todo.push_back(k);
     }
     if (o.buckets > 0 && o.run_id == 0) o.run_id = random_run_id();
     const StreamLayout out_layout{o.buckets, o.only_bucket, o.run_id};
-    if (!o.certificates.empty() && !piped)
-        for (const auto& f : certificate_files(o.certificates, layout)) remove_stale_temporaries(f);
+    for (const auto& f : files) remove_stale_temporaries(f);
     std::mutex mu;
     std::atomic<size_t> next{0};
     std::exception_ptr failure;
@@ -393,6 +400,7 @@ nlohmann::json prove(const ProveOptions& options) {
                           {"max_splits", o.max_splits}, {"completed", nlohmann::json::array()}};
         if (o.buckets > 0) cp["buckets"] = o.buckets, cp["run_id"] = format_run_id(o.run_id);
         for (auto& [k, c] : done) cp["completed"].push_back(c);
+        if (!assembled.empty()) cp["assembled"] = assembled;
         AtomicFile f(o.checkpoint);
         f.stream() << cp.dump() << "\n";
         f.commit();
@@ -484,8 +492,17 @@ nlohmann::json prove(const ProveOptions& options) {
         long bytes = 0;
         bool sized = !piped;
         if (!piped) {
-            const auto files = certificate_files(o.certificates, layout);
-            assemble_certificate_stream(files, mine);
+            // File by file, each recorded in the checkpoint once assembled,
+            // so that an interruption here costs at most one file's chunks.
+            for (const auto& f : files) {
+                if (assembled.count(f)) {  // chunks run again for another file wrote this one's too
+                    for (int k : mine) std::filesystem::remove(certificate_chunk_path(f, k));
+                    continue;
+                }
+                assemble_certificate_stream({f}, mine);
+                assembled.insert(f);
+                save();
+            }
             for (const auto& f : files) {
                 std::error_code ec;  // a FIFO or a device has no size: the report says so
                 const bool regular = std::filesystem::is_regular_file(f);
@@ -543,6 +560,15 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
     o.parts = 1;
     auto j = summarise(o, done);
     check_counts(j, "the merged parts");
+    // What the parts cost, where they say: CPU seconds summed, the largest peak.
+    double cpu = 0;
+    long peak = 0;
+    bool costed = true;
+    for (const auto& p : parts) {
+        costed = costed && p.contains("cpu_seconds") && p["cpu_seconds"].is_number() && p.contains("peak_memory_bytes") && p["peak_memory_bytes"].is_number();
+        if (costed) cpu += p["cpu_seconds"].get<double>(), peak = std::max(peak, p["peak_memory_bytes"].get<long>());
+    }
+    if (costed) j["cpu_seconds"] = cpu, j["peak_memory_bytes"] = peak;
     if (o.buckets > 0) j["buckets"] = o.buckets, j["run_id"] = run;
     return j;
 }
