@@ -102,7 +102,7 @@ hexnode_library(sphere
 # stream, a type's recipe tree.
 hexnode_library(certify
   SOURCES certificate.cpp certificate_db.cpp certificate_stream.cpp certification.cpp
-          certifier.cpp prover.cpp recipe_tree.cpp type_query.cpp
+          certifier.cpp cost_estimate.cpp prover.cpp recipe_tree.cpp type_query.cpp
   USES hexnode_sphere
   PRIVATE SQLite::SQLite3 PkgConfig::ZSTD Threads::Threads
   PUBLIC nlohmann_json::nlohmann_json
@@ -252,6 +252,7 @@ add_executable(hexnode_tests
   tests/paper_tables.cpp
   tests/proposition1.cpp
   tests/prover.cpp
+  tests/cost_estimate.cpp
   tests/recipe.cpp
   tests/recipe_drawing.cpp
   tests/readme.cpp

@@ -15,6 +15,7 @@
 #include "git_commit.h"  // generated at build time: HEXNODE_GIT_COMMIT
 #include "certificate_stream.h"
 #include "option_range.h"
+#include "cost_estimate.h"
 #include "prover.h"
 
 namespace hexnode::cli {
@@ -57,6 +58,24 @@ void print_table(const nlohmann::json& j, std::ostream& out) {
 
 }  // namespace
 
+void print_estimate(const nlohmann::json& j, std::ostream& out) {
+    out << std::fixed << std::setprecision(2) << "estimate for n <= " << j["max_vertices"].get<int>() << ": " << std::setprecision(0)
+        << j["types"].get<double>() << " types, " << j["parts"].get<int>() << " prove parts, " << j["buckets"].get<int>() << " buckets, "
+        << j["chunks"].get<int>() << " chunks; wall hours on " << j["cores"].get<int>() << " cores\n";
+    out << "  stage    CPU hours   wall hours   processes   peak memory each   data\n";
+    for (const auto& s : j["stages"])
+        out << "  " << std::left << std::setw(7) << s["stage"].get<std::string>() << std::right << std::setprecision(2) << std::setw(11)
+            << s["cpu_hours"].get<double>() << std::setw(13) << s["wall_hours"].get<double>() << std::setw(12) << s["processes"].get<int>()
+            << std::setw(16) << std::setprecision(0) << s["peak_memory_bytes"].get<double>() / (1 << 20) << " MB" << std::setw(10)
+            << std::setprecision(1) << s["bytes"].get<double>() / 1e9 << " GB\n";
+    const auto& st = j["stream"];
+    out << std::setprecision(1) << "  stream: " << st["bytes"].get<double>() / 1e9 << " GB (" << st["bytes_per_type"].get<double>()
+        << " bytes a type), " << st["bytes_per_part"].get<double>() / 1e9 << " GB a part, " << st["bytes_per_bucket_file"].get<double>() / 1e6
+        << " MB a bucket file\n" << std::setprecision(3) << "  growth per n (fitted): prove x" << j["growth"]["prove"].get<double>()
+        << ", verify x" << j["growth"]["verify"].get<double>() << ", bytes x" << j["growth"]["bytes"].get<double>() << "; measured: "
+        << j["measured"][0].get<std::string>() << ", " << j["measured"][1].get<std::string>() << "\n";
+}
+
 /// "b/m" (0 <= b < m <= kMaxBuckets) as (b, m); InputError naming --bucket otherwise.
 std::pair<int, int> parse_bucket(const std::string& text) {
     int b = -1, m = 0;
@@ -70,7 +89,9 @@ void add_prove(CLI::App& app) {
     auto* cmd = app.add_subcommand("prove", "Check that every node type with n <= N is decomposable (streaming, chunked, resumable)");
     struct Opt {
         int max_n = 0, min_n = 4, threads = 0, chunks = 64, slack = 2;
-        int buckets = 0;
+        int buckets = 0, parts = 1, cores = 0;
+        bool estimate = false;
+        std::vector<std::string> measured;
         std::string part = "1/1", checkpoint, out, certificates, db = default_database(), bucket, run_id;
         std::vector<std::string> merge;
         bool json = false, quiet = false;
@@ -89,14 +110,37 @@ void add_prove(CLI::App& app) {
         ->check(in_range(OptionRange<int>{"--buckets", 1, kMaxBuckets}));
     cmd->add_option("--bucket", o->bucket, "write bucket b of m alone (b/m, 0-based; with --certificates -: into a pipe)");
     cmd->add_option("--run-id", o->run_id, "the run's identifier (16 hex digits), the same for every part (default: the checkpoint's, or random)");
+    cmd->add_flag("--estimate", o->estimate,
+                  "print what the pipeline (enumerate/cluster/) costs at -N with --buckets, --parts, --chunks and --threads per part, from two "
+                  "measured runs (--measured), and run nothing");
+    cmd->add_option("--parts", o->parts, "--estimate: the prove parts")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd->add_option("--cores", o->cores, "--estimate: the cores the wall-clock hours are for (default: this machine's)")->check(CLI::Range(1, 1 << 20));
+    cmd->add_option("--measured", o->measured,
+                    "--estimate: two folders of prove-parallel.sh runs (prove.json, verify.json) at different N (default: results/pipeline/n16 "
+                    "and results/pipeline/n17)");
     cmd->add_option("--slack", o->slack, "exception search universe: n + slack vertices")->capture_default_str();
     cmd->add_option("--db", o->db, "database certifying the base types")->capture_default_str();
     cmd->add_option("-o,--output", o->out, "write the report (JSON) here, atomically");
     cmd->add_option("--merge", o->merge, "merge part reports (written with --part) instead of running");
     cmd->add_flag("--json", o->json, "print the report as JSON");
     cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr (elsewhere than on a terminal: one every 10 s)");
-    cmd->callback([o] {
+    cmd->callback([o, cmd] {
         nlohmann::json j;
+        if (o->estimate) {
+            if (o->max_n == 0) throw InputError("--estimate needs --max-vertices N");
+            auto dirs = o->measured;
+            const auto results = std::filesystem::path(default_database()).parent_path() / "pipeline";
+            if (dirs.empty()) dirs = {(results / "n16").string(), (results / "n17").string()};
+            if (dirs.size() != 2) throw InputError("--measured takes two folders (runs at different N)");
+            EstimateOptions e;
+            e.max_n = o->max_n, e.buckets = o->buckets > 0 ? o->buckets : 16, e.parts = o->parts;
+            e.chunks = cmd->count("--chunks") ? o->chunks : 0, e.threads = o->threads > 0 ? o->threads : 1;
+            e.cores = o->cores > 0 ? o->cores : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+            j = estimate_theorem_cost(read_measured_run(dirs[0]), read_measured_run(dirs[1]), e);
+            if (o->json) std::cout << j.dump(2) << "\n";
+            else print_estimate(j, std::cout);
+            return;
+        }
         if (!o->merge.empty()) {
             std::vector<nlohmann::json> parts;
             for (auto& f : o->merge) {
