@@ -140,7 +140,7 @@ void add_run(CLI::App& app) {
                     "output folder, in the repository's layout: OUT/results/{enumeration-nN.json, certificates-nN.sqlite, atlas/}, "
                     "OUT/paper_tables/ (--out . regenerates the committed files in place)")
         ->capture_default_str();
-    cmd->add_option("--results", o->results, "where the inputs are read: certificates-n12.sqlite and prove-n17.json")->capture_default_str();
+    cmd->add_option("--results", o->results, "where the inputs are read: certificates-n12.sqlite and prove-n18.json")->capture_default_str();
     cmd->add_option("--compare", o->compare, "the tree whose results/ and paper_tables/ the output is compared with")->capture_default_str();
     cmd->add_flag("--no-compare", o->no_compare, "do not compare");
     cmd->add_option("--meshes", o->meshes, "hex meshes whose node types join the atlas and whose quality Table 1 measures (skipped when absent)")->capture_default_str();
@@ -214,7 +214,7 @@ void add_run(CLI::App& app) {
         // Stage 4: the paper's tables, from the committed n <= 12 database and
         // theorem run (deterministic: regenerates paper_tables/ byte for byte).
         std::string tables_msg;
-        const std::string tdb = o->results + "/certificates-n12.sqlite", tprove = o->results + "/prove-n17.json";
+        const std::string tdb = o->results + "/certificates-n12.sqlite", tprove = o->results + "/prove-n18.json";
         if (std::filesystem::exists(tdb)) {
             // Table 1 needs the whole meshes: without them its committed
             // files stay as they are (they were measured with them).

@@ -61,7 +61,7 @@ TablesWritten write_tables(const std::string& db_path, const std::string& prove_
 void add_tables(CLI::App& app) {
     auto* cmd = app.add_subcommand("tables", "Regenerate the paper's tables (Markdown, LaTeX, CSV) from the database and the theorem run");
     struct Opt {
-        std::string db = default_database(), prove = "results/prove-n17.json", out = "paper_tables";
+        std::string db = default_database(), prove = "results/prove-n18.json", out = "paper_tables";
         std::string meshes = "../shared/meshes";
         bool json = false, no_table1 = false, quiet = false;
     };

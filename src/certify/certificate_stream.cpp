@@ -1,8 +1,10 @@
 #include "certificate_stream.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <mutex>
 
 #include <zstd.h>
@@ -28,9 +30,11 @@ std::mutex stdout_lock;
 }  // namespace
 
 /// One bucket of the chunk: its records not yet compressed (`pending`), and
-/// its finished frames (`frames`).
+/// its finished frames: appended to its temporary file as they come (a
+/// file's stream), or kept in `frames` until commit (standard output).
 struct BucketBuffer {
-    std::string pending, frames;
+    std::string pending, frames, file, temp;  // file: its chunk file ("" for "-"); temp: "<file>.tmp-<pid>"
+    bool started = false;                     // temp exists
     long records = 0;
 };
 
@@ -41,27 +45,43 @@ struct CertificateStream::Impl {
     size_t frame = 0;                  // frame_bytes(m)
     std::vector<BucketBuffer> buckets;  // one per bucket written (one for 'H' or `only`)
     ZSTD_CCtx* cctx = nullptr;
+    bool committed = false;
     Impl() {
         cctx = ZSTD_createCCtx();
         if (!cctx) throw std::bad_alloc();
         ZSTD_CCtx_setParameter(cctx, ZSTD_c_compressionLevel, 3);
         ZSTD_CCtx_setParameter(cctx, ZSTD_c_checksumFlag, 1);
     }
-    ~Impl() { ZSTD_freeCCtx(cctx); }
+    ~Impl() {
+        ZSTD_freeCCtx(cctx);
+        if (!committed)  // an exception or an interrupt: no partial chunk file is left
+            for (auto& bb : buckets)
+                if (bb.started) std::remove(bb.temp.c_str());
+    }
     /// The buffer of bucket b, or null when the layout drops it.
     BucketBuffer* buffer(int b) {
         if (layout.only >= 0) return b == layout.only ? &buckets[0] : nullptr;
         return &buckets[static_cast<size_t>(b)];
     }
-    /// Compress `pending` into one whole frame appended to `frames`.
+    /// Compress `pending` into one whole frame, appended to the bucket's
+    /// temporary file (opened for each frame: one descriptor at a time
+    /// whatever m is), or to `frames` for standard output.
     void compress(BucketBuffer& bb) {
         if (bb.pending.empty()) return;
-        const size_t at = bb.frames.size();
-        bb.frames.resize(at + ZSTD_compressBound(bb.pending.size()));
-        const size_t k = ZSTD_compress2(cctx, bb.frames.data() + at, bb.frames.size() - at, bb.pending.data(), bb.pending.size());
+        thread_local std::string out;  // one frame's room, kept from frame to frame
+        std::string& into = bb.file.empty() ? bb.frames : out;
+        const size_t at = bb.file.empty() ? into.size() : 0;
+        into.resize(at + ZSTD_compressBound(bb.pending.size()));
+        const size_t k = ZSTD_compress2(cctx, into.data() + at, into.size() - at, bb.pending.data(), bb.pending.size());
         if (ZSTD_isError(k)) throw InputError(std::string("zstd: ") + ZSTD_getErrorName(k));
-        bb.frames.resize(at + k);
+        into.resize(at + k);
         bb.pending.clear();
+        if (bb.file.empty()) return;
+        std::FILE* f = std::fopen(bb.temp.c_str(), bb.started ? "ab" : "wb");
+        bb.started = bb.started || f != nullptr;
+        const bool ok = f && std::fwrite(out.data(), 1, k, f) == k;
+        if (!f || std::fclose(f) != 0 || !ok)
+            throw InputError("certificate stream: cannot write " + bb.temp + " (" + std::strerror(errno) + ")");
     }
 };
 
@@ -77,6 +97,15 @@ CertificateStream::CertificateStream(const std::string& path, int chunk, int chu
     I.path = path, I.layout = layout, I.chunk = chunk, I.frame = frame_bytes(std::max(1, layout.buckets));
     const int m = std::max(1, layout.buckets);
     I.buckets.resize(layout.only >= 0 ? 1 : static_cast<size_t>(m));
+    if (path != "-") {
+        const auto files = certificate_files(path, layout);
+        for (size_t i = 0; i < files.size(); ++i) {
+            BucketBuffer& bb = I.buckets[i];
+            bb.file = certificate_chunk_path(files[i], chunk);
+            remove_stale_temporaries(bb.file);
+            bb.temp = bb.file + ".tmp-" + std::to_string(getpid());
+        }
+    }
     for (int b = 0; b < m; ++b) {
         BucketBuffer* bb = I.buffer(b);
         if (!bb) continue;
@@ -259,14 +288,10 @@ void CertificateStream::commit() {
         if (std::fflush(stdout) != 0) throw InputError("certificate stream: cannot write to standard output");
         return;
     }
-    const auto files = certificate_files(I.path, I.layout);
-    for (size_t i = 0; i < files.size(); ++i) {
-        const std::string chunk_file = certificate_chunk_path(files[i], I.chunk);
-        remove_stale_temporaries(chunk_file);
-        AtomicFile f(chunk_file, true);
-        f.stream().write(I.buckets[i].frames.data(), static_cast<std::streamsize>(I.buckets[i].frames.size()));
-        f.commit();
-    }
+    for (auto& bb : I.buckets)
+        if (std::rename(bb.temp.c_str(), bb.file.c_str()) != 0)
+            throw InputError("certificate stream: cannot rename " + bb.temp + " to " + bb.file + " (" + std::strerror(errno) + ")");
+    I.committed = true;
 }
 
 int record_bucket(const char* code, size_t size, int m) {

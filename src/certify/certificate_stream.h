@@ -20,14 +20,14 @@
 // adds the bucket, m and the run's identifier.
 //
 // A chunk's records are compressed into frames of at most
-// frame_bytes(m) bytes per bucket as they come and kept in memory until the
-// chunk completes (a chunk's share of the stream: about 14 bytes a type);
-// commit() then writes each bucket's frames, atomically, to
-// "<bucket file>.chunk-<k>" (the bucket file: the stream itself, or
-// "<stream>.bucket-<b>"), or, for the stream "-", to standard output
-// under a lock, whole chunks one after another. A finished part
-// concatenates its chunk files, in chunk order, into the bucket files and
-// removes them.
+// frame_bytes(m) bytes per bucket as they come, each frame appended to the
+// bucket's "<bucket file>.chunk-<k>.tmp-<pid>" (the bucket file: the
+// stream itself, or "<stream>.bucket-<b>"), which commit() renames into
+// place. For the stream "-" the frames are kept in memory (a chunk's share
+// of the stream, about 14-22 bytes a type) and commit() writes them to
+// standard output under a lock, whole chunks one after another. A finished
+// part concatenates its chunk files, in chunk order, into the bucket files
+// and removes them.
 #pragma once
 
 #include <cstdint>
@@ -54,11 +54,12 @@ inline constexpr int kMaxBuckets = 4096;
 
 /// The records of one chunk k of the stream at `path` (certificate_chunk_path
 /// files, or "-"), compressed as they come (zstd level 3, frames with
-/// content checksums), written by commit(). Throws InputError for a bad
-/// header (N outside 4..255, M outside 4..N, k outside 0..chunks-1, a
-/// layout outside its ranges) and, at commit(), when a file cannot be
-/// written (naming it). Memory: the chunk's compressed records, plus up
-/// to frame_bytes(m) per bucket. Cost per record O(n), plus the compression.
+/// content checksums), put in place by commit(); destroyed without it, it
+/// removes its temporary files. Throws InputError for a bad header (N
+/// outside 4..255, M outside 4..N, k outside 0..chunks-1, a layout outside
+/// its ranges) and when a file cannot be written (naming it). Memory: up to
+/// frame_bytes(m) per bucket, and for "-" the chunk's compressed records.
+/// Cost per record O(n), plus the compression.
 class CertificateStream {
 public:
     CertificateStream(const std::string& path, int chunk, int chunks, int max_n, int min_n, const StreamLayout& layout = {});

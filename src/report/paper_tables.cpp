@@ -241,7 +241,7 @@ Table table4(const nlohmann::json* prove) {
     t.columns = {"n", "types", "leaf", "base", "Prop. 1", "other shrinking", "exceptions", "unresolved", "Prop. 1: no path",
                  "Prop. 1: not shrinking"};
     if (!prove) {
-        t.notes = {"no theorem run given (hexnode tables --prove results/prove-n17.json)"};
+        t.notes = {"no theorem run given (hexnode tables --prove results/prove-n18.json)"};
         return t;
     }
     long total = 0;
