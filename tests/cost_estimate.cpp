@@ -51,6 +51,7 @@ TEST_CASE("cost_estimate: layers whose cost per type doubles with n give growth 
     CHECK(j["stream"]["bytes"].get<double>() == Approx(400 + 750 + 14 * 225));
     double reserved8 = reserved7 + std::min(14.0, 14 / 4.0 + 8 * std::sqrt(14 / 4.0) + 64);
     CHECK(j["stages"][1]["peak_memory_bytes"].get<double>() == Approx(1e6 + 8 * reserved8));
+    CHECK(j["stages"][0]["peak_memory_bytes"].get<double>() == Approx(30e6));  // the same frames: the measured peak
     CHECK(j["chunks"] == 64);  // as the scripts choose: max(64, parts), and 1024 from N = 18
     o.max_n = 18;
     CHECK(estimate_theorem_cost(a, b, o)["chunks"] == 1024);

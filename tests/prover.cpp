@@ -129,6 +129,12 @@ TEST_CASE("prover: checkpoints resume and parts merge", "[prover]") {
     CHECK(strip_times(merge_prove_reports(parts)) == whole);
     CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[1]}), Catch::Contains("merging part reports: chunk 2 of 8 is missing"));
     CHECK_THROWS_WITH(merge_prove_reports({parts[0], parts[0], parts[1], parts[2]}), Catch::Contains("appears in more than one part"));
+    // One part that is the whole run (a one-part cluster run): the identity.
+    const auto one = prove(opts(10));
+    CHECK(strip_times(merge_prove_reports({one})) == whole);
+    auto short_run = one;
+    short_run["rows"].back()["total"] = 232;
+    CHECK_THROWS_WITH(merge_prove_reports({short_run}), Catch::Contains("(OEIS A000109)"));
     // A checkpoint of another run is refused.
     auto other = opts(9);
     other.checkpoint = dir + "/ck.json";

@@ -96,12 +96,10 @@ nlohmann::json estimate_theorem_cost(const MeasuredRun& a0, const MeasuredRun& b
     for (int n = 4; n <= b.max_n; ++n) hashes_b += bucket_hashes(n, b.buckets);
     for (int n = 4; n <= o.max_n; ++n) hashes += bucket_hashes(n, o.buckets);
     const double verify_peak = std::max(0.0, b.verify_peak - 8 * hashes_b) + 8 * hashes;
-    // A prove part: per thread, a chunk's compressed share of the stream and
-    // a frame per bucket.
-    auto buffers = [](double stream_bytes, int chunks, int m, int threads) {
-        return threads * (stream_bytes / chunks + static_cast<double>(m) * static_cast<double>(frame_bytes(m)));
-    };
-    const double prove_peak = std::max(0.0, b.prove_peak - buffers(b.bytes, b.chunks, b.buckets, b.threads)) + buffers(stream, K, o.buckets, o.threads);
+    // A prove part: per thread, a frame being filled per bucket (the frames
+    // go to the chunk files as they are made; the rest does not grow with N).
+    auto buffers = [](int m, int threads) { return threads * static_cast<double>(m) * static_cast<double>(frame_bytes(m)); };
+    const double prove_peak = std::max(0.0, b.prove_peak - buffers(b.buckets, b.threads)) + buffers(o.buckets, o.threads);
     auto stage = [&](const char* name, double cpu, int processes, double peak, double io) {
         return nlohmann::json{{"stage", name}, {"cpu_hours", cpu / 3600}, {"wall_hours", cpu / 3600 / o.cores}, {"processes", processes},
                               {"peak_memory_bytes", peak}, {"bytes", io}};

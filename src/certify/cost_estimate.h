@@ -12,8 +12,9 @@
 // fitted but computed as the programs allocate it: a bucket's verifier holds
 // 8 bytes per hash of its share of A000109 (the capacity it reserves) plus
 // what the measured bucket held besides; a prove part holds its measured
-// peak, less the chunk buffers of the measured run, plus those of the
-// estimated one.
+// peak, less the frames its threads filled (one per bucket), plus those of
+// the estimated run. (A piped part also holds a chunk's share of the stream
+// per thread: not estimated.)
 #pragma once
 
 #include <string>

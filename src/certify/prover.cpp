@@ -535,6 +535,14 @@ nlohmann::json merge_prove_reports(const std::vector<nlohmann::json>& parts) {
         throw InputError("merging part reports: part 1 has bounds out of range");
     o.buckets = p0.value("buckets", 0);
     const std::string run = p0.value("run_id", "");
+    // One part that is the whole run (--part 1/1, as a one-part cluster run
+    // writes it, without chunk_reports): merging it is the identity.
+    if (parts.size() == 1 && p0.value("part", "") == "1/1" && !p0.contains("chunk_reports")) {
+        if (!p0.contains("rows") || !p0["rows"].is_array()) throw InputError("merging part reports: part 1 has no rows");
+        nlohmann::json j = p0;
+        check_counts(j, "the merged parts");
+        return j;
+    }
     std::map<int, nlohmann::json> done;
     for (size_t i = 0; i < parts.size(); ++i) {
         const auto& p = parts[i];
