@@ -89,7 +89,7 @@ std::string content(const std::string& db) {
 /// A report without its timing fields.
 nlohmann::json untimed(nlohmann::json j) {
     if (j.is_object()) {
-        for (const char* k : {"seconds", "wall_seconds", "threads"}) j.erase(k);
+        for (const char* k : {"seconds", "wall_seconds", "threads", "cpu_seconds", "peak_memory_bytes"}) j.erase(k);
         for (auto& [k, v] : j.items()) v = untimed(v);
     } else if (j.is_array()) {
         for (auto& v : j) v = untimed(v);

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <tuple>
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <tuple>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -165,6 +165,10 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     // a smaller code. Then its bytes identify its type.
     if (e.empty()) e = check_least_root(rot);
     if (!e.empty()) return fail(e);
+    // Its bucket is its code's hash modulo m (verify/README.md).
+    const uint64_t h = code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len);
+    if (const long b = rules.buckets > 0 ? static_cast<long>(h % static_cast<uint64_t>(rules.buckets)) : 0; b != r.bucket)
+        return fail("belongs in bucket " + S(b) + " of " + S(rules.buckets) + " (its code's hash), not in bucket " + S(r.bucket));
     if (r.kind == 0) {
         ++out.leaves;
         const std::string c = type_class(rot);
@@ -191,10 +195,6 @@ void check_record(const Batch& batch, const Record& r, const Where& where, const
     } else {
         return fail("unknown kind " + S(r.kind));
     }
-    const uint64_t h = code_hash(reinterpret_cast<const uint8_t*>(batch.bytes.data() + r.code_at), r.code_len);
-    if (rules.buckets > 0 && static_cast<long>(h % static_cast<uint64_t>(rules.buckets)) != r.bucket)
-        return fail("belongs in bucket " + S(static_cast<long>(h % static_cast<uint64_t>(rules.buckets))) + " of " + S(rules.buckets) +
-                    " (its code's hash), not in bucket " + S(r.bucket));
     out.batch_hashes[n].push_back(h >> rules.shift);
     ++out.per_n[n];
 }
