@@ -527,6 +527,21 @@ TEST_CASE("certificate stream: the verifier built with the sanitizers checks the
     CHECK(out.rfind("VERIFIED: 9150 types, 9142 splits, n <= 12 complete", 0) == 0);
     CHECK(fixtures::run(env + sanitized + " --reference --theorem " + d.path + "/n12.zst --db " + n12 + " 2>&1", out) == 0);
     CHECK(out.rfind("VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable", 0) == 0);
+    // Buckets, their collision pass and the join, under the sanitizers too.
+    ProveOptions b;
+    b.max_n = 12, b.threads = 2, b.buckets = 2, b.run_id = 0x77, b.certificates = d.path + "/b.zst";
+    prove(b);
+    std::string reports;
+    for (int k = 0; k < 2; ++k) {
+        const std::string r = d.path + "/r" + std::to_string(k) + ".json";
+        CHECK(fixtures::run(env + sanitized + " --theorem " + certificate_bucket_path(b.certificates, k) + " --bucket " + std::to_string(k) +
+                                "/2 --hash-bits 12 --json --db " + n12 + " > " + r + " 2>&1",
+                            out) == 0);
+        CHECK(nlohmann::json::parse(read_all(r))["collisions_resolved"].get<long>() > 0);
+        reports += " " + r;
+    }
+    CHECK(fixtures::run(env + sanitized + " --join" + reports + " 2>&1", out) == 0);
+    CHECK(out.rfind("VERIFIED: theorem for n <= 12: 9150 distinct types, each decomposable (2 buckets of run 0000000000000077", 0) == 0);
     // And a damaged one is refused by name, not by a sanitizer.
     std::string z = read_all(d.path + "/n12.zst");
     z[z.size() / 2] = static_cast<char>(z[z.size() / 2] ^ 0x10);
