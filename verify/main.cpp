@@ -820,7 +820,8 @@ int main(int argc, char** argv) {
         else if (a == "--max-failures" && i + 1 < argc) max_failures = std::strtoul(argv[++i], nullptr, 10);
         else if (a == "-h" || a == "--help") {
             std::cout << usage << "Checks a hexnode certificate database without search; exit 0 only when everything holds.\n"
-                      << "--reference: the plain checks (reference.h) on one thread, without the fast paths; the same verdict, slower.\n";
+                      << "--reference: the plain checks (reference.h) on one thread, without the fast paths; the same verdict, slower.\n"
+                      << "--hash-bits B: compare only the top B bits of each hash (1..64), to test the second pass that resolves collisions.\n";
             return 0;
         } else if (a == "--theorem" || a == "--db" || a == "--threads" || a == "--max-failures" || a == "--bucket" || a == "--memory" ||
                    a == "--hash-bits") {
