@@ -10,9 +10,9 @@
 //              database check before it is not counted);
 // and prints types per second and the ratios prove/generate, with the
 // stream, and verify/generate (the goals of issue 17: <= 3 each), in wall
-// time and in CPU time: the stream is compressed on a zstd worker thread
-// and the verifier reads and decompresses on a thread of its own, so each
-// uses a second core for that part (CPU time counts both threads).
+// time and in CPU time: the verifier reads and decompresses on a thread of
+// its own, so it uses a second core for that part (CPU time counts both
+// threads); the stream is compressed on the prove thread itself.
 //
 //   build/bench_prove [N ...]        default N = 14 15
 #include <sys/resource.h>
