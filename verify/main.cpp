@@ -862,7 +862,7 @@ int main(int argc, char** argv) {
             std::cerr << "hexnode-verify: --theorem needs its streams and --db DB, and no other database\n" << usage;
             return 2;
         }
-        topt.threads = threads, topt.max_failures = max_failures;
+        topt.threads = threads, topt.max_failures = max_failures, topt.digests = json;
         return verify_theorem_run(streams, db, json, topt);
     }
     if (path.empty()) {

@@ -38,9 +38,10 @@ std::string S(long x) { return std::to_string(x); }
 /// next n bytes in place (no copy), valid until the next call.
 class Reader {
 public:
-    /// "-" reads standard input.
-    explicit Reader(const std::string& path)
-        : f_(path == "-" ? stdin : std::fopen(path.c_str(), "rb")), own_(path != "-"), d_(ZSTD_createDCtx()), in_(ZSTD_DStreamInSize()) {}
+    /// "-" reads standard input; `digest`: keep the SHA-256 of the bytes read.
+    Reader(const std::string& path, bool digest)
+        : f_(path == "-" ? stdin : std::fopen(path.c_str(), "rb")), own_(path != "-"), digest_(digest), d_(ZSTD_createDCtx()),
+          in_(ZSTD_DStreamInSize()) {}
     ~Reader() {
         if (f_ && own_) std::fclose(f_);
         ZSTD_freeDCtx(d_);
@@ -61,12 +62,12 @@ public:
     }
     const std::string& error() const { return error_; }
     long compressed() const { return compressed_; }
-    /// The SHA-256 of the bytes read (all of them once at_end()).
-    std::string sha256() { return sha_.hex(); }
+    /// The SHA-256 of the bytes read (all of them once at_end()), or "" without a digest.
+    std::string sha256() { return digest_ ? sha_.hex() : std::string(); }
 
 private:
     FILE* f_;
-    bool own_;
+    bool own_, digest_;
     Sha256 sha_;
     ZSTD_DCtx* d_;
     std::vector<unsigned char> in_, out_;  // out_[pos_, size_): decompressed, not yet taken
@@ -84,7 +85,7 @@ private:
             in_size_ = std::fread(in_.data(), 1, in_.size(), f_);
             in_pos_ = 0;
             compressed_ += static_cast<long>(in_size_);
-            sha_.update(in_.data(), in_size_);
+            if (digest_) sha_.update(in_.data(), in_size_);
             if (in_size_ == 0) {
                 if (frame_left_ != 0) error_ = "the last zstd frame is truncated";
                 return false;
@@ -575,7 +576,7 @@ bool read_chunk_records(StreamReading& st, Reader& rd, int file, const Header& h
 /// Read one file: a sequence of chunks (header, records, end).
 void read_stream_file(StreamReading& st, int fi) {
     const std::string& file = st.name.files[fi];
-    Reader rd(file);
+    Reader rd(file, st.opt.digests && !st.collect);
     if (!rd.opened()) return st.fail(file + ": cannot be opened");
     while (!rd.at_end()) {
         const unsigned char* b = rd.take(11);

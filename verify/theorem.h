@@ -25,6 +25,9 @@ struct TheoremOptions {
     int hash_bits = 64;
     size_t max_failures = 20;
     int threads = 1;
+    /// Compute each file's SHA-256 (FileDigest::sha256; about 6% of the
+    /// CPU time at n = 15): for the --json report, which publishes them.
+    bool digests = true;
 };
 /// The memory the check holds besides its hashes (the database's codes, zstd,
 /// the reader) and per worker (its batches): tests/certificate_stream.cpp
