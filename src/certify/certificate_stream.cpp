@@ -1,16 +1,15 @@
 #include "certificate_stream.h"
 
+#include <unistd.h>
+#include <zstd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
-#include <mutex>
-
-#include <zstd.h>
-
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 #include "atomic_file.h"
@@ -54,7 +53,10 @@ struct CertificateStream::Impl {
     }
     ~Impl() {
         ZSTD_freeCCtx(cctx);
-        if (!committed)  // an exception or an interrupt: no partial chunk file is left
+        // An exception (or an interrupt that unwinds): no partial chunk file
+        // is left. A signal that ends the process leaves the temporary files
+        // to the next run's remove_stale_temporaries.
+        if (!committed)
             for (auto& bb : buckets)
                 if (bb.started) std::remove(bb.temp.c_str());
     }
