@@ -12,6 +12,7 @@
 #include <random>
 #include <stdexcept>
 #include <tuple>
+#include <unordered_map>
 
 #include "base_complex.h"
 #include "boundary_features.h"
@@ -582,9 +583,16 @@ private:
         if (!at->second) return kUnknownCost;
         double noise = 0;
         if (variant_) {
-            std::mt19937 r(variant_ * 1000003u + static_cast<unsigned>(v) * 7919u + static_cast<unsigned>(around.size()) * 31u +
-                           static_cast<unsigned>(around.back()));
-            noise = std::uniform_real_distribution<double>(0, kTieBreakNoise)(r);
+            // A function of the seed alone, drawn once per seed: seeding a
+            // std::mt19937 (624 words) on every call was 2-4% of a dead end.
+            const unsigned seed = variant_ * 1000003u + static_cast<unsigned>(v) * 7919u + static_cast<unsigned>(around.size()) * 31u +
+                                  static_cast<unsigned>(around.back());
+            auto [n, drawn] = noise_.try_emplace(seed, 0.0);
+            if (drawn) {
+                std::mt19937 r(seed);
+                n->second = std::uniform_real_distribution<double>(0, kTieBreakNoise)(r);
+            }
+            noise = n->second;
         }
         return noise + *at->second;
     }
@@ -837,6 +845,7 @@ private:
     const BoundaryFeatures* features_;
     Costs costs_;
     std::mt19937 rng_;
+    std::unordered_map<unsigned, double> noise_;  // closure_cost's tie-break noise per seed
     DecomposeResult res_;
     Scan cur_;                    // the nodes of res_.mesh
     std::vector<Saved> path_;     // the state before each of res_.steps
