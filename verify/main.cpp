@@ -223,6 +223,19 @@ std::string escape(const std::string& s) {
     return o;
 }
 
+/// The end of a --json report: its failures (the first max) and their count.
+void print_failures_json(const std::vector<std::string>& failures, size_t max) {
+    std::cout << "\"failures\": [";
+    for (size_t i = 0; i < failures.size() && i < max; ++i) std::cout << (i ? ", " : "") << "\"" << escape(failures[i]) << "\"";
+    std::cout << "], \"failure_count\": " << failures.size() << "}\n";
+}
+
+/// The NOT VERIFIED verdict and the first max failures.
+void print_not_verified(const std::vector<std::string>& failures, size_t max) {
+    std::cout << "NOT VERIFIED: " << failures.size() << " failure" << (failures.size() == 1 ? "" : "s") << "\n";
+    for (size_t i = 0; i < failures.size() && i < max; ++i) std::cout << "  " << failures[i] << "\n";
+}
+
 /// How long a lock held by another process (a writer inside a
 /// transaction) is waited for.
 constexpr int kBusyMilliseconds = 5000;
@@ -715,9 +728,8 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
             std::cout << (i ? ", " : "") << "{\"path\": \"" << escape(rep.files[i].path) << "\", \"bytes\": " << rep.files[i].bytes
                       << ", \"sha256\": \"" << rep.files[i].sha256 << "\"}";
         std::cout << "], \"database\": {\"path\": \"" << escape(db) << "\", \"sha256\": \"" << file_sha256(db) << "\"}, \"cpu_seconds\": " << cpu
-                  << ", \"peak_memory_bytes\": " << peak << ", \"memory_bound_bytes\": " << opt.memory << ", \"failures\": [";
-        for (size_t i = 0; i < failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(failures[i]) << "\"";
-        std::cout << "], \"failure_count\": " << failures.size() << "}\n";
+                  << ", \"peak_memory_bytes\": " << peak << ", \"memory_bound_bytes\": " << opt.memory << ", ";
+        print_failures_json(failures, max_failures);
     } else if (ok && bucket) {
         std::cout << "VERIFIED: bucket " << opt.bucket << " of " << rep.buckets << " (run " << verify::run_id_text(rep.run_id) << ", n <= " << rep.max_n
                   << "): " << rep.records << " distinct types, each decomposable; join the buckets' --json reports with hexnode-verify --join\n";
@@ -726,8 +738,7 @@ int verify_theorem_run(const std::vector<std::string>& streams, const std::strin
                   << rep.leaves << " leaves, " << rep.splits << " split into smaller types, " << rep.database
                   << " certified in the database; " << static_cast<long>(rate) << " types/s)\n";
     } else {
-        std::cout << "NOT VERIFIED: " << failures.size() << " failure" << (failures.size() == 1 ? "" : "s") << "\n";
-        for (size_t i = 0; i < failures.size() && i < max_failures; ++i) std::cout << "  " << failures[i] << "\n";
+        print_not_verified(failures, max_failures);
     }
     return ok ? 0 : 1;
 }
@@ -744,15 +755,13 @@ int join_run(const std::vector<std::string>& reports, bool json, size_t max_fail
         std::cout << "], \"run_id\": \"" << escape(r.run_id) << "\", \"buckets\": " << r.buckets << ", \"reports\": " << reports.size()
                   << ", \"collisions_resolved\": " << r.collisions << ", \"database_sha256\": \"" << escape(r.database_sha256)
                   << "\", \"compressed_bytes\": " << r.compressed_bytes << ", \"cpu_seconds\": " << r.cpu_seconds
-                  << ", \"peak_memory_bytes\": " << r.peak_memory_bytes << ", \"failures\": [";
-        for (size_t i = 0; i < r.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(r.failures[i]) << "\"";
-        std::cout << "], \"failure_count\": " << r.failures.size() << "}\n";
+                  << ", \"peak_memory_bytes\": " << r.peak_memory_bytes << ", ";
+        print_failures_json(r.failures, max_failures);
     } else if (ok) {
         std::cout << "VERIFIED: theorem for n <= " << r.max_n << ": " << r.types << " distinct types, each decomposable (" << r.buckets
                   << " buckets of run " << r.run_id << ", " << r.collisions << " hash collisions resolved; " << r.cpu_seconds << " CPU-s)\n";
     } else {
-        std::cout << "NOT VERIFIED: " << r.failures.size() << " failure" << (r.failures.size() == 1 ? "" : "s") << "\n";
-        for (size_t i = 0; i < r.failures.size() && i < max_failures; ++i) std::cout << "  " << r.failures[i] << "\n";
+        print_not_verified(r.failures, max_failures);
     }
     return ok ? 0 : 1;
 }
@@ -882,9 +891,8 @@ int main(int argc, char** argv) {
                   << ", \"complete_up_to\": " << max_complete << ", \"annotations_optimality_unchecked\": " << st.annotations
                   << ", \"prop1_outcomes_unchecked\": " << st.prop1_unchecked << ", \"bounded_claims_not_independent\": " << st.bounded_claims << ", \"bounded_claims_checked\": " << st.bounded_checked
                   << ", \"seconds\": " << secs << ", \"types_per_second\": " << (secs > 0 ? st.types.size() / secs : 0) << ", \"splits_per_second\": " << rate
-                  << ", \"failures\": [";
-        for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << (i ? ", " : "") << "\"" << escape(st.failures[i]) << "\"";
-        std::cout << "], \"failure_count\": " << st.failures.size() << "}\n";
+                  << ", ";
+        print_failures_json(st.failures, max_failures);
     } else if (ok) {
         std::cout << "VERIFIED: " << st.types.size() << " types, " << st.splits.size() << " splits, n <= " << max_complete << " complete";
         if (st.bounded_checked > 0)
@@ -897,8 +905,7 @@ int main(int argc, char** argv) {
             std::cout << "; " << st.prop1_unchecked << " Proposition 1 outcomes of types split otherwise not checked";
         std::cout << "\n";
     } else {
-        std::cout << "NOT VERIFIED: " << st.failures.size() << " failure" << (st.failures.size() == 1 ? "" : "s") << "\n";
-        for (size_t i = 0; i < st.failures.size() && i < max_failures; ++i) std::cout << "  " << st.failures[i] << "\n";
+        print_not_verified(st.failures, max_failures);
     }
     if (stats)
         std::cerr << "hexnode-verify: " << st.types.size() << " types, " << st.splits.size() << " splits in " << secs

@@ -449,11 +449,11 @@ bool take_first_header(StreamReading& st, const Header& h, const std::string& wh
     // The hash arrays: the whole stream's A000109(n) per n, or one bucket's share.
     const long share = opt.bucket >= 0 ? h.buckets : 1;
     std::vector<size_t> capacity(st.header_n + 1, 0);
-    double bytes = static_cast<double>(kFixedMemory + kThreadMemory * static_cast<size_t>(std::max(1, opt.threads)));
-    for (int n = h.min_n; n <= rules.max_n; ++n) capacity[n] = bucket_capacity(n, share), bytes += 8.0 * static_cast<double>(capacity[n]);
+    double hashes = 0;
+    for (int n = h.min_n; n <= rules.max_n; ++n) capacity[n] = bucket_capacity(n, share), hashes += 8.0 * static_cast<double>(capacity[n]);
+    const double bytes = hashes + static_cast<double>(kFixedMemory + kThreadMemory * static_cast<size_t>(std::max(1, opt.threads)));
     if (opt.memory > 0) {
         if (bytes > static_cast<double>(opt.memory)) {
-            const double hashes = bytes - static_cast<double>(kFixedMemory + kThreadMemory * static_cast<size_t>(std::max(1, opt.threads)));
             st.fail(where + ": " + (opt.bucket >= 0 ? "bucket " + S(opt.bucket) + " of " + S(h.buckets) : std::string("the stream")) +
                     " (n <= " + S(h.max_n) + ") needs about " + megabytes(bytes) + " (" + megabytes(hashes) +
                     " of hashes), more than --memory " + megabytes(static_cast<double>(opt.memory)) + " allows: take more buckets");

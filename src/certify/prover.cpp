@@ -330,7 +330,6 @@ nlohmann::json prove(const ProveOptions& options) {
         throw InputError("a checkpoint with the certificate stream \"-\": the records of completed chunks are gone with the pipe, so the run cannot resume");
     if (piped && o.buckets > 1 && o.only_bucket < 0)
         throw InputError("the certificate stream \"-\" with " + std::to_string(o.buckets) + " buckets: standard output takes one bucket (--bucket b/m)");
-    const StreamLayout layout{o.buckets, o.only_bucket, 0};
     if (!o.certificates.empty() && std::filesystem::is_directory(o.certificates))
         throw InputError("the certificate stream " + o.certificates + " is a directory: give a file name");  // before any chunk file is written beside it
     std::map<int, nlohmann::json> done;
@@ -374,6 +373,8 @@ nlohmann::json prove(const ProveOptions& options) {
             }
         }
     }
+    if (o.buckets > 0 && o.run_id == 0) o.run_id = random_run_id();  // not the checkpoint's: a new run
+    const StreamLayout layout{o.buckets, o.only_bucket, o.run_id};
     const std::vector<std::string> files = o.certificates.empty() || piped ? std::vector<std::string>{} : certificate_files(o.certificates, layout);
     for (auto it = assembled.begin(); it != assembled.end();)
         it = std::count(files.begin(), files.end(), *it) && std::filesystem::is_regular_file(*it) ? std::next(it) : assembled.erase(it);
@@ -388,8 +389,6 @@ nlohmann::json prove(const ProveOptions& options) {
             }
         if (!done.count(k)) todo.push_back(k);
     }
-    if (o.buckets > 0 && o.run_id == 0) o.run_id = random_run_id();
-    const StreamLayout out_layout{o.buckets, o.only_bucket, o.run_id};
     for (const auto& f : files) remove_stale_temporaries(f);
     std::mutex mu;
     std::atomic<size_t> next{0};
@@ -420,7 +419,7 @@ nlohmann::json prove(const ProveOptions& options) {
                 std::vector<Row> rows(o.max_n + 1);
                 nlohmann::json exc = nlohmann::json::array();
                 std::unique_ptr<CertificateStream> certs;
-                if (!o.certificates.empty()) certs = std::make_unique<CertificateStream>(o.certificates, k, o.chunks, o.max_n, o.min_n, out_layout);
+                if (!o.certificates.empty()) certs = std::make_unique<CertificateStream>(o.certificates, k, o.chunks, o.max_n, o.min_n, layout);
                 Triangulation t;  // reused by every type of the chunk that prove_fast leaves
                 ProveVerdict v;
                 v.cycle.reserve(kGeneratorMaxN);
