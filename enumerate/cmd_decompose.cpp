@@ -119,7 +119,7 @@ void add_decompose(CLI::App& app) {
     struct Opt {
         std::string in, out, db = default_database(), json_log, plot, checkpoint;
         DecomposeOptions d;  // the library's defaults, set by the options below
-        bool json = false, partial = false, resume = false, strict = false, drop_cells = false, no_crossing = false, free_boundary = false, no_optimize = false, quiet = false;
+        bool json = false, partial = false, resume = false, strict = false, drop_cells = false, no_crossing = false, first_fit = false, free_boundary = false, no_optimize = false, quiet = false;
     };
     auto o = std::make_shared<Opt>();
     cmd->add_option("mesh", o->in, "the hex mesh (" + mesh_extensions() + ")")->required();
@@ -133,6 +133,7 @@ void add_decompose(CLI::App& app) {
     cmd->add_option("--restarts", o->d.restarts, "restarts at dead ends, each from the input with the first step's next candidate")->capture_default_str()->check(in_range(kDecomposeRestarts));
     cmd->add_option("--escapes", o->d.escapes, "at a dead end after the restarts, take the valid inflation that raised the potential least (at most this many)")->capture_default_str()->check(in_range(kDecomposeEscapes));
     cmd->add_flag("--relax", o->d.relax, "at a dead end after the restarts, optimise the mesh (free boundary: it moves) and try again, before any escape");
+    cmd->add_flag("--first-fit", o->first_fit, "take the nodes in order, not ranked by what their first sheet achieves (the most nodes split first)");
     cmd->add_flag("--no-crossing", o->no_crossing, "never grow sheets that cross themselves (tried last, when no other sheet works)");
     cmd->add_flag("--minimise", o->d.minimise, "where the pattern search leaves a sheet's placement inverted, run the elliptic untangler (Garanzha et al. 2021; slower)");
     cmd->add_option("--relax-placements", o->d.relax_placements,
@@ -179,6 +180,7 @@ void add_decompose(CLI::App& app) {
         if (!o->json_log.empty()) log = std::make_unique<AtomicFile>(o->json_log);
         DecomposeOptions d = o->d;
         d.crossing = !o->no_crossing;
+        d.rank = !o->first_fit;
         d.keep_shape = !o->free_boundary;
         d.optimize = !o->no_optimize;
         std::optional<Checkpoint> resumed;

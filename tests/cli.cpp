@@ -473,7 +473,7 @@ TEST_CASE("cli: decompose --escapes and --relax mark the escapes and the relaxat
     std::string out;
     const std::string src = HEXNODE_SOURCE_DIR;
     REQUIRE(fixtures::run(bin + " local-mesh '(0,0,12)' -o " + dir + "/i.vtk", out) == 0);
-    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0 --relax-placements 0 --free-boundary";
+    const std::string cmd = "cd '" + src + "' && " + bin + " decompose " + dir + "/i.vtk -o " + dir + "/d.vtk --restarts 0 --relax-placements 0 --free-boundary --first-fit";
     CHECK(fixtures::run(cmd + " --escapes 0 2>&1", out) == 3);  // two nodes left
     REQUIRE(fixtures::run(cmd + " --escapes 4 --json-log " + dir + "/log.json", out) == 0);
     CHECK(out.find("  8. node 111 (0,4,4): (0,4,4) = (0,4,4,1) +4 (2,3,0) [other split]; sheet of 4 faces [an escape from a dead end: the potential is now 3]") !=

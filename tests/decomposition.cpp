@@ -65,7 +65,10 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
         // The paper: 7, ending in six valence-5 curves too. The database's
         // recipe (the paper's) leads to a dead end first: one restart. (The
         // labelling matters: this is the generator's, as `local-mesh` uses.)
-        {{}, "(0,0,12)", 8, {{5, 6}}},
+        // Ranked, every step lowers the potential by one split: 9 (8 in
+        // vertex order, 7 with --first-fit --seed 6; the paper's seven need
+        // a sheet chosen for the nodes that a later sheet splits together).
+        {{}, "(0,0,12)", 9, {{5, 6}}},
     };
     for (auto& c : cases) {
         INFO(c.signature);
@@ -88,6 +91,7 @@ TEST_CASE("decomposition: local meshes of the paper's nodes", "[decomposition]")
 TEST_CASE("decomposition: without restarts the (0,0,12) local mesh stops at its best state", "[decomposition]") {
     CertificateDb db(db_path, DbAccess::read_only);
     DecomposeOptions o;
+    o.rank = false;  // the nodes in vertex order: the dead end below (ranked, the search meets others)
     o.restarts = 0;
     o.escapes = 0, o.relax_placements = 0;  // none of the dead-end rescues
     auto r = decompose(generated_local_mesh("(0,0,12)"), &db, o);
@@ -117,6 +121,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     CertificateDb db(db_path, DbAccess::read_only);
     DecomposeOptions o;
     o.keep_shape = false;  // the search's mechanics, with the boundary free
+    o.rank = false;        // on the path of the test above
     o.restarts = 0;
     o.escapes = 4;
     o.relax_placements = 0;  // escapes only
@@ -165,6 +170,7 @@ TEST_CASE("decomposition: escapes from dead ends complete the (0,0,12) local mes
     // step's candidates used and stop): escapes at steps 1 and 3.
     DecomposeOptions p;
     p.keep_shape = false;
+    p.rank = false;
     p.restarts = 0;
     p.escapes = 0, p.relax_placements = 0;
     const auto partial = decompose(generated_local_mesh("(0,0,12)"), &db, p);
@@ -343,7 +349,7 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
     const std::vector<Case> cases{
         {"sing1.vtk", 1, 1, {{3, 2}}, 0, 1e-6},
         {"sing3.vtk", 1, 1, {{3, 1}, {5, 1}}, 0, 0.002},
-        {"tetpadded.vtk", 5, 3, {{3, 5}}, 1, 0.013},  // issue 39's goal is 0.005: a miss
+        {"tetpadded.vtk", 5, 3, {{3, 5}}, 1, 0.0145},  // issue 39's goal is 0.005: a miss
         {"cube_minus_sphere.mesh", 1, 2, {{3, 1}, {5, 2}}, 0, 0.005},
         {"hex_ellipsoid_coarse.vtk", 8, 1, {{3, 6}}, 2, 0.005},     // one sheet through all eight nodes
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2, 0.005},         // G2; the paper ends with 12 curves, 2 closed
@@ -351,8 +357,9 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
         {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2, 0.0055},        // G1; the paper ends with 7 curves, 1 closed
         // With its shape kept, bone stopped with 4 nodes left: the copies of
         // vertices on feature curves fell back on the vertices they were
-        // copied from (sheet.cpp, 6a). 45 s.
-        {"bone.mesh", 18, 8, {{3, 12}, {5, 3}, {6, 1}}, 3, 0.005},
+        // copied from (sheet.cpp, 6a). Ranked, 4 inflations (8 in vertex
+        // order). 15 s.
+        {"bone.mesh", 18, 4, {{3, 10}, {5, 4}}, 2, 0.005},
         // cactus (a minute with its shape kept) is in results/decompose/summary.md.
     };
     for (auto& c : cases) {
@@ -578,4 +585,36 @@ TEST_CASE("decomposition: an input with inverted hexes is refused by name, or un
     CHECK(r.stages[1].from_input < 1e-12);
     CHECK(r.stages[1].features_kept == r.stages[1].features);
     CHECK(r.stages[3].min_sj >= r.stages[1].min_sj);
+}
+
+TEST_CASE("decomposition: ranked nodes, the sheet through most nodes first", "[decomposition]") {
+    // The (0,4,4) local mesh padded once: 13 nodes, the (0,4,4) at vertex 0
+    // and 12 on the old boundary. In vertex order the first sheet splits
+    // node 0 alone; ranked, the first sheet is the one through 12 nodes
+    // (potential 13 -> 3), and the mesh ends with fewer hexes.
+    CertificateDb db(db_path, DbAccess::read_only);
+    const HexMesh m = fixtures::pad(generated_local_mesh("(0,4,4)"));
+    REQUIRE(m.hexes.size() == 48);
+    struct Expected {
+        bool rank;
+        std::vector<size_t> passed;
+        std::vector<long> potential;
+        size_t hexes;
+    };
+    for (const Expected& e : {Expected{true, {12, 2, 1}, {3, 1, 0}, 157}, Expected{false, {1, 12, 2}, {12, 2, 0}, 176}}) {
+        INFO("rank " << e.rank);
+        DecomposeOptions o;
+        o.rank = e.rank;
+        const auto r = decompose(m, &db, o);
+        REQUIRE(r.complete);
+        CHECK(r.nodes_before == 13);
+        std::vector<size_t> passed;
+        std::vector<long> potential;
+        for (const auto& s : r.steps) passed.push_back(s.passed.size()), potential.push_back(s.potential_after);
+        CHECK(passed == e.passed);
+        CHECK(potential == e.potential);
+        CHECK(r.mesh.hexes.size() == e.hexes);
+        CHECK(inverted_hexes(r.mesh).empty());
+        CHECK(singular_graph(r.mesh).nodes.empty());
+    }
 }

@@ -621,12 +621,14 @@ private:
     /// potential (true); else record why not, and keep it as an escape or
     /// an unplaced inflation where a dead end may use it. Returns whether
     /// its sheet grew.
-    bool try_candidate(const HexTopology& topo, const Node& n, const Candidate& c, int pass, bool& taken) {
+    bool try_candidate(const HexTopology& topo, int ni, size_t ci, int pass, bool& taken) {
+        const Node& n = cur_.nodes[ni];
+        const Candidate& c = candidates(ni, ci + 1)[ci];
         ++res_.candidates_tried;
         const std::string what = "node " + std::to_string(n.v) + " " + c.split + " (" + c.source +
                                  (pass == 1 ? ", backtracking" : pass == 2 ? ", crossing" : "") + ")";
         auto reject = [&](const std::string& why) { rejected_.push_back(what + ": " + why); };
-        const GrownSheet grown = grow(topo, n, c, pass);
+        const GrownSheet grown = pass == 0 ? grown_first(topo, ni, ci) : grow(topo, n, c, pass);
         if (!grown.ok) {
             reject("sheet: " + grown.failure);
             return false;
@@ -681,11 +683,6 @@ private:
     /// (the others would fail as before), and then pass 2 every candidate
     /// with sheets that may cross themselves.
     bool step() {
-        if (resume_ == 0) {
-            order_.resize(cur_.nodes.size());
-            for (size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
-            if (o_.seed) std::shuffle(order_.begin(), order_.end(), rng_);
-        }
         position_ = 0;
         const HexTopology topo = hex_topology(res_.mesh);
         const SingularGraph now = singular_graph(res_.mesh);
@@ -693,6 +690,14 @@ private:
         links_.clear();
         split_costs_.clear();
         rejected_.clear();
+        candidates_.clear();
+        grown_.clear();
+        if (resume_ == 0) {
+            order_.resize(cur_.nodes.size());
+            for (size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+            if (o_.seed) std::shuffle(order_.begin(), order_.end(), rng_);
+            if (o_.rank) rank_nodes(topo);
+        }
         escape_.reset();
         unplaced_.clear();
         bool taken = false;
@@ -701,23 +706,14 @@ private:
             if ((pass == 1 && o_.backtracks == 0) || (pass == 2 && !o_.crossing)) continue;
             size_t index = 0;  // candidates of this pass, in order
             for (int ni : order_) {
-                const Node& n = cur_.nodes[ni];
-                auto cands = recipe_candidate(n, db_);
-                bool others_added = cands.empty();
-                if (others_added) cands = other_candidates(n, costs_, {}, o_.max_candidates);
-                for (size_t ci = 0; ci < cands.size() && ci < static_cast<size_t>(o_.max_candidates) && !taken && !stopping(); ++ci) {
+                for (size_t ci = 0; !taken && !stopping() && ci < candidates(ni, ci + 1).size(); ++ci) {  // (a step taken replaced cur_)
                     const size_t i = index++;
                     if (pass == 0) retry.push_back(1);
                     // Skipped: used before the search restarted here, or not to retry.
                     const bool skipped = position_++ < resume_ || (pass == 1 && (i >= retry.size() || !retry[i])) || (pass == 2 && i >= retry.size());
                     if (!skipped) {
-                        const bool grew = try_candidate(topo, n, cands[ci], pass, taken);
+                        const bool grew = try_candidate(topo, ni, ci, pass, taken);
                         if (pass == 0) retry[i] = !grew;
-                    }
-                    if (!taken && ci + 1 == cands.size() && !others_added) {
-                        others_added = true;
-                        const std::vector<int> skip = cands[0].cycle;
-                        for (auto& x : other_candidates(n, costs_, skip, o_.max_candidates - 1)) cands.push_back(std::move(x));
                     }
                 }
                 if (taken || stopping()) break;
@@ -725,6 +721,81 @@ private:
         }
         singular_ = nullptr;
         return taken;
+    }
+
+    /// The candidates of node ni this step, in the order step() tries
+    /// them: the recipe's split, then, once asked for beyond it (`need`),
+    /// the other splits, cheapest first (other_candidates); at most
+    /// max_candidates. Listed once per step.
+    const std::vector<Candidate>& candidates(int ni, size_t need) {
+        const Node& n = cur_.nodes[ni];
+        auto [it, fresh] = candidates_.try_emplace(ni);
+        auto& [list, others] = it->second;
+        if (fresh) {
+            list = recipe_candidate(n, db_);
+            others = list.empty();
+            if (others) list = other_candidates(n, costs_, {}, o_.max_candidates);
+        }
+        if (need > list.size() && !others) {
+            others = true;
+            for (auto& x : other_candidates(n, costs_, list.front().cycle, o_.max_candidates - 1)) list.push_back(std::move(x));
+        }
+        return list;
+    }
+
+    /// The sheet of candidate ci of node ni as pass 0 grows it, grown once
+    /// per step (rank_nodes grows the first of every node, pass 0 all).
+    const GrownSheet& grown_first(const HexTopology& topo, int ni, size_t ci) {
+        auto it = grown_.find({ni, ci});
+        if (it == grown_.end()) it = grown_.emplace(std::pair(ni, ci), grow(topo, cur_.nodes[ni], candidates(ni, ci + 1)[ci], 0)).first;
+        return it->second;
+    }
+
+    /// Order the nodes (a stable sort of order_) by what each one's first
+    /// candidate (its type's recipe, the split of best quality bound, else
+    /// the cheapest other) would do: its sheet grown as pass 0 grows it and
+    /// inflated without its copies placed, so that only the connectivity,
+    /// and so the potential after it (rescan_changed), is known. The nodes
+    /// whose first sheet lowers the potential come first, the lowest
+    /// potential after first, then the fewest nodes left, then the fewest
+    /// sheet faces; the others keep their order behind them. A sheet
+    /// through several nodes thus goes before one through its own node
+    /// alone (cactus: 1 inflation instead of 7; bone: 4 instead of 8;
+    /// results/decompose). Ranking every node by the first of its
+    /// candidates that would lower the potential instead (the one pass 0
+    /// takes there) was tried: bone then took another split's sheet of 506
+    /// faces at its second step and ended with 5 inflations, 2,617 hexes
+    /// and a minimum scaled Jacobian of 0.25 (0.73 ranked by the first),
+    /// and the (0,0,12) local mesh with 8 inflations (9). Cost: one sheet
+    /// growth (kept for pass 0) and one unplaced inflation per node.
+    void rank_nodes(const HexTopology& topo) {
+        struct Rank {
+            bool lowers = false;
+            Scan after;
+            size_t faces = 0;
+        };
+        std::vector<Rank> rank(cur_.nodes.size());
+        for (int ni : order_) {
+            if (stopping()) return;
+            if (candidates(ni, 1).empty()) continue;
+            const GrownSheet& grown = grown_first(topo, ni, 0);
+            if (!grown.ok) continue;
+            std::optional<Scan> next;
+            inflate_sheet(res_.mesh, topo, grown.faces, false, 1, features_, [&](const HexMesh& connected, const std::vector<std::pair<int, int>>& copies) {
+                next = rescan_changed(connected, topo, copies, cur_, costs_);
+                return false;
+            });
+            if (next && next->invalid.empty() && next->lower_than(cur_)) rank[ni] = {true, std::move(*next), grown.faces.size()};
+        }
+        std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
+            const Rank &x = rank[a], &y = rank[b];
+            if (x.lowers != y.lowers) return x.lowers;
+            if (!x.lowers) return false;
+            if (x.after.lower_than(y.after)) return true;
+            if (y.after.lower_than(x.after)) return false;
+            if (x.after.multiset.size() != y.after.multiset.size()) return x.after.multiset.size() < y.after.multiset.size();
+            return x.faces < y.faces;
+        });
     }
 
     /// A dead end with restarts left: start again from the input mesh with
@@ -872,6 +943,8 @@ private:
     const SingularGraph* singular_ = nullptr;
     std::map<int, std::pair<Triangulation, std::vector<int>>> links_;
     std::map<std::pair<int, std::vector<int>>, std::optional<double>> split_costs_;  // by vertex and cycle of its link: the split's cost (none: no split)
+    std::map<int, std::pair<std::vector<Candidate>, bool>> candidates_;  // per node this step: its candidates, and whether the others are listed
+    std::map<std::pair<int, size_t>, GrownSheet> grown_;                 // per node and candidate this step: its sheet as pass 0 grows it
     unsigned variant_ = 0;  // 0: the cheapest closure, the shortest among equals; else ties broken at random
 };
 

@@ -1,8 +1,10 @@
 // decomposition.h - remove every singular node of a hex mesh by sheet
 // inflations (the paper's Algorithm 1, Decompose-Singular-Graph).
 //
-// Each step takes the nodes in order (vertex order, or shuffled by a seed)
-// and, for the first node that admits one, inflates a sheet through it:
+// Each step takes the nodes in order (vertex order, or shuffled by a seed;
+// then ranked by what their first candidate's sheet would do, the sheets
+// that lower the potential most first: DecomposeOptions::rank) and, for
+// the first node that admits one, inflates a sheet through it:
 //
 //   1. the node's link T(v) and its splits: the recipe's first split
 //      (certificate database, else found on the fly), then every other
@@ -65,6 +67,14 @@ inline constexpr OptionRange<int> kDecomposeRings{"DecomposeOptions::rings", 1, 
 
 struct DecomposeOptions {
     unsigned seed = 0;            ///< 0: nodes in vertex order; else shuffled with this seed
+    /// Rank the nodes at the start of every step by what their first
+    /// candidate's sheet would achieve (Search::rank_nodes in
+    /// decomposition.cpp): the sheets that lower the potential most, those
+    /// through several nodes, first; then the fewest nodes left, then the
+    /// fewest sheet faces (hexes added). False: the nodes in the order
+    /// above, the first that works taken. Cost: one sheet growth and one
+    /// unplaced inflation per node and step.
+    bool rank = true;
     int max_inflations = 200;     ///< stop after this many (kDecomposeMaxInflations)
     int max_candidates = 64;      ///< splits tried per node (kDecomposeMaxCandidates)
     /// Sheet growths tried per split (kDecomposeVariants): the first closes the sheet
