@@ -33,7 +33,12 @@
 namespace hexnode {
 
 struct ShapeOptimizeOptions {
-    int rounds = 3;             ///< rounds of the two stages (1..100)
+    /// Rounds of the two stages (1..100); they stop earlier once a round
+    /// gains less than 1e-4. 10, not 3: bone decomposed gained 0.7287 ->
+    /// 0.7567 from rounds 4 on (a second optimisation of the 3-round result
+    /// gave 0.769), cactus 0.7780 -> 0.7805 (results/decompose); an input
+    /// that converges in 3 (the baselines of both) is unchanged.
+    int rounds = 10;
     int sweeps = 8;             ///< vertex-search sweeps per round (1..1000)
     int max_iterations = 300;   ///< L-BFGS evaluations per continuation step (0..1000000; 0: no L-BFGS)
     std::function<void(const std::string&)> progress;  ///< one line per stage (may be null)

@@ -264,7 +264,7 @@ def test_decompose_equals_the_command_line(tmp_path):
     mesh = str(tmp_path / "ico.vtk")
     hexnode.write_mesh(mesh, points, hexes)
     out_points, out_hexes, report = hexnode.decompose(points, hexes)
-    assert report["complete"] and len(report["inflations"]) == 8 and out_hexes.shape == (128, 8)
+    assert report["complete"] and len(report["inflations"]) == 9 and out_hexes.shape == (155, 8)
     cli_out = str(tmp_path / "ico-out.vtk")
     log = json.loads(cli("decompose", mesh, "-o", cli_out, "--db", DB, "--json"))
     assert [s["split"] for s in log["inflations"]] == [s["split"] for s in report["inflations"]]
