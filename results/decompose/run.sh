@@ -50,8 +50,11 @@ row_job() {  # writes $tmp/$name.row
     local t0=$SECONDS
     local limit=()
     [ "$TIMEOUT" -gt 0 ] && limit=(timeout "$TIMEOUT")
-    "${limit[@]}" "$H" decompose "$mesh" -o "$out/decomposed/$name.vtk" --json-log "$out/logs/$name.json" > "$log" 2> /dev/null
+    # --partial changes no step of the search: a run cut off (or ending with
+    # nodes left) writes its log and its report's stages as far as it got.
+    "${limit[@]}" "$H" decompose "$mesh" -o "$out/decomposed/$name.vtk" --json-log "$out/logs/$name.json" --partial > "$log" 2> /dev/null
     local rc=$? seconds=$((SECONDS - t0))
+    [ "$rc" = 0 ] || rm -f "$out/decomposed/$name.vtk"  # decomposed/ holds the complete ones
     # The fair baseline: the input optimised with its own shape kept.
     local base
     base=$("$H" optimize "$mesh" --keep-shape -o "$tmp/$name-base.vtk" 2> /dev/null | sed -n 's/.* -> \([-0-9.]*\) with its shape kept.*/\1/p')
@@ -91,7 +94,7 @@ row_job() {  # writes $tmp/$name.row
     echo "feature edge of the result; the base complex's blocks (the hexes the separatrices, the surfaces"
     echo "swept from the singular curves, cut the mesh into; base_complex.h) of the input and of the result;"
     echo "wall seconds of the decompose run (one core each, $JOBS at a time)."
-    [ "$TIMEOUT" -gt 0 ] && echo "A run was cut off after $TIMEOUT s (exit 124: no result)."
+    [ "$TIMEOUT" -gt 0 ] && echo "A run was cut off after $TIMEOUT s (exit 124): its row is the state it had reached (the inflations stage, not optimised), its log beside the others, no mesh kept."
     # The commit the figures were measured at (docs' rule: tests/documents.cpp).
     echo "Measured at commit $(git rev-parse --short=7 HEAD)$(git diff --quiet HEAD -- src enumerate || echo ' with uncommitted changes') on a machine of $(nproc) cores."
     echo
