@@ -73,6 +73,35 @@ TEST_CASE("boundary_features: the grid index finds what a scan of every triangle
     CHECK(wrong == 0);
 }
 
+TEST_CASE("boundary_features: quads_cosine, with a vertex moved or not", "[boundary_features]") {
+    // One hex, the unit cube: its bottom quad (z = 0) and its front quad
+    // (y = 0) meet at a right angle along the edge of vertices 0 and 1.
+    const HexMesh m = fixtures::grid(1, 1, 1);
+    const HexTopology t = hex_topology(m);
+    std::vector<std::array<int, 4>> bottom, front;
+    for (const auto& f : t.faces) {
+        int z = 0, y = 0;
+        for (int v : f.v) z += m.points[v][2] == 0, y += m.points[v][1] == 0;
+        if (z == 4) bottom.push_back(f.v);
+        if (y == 4) front.push_back(f.v);
+    }
+    REQUIRE(bottom.size() == 1);
+    REQUIRE(front.size() == 1);
+    CHECK(quads_cosine(m, bottom[0], front[0]) == Approx(0).margin(1e-12));
+    CHECK(quads_cosine(m, bottom[0], bottom[0]) == Approx(1));
+    // The front quad's top corner at (1, 0, 1) moved to (1, -1, 0): its
+    // diagonals become (1, -1, 0) and (-1, 0, 1), its outward normal
+    // -(1, 1, 1) / sqrt 3, and the angle between the normals goes from 90
+    // degrees to 54.7 (cosine 1 / sqrt 3).
+    int top = -1;
+    for (int v : front[0])
+        if (m.points[v][0] == 1 && m.points[v][2] == 1) top = v;
+    REQUIRE(top >= 0);
+    CHECK(quads_cosine(m, bottom[0], front[0], top, {1, -1, 0}) == Approx(1 / std::sqrt(3.0)).epsilon(1e-12));
+    // A degenerate quad has no normal: 0, as feature_edges counts it.
+    CHECK(quads_cosine(m, bottom[0], front[0], top, m.points[front[0][0]]) == Approx(0).margin(1e-12));
+}
+
 TEST_CASE("boundary_features: a box has 6 patches, 12 curves and 8 corners", "[boundary_features]") {
     HexMesh g = fixtures::grid(2, 3, 4);
     const BoundaryFeatures f(g);

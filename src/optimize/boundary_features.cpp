@@ -18,9 +18,11 @@ namespace {
 double length2(const V3& a, const V3& b) { return dot(sub(a, b), sub(a, b)); }
 
 /// A boundary quad's unit outward normal (the cross product of its
-/// diagonals); zero for a degenerate quad.
-V3 quad_normal(const HexMesh& m, const std::array<int, 4>& q) {
-    V3 n = cross(sub(m.points[q[2]], m.points[q[0]]), sub(m.points[q[3]], m.points[q[1]]));
+/// diagonals), with vertex x at p (x = -1: none moved); zero for a
+/// degenerate quad.
+V3 quad_normal(const HexMesh& m, const std::array<int, 4>& q, int x = -1, const V3& p = {0, 0, 0}) {
+    auto at = [&](int i) -> const V3& { return q[i] == x ? p : m.points[q[i]]; };
+    V3 n = cross(sub(at(2), at(0)), sub(at(3), at(1)));
     const double l = std::sqrt(dot(n, n));
     if (l > 0)
         for (double& x : n) x /= l;
@@ -156,6 +158,10 @@ double TriangleIndex::distance(const V3& p) const { return std::sqrt(length2(p, 
 // ---------------------------------------------------------------------------
 // Feature edges, patches, constraints
 
+double quads_cosine(const HexMesh& m, const std::array<int, 4>& q, const std::array<int, 4>& r, int x, const V3& p) {
+    return dot(quad_normal(m, q, x, p), quad_normal(m, r, x, p));
+}
+
 std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double angle_degrees) {
     const double limit = std::cos(angle_degrees * M_PI / 180);
     std::vector<char> feature(t.edges.size(), 0);
@@ -163,7 +169,7 @@ std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double a
         if (!t.edges[e].boundary) continue;
         const auto two = boundary_faces_at(t, static_cast<int>(e));
         if (two[0] < 0) continue;
-        feature[e] = dot(quad_normal(m, t.faces[two[0]].v), quad_normal(m, t.faces[two[1]].v)) <= limit;
+        feature[e] = quads_cosine(m, t.faces[two[0]].v, t.faces[two[1]].v) <= limit;
     }
     return feature;
 }

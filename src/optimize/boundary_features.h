@@ -83,6 +83,13 @@ private:
 /// Cost O(faces).
 std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double angle_degrees);
 
+/// The cosine of the angle between the unit normals of boundary quads q
+/// and r (each the cross product of its diagonals, as feature_edges has
+/// it), with vertex x standing at p (x = -1: every vertex where it is); 0
+/// where a quad is degenerate. Their common edge is a feature edge at angle
+/// a exactly when this is <= cos(a). Cost O(1).
+double quads_cosine(const HexMesh& m, const std::array<int, 4>& q, const std::array<int, 4>& r, int x = -1, const vec3::V3& p = {0, 0, 0});
+
 struct VertexConstraint {
     enum class Kind : unsigned char { free, surface, curve, corner };
     Kind kind = Kind::free;

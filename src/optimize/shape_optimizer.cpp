@@ -117,11 +117,39 @@ ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f
         chords[e.a].emplace_back(e.b, allowed);
         chords[e.b].emplace_back(e.a, allowed);
     }
+    // The feature curves: a boundary vertex may not make an edge of one
+    // (both ends on the reference's feature curves or corners) that meets
+    // the feature angle at the start (its two quads' normals that far
+    // apart, feature_edges) meet it no more. Sliding a vertex along a
+    // curved patch tilts its quads: bone lost 3 of its 173 feature samples
+    // that way, the edges in place, their angles below 30 degrees. (Every
+    // edge that meets the angle guarded, those off the curves too: cactus
+    // 0.780 -> 0.762.)
+    const double sharp = std::cos(f.feature_angle() * M_PI / 180);
+    std::vector<std::vector<std::pair<int, int>>> keep_sharp(m.points.size());  // the two boundary faces of each such edge at a quad of x
+    {
+        auto on_curve = [&](int v) { return c[v].kind == VertexConstraint::Kind::curve || c[v].kind == VertexConstraint::Kind::corner; };
+        const auto feature = feature_edges(m, t, f.feature_angle());
+        for (size_t e = 0; e < t.edges.size(); ++e) {
+            if (!feature[e] || !on_curve(t.edges[e].a) || !on_curve(t.edges[e].b)) continue;
+            std::vector<int> two;
+            for (int g : t.edges[e].faces)
+                if (t.faces[g].boundary()) two.push_back(g);
+            if (two.size() != 2) continue;
+            std::vector<int> touched;  // the vertices of either quad
+            for (int g : two) touched.insert(touched.end(), t.faces[g].v.begin(), t.faces[g].v.end());
+            std::sort(touched.begin(), touched.end());
+            touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+            for (int x : touched) keep_sharp[x].emplace_back(two[0], two[1]);
+        }
+    }
     s.admissible = [&](int x, const vec3::V3& p) {
         for (auto [y, allowed] : chords[x]) {
             const auto& q = m.points[y];
             if (f.distance({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}) > allowed) return false;
         }
+        for (auto [g, h] : keep_sharp[x])
+            if (quads_cosine(m, t.faces[g].v, t.faces[h].v, x, p) > sharp) return false;
         return true;
     };
     auto say = [&](const std::string& what) {

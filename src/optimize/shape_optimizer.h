@@ -12,7 +12,9 @@
 //      (a turn of a curve, where its edges meet at the feature angle, is
 //      pinned), and refused where the midpoint of one of the vertex's
 //      boundary edges would leave the surface by more than 0.1% of the
-//      diagonal (or than it was at the start): a chord across a bend;
+//      diagonal (or than it was at the start): a chord across a bend; or
+//      where an edge on the feature curves that meets the feature angle at
+//      the start would meet it no more (its quads tilted flat);
 //   2. the soft-min L-BFGS of mesh_optimizer.h over the interior vertices,
 //      the boundary fixed where stage 1 left it.
 // The rounds stop when one raises the minimum by less than 1e-4, or after
