@@ -29,14 +29,6 @@ V3 quad_normal(const HexMesh& m, const std::array<int, 4>& q, int x = -1, const 
     return n;
 }
 
-/// The two boundary faces at boundary edge e, or {-1, -1}.
-std::array<int, 2> boundary_faces_at(const HexTopology& t, int e) {
-    std::array<int, 2> two{-1, -1};
-    int k = 0;
-    for (int f : t.edges[e].faces)
-        if (t.faces[f].boundary() && k < 2) two[k++] = f;
-    return k == 2 ? two : std::array<int, 2>{-1, -1};
-}
 
 /// The hex and local face of each boundary face.
 std::vector<std::pair<int, int>> face_owners(const HexTopology& t) {
@@ -157,6 +149,14 @@ double TriangleIndex::distance(const V3& p) const { return std::sqrt(length2(p, 
 
 // ---------------------------------------------------------------------------
 // Feature edges, patches, constraints
+
+std::array<int, 2> boundary_faces_at(const HexTopology& t, int e) {
+    std::array<int, 2> two{-1, -1};
+    int k = 0;
+    for (int f : t.edges[e].faces)
+        if (t.faces[f].boundary() && k < 2) two[k++] = f;
+    return k == 2 ? two : std::array<int, 2>{-1, -1};
+}
 
 double quads_cosine(const HexMesh& m, const std::array<int, 4>& q, const std::array<int, 4>& r, int x, const V3& p) {
     return dot(quad_normal(m, q, x, p), quad_normal(m, r, x, p));

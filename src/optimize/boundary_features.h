@@ -83,6 +83,10 @@ private:
 /// Cost O(faces).
 std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double angle_degrees);
 
+/// The first two boundary faces at edge e of t (face ids), or {-1, -1}
+/// where it has fewer. Cost O(faces at e).
+std::array<int, 2> boundary_faces_at(const HexTopology& t, int e);
+
 /// The cosine of the angle between the unit normals of boundary quads q
 /// and r (each the cross product of its diagonals, as feature_edges has
 /// it), with vertex x standing at p (x = -1: every vertex where it is); 0

@@ -132,10 +132,7 @@ ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f
         const auto feature = feature_edges(m, t, f.feature_angle());
         for (size_t e = 0; e < t.edges.size(); ++e) {
             if (!feature[e] || !on_curve(t.edges[e].a) || !on_curve(t.edges[e].b)) continue;
-            std::vector<int> two;
-            for (int g : t.edges[e].faces)
-                if (t.faces[g].boundary()) two.push_back(g);
-            if (two.size() != 2) continue;
+            const auto two = boundary_faces_at(t, static_cast<int>(e));  // as feature_edges found them
             std::vector<int> touched;  // the vertices of either quad
             for (int g : two) touched.insert(touched.end(), t.faces[g].v.begin(), t.faces[g].v.end());
             std::sort(touched.begin(), touched.end());
