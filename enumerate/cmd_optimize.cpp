@@ -94,6 +94,7 @@ void keep_shape(const Opt& o, HexMesh& m) {
                                     {"corners", r.corners_fixed},
                                     {"curve_vertices", r.curve_vertices},
                                     {"surface_vertices", r.surface_vertices},
+                                    {"curve_edges_reopened", r.edges_restored},
                                     {"seconds", r.seconds}};
         add_shape_json(j, shape);
         std::cout << j.dump(2) << "\n";
@@ -101,9 +102,9 @@ void keep_shape(const Opt& o, HexMesh& m) {
     }
     std::cout << format(
                   "%s: %zu hexes, minimum scaled Jacobian %.4f -> %.4f with its shape kept (%d rounds, %.2f s; %ld corners fixed, %ld vertices on "
-                  "curves, %ld on patches; %s) -> %s\n",
+                  "curves, %ld on patches, %ld feature-curve edges reopened; %s) -> %s\n",
                   o.in.c_str(), m.hexes.size(), r.before, r.after, r.rounds, r.seconds, r.corners_fixed, r.curve_vertices, r.surface_vertices,
-                  shape_text(shape).c_str(), o.out.c_str());
+                  r.edges_restored, shape_text(shape).c_str(), o.out.c_str());
 }
 
 }  // namespace

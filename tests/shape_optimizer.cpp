@@ -47,6 +47,77 @@ TEST_CASE("shape_optimizer: a shaken grid comes back, its boundary on the box", 
     }
 }
 
+namespace {
+/// A roof, 5 x 3 x 1 hexes: x in 0..5, y at 0, 0.5, 1, 2 (the ridge at y =
+/// 1), the floor at z = 0, the roof rising from the eaves at z = 1 by
+/// 10 degrees to y = 0.5, by 20 degrees to the ridge, and falling by 11
+/// degrees beyond it: one patch each side of the ridge (the fold at y = 0.5
+/// is 10 degrees), the ridge a feature curve of 31 degrees. The gables
+/// lean out by 0.6 at the top, so that the end hexes, at pinned corners,
+/// are the worst, and the middle ones may change.
+HexMesh roof() {
+    HexMesh m = fixtures::grid(5, 3, 1);
+    const double ys[] = {0, 0.5, 1, 2}, rad = M_PI / 180;
+    auto top = [&](double y) {
+        return y <= 0.5 ? 1 + y * std::tan(10 * rad)
+             : y <= 1   ? 1 + 0.5 * std::tan(10 * rad) + (y - 0.5) * std::tan(20 * rad)
+                        : 1 + 0.5 * std::tan(10 * rad) + 0.5 * std::tan(20 * rad) - (y - 1) * std::tan(11 * rad);
+    };
+    for (auto& p : m.points) {
+        p[1] = ys[static_cast<int>(std::lround(p[1]))];
+        if (p[2] > 0.5) p[2] = top(p[1]), p[0] += p[0] == 0 ? -0.6 : p[0] == 5 ? 0.6 : 0;
+    }
+    return m;
+}
+
+/// The edge a-b of m as the angle in degrees between the normals of its two
+/// boundary quads (-1: no such boundary edge).
+double edge_angle(const HexMesh& m, int a, int b) {
+    const HexTopology t = hex_topology(m);
+    for (size_t e = 0; e < t.edges.size(); ++e) {
+        if (t.edges[e].a != std::min(a, b) || t.edges[e].b != std::max(a, b)) continue;
+        const auto two = boundary_faces_at(t, static_cast<int>(e));
+        return two[0] < 0 ? -1 : std::acos(quads_cosine(m, t.faces[two[0]].v, t.faces[two[1]].v)) * 180 / M_PI;
+    }
+    return -1;
+}
+
+/// The vertex of the roof at (x, y, top).
+int roof_vertex(const HexMesh& roof, double x, double y) {
+    for (size_t v = 0; v < roof.points.size(); ++v)
+        if (roof.points[v][0] == x && roof.points[v][1] == y && roof.points[v][2] > 0.5) return static_cast<int>(v);
+    return -1;
+}
+}  // namespace
+
+TEST_CASE("shape_optimizer: a feature-curve edge tilted below the angle is opened again, the minimum kept", "[shape_optimizer]") {
+    const HexMesh reference = roof();
+    const BoundaryFeatures f(reference);
+    CHECK(f.patches() == 7);  // the floor, the two gables, the two walls and each side of the roof
+    // The ridge's middle edge, between x = 2 and 3.
+    const int r1 = roof_vertex(reference, 2, 1), r2 = roof_vertex(reference, 3, 1);
+    CHECK(edge_angle(reference, r1, r2) == Approx(31));
+    // The fold's roof vertices between the gables slid down the roof's
+    // lower facet to y = 0.2, as a sheet's placement slides a copy: the
+    // ridge's quad on that side then spans both facets, 16.4 degrees
+    // steep, and the ridge meets at 27.4 degrees.
+    HexMesh tilted = reference;
+    f.label(tilted);
+    for (auto& p : tilted.points)
+        if (p[1] == 0.5 && p[2] > 0.5 && p[0] > 0.5 && p[0] < 4.5) p[1] = 0.2, p[2] = 1 + 0.2 * std::tan(10 * M_PI / 180);
+    REQUIRE(edge_angle(tilted, r1, r2) == Approx(27.4).margin(0.05));
+    ShapeOptimizeOptions off;
+    off.restore = false;
+    HexMesh left = tilted, opened = tilted;
+    const ShapeOptimizeResult a = optimize_keeping_shape(left, f, off), b = optimize_keeping_shape(opened, f);
+    CHECK(a.edges_restored == 0);
+    CHECK(edge_angle(left, r1, r2) < 30);
+    CHECK(b.edges_restored == 3);  // the ridge's edges from x = 1 to 4 (27.7 degrees without)
+    CHECK(edge_angle(opened, r1, r2) >= 30.5);  // 31: the fold's vertices back on the fold
+    CHECK(b.after == a.after);                           // the same rounds
+    CHECK(min_scaled_jacobian(opened) >= b.after);       // and the restoration lowered no hex below their minimum
+}
+
 TEST_CASE("shape_optimizer: a folded grid is untangled first, its boundary on the box", "[shape_optimizer]") {
     // The 4 x 4 x 4 grid with its interior mirrored in x and the inner
     // vertices of its faces mirrored within them (tests/untangler.cpp):

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,78 @@ UntangleResult untangle_on(HexMesh& m, const BoundaryFeatures& f, const std::vec
     std::vector<int> all(m.hexes.size());
     for (size_t h = 0; h < m.hexes.size(); ++h) all[h] = static_cast<int>(h);
     return untangle(m, movable, all, u);
+}
+
+constexpr double kRestoreMargin = 0.5;  // degrees past the feature angle that a restored edge is brought to
+
+/// The restoration (after the rounds): an edge of m's feature curves (its
+/// two boundary quads on different patches) whose quads meet below the
+/// feature angle, as where a sheet's placement tilted one, is opened to
+/// the angle plus kRestoreMargin where small moves can: each vertex of its
+/// two quads but the corners in turn, in steps of a quarter of `scale`
+/// down to a sixty-fourth along the axes, projected onto its constraint,
+/// a step kept when it opens the edge, every hex at the vertex keeps at
+/// least `floor`, `admissible` holds and no edge restored before closes
+/// below the angle. Returns the edges it opened past the angle. Cost per
+/// such edge: at most 6 vertices x 5 step sizes x 6 directions per kept
+/// step, each a projection and the vertex's hexes.
+long restore_curve_edges(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
+                         const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
+    const double below = std::cos(f.feature_angle() * M_PI / 180), target = std::cos((f.feature_angle() + kRestoreMargin) * M_PI / 180);
+    auto patch = [&](int face) {
+        const int h = t.faces[face].hexes[0];
+        for (int k = 0; k < 6; ++k)
+            if (t.hex_faces[h][k] == face) return m.face_patch[h][k];
+        return -1;
+    };
+    std::vector<std::vector<std::pair<int, int>>> restored_at(m.points.size());  // the quads of the edges restored so far, at each of their vertices
+    long restored = 0;
+    for (size_t e = 0; e < t.edges.size(); ++e) {
+        if (!t.edges[e].boundary) continue;
+        const auto two = boundary_faces_at(t, static_cast<int>(e));
+        if (two[0] < 0) continue;
+        if (patch(two[0]) == patch(two[1])) {  // inside a patch: restored only along one of its creases
+            const int a = t.edges[e].a, b = t.edges[e].b;
+            const auto& ca = c[a].kind == VertexConstraint::Kind::curve ? c[a] : c[b];
+            if (ca.kind != VertexConstraint::Kind::curve || ca.a != ca.b || ca.a != patch(two[0])) continue;
+            const vec3::V3 mid = vec3::scale(vec3::add(m.points[a], m.points[b]), 0.5), on = vec3::sub(f.project(ca, mid), mid);
+            if (std::sqrt(vec3::dot(on, on)) > kChord * f.diagonal()) continue;
+        }
+        const auto &q = t.faces[two[0]].v, &w = t.faces[two[1]].v;
+        double cosine = quads_cosine(m, q, w);
+        if (cosine <= below) continue;
+        std::vector<int> around(q.begin(), q.end());
+        around.insert(around.end(), w.begin(), w.end());
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        for (int x : around) {
+            if (c[x].kind == VertexConstraint::Kind::corner) continue;
+            for (double h = scale / 4; h > scale / 100 && cosine > target; h /= 2)
+                for (bool moved = true; moved && cosine > target;) {
+                    moved = false;
+                    for (int d = 0; d < 6 && !moved; ++d) {
+                        vec3::V3 p = m.points[x];
+                        p[d / 2] += d % 2 ? -h : h;
+                        p = f.project(c[x], p);
+                        const double k = quads_cosine(m, q, w, x, p);
+                        if (k >= cosine || !admissible(x, p)) continue;
+                        bool keeps = true;
+                        for (auto [g, r] : restored_at[x]) keeps = keeps && quads_cosine(m, t.faces[g].v, t.faces[r].v, x, p) <= below;
+                        if (!keeps) continue;
+                        const vec3::V3 old = m.points[x];
+                        m.points[x] = p;
+                        if (min_scaled_jacobian(m, t.vertex_hexes[x]) >= floor) cosine = k, moved = true;
+                        else m.points[x] = old;
+                    }
+                }
+            if (cosine <= target) break;
+        }
+        if (cosine <= below) {
+            ++restored;
+            for (int x : around) restored_at[x].emplace_back(two[0], two[1]);
+        }
+    }
+    return restored;
 }
 }  // namespace
 
@@ -174,6 +247,7 @@ ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f
     }
     m.points = kept;
     r.after = best;
+    if (o.restore && best > 0 && !m.face_patch.empty()) r.edges_restored = restore_curve_edges(m, t, f, c, s.admissible, best, scale);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

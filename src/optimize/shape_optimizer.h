@@ -18,7 +18,11 @@
 //   2. the soft-min L-BFGS of mesh_optimizer.h over the interior vertices,
 //      the boundary fixed where stage 1 left it.
 // The rounds stop when one raises the minimum by less than 1e-4, or after
-// `rounds`. Why not one L-BFGS with the constraints in it: projection onto
+// `rounds`. Then (`restore`) the edges of the feature curves whose quads
+// meet below the feature angle (a sheet's placement slid a vertex across a
+// bend of a patch and tilted a quad) are opened past it again where moves
+// of their quads' vertices along their constraints can, each move keeping
+// every hex at the vertex at the minimum reached or above. Why not one L-BFGS with the constraints in it: projection onto
 // piecewise-flat patches and polylines is not smooth (its derivative jumps
 // at every triangle edge), and a penalty towards the surface leaves the
 // vertices off it by the penalty's balance; the search keeps them on it
@@ -43,6 +47,11 @@ struct ShapeOptimizeOptions {
     int rounds = 10;
     int sweeps = 8;             ///< vertex-search sweeps per round (1..1000)
     int max_iterations = 300;   ///< L-BFGS evaluations per continuation step (0..1000000; 0: no L-BFGS)
+    /// After the rounds, open the edges of the feature curves whose quads
+    /// meet below the feature angle (a sheet's placement tilted them) back
+    /// past it where moves that keep the minimum can (shape_optimizer.cpp,
+    /// restore_curve_edges).
+    bool restore = true;
     std::function<void(const std::string&)> progress;  ///< one line per stage (may be null)
 };
 
@@ -50,6 +59,7 @@ struct ShapeOptimizeResult {
     double before = 0, after = 0;  ///< minimum scaled Jacobian (8 corners)
     bool untangled = false;        ///< inverted hexes at the start were untangled (untangler.h)
     int rounds = 0;
+    long edges_restored = 0;       ///< feature-curve edges opened back past the feature angle (ShapeOptimizeOptions::restore)
     long corners_fixed = 0, curve_vertices = 0, surface_vertices = 0;  ///< boundary vertices by constraint
     double seconds = 0;
 };
