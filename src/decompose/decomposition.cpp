@@ -766,8 +766,12 @@ private:
     /// takes there) was tried: bone then took another split's sheet of 506
     /// faces at its second step and ended with 5 inflations, 2,617 hexes
     /// and a minimum scaled Jacobian of 0.25 (0.73 ranked by the first),
-    /// and the (0,0,12) local mesh with 8 inflations (9). Cost: one sheet
-    /// growth (kept for pass 0) and one unplaced inflation per node.
+    /// and the (0,0,12) local mesh with 8 inflations (9); ranking the first
+    /// four candidates of every node did the same (bone 10 inflations).
+    /// Ordering the first four nodes by the lowest potential one more first
+    /// sheet reaches from their connectivity changed no mesh of
+    /// results/decompose (docs/decomposition.md). Cost: one sheet growth
+    /// (kept for pass 0) and one unplaced inflation per node.
     void rank_nodes(const HexTopology& topo) {
         struct Rank {
             bool lowers = false;
