@@ -102,6 +102,23 @@ TEST_CASE("boundary_features: quads_cosine, with a vertex moved or not", "[bound
     CHECK(quads_cosine(m, bottom[0], front[0], top, m.points[front[0][0]]) == Approx(0).margin(1e-12));
 }
 
+TEST_CASE("boundary_features: face_owners gives each boundary face its hex and local face", "[boundary_features]") {
+    const HexMesh g = fixtures::grid(2, 1, 1);
+    const HexTopology t = hex_topology(g);
+    const auto own = face_owners(t);
+    REQUIRE(own.size() == t.faces.size());
+    long boundary = 0;
+    for (size_t f = 0; f < t.faces.size(); ++f) {
+        if (!t.faces[f].boundary()) {
+            CHECK(own[f] == std::pair(-1, -1));  // the face between the two cubes
+            continue;
+        }
+        ++boundary;
+        CHECK(t.hex_faces[own[f].first][own[f].second] == static_cast<int>(f));
+    }
+    CHECK(boundary == 10);
+}
+
 TEST_CASE("boundary_features: a box has 6 patches, 12 curves and 8 corners", "[boundary_features]") {
     HexMesh g = fixtures::grid(2, 3, 4);
     const BoundaryFeatures f(g);

@@ -114,8 +114,8 @@ TEST_CASE("shape_optimizer: a feature-curve edge tilted below the angle is opene
     CHECK(edge_angle(left, r1, r2) < 30);
     CHECK(b.edges_restored == 3);  // the ridge's edges from x = 1 to 4 (27.7 degrees without)
     CHECK(edge_angle(opened, r1, r2) >= 30.5);  // 31: the fold's vertices back on the fold
-    CHECK(b.after == a.after);                           // the same rounds
-    CHECK(min_scaled_jacobian(opened) >= b.after);       // and the restoration lowered no hex below their minimum
+    CHECK(b.after == a.after);                      // the same rounds
+    CHECK(min_scaled_jacobian(opened) >= b.after);  // and no hex below their minimum after the restoration
 }
 
 TEST_CASE("shape_optimizer: a folded grid is untangled first, its boundary on the box", "[shape_optimizer]") {

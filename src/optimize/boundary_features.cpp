@@ -30,17 +30,6 @@ V3 quad_normal(const HexMesh& m, const std::array<int, 4>& q, int x = -1, const 
 }
 
 
-/// The hex and local face of each boundary face.
-std::vector<std::pair<int, int>> face_owners(const HexTopology& t) {
-    std::vector<std::pair<int, int>> own(t.faces.size(), {-1, -1});
-    for (size_t h = 0; h < t.hex_faces.size(); ++h)
-        for (int lf = 0; lf < 6; ++lf) {
-            const int f = t.hex_faces[h][lf];
-            if (t.faces[f].boundary()) own[f] = {static_cast<int>(h), lf};
-        }
-    return own;
-}
-
 /// The square of x's distance from the interval [a, b].
 double box_gap2(double x, double a, double b) {
     const double d = x < a ? a - x : x > b ? x - b : 0.0;
@@ -149,6 +138,16 @@ double TriangleIndex::distance(const V3& p) const { return std::sqrt(length2(p, 
 
 // ---------------------------------------------------------------------------
 // Feature edges, patches, constraints
+
+std::vector<std::pair<int, int>> face_owners(const HexTopology& t) {
+    std::vector<std::pair<int, int>> own(t.faces.size(), {-1, -1});
+    for (size_t h = 0; h < t.hex_faces.size(); ++h)
+        for (int lf = 0; lf < 6; ++lf) {
+            const int f = t.hex_faces[h][lf];
+            if (t.faces[f].boundary()) own[f] = {static_cast<int>(h), lf};
+        }
+    return own;
+}
 
 std::array<int, 2> boundary_faces_at(const HexTopology& t, int e) {
     std::array<int, 2> two{-1, -1};

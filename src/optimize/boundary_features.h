@@ -83,6 +83,10 @@ private:
 /// Cost O(faces).
 std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double angle_degrees);
 
+/// The hex and local face (HexMesh::face_patch's indices) of each boundary
+/// face of t, by face id; {-1, -1} for an interior face. Cost O(hexes).
+std::vector<std::pair<int, int>> face_owners(const HexTopology& t);
+
 /// The first two boundary faces at edge e of t (face ids), or {-1, -1}
 /// where it has fewer. Cost O(faces at e).
 std::array<int, 2> boundary_faces_at(const HexTopology& t, int e);

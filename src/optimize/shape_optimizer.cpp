@@ -35,8 +35,9 @@ UntangleResult untangle_on(HexMesh& m, const BoundaryFeatures& f, const std::vec
 constexpr double kRestoreMargin = 0.5;  // degrees past the feature angle that a restored edge is brought to
 
 /// The restoration (after the rounds): an edge of m's feature curves (its
-/// two boundary quads on different patches) whose quads meet below the
-/// feature angle, as where a sheet's placement tilted one, is opened to
+/// two boundary quads on two patches, or on a crease of one: its ends on
+/// the crease and its midpoint within kChord of it) whose quads meet below
+/// the feature angle, as where a sheet's placement tilted one, is opened to
 /// the angle plus kRestoreMargin where small moves can: each vertex of its
 /// two quads but the corners in turn, in steps of a quarter of `scale`
 /// down to a sixty-fourth along the axes, projected onto its constraint,
@@ -48,12 +49,8 @@ constexpr double kRestoreMargin = 0.5;  // degrees past the feature angle that a
 long restore_curve_edges(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
                          const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
     const double below = std::cos(f.feature_angle() * M_PI / 180), target = std::cos((f.feature_angle() + kRestoreMargin) * M_PI / 180);
-    auto patch = [&](int face) {
-        const int h = t.faces[face].hexes[0];
-        for (int k = 0; k < 6; ++k)
-            if (t.hex_faces[h][k] == face) return m.face_patch[h][k];
-        return -1;
-    };
+    const auto own = face_owners(t);
+    auto patch = [&](int face) { return m.face_patch[own[face].first][own[face].second]; };
     std::vector<std::vector<std::pair<int, int>>> restored_at(m.points.size());  // the quads of the edges restored so far, at each of their vertices
     long restored = 0;
     for (size_t e = 0; e < t.edges.size(); ++e) {

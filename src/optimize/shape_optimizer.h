@@ -22,7 +22,9 @@
 // meet below the feature angle (a sheet's placement slid a vertex across a
 // bend of a patch and tilted a quad) are opened past it again where moves
 // of their quads' vertices along their constraints can, each move keeping
-// every hex at the vertex at the minimum reached or above. Why not one L-BFGS with the constraints in it: projection onto
+// every hex at the vertex at the minimum reached or above.
+//
+// Why not one L-BFGS with the constraints in it: projection onto
 // piecewise-flat patches and polylines is not smooth (its derivative jumps
 // at every triangle edge), and a penalty towards the surface leaves the
 // vertices off it by the penalty's balance; the search keeps them on it
