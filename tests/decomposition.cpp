@@ -350,12 +350,12 @@ TEST_CASE("decomposition: the shared meshes that decompose completely", "[decomp
     const std::vector<Case> cases{
         {"sing1.vtk", 1, 1, {{3, 2}}, 0, 1e-6, 24, 24},
         {"sing3.vtk", 1, 1, {{3, 1}, {5, 1}}, 0, 0.002, 41, 41},
-        {"tetpadded.vtk", 5, 3, {{3, 5}}, 1, 0.0145, 24, 24},  // issue 39's goal is 0.005: a miss
+        {"tetpadded.vtk", 5, 3, {{3, 5}}, 1, 0.0125, 24, 24},  // issue 39's goal is 0.005: a miss
         {"cube_minus_sphere.mesh", 1, 2, {{3, 1}, {5, 2}}, 0, 0.005, 60, 60},
         {"hex_ellipsoid_coarse.vtk", 8, 1, {{3, 6}}, 2, 0.005, 55, 52},     // one sheet through all eight nodes
         {"Cpadded.vtk", 16, 1, {{3, 8}, {5, 2}}, 2, 0.005, 108, 108},         // G2; the paper ends with 12 curves, 2 closed
         {"hex_sphere.vtk", 8, 1, {{3, 6}}, 2, 0.005, 0, 0},               // the same one sheet as the ellipsoid
-        {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2, 0.0075, 60, 55},        // G1; the paper ends with 7 curves, 1 closed; 0.5% missed
+        {"Lpadded.vtk", 12, 1, {{3, 7}, {5, 1}}, 2, 0.005, 60, 56},         // G1; the paper ends with 7 curves, 1 closed
         // With its shape kept, bone stopped with 4 nodes left: the copies of
         // vertices on feature curves fell back on the vertices they were
         // copied from (sheet.cpp, 6a). Ranked, 4 inflations (8 in vertex

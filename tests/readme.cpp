@@ -140,10 +140,10 @@ const Example kExamples[] = {
     {R"~(build/hexnode untangle /tmp/decomposed.vtk -o /tmp/untangled.vtk)~", 0,
      "/tmp/decomposed.vtk: 36 hexes, 0 -> 0 inverted, minimum scaled Jacobian 0.9304 -> 0.9304 (0 steps, 0 evaluations; its shape kept; boundary 0.000% / 0.000% off (to / from "},
     {R"~(build/hexnode decompose ../shared/meshes/Lpadded.vtk -o /tmp/L.vtk)~", 0,
-     "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7128, boundary 0.523% / 0.728% off (to / from the input), features 55 of 60 kept, "},
+     "  stage shape optimisation: 0 nodes, 232 hexes, 0 inverted, min SJ 0.7128, boundary 0.341% / 0.371% off (to / from the input), features 56 of 60 kept, "},
     {R"~(build/hexnode compare ../shared/meshes/Lpadded.vtk /tmp/L.vtk)~", 0,
-     "boundary distance (over the reference's diagonal 2.744): mesh to reference 0.523%, reference to mesh 0.728% (two-sided 0.728%)\n"
-     "feature edges (30 degrees): 55 of the reference's 60 kept within 0.50%; 60 of the mesh's 64 on a reference feature"},
+     "boundary distance (over the reference's diagonal 2.744): mesh to reference 0.341%, reference to mesh 0.371% (two-sided 0.371%)\n"
+     "feature edges (30 degrees): 56 of the reference's 60 kept within 0.50%; 61 of the mesh's 64 on a reference feature"},
     {R"~(build/hexnode optimize ../shared/meshes/Lpadded.vtk --keep-shape -o /tmp/L-opt.vtk)~", 0,
      "136 hexes, minimum scaled Jacobian 0.4943 -> 0.7447 with its shape kept (3 rounds, "},
 };

@@ -9,6 +9,7 @@
 #include "fixtures.h"
 #include "hex_topology.h"
 #include "mesh_quality.h"
+#include "shape_comparison.h"
 #include "shape_optimizer.h"
 
 using namespace hexnode;
@@ -116,6 +117,40 @@ TEST_CASE("shape_optimizer: a feature-curve edge tilted below the angle is opene
     CHECK(edge_angle(opened, r1, r2) >= 30.5);  // 31: the fold's vertices back on the fold
     CHECK(b.after == a.after);                      // the same rounds
     CHECK(min_scaled_jacobian(opened) >= b.after);  // and no hex below their minimum after the restoration
+}
+
+TEST_CASE("shape_optimizer: the boundary comes back towards a reference vertex it left, the minimum kept", "[shape_optimizer]") {
+    // A 4 x 2 x 1 block whose top bends up by 20 degrees at x = 2 (one
+    // patch: less than the feature angle), its gables leaning out by 1.2 at
+    // the top (the end hexes, at pinned corners, are the worst). The top's
+    // middle vertex on the bend slid to x = 1.4 along the flat part, as a
+    // sheet's placement slides a copy: the top's faces then cut the bend,
+    // 1.9% of the diagonal below the reference's vertex there, and the
+    // vertex search alone leaves it so.
+    HexMesh reference = fixtures::grid(4, 2, 1);
+    for (auto& p : reference.points)
+        if (p[2] > 0.5) p[2] = 1 + std::max(0.0, p[0] - 2) * std::tan(20 * M_PI / 180), p[0] += p[0] == 0 ? -1.2 : p[0] == 4 ? 1.2 : 0;
+    const BoundaryFeatures f(reference);
+    CHECK(f.patches() == 6);
+    HexMesh slid = reference;
+    f.label(slid);
+    for (auto& p : slid.points)
+        if (p[0] == 2 && p[1] == 1 && p[2] > 0.5) p[0] = 1.4;
+    const double off = compare_shapes(reference, slid).a_to_b;  // from the reference's samples to the mesh
+    REQUIRE(off == Approx(0.0191).margin(0.0005));
+    ShapeOptimizeOptions no;
+    no.restore = false;
+    HexMesh left = slid, covered = slid;
+    const ShapeOptimizeResult a = optimize_keeping_shape(left, f, no), b = optimize_keeping_shape(covered, f);
+    CHECK(a.cover_steps == 0);
+    CHECK(compare_shapes(reference, left).a_to_b == Approx(off));
+    CHECK(b.cover_steps > 0);
+    // Nearer by a third or more (1.2% measured): each step moves one
+    // vertex and keeps its hexes at the minimum, so the bend's other faces
+    // hold it back.
+    CHECK(compare_shapes(reference, covered).a_to_b < 0.67 * off);
+    CHECK(b.after == a.after);
+    CHECK(min_scaled_jacobian(covered) >= b.after);
 }
 
 TEST_CASE("shape_optimizer: a folded grid is untangled first, its boundary on the box", "[shape_optimizer]") {

@@ -139,6 +139,23 @@ double TriangleIndex::distance(const V3& p) const { return std::sqrt(length2(p, 
 // ---------------------------------------------------------------------------
 // Feature edges, patches, constraints
 
+std::vector<V3> boundary_samples(const HexMesh& m, const HexTopology& t) {
+    std::vector<V3> s;
+    std::vector<char> on(m.points.size(), 0);
+    for (const auto& f : t.faces) {
+        if (!f.boundary()) continue;
+        const V3 &p0 = m.points[f.v[0]], &p1 = m.points[f.v[1]], &p2 = m.points[f.v[2]], &p3 = m.points[f.v[3]];
+        for (const auto& [u, w] : {std::pair(&p1, &p2), std::pair(&p2, &p3)})  // the two triangles' centroids
+            s.push_back({(p0[0] + (*u)[0] + (*w)[0]) / 3, (p0[1] + (*u)[1] + (*w)[1]) / 3, (p0[2] + (*u)[2] + (*w)[2]) / 3});
+        for (int v : f.v) on[v] = 1;
+    }
+    for (size_t v = 0; v < m.points.size(); ++v)
+        if (on[v]) s.push_back(m.points[v]);
+    for (const auto& e : t.edges)
+        if (e.boundary) s.push_back(scale(add(m.points[e.a], m.points[e.b]), 0.5));
+    return s;
+}
+
 std::vector<std::pair<int, int>> face_owners(const HexTopology& t) {
     std::vector<std::pair<int, int>> own(t.faces.size(), {-1, -1});
     for (size_t h = 0; h < t.hex_faces.size(); ++h)
@@ -244,6 +261,7 @@ BoundaryFeatures::BoundaryFeatures(const HexMesh& m, double angle) : angle_(angl
     }
     diagonal_ = std::sqrt(length2(lo, hi));
     on_crease_ = 1e-9 * diagonal_;
+    samples_ = boundary_samples(m, t);
 }
 
 bool BoundaryFeatures::on_crease(int patch, const V3& p) const {

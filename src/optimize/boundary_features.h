@@ -83,6 +83,12 @@ private:
 /// Cost O(faces).
 std::vector<char> feature_edges(const HexMesh& m, const HexTopology& t, double angle_degrees);
 
+/// The samples of m's boundary that shape_comparison.h measures: its
+/// boundary vertices, the midpoints of its boundary edges and the centroids
+/// of each boundary quad's two triangles (cut along the diagonal from its
+/// first vertex). Cost O(boundary faces).
+std::vector<vec3::V3> boundary_samples(const HexMesh& m, const HexTopology& t);
+
 /// The hex and local face (HexMesh::face_patch's indices) of each boundary
 /// face of t, by face id; {-1, -1} for an interior face. Cost O(hexes).
 std::vector<std::pair<int, int>> face_owners(const HexTopology& t);
@@ -120,6 +126,8 @@ public:
     int corners() const { return static_cast<int>(corners_.size()); }
     /// The reference's bounding box diagonal (boundary vertices).
     double diagonal() const { return diagonal_; }
+    /// The reference's boundary samples (boundary_samples).
+    const std::vector<vec3::V3>& samples() const { return samples_; }
 
     /// Sets m.face_patch to the reference's labels. m must have the
     /// reference's hexes (else InputError). Cost O(hexes).
@@ -149,6 +157,7 @@ public:
 
 private:
     double angle_ = 30, diagonal_ = 0, on_crease_ = 0;
+    std::vector<vec3::V3> samples_;
     long curve_edges_ = 0;
     std::vector<std::array<int, 6>> face_patch_;
     std::vector<std::unique_ptr<TriangleIndex>> patch_index_;

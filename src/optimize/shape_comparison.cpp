@@ -33,26 +33,20 @@ Boundary boundary_of(const HexMesh& m, double angle) {
     for (auto& f : t.faces) {
         if (!f.boundary()) continue;
         const auto& q = f.v;
-        const auto &p0 = m.points[q[0]], &p1 = m.points[q[1]], &p2 = m.points[q[2]], &p3 = m.points[q[3]];
-        b.triangles.push_back({p0, p1, p2});
-        b.triangles.push_back({p0, p2, p3});
-        for (const auto& [u, w] : {std::pair(&p1, &p2), std::pair(&p2, &p3)})  // the two triangles' centroids
-            b.samples.push_back({(p0[0] + (*u)[0] + (*w)[0]) / 3, (p0[1] + (*u)[1] + (*w)[1]) / 3, (p0[2] + (*u)[2] + (*w)[2]) / 3});
+        b.triangles.push_back({m.points[q[0]], m.points[q[1]], m.points[q[2]]});
+        b.triangles.push_back({m.points[q[0]], m.points[q[2]], m.points[q[3]]});
         for (int v : q) on[v] = 1;
     }
     if (b.triangles.empty()) throw InputError("the mesh has no boundary face");
+    b.samples = boundary_samples(m, t);
     V3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (size_t v = 0; v < m.points.size(); ++v)
-        if (on[v]) {
-            b.samples.push_back(m.points[v]);
+        if (on[v])
             for (int j = 0; j < 3; ++j) lo[j] = std::min(lo[j], m.points[v][j]), hi[j] = std::max(hi[j], m.points[v][j]);
-        }
     b.diagonal = std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
     for (size_t e = 0; e < t.edges.size(); ++e) {
-        if (!t.edges[e].boundary) continue;
+        if (!t.edges[e].boundary || !feature[e]) continue;
         const V3 &p = m.points[t.edges[e].a], &q = m.points[t.edges[e].b];
-        b.samples.push_back(mid(p, q));
-        if (!feature[e]) continue;
         b.feature_samples.push_back(mid(p, q));
         b.feature_segments.push_back({p, q, q});
     }

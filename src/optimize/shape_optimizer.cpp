@@ -13,6 +13,7 @@
 #include "mesh_optimizer.h"
 #include "mesh_quality.h"
 #include "untangler.h"
+#include "boundary_surface.h"
 #include "vertex_search.h"
 
 namespace hexnode {
@@ -32,6 +33,34 @@ UntangleResult untangle_on(HexMesh& m, const BoundaryFeatures& f, const std::vec
     return untangle(m, movable, all, u);
 }
 
+/// Steps boundary vertex x along its constraint c: in steps of a quarter of
+/// `scale` down to a sixty-fourth, along the axes, each projected onto c, a
+/// step kept where `value` falls, `allowed` holds and every hex at x keeps
+/// at least `floor`, until `value` is at most `enough`. Returns the value
+/// reached; `steps` counts the steps kept. Cost: at most 5 x 6 trials per
+/// step kept, each a projection, `value`, `allowed` and x's hexes.
+double step_vertex(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const VertexConstraint& c, int x,
+                   const std::function<double(const vec3::V3&)>& value, const std::function<bool(const vec3::V3&)>& allowed, double floor,
+                   double scale, double enough, long& steps) {
+    double now = value(m.points[x]);
+    for (double h = scale / 4; h > scale / 100 && now > enough; h /= 2)
+        for (bool moved = true; moved && now > enough;) {
+            moved = false;
+            for (int dir = 0; dir < 6 && !moved; ++dir) {
+                vec3::V3 p = m.points[x];
+                p[dir / 2] += dir % 2 ? -h : h;
+                p = f.project(c, p);
+                const double k = value(p);
+                if (k >= now || !allowed(p)) continue;
+                const vec3::V3 old = m.points[x];
+                m.points[x] = p;
+                if (min_scaled_jacobian(m, t.vertex_hexes[x]) >= floor) now = k, moved = true, ++steps;
+                else m.points[x] = old;
+            }
+        }
+    return now;
+}
+
 constexpr double kRestoreMargin = 0.5;  // degrees past the feature angle that a restored edge is brought to
 
 /// The restoration (after the rounds): an edge of m's feature curves (its
@@ -39,13 +68,10 @@ constexpr double kRestoreMargin = 0.5;  // degrees past the feature angle that a
 /// the crease and its midpoint within kChord of it) whose quads meet below
 /// the feature angle, as where a sheet's placement tilted one, is opened to
 /// the angle plus kRestoreMargin where small moves can: each vertex of its
-/// two quads but the corners in turn, in steps of a quarter of `scale`
-/// down to a sixty-fourth along the axes, projected onto its constraint,
-/// a step kept when it opens the edge, every hex at the vertex keeps at
-/// least `floor`, `admissible` holds and no edge restored before closes
-/// below the angle. Returns the edges it opened past the angle. Cost per
-/// such edge: at most 6 vertices x 5 step sizes x 6 directions per kept
-/// step, each a projection and the vertex's hexes.
+/// two quads but the corners in turn steps (step_vertex) while it opens the
+/// edge, `admissible` holds and no edge restored before closes below the
+/// angle. Returns the edges it opened past the angle. Cost per such edge:
+/// step_vertex for at most 6 vertices.
 long restore_curve_edges(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
                          const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
     const double below = std::cos(f.feature_angle() * M_PI / 180), target = std::cos((f.feature_angle() + kRestoreMargin) * M_PI / 180);
@@ -71,26 +97,16 @@ long restore_curve_edges(HexMesh& m, const HexTopology& t, const BoundaryFeature
         around.insert(around.end(), w.begin(), w.end());
         std::sort(around.begin(), around.end());
         around.erase(std::unique(around.begin(), around.end()), around.end());
+        long steps = 0;
         for (int x : around) {
             if (c[x].kind == VertexConstraint::Kind::corner) continue;
-            for (double h = scale / 4; h > scale / 100 && cosine > target; h /= 2)
-                for (bool moved = true; moved && cosine > target;) {
-                    moved = false;
-                    for (int d = 0; d < 6 && !moved; ++d) {
-                        vec3::V3 p = m.points[x];
-                        p[d / 2] += d % 2 ? -h : h;
-                        p = f.project(c[x], p);
-                        const double k = quads_cosine(m, q, w, x, p);
-                        if (k >= cosine || !admissible(x, p)) continue;
-                        bool keeps = true;
-                        for (auto [g, r] : restored_at[x]) keeps = keeps && quads_cosine(m, t.faces[g].v, t.faces[r].v, x, p) <= below;
-                        if (!keeps) continue;
-                        const vec3::V3 old = m.points[x];
-                        m.points[x] = p;
-                        if (min_scaled_jacobian(m, t.vertex_hexes[x]) >= floor) cosine = k, moved = true;
-                        else m.points[x] = old;
-                    }
-                }
+            auto keeps = [&](const vec3::V3& p) {
+                if (!admissible(x, p)) return false;
+                for (auto [g, r] : restored_at[x])
+                    if (quads_cosine(m, t.faces[g].v, t.faces[r].v, x, p) > below) return false;
+                return true;
+            };
+            cosine = step_vertex(m, t, f, c[x], x, [&](const vec3::V3& p) { return quads_cosine(m, q, w, x, p); }, keeps, floor, scale, target, steps);
             if (cosine <= target) break;
         }
         if (cosine <= below) {
@@ -99,6 +115,70 @@ long restore_curve_edges(HexMesh& m, const HexTopology& t, const BoundaryFeature
         }
     }
     return restored;
+}
+
+constexpr double kCoverFrom = 0.004;  // a reference boundary sample this far from m's boundary (over the diagonal) is covered again
+constexpr double kCoverTo = 0.003;    // to this distance, where moves can
+
+/// The cover (after the restoration): each boundary sample of the reference
+/// (its vertices, edge midpoints and triangle centroids, as the comparison
+/// takes them) farther than kCoverFrom of the diagonal from m's boundary (a
+/// sheet's placement moved the vertex that stood there, and the faces
+/// around it now cut a bend of the surface) has m's four boundary vertices
+/// nearest to it, corners excepted, step (step_vertex) while the quads at
+/// the moving vertex come nearer to it and `admissible` holds, until they
+/// pass within kCoverTo of it. Two passes (a second sees the surface the
+/// first left). Returns the steps kept. Cost per pass: a grid over m's
+/// boundary triangles, one query per reference vertex, and per far one a
+/// scan of m's boundary vertices and step_vertex for 4 of them.
+long cover_reference_vertices(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
+                              const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
+    const double from = kCoverFrom * f.diagonal(), to = kCoverTo * f.diagonal();
+    std::vector<std::vector<int>> quads_at(m.points.size());  // the boundary faces at each vertex
+    for (size_t g = 0; g < t.faces.size(); ++g)
+        if (t.faces[g].boundary())
+            for (int x : t.faces[g].v) quads_at[x].push_back(static_cast<int>(g));
+    // The distance from r to the quads at x (cut along a diagonal, as the
+    // comparison cuts them), with x standing at p.
+    auto near_quads = [&](const vec3::V3& r, int x, const vec3::V3& p) {
+        double d = HUGE_VAL;
+        for (int g : quads_at[x]) {
+            std::array<vec3::V3, 4> q;
+            for (int k = 0; k < 4; ++k) q[k] = t.faces[g].v[k] == x ? p : m.points[t.faces[g].v[k]];
+            for (const auto& tri : {std::array{0, 1, 2}, std::array{0, 2, 3}}) {
+                const vec3::V3 z = vec3::sub(closest_point_on_triangle(r, q[tri[0]], q[tri[1]], q[tri[2]]), r);
+                d = std::min(d, std::sqrt(vec3::dot(z, z)));
+            }
+        }
+        return d;
+    };
+    long steps = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<std::array<vec3::V3, 3>> triangles;
+        for (const auto& face : t.faces)
+            if (face.boundary())
+                for (const auto& tri : {std::array{0, 1, 2}, std::array{0, 2, 3}})
+                    triangles.push_back({m.points[face.v[tri[0]]], m.points[face.v[tri[1]]], m.points[face.v[tri[2]]]});
+        const TriangleIndex surface(std::move(triangles));
+        for (const vec3::V3& r : f.samples()) {
+            double d = surface.distance(r);
+            if (d <= from) continue;
+            std::vector<std::pair<double, int>> nearest;  // m's movable boundary vertices by their distance from r
+            for (size_t x = 0; x < m.points.size(); ++x)
+                if (!quads_at[x].empty() && c[x].kind != VertexConstraint::Kind::corner) {
+                    const vec3::V3 z = vec3::sub(m.points[x], r);
+                    nearest.emplace_back(vec3::dot(z, z), static_cast<int>(x));
+                }
+            const size_t tried = std::min<size_t>(4, nearest.size());
+            std::partial_sort(nearest.begin(), nearest.begin() + static_cast<long>(tried), nearest.end());
+            for (size_t i = 0; i < tried && d > to; ++i) {
+                const int x = nearest[i].second;
+                d = std::min(d, step_vertex(m, t, f, c[x], x, [&](const vec3::V3& p) { return near_quads(r, x, p); },
+                                            [&](const vec3::V3& p) { return admissible(x, p); }, floor, scale, to, steps));
+            }
+        }
+    }
+    return steps;
 }
 }  // namespace
 
@@ -244,7 +324,10 @@ ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f
     }
     m.points = kept;
     r.after = best;
-    if (o.restore && best > 0 && !m.face_patch.empty()) r.edges_restored = restore_curve_edges(m, t, f, c, s.admissible, best, scale);
+    if (o.restore && best > 0 && !m.face_patch.empty()) {
+        r.edges_restored = restore_curve_edges(m, t, f, c, s.admissible, best, scale);
+        r.cover_steps = cover_reference_vertices(m, t, f, c, s.admissible, best, scale);
+    }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -22,7 +22,11 @@
 // meet below the feature angle (a sheet's placement slid a vertex across a
 // bend of a patch and tilted a quad) are opened past it again where moves
 // of their quads' vertices along their constraints can, each move keeping
-// every hex at the vertex at the minimum reached or above.
+// every hex at the vertex at the minimum reached or above; and the boundary
+// vertices near a sample of the reference's boundary (shape_comparison.h's
+// samples) that lies more than 0.4% of the diagonal off the mesh's boundary
+// (the vertex that stood there was moved, and the faces now cut a bend of
+// the surface) step the same way until the faces pass within 0.3% of it.
 //
 // Why not one L-BFGS with the constraints in it: projection onto
 // piecewise-flat patches and polylines is not smooth (its derivative jumps
@@ -51,8 +55,10 @@ struct ShapeOptimizeOptions {
     int max_iterations = 300;   ///< L-BFGS evaluations per continuation step (0..1000000; 0: no L-BFGS)
     /// After the rounds, open the edges of the feature curves whose quads
     /// meet below the feature angle (a sheet's placement tilted them) back
-    /// past it where moves that keep the minimum can (shape_optimizer.cpp,
-    /// restore_curve_edges).
+    /// past it, and bring the boundary back to within 0.3% of the diagonal
+    /// of the reference's boundary samples it left by more than 0.4%,
+    /// where moves that keep the minimum can (shape_optimizer.cpp,
+    /// restore_curve_edges, cover_reference_vertices).
     bool restore = true;
     std::function<void(const std::string&)> progress;  ///< one line per stage (may be null)
 };
@@ -62,6 +68,7 @@ struct ShapeOptimizeResult {
     bool untangled = false;        ///< inverted hexes at the start were untangled (untangler.h)
     int rounds = 0;
     long edges_restored = 0;       ///< feature-curve edges opened back past the feature angle (ShapeOptimizeOptions::restore)
+    long cover_steps = 0;          ///< boundary vertex steps towards the reference's vertices the boundary left (ShapeOptimizeOptions::restore)
     long corners_fixed = 0, curve_vertices = 0, surface_vertices = 0;  ///< boundary vertices by constraint
     double seconds = 0;
 };
