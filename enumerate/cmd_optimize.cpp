@@ -95,7 +95,7 @@ void keep_shape(const Opt& o, HexMesh& m) {
                                     {"curve_vertices", r.curve_vertices},
                                     {"surface_vertices", r.surface_vertices},
                                     {"curve_edges_reopened", r.edges_restored},
-                                    {"steps_towards_reference_vertices", r.cover_steps},
+                                    {"steps_towards_reference_samples", r.cover_steps},
                                     {"seconds", r.seconds}};
         add_shape_json(j, shape);
         std::cout << j.dump(2) << "\n";

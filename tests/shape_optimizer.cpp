@@ -119,7 +119,7 @@ TEST_CASE("shape_optimizer: a feature-curve edge tilted below the angle is opene
     CHECK(min_scaled_jacobian(opened) >= b.after);  // and no hex below their minimum after the restoration
 }
 
-TEST_CASE("shape_optimizer: the boundary comes back towards a reference vertex it left, the minimum kept", "[shape_optimizer]") {
+TEST_CASE("shape_optimizer: the boundary comes back towards the reference samples it left, the minimum kept", "[shape_optimizer]") {
     // A 4 x 2 x 1 block whose top bends up by 20 degrees at x = 2 (one
     // patch: less than the feature angle), its gables leaning out by 1.2 at
     // the top (the end hexes, at pinned corners, are the worst). The top's

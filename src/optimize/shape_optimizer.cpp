@@ -129,9 +129,9 @@ constexpr double kCoverTo = 0.003;    // to this distance, where moves can
 /// the moving vertex come nearer to it and `admissible` holds, until they
 /// pass within kCoverTo of it. Two passes (a second sees the surface the
 /// first left). Returns the steps kept. Cost per pass: a grid over m's
-/// boundary triangles, one query per reference vertex, and per far one a
+/// boundary triangles, one query per reference sample, and per far one a
 /// scan of m's boundary vertices and step_vertex for 4 of them.
-long cover_reference_vertices(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
+long cover_reference_samples(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
                               const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
     const double from = kCoverFrom * f.diagonal(), to = kCoverTo * f.diagonal();
     std::vector<std::vector<int>> quads_at(m.points.size());  // the boundary faces at each vertex
@@ -326,7 +326,7 @@ ShapeOptimizeResult optimize_keeping_shape(HexMesh& m, const BoundaryFeatures& f
     r.after = best;
     if (o.restore && best > 0 && !m.face_patch.empty()) {
         r.edges_restored = restore_curve_edges(m, t, f, c, s.admissible, best, scale);
-        r.cover_steps = cover_reference_vertices(m, t, f, c, s.admissible, best, scale);
+        r.cover_steps = cover_reference_samples(m, t, f, c, s.admissible, best, scale);
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

@@ -58,7 +58,7 @@ struct ShapeOptimizeOptions {
     /// past it, and bring the boundary back to within 0.3% of the diagonal
     /// of the reference's boundary samples it left by more than 0.4%,
     /// where moves that keep the minimum can (shape_optimizer.cpp,
-    /// restore_curve_edges, cover_reference_vertices).
+    /// restore_curve_edges, cover_reference_samples).
     bool restore = true;
     std::function<void(const std::string&)> progress;  ///< one line per stage (may be null)
 };
@@ -68,7 +68,7 @@ struct ShapeOptimizeResult {
     bool untangled = false;        ///< inverted hexes at the start were untangled (untangler.h)
     int rounds = 0;
     long edges_restored = 0;       ///< feature-curve edges opened back past the feature angle (ShapeOptimizeOptions::restore)
-    long cover_steps = 0;          ///< boundary vertex steps towards the reference's vertices the boundary left (ShapeOptimizeOptions::restore)
+    long cover_steps = 0;          ///< boundary vertex steps towards the reference's boundary samples the boundary left (ShapeOptimizeOptions::restore)
     long corners_fixed = 0, curve_vertices = 0, surface_vertices = 0;  ///< boundary vertices by constraint
     double seconds = 0;
 };
