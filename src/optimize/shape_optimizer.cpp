@@ -8,12 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "boundary_surface.h"
 #include "error.h"
 #include "hex_topology.h"
 #include "mesh_optimizer.h"
 #include "mesh_quality.h"
 #include "untangler.h"
-#include "boundary_surface.h"
 #include "vertex_search.h"
 
 namespace hexnode {
@@ -134,15 +134,12 @@ constexpr double kCoverTo = 0.003;    // to this distance, where moves can
 long cover_reference_samples(HexMesh& m, const HexTopology& t, const BoundaryFeatures& f, const std::vector<VertexConstraint>& c,
                               const std::function<bool(int, const vec3::V3&)>& admissible, double floor, double scale) {
     const double from = kCoverFrom * f.diagonal(), to = kCoverTo * f.diagonal();
-    std::vector<std::vector<int>> quads_at(m.points.size());  // the boundary faces at each vertex
-    for (size_t g = 0; g < t.faces.size(); ++g)
-        if (t.faces[g].boundary())
-            for (int x : t.faces[g].v) quads_at[x].push_back(static_cast<int>(g));
     // The distance from r to the quads at x (cut along a diagonal, as the
     // comparison cuts them), with x standing at p.
     auto near_quads = [&](const vec3::V3& r, int x, const vec3::V3& p) {
         double d = HUGE_VAL;
-        for (int g : quads_at[x]) {
+        for (int g : t.vertex_faces[x]) {
+            if (!t.faces[g].boundary()) continue;
             std::array<vec3::V3, 4> q;
             for (int k = 0; k < 4; ++k) q[k] = t.faces[g].v[k] == x ? p : m.points[t.faces[g].v[k]];
             for (const auto& tri : {std::array{0, 1, 2}, std::array{0, 2, 3}}) {
@@ -165,7 +162,7 @@ long cover_reference_samples(HexMesh& m, const HexTopology& t, const BoundaryFea
             if (d <= from) continue;
             std::vector<std::pair<double, int>> nearest;  // m's movable boundary vertices by their distance from r
             for (size_t x = 0; x < m.points.size(); ++x)
-                if (!quads_at[x].empty() && c[x].kind != VertexConstraint::Kind::corner) {
+                if (t.boundary_vertex[x] && c[x].kind != VertexConstraint::Kind::corner) {
                     const vec3::V3 z = vec3::sub(m.points[x], r);
                     nearest.emplace_back(vec3::dot(z, z), static_cast<int>(x));
                 }
